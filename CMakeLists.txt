@@ -1,0 +1,57 @@
+cmake_minimum_required(VERSION 3.25)
+project(tfservo VERSION 0.1.0 LANGUAGES C CXX
+  DESCRIPTION "Task-function visual servoing with joint-limit and singularity avoidance (MRPT app module)")
+
+set(CMAKE_CXX_STANDARD 17)
+set(CMAKE_CXX_STANDARD_REQUIRED ON)
+set(CMAKE_CXX_EXTENSIONS OFF)
+if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
+  set(CMAKE_BUILD_TYPE Release CACHE STRING "Build type" FORCE)
+endif()
+set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
+
+option(TFSERVO_BUILD_TESTS "Build the test suite" ON)
+option(TFSERVO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+option(TFSERVO_REQUIRE_VISP "Fail configuration when ViSP (cross-check peer) is missing" OFF)
+
+include(GNUInstallDirs)
+
+# Warnings apply to our targets only, never to the (noisy) dependency headers,
+# which are all included as SYSTEM through their imported targets.
+add_library(tfservo_warnings INTERFACE)
+target_compile_options(tfservo_warnings INTERFACE -Wall -Wextra -Wpedantic)
+
+find_package(Eigen3 3.4 REQUIRED NO_MODULE)
+find_package(mrpt-config REQUIRED)
+find_package(mrpt-poses REQUIRED)
+find_package(mrpt-system REQUIRED)
+find_package(Simbody REQUIRED)
+# MRPT ships TCLAP as headers without a CMake target (libmrpt-tclap-dev).
+find_path(TCLAP_INCLUDE_DIR mrpt/3rdparty/tclap/CmdLine.h
+  PATHS /usr/include/mrpt/tclap/include REQUIRED)
+
+if(TFSERVO_REQUIRE_VISP)
+  find_package(VISP REQUIRED COMPONENTS core robot visual_features vs)
+else()
+  find_package(VISP QUIET COMPONENTS core robot visual_features vs)
+endif()
+if(VISP_FOUND)
+  message(STATUS "tfservo: ViSP ${VISP_VERSION} found, cross-check tests enabled")
+else()
+  message(STATUS "tfservo: ViSP not found, cross-check tests not built")
+endif()
+
+# Shared data (INI files) are found by install prefix at run time; the build
+# tree points at the source tree so that uninstalled binaries work too.
+set(TFSERVO_SOURCE_SHARE_DIR "${PROJECT_SOURCE_DIR}")
+set(TFSERVO_INSTALL_SHARE_DIR "${CMAKE_INSTALL_FULL_DATADIR}/tfservo")
+
+add_subdirectory(modules)
+add_subdirectory(apps)
+
+if(TFSERVO_BUILD_TESTS OR TFSERVO_BUILD_BENCHMARKS)
+  enable_testing()
+  add_subdirectory(tests)
+endif()
+
+install(DIRECTORY ini/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tfservo/ini)

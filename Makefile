@@ -1,0 +1,33 @@
+# Thin wrapper over CMake, so that the README commands stay short.
+#   make run      build, then run the main job (the gantry demo for now)
+#   make test     build with the ViSP cross-checks required, run ctest
+#   make bench    build and run the Google Benchmark suite
+BUILD_DIR ?= build
+JOBS ?= 2
+CMAKE_FLAGS ?=
+
+.PHONY: all configure build run test test-slow bench clean
+
+all: build
+
+configure:
+	cmake -S . -B $(BUILD_DIR) -DCMAKE_BUILD_TYPE=Release $(CMAKE_FLAGS)
+
+build: configure
+	cmake --build $(BUILD_DIR) -j$(JOBS)
+
+run: build
+	$(BUILD_DIR)/apps/tfservo-gantry/tfservo-gantry ini/robot/afma6.ini
+
+test: CMAKE_FLAGS += -DTFSERVO_REQUIRE_VISP=ON
+test: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS) -LE slow
+
+test-slow: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS) -L slow
+
+bench: build
+	$(BUILD_DIR)/tests/bench/tfservo-bench --benchmark_out=$(BUILD_DIR)/bench.json --benchmark_out_format=json
+
+clean:
+	rm -rf $(BUILD_DIR)

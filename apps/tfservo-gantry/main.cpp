@@ -1,0 +1,95 @@
+/// tfservo-gantry: the Afma6 gantry model at a joint position: camera pose
+/// fMc, camera Jacobian and det J. With no --q, at the [robot] q_init.
+
+#include <mrpt/3rdparty/tclap/CmdLine.h>
+#include <mrpt/config/CConfigFile.h>
+#include <mrpt/config/CConfigFileMemory.h>
+#include <mrpt/poses/CPose3D.h>
+#include <tfservo/config/readers.h>
+#include <tfservo/robot/Gantry.h>
+#include <tfservo/robot/afma6_closed_form.h>
+
+#include <cstdio>
+#include <filesystem>
+#include <iostream>
+
+using namespace tfservo;
+
+int main(int argc, char** argv)
+{
+	try
+	{
+		TCLAP::CmdLine cmd(
+			"Print the Afma6 gantry camera pose and Jacobian at a joint position",
+			' ', "0.1.0");
+		TCLAP::UnlabeledValueArg<std::string> ini(
+			"ini", "INI file with a [robot] section (defaults: the paper's Table 1)",
+			false, "", "FILE.ini", cmd);
+		TCLAP::ValueArg<std::string> q_arg(
+			"q", "q", "joint position \"[q1 q2 q3 q4 q5 q6]\" in m m m deg deg deg",
+			false, "", "VECTOR", cmd);
+		cmd.parse(argc, argv);
+
+		robot::GantryOptions options;
+		if (!ini.getValue().empty())
+		{
+			if (!std::filesystem::is_regular_file(ini.getValue()))
+				throw config::ConfigError(
+					ini.getValue(), "robot", "", "", "a readable INI file");
+			const mrpt::config::CConfigFile file(ini.getValue());
+			options.loadFromConfigFile(file, "robot");
+		}
+		if (q_arg.isSet())
+		{
+			// Through the same validation as q_init in a file.
+			mrpt::config::CConfigFileMemory cli;
+			options.saveToConfigFile(cli, "robot");
+			cli.write("robot", "q_init", q_arg.getValue());
+			options.loadFromConfigFile(cli, "robot");
+		}
+
+		robot::Gantry gantry(options);
+		const Vector6d q = gantry.jointPositions();
+		const Eigen::Isometry3d fMc = gantry.cameraPose();
+		const Matrix6d J = gantry.cameraJacobian();
+
+		const Vector6d q_display = toDisplayUnits(q);
+		std::printf("tfservo-gantry: Afma6 gantry (Simbody model, servo = %s)\n",
+					robot::toString(options.servo));
+		std::printf("q (mm mm mm deg deg deg) = [%.3f %.3f %.3f %.3f %.3f %.3f]\n",
+					q_display[0], q_display[1], q_display[2], q_display[3],
+					q_display[4], q_display[5]);
+		Eigen::Matrix4d m = fMc.matrix();
+		mrpt::math::CMatrixDouble44 hm;
+		for (int r = 0; r < 4; ++r)
+			for (int c = 0; c < 4; ++c) hm(r, c) = m(r, c);
+		const mrpt::poses::CPose3D pose(hm);
+		std::printf(
+			"camera pose fMc: x y z = %.6f %.6f %.6f m, yaw pitch roll = %.4f "
+			"%.4f %.4f deg\n",
+			pose.x(), pose.y(), pose.z(), mrpt::RAD2DEG(pose.yaw()),
+			mrpt::RAD2DEG(pose.pitch()), mrpt::RAD2DEG(pose.roll()));
+		std::cout << "fMc =\n" << m << "\n";
+		std::cout << "camera Jacobian J (rows vx vy vz wx wy wz; columns q1..q6) =\n"
+				  << J << "\n";
+		std::printf(
+			"det J = %.12f (closed form cos q5 = %.12f)\n", J.determinant(),
+			robot::afma6::jacobianDeterminant(q));
+		return 0;
+	}
+	catch (const config::ConfigError& e)
+	{
+		std::cerr << "tfservo-gantry: " << e.what() << "\n";
+		return 2;
+	}
+	catch (const TCLAP::ArgException& e)
+	{
+		std::cerr << "tfservo-gantry: " << e.error() << " (" << e.argId() << ")\n";
+		return 2;
+	}
+	catch (const std::exception& e)
+	{
+		std::cerr << "tfservo-gantry: " << e.what() << "\n";
+		return 1;
+	}
+}

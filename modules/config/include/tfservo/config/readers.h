@@ -1,0 +1,118 @@
+#pragma once
+/// Validated reading and exact writing of INI values on top of
+/// mrpt::config::CConfigFileBase. Every reader throws ConfigError naming the
+/// file, section, key, the text found and what was expected.
+///
+/// Inline comments: MRPT strips "//" comments only; tfservo INI files also
+/// use "; comment" and "# comment" after a value (as the paper tables' units),
+/// so readers cut the value at the first ';' or '#'.
+
+#include <mrpt/config/CConfigFileBase.h>
+#include <tfservo/config/ConfigError.h>
+
+#include <Eigen/Core>
+#include <initializer_list>
+#include <optional>
+#include <string>
+#include <vector>
+
+namespace tfservo::config
+{
+/// The value text of a key, trimmed and without inline comment; nullopt when
+/// the key is absent.
+std::optional<std::string> rawValue(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key);
+
+/// Closed or open bounds for a scalar; unset means unbounded.
+struct Range
+{
+	std::optional<double> min, max;
+	bool min_open = false, max_open = false;
+
+	static Range positive() { return {0.0, std::nullopt, true, false}; }
+	static Range nonNegative() { return {0.0, std::nullopt, false, false}; }
+	static Range open(double lo, double hi) { return {lo, hi, true, true}; }
+	static Range closed(double lo, double hi) { return {lo, hi, false, false}; }
+
+	bool contains(double v) const;
+	std::string describe() const;
+};
+
+double readDouble(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, double default_value, const Range& range = {});
+
+int readInt(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, int default_value, const Range& range = {});
+
+bool readBool(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, bool default_value);
+
+std::string readString(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, const std::string& default_value);
+
+/// One of a fixed set of words.
+std::string readChoice(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, const std::string& default_value,
+	std::initializer_list<const char*> choices);
+
+/// A vector written "[a b c]" (brackets optional, spaces or commas).
+/// `length` 0 accepts any length.
+std::vector<double> readVector(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, const std::vector<double>& default_value,
+	std::size_t length);
+
+template <int N>
+Eigen::Matrix<double, N, 1> readFixedVector(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, const Eigen::Matrix<double, N, 1>& default_value)
+{
+	const std::vector<double> def(
+		default_value.data(), default_value.data() + N);
+	const std::vector<double> v = readVector(source, section, key, def, N);
+	return Eigen::Map<const Eigen::Matrix<double, N, 1>>(v.data());
+}
+
+/// Shortest decimal text that reads back to exactly the same double, so that
+/// a written configuration reproduces a run bit for bit.
+std::string formatDouble(double v);
+std::string formatVector(const double* v, std::size_t n);
+template <int N>
+std::string formatVector(const Eigen::Matrix<double, N, 1>& v)
+{
+	return formatVector(v.data(), N);
+}
+
+/// Writes `key = value ; comment` with the alignment MRPT uses.
+void writeValue(
+	mrpt::config::CConfigFileBase& target, const std::string& section,
+	const std::string& key, const std::string& value,
+	const std::string& comment = {});
+
+/// Degrees <-> radians such that radiansFromDegrees(degreesFromRadians(r)) == r
+/// exactly for every r that came from radiansFromDegrees: INI files are in
+/// degrees, the code in radians, and a written-back file must reload to the
+/// same bits.
+double radiansFromDegrees(double deg);
+double degreesFromRadians(double rad);
+
+}  // namespace tfservo::config
+
+namespace tfservo::config
+{
+/// Throws ConfigError for the first key of `section` not in `known`, with the
+/// closest known name suggested ("did you mean ...").
+void requireKnownKeys(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::vector<std::string>& known);
+
+/// The element of `candidates` closest to `word` by edit distance.
+std::string closestMatch(
+	const std::string& word, const std::vector<std::string>& candidates);
+}  // namespace tfservo::config

@@ -1,0 +1,39 @@
+#include <mrpt/config/CConfigFile.h>
+#include <tfservo/config/ConfigError.h>
+
+namespace tfservo::config
+{
+namespace
+{
+std::string formatMessage(
+	const std::string& file, const std::string& section, const std::string& key,
+	const std::string& found, const std::string& expected)
+{
+	std::string msg = file + ": [" + section + "]";
+	if (!key.empty()) msg += " " + key;
+	msg += found.empty() ? ": missing" : " = '" + found + "'";
+	msg += ": expected " + expected;
+	return msg;
+}
+}  // namespace
+
+ConfigError::ConfigError(
+	std::string file, std::string section, std::string key, std::string found,
+	std::string expected)
+	: std::runtime_error(formatMessage(file, section, key, found, expected)),
+	  file_(std::move(file)),
+	  section_(std::move(section)),
+	  key_(std::move(key)),
+	  found_(std::move(found)),
+	  expected_(std::move(expected))
+{
+}
+
+std::string sourceName(const mrpt::config::CConfigFileBase& source)
+{
+	if (const auto* file = dynamic_cast<const mrpt::config::CConfigFile*>(&source))
+		return file->getAssociatedFile();
+	return "<memory>";
+}
+
+}  // namespace tfservo::config

@@ -1,0 +1,292 @@
+#include <tfservo/config/readers.h>
+
+#include <algorithm>
+#include <cerrno>
+#include <climits>
+#include <cstdint>
+#include <cmath>
+#include <cstdio>
+#include <cstdlib>
+#include <sstream>
+
+namespace tfservo::config
+{
+namespace
+{
+std::string trim(const std::string& s)
+{
+	const auto first = s.find_first_not_of(" \t\r\n");
+	if (first == std::string::npos) return {};
+	const auto last = s.find_last_not_of(" \t\r\n");
+	return s.substr(first, last - first + 1);
+}
+
+ConfigError error(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, const std::string& found,
+	const std::string& expected)
+{
+	return ConfigError(sourceName(source), section, key, found, expected);
+}
+
+/// Parses a full double; nullopt on trailing junk, empty text, or NaN/inf.
+std::optional<double> parseDouble(const std::string& text)
+{
+	if (text.empty()) return std::nullopt;
+	errno = 0;
+	char* end = nullptr;
+	const double v = std::strtod(text.c_str(), &end);
+	if (errno == ERANGE || end != text.c_str() + text.size() ||
+		!std::isfinite(v))
+		return std::nullopt;
+	return v;
+}
+
+std::string joinChoices(std::initializer_list<const char*> choices)
+{
+	std::string s;
+	for (const char* c : choices)
+	{
+		if (!s.empty()) s += " | ";
+		s += c;
+	}
+	return s;
+}
+}  // namespace
+
+std::optional<std::string> rawValue(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key)
+{
+	if (!source.keyExists(section, key)) return std::nullopt;
+	std::string v = source.read_string(section, key, "");
+	const auto comment = v.find_first_of(";#");
+	if (comment != std::string::npos) v.erase(comment);
+	return trim(v);
+}
+
+bool Range::contains(double v) const
+{
+	if (min && (min_open ? v <= *min : v < *min)) return false;
+	if (max && (max_open ? v >= *max : v > *max)) return false;
+	return true;
+}
+
+std::string Range::describe() const
+{
+	std::ostringstream s;
+	if (min && max)
+		s << "a number in " << (min_open ? "(" : "[") << formatDouble(*min)
+		  << ", " << formatDouble(*max) << (max_open ? ")" : "]");
+	else if (min)
+		s << "a number " << (min_open ? "> " : ">= ") << formatDouble(*min);
+	else if (max)
+		s << "a number " << (max_open ? "< " : "<= ") << formatDouble(*max);
+	else
+		s << "a number";
+	return s.str();
+}
+
+double readDouble(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, double default_value, const Range& range)
+{
+	const auto text = rawValue(source, section, key);
+	if (!text) return default_value;
+	const auto v = parseDouble(*text);
+	if (!v || !range.contains(*v))
+		throw error(source, section, key, *text, range.describe());
+	return *v;
+}
+
+int readInt(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, int default_value, const Range& range)
+{
+	const auto text = rawValue(source, section, key);
+	if (!text) return default_value;
+	errno = 0;
+	char* end = nullptr;
+	const long v = std::strtol(text->c_str(), &end, 10);
+	const bool whole = !text->empty() && end == text->c_str() + text->size();
+	if (!whole || errno == ERANGE || v < INT32_MIN || v > INT32_MAX ||
+		!range.contains(static_cast<double>(v)))
+		throw error(
+			source, section, key, *text,
+			"an integer" + range.describe().substr(std::string("a number").size()));
+	return static_cast<int>(v);
+}
+
+bool readBool(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, bool default_value)
+{
+	const auto text = rawValue(source, section, key);
+	if (!text) return default_value;
+	if (*text == "true" || *text == "1" || *text == "yes") return true;
+	if (*text == "false" || *text == "0" || *text == "no") return false;
+	throw error(source, section, key, *text, "true | false");
+}
+
+std::string readString(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, const std::string& default_value)
+{
+	return rawValue(source, section, key).value_or(default_value);
+}
+
+std::string readChoice(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, const std::string& default_value,
+	std::initializer_list<const char*> choices)
+{
+	const auto text = rawValue(source, section, key);
+	if (!text) return default_value;
+	for (const char* c : choices)
+		if (*text == c) return *text;
+	throw error(source, section, key, *text, "one of " + joinChoices(choices));
+}
+
+std::vector<double> readVector(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::string& key, const std::vector<double>& default_value,
+	std::size_t length)
+{
+	const auto text = rawValue(source, section, key);
+	if (!text) return default_value;
+	const std::string expected =
+		(length ? std::to_string(length) + " numbers" : std::string("numbers")) +
+		" in brackets, e.g. [" +
+		formatVector(default_value.data(), default_value.size()).substr(1);
+
+	std::string body = *text;
+	if (!body.empty() && body.front() == '[')
+	{
+		if (body.back() != ']') throw error(source, section, key, *text, expected);
+		body = body.substr(1, body.size() - 2);
+	}
+	for (char& c : body)
+		if (c == ',') c = ' ';
+
+	std::vector<double> values;
+	std::istringstream tokens(body);
+	for (std::string token; tokens >> token;)
+	{
+		const auto v = parseDouble(token);
+		if (!v) throw error(source, section, key, *text, expected);
+		values.push_back(*v);
+	}
+	if (length && values.size() != length)
+		throw error(source, section, key, *text, expected);
+	return values;
+}
+
+std::string formatDouble(double v)
+{
+	char buf[32];
+	for (int precision = 1; precision <= 17; ++precision)
+	{
+		std::snprintf(buf, sizeof(buf), "%.*g", precision, v);
+		if (std::strtod(buf, nullptr) == v) break;
+	}
+	return buf;
+}
+
+std::string formatVector(const double* v, std::size_t n)
+{
+	std::string s = "[";
+	for (std::size_t i = 0; i < n; ++i)
+	{
+		if (i) s += ' ';
+		s += formatDouble(v[i]);
+	}
+	return s + "]";
+}
+
+void writeValue(
+	mrpt::config::CConfigFileBase& target, const std::string& section,
+	const std::string& key, const std::string& value,
+	const std::string& comment)
+{
+	target.write(section, key, value, 24, 36, comment);
+}
+
+double radiansFromDegrees(double deg) { return deg * (M_PI / 180.0); }
+
+double degreesFromRadians(double rad)
+{
+	const double guess = rad * (180.0 / M_PI);
+	// The division can land one or two ulps off the degree value that
+	// produced `rad`; search the neighbourhood for an exact preimage.
+	double lo = guess, hi = guess;
+	for (int step = 0; step < 8; ++step)
+	{
+		if (radiansFromDegrees(lo) == rad) return lo;
+		if (radiansFromDegrees(hi) == rad) return hi;
+		lo = std::nextafter(lo, -INFINITY);
+		hi = std::nextafter(hi, INFINITY);
+	}
+	return guess;
+}
+
+}  // namespace tfservo::config
+
+namespace tfservo::config
+{
+namespace
+{
+std::size_t editDistance(const std::string& a, const std::string& b)
+{
+	std::vector<std::size_t> row(b.size() + 1);
+	for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+	for (std::size_t i = 1; i <= a.size(); ++i)
+	{
+		std::size_t diagonal = row[0];
+		row[0] = i;
+		for (std::size_t j = 1; j <= b.size(); ++j)
+		{
+			const std::size_t above = row[j];
+			row[j] = std::min(
+				{row[j] + 1, row[j - 1] + 1,
+				 diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+			diagonal = above;
+		}
+	}
+	return row[b.size()];
+}
+}  // namespace
+
+std::string closestMatch(
+	const std::string& word, const std::vector<std::string>& candidates)
+{
+	std::string best;
+	std::size_t best_distance = SIZE_MAX;
+	for (const auto& c : candidates)
+	{
+		const std::size_t d = editDistance(word, c);
+		if (d < best_distance)
+		{
+			best_distance = d;
+			best = c;
+		}
+	}
+	return best;
+}
+
+void requireKnownKeys(
+	const mrpt::config::CConfigFileBase& source, const std::string& section,
+	const std::vector<std::string>& known)
+{
+	std::vector<std::string> keys;
+	source.getAllKeys(section, keys);
+	for (const auto& key : keys)
+	{
+		if (std::find(known.begin(), known.end(), key) != known.end()) continue;
+		throw ConfigError(
+			sourceName(source), section, key,
+			rawValue(source, section, key).value_or(""),
+			"a known key of [" + section + "] (did you mean '" +
+				closestMatch(key, known) + "'?)");
+	}
+}
+}  // namespace tfservo::config

@@ -1,0 +1,66 @@
+#pragma once
+/// Joint-space vocabulary of the 6-axis gantry: q1..q3 prismatic (m),
+/// q4..q6 revolute (rad). SI everywhere; mm/deg only through the display
+/// helpers below, at the edges (INI files, tables, plots).
+
+#include <Eigen/Core>
+#include <cmath>
+
+namespace tfservo
+{
+constexpr int kJoints = 6;
+using Vector6d = Eigen::Matrix<double, 6, 1>;
+using Matrix6d = Eigen::Matrix<double, 6, 6>;
+
+/// Axes 0..2 are prismatic, 3..5 revolute.
+constexpr bool isPrismatic(int axis) { return axis < 3; }
+
+/// The paper's table units: mm for prismatic axes, degrees for revolute ones.
+inline double toDisplayUnit(int axis, double si)
+{
+	return isPrismatic(axis) ? si * 1e3 : si * (180.0 / M_PI);
+}
+inline Vector6d toDisplayUnits(const Vector6d& q)
+{
+	Vector6d d;
+	for (int i = 0; i < kJoints; ++i) d[i] = toDisplayUnit(i, q[i]);
+	return d;
+}
+
+/// Joint limits [q_min, q_max] of each axis (SI).
+struct JointLimits
+{
+	Vector6d q_min = Vector6d::Zero();
+	Vector6d q_max = Vector6d::Zero();
+
+	/// q_end of eq. (7): the middle of each axis range.
+	Vector6d middle() const { return 0.5 * (q_max + q_min); }
+	Vector6d range() const { return q_max - q_min; }
+
+	bool contains(const Vector6d& q) const
+	{
+		return (q.array() >= q_min.array()).all() &&
+			   (q.array() <= q_max.array()).all();
+	}
+
+	/// Activation thresholds of eq. (15), 0 < rho < 1/2:
+	/// q~_min = q_min + rho (q_max - q_min), q~_max = q_max - rho (q_max - q_min).
+	Vector6d activationMin(double rho) const { return q_min + rho * range(); }
+	Vector6d activationMax(double rho) const { return q_max - rho * range(); }
+
+	/// The figures' normalized position (q - q_end) / (q_max - q_end), in [-1, 1].
+	Vector6d normalized(const Vector6d& q) const
+	{
+		return ((q - middle()).array() / (q_max - middle()).array()).matrix();
+	}
+
+	/// Distance to the nearest limit over the range, per axis (0 at a limit,
+	/// 0.5 in the middle).
+	Vector6d margin(const Vector6d& q) const
+	{
+		return ((q - q_min).cwiseMin(q_max - q).array() / range().array())
+			.matrix();
+	}
+};
+
+}  // namespace tfservo

@@ -1,0 +1,79 @@
+#pragma once
+/// The simulated Afma6-type gantry: a Simbody multibody model (3 Slider +
+/// 3 Pin mobilizers) driven like an industrial velocity-controlled robot,
+/// once per frame period. Simbody types stay behind the pimpl so that users
+/// of this header need only Eigen.
+
+#include <tfservo/robot/GantryOptions.h>
+
+#include <array>
+#include <cstdint>
+#include <limits>
+#include <memory>
+
+namespace tfservo::robot
+{
+/// What happened during one Gantry::step().
+struct StepReport
+{
+	/// The command after velocity saturation (what the drives were given).
+	Vector6d qdot_applied = Vector6d::Zero();
+	/// min_i(dq_max_i / |qdot_i|) when saturating, else 1.
+	double saturation_scale = 1.0;
+	/// Bit i set: a hard stop blocked axis i during this step.
+	std::uint8_t hit_mask = 0;
+	/// Time within the step at which each hit happened (s); NaN where none.
+	std::array<double, kJoints> hit_time_s;
+	/// on_joint_limit = stop has halted the robot (this step or before).
+	bool halted = false;
+
+	StepReport() { hit_time_s.fill(std::numeric_limits<double>::quiet_NaN()); }
+	bool hit(int axis) const { return (hit_mask >> axis) & 1u; }
+	bool anyHit() const { return hit_mask != 0; }
+};
+
+/// Scales the whole vector by min_i(dq_max_i / |qdot_i|) when any component
+/// exceeds its limit, so the direction of motion is kept. Returns the scale.
+double saturateVelocity(
+	const Vector6d& qdot, const Vector6d& dq_max, Vector6d& saturated);
+
+class Gantry
+{
+   public:
+	explicit Gantry(const GantryOptions& options);
+	~Gantry();
+	Gantry(Gantry&&) noexcept;
+	Gantry& operator=(Gantry&&) noexcept;
+
+	const GantryOptions& options() const;
+	const GantryGeometry& geometry() const;
+
+	/// Back to q_init, at rest, not halted, time 0.
+	void reset();
+	/// Places the robot at rest at q; throws std::invalid_argument outside
+	/// the joint limits.
+	void setJointPositions(const Vector6d& q);
+
+	const Vector6d& jointPositions() const;
+	/// Joint rates at the end of the last step (m/s, rad/s).
+	Vector6d jointVelocities() const;
+	double time() const;
+	bool halted() const;
+
+	/// fMc: camera pose in the base frame, from the Simbody model.
+	Eigen::Isometry3d cameraPose() const;
+	/// 6x6 camera Jacobian from Simbody's frame Jacobian: camera twist
+	/// (v, omega) in the camera frame, v first, per joint rate.
+	Matrix6d cameraJacobian() const;
+	double jacobianDeterminant() const;
+
+	/// Applies qdot_cmd for dt seconds: velocity saturation, the servo model,
+	/// and the hard stops (no joint ever leaves [q_min, q_max]).
+	StepReport step(const Vector6d& qdot_cmd, double dt);
+
+   private:
+	struct Impl;
+	std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tfservo::robot

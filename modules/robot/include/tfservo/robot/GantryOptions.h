@@ -1,0 +1,78 @@
+#pragma once
+/// The [robot] section: geometry, joint limits, start, speed limits, limit
+/// policy and servo model of the gantry. Joint vectors are SI here; in the
+/// INI file prismatic axes are in m (m/s) and revolute axes in deg (deg/s),
+/// as in the paper's tables.
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <tfservo/core/joints.h>
+#include <tfservo/robot/GantryGeometry.h>
+
+#include <string>
+#include <vector>
+
+namespace tfservo::robot
+{
+/// What the controller does when an axis reaches a hard stop.
+enum class JointLimitPolicy
+{
+	Stop,  ///< the whole robot halts, as the Afma6 controller does
+	Clamp  ///< the axis stays at its limit while pushed into it, others go on
+};
+
+/// How a velocity command becomes motion over one frame period.
+enum class ServoModel
+{
+	Ideal,	///< zero-order hold: q(k+1) = q(k) + dt qdot exactly
+	Dynamic	 ///< Simbody forward dynamics under a torque-limited velocity loop
+};
+
+struct GantryOptions : public mrpt::config::CLoadableOptions
+{
+	JointLimits limits;	 ///< Table 1 of the paper by default
+	Vector6d q_init;
+	Vector6d dq_max;  ///< per-axis speed limit (m/s, rad/s)
+	double wrist_offset_m = -0.06924;
+	double coupling_56 = 0.009091;
+	Eigen::Vector3d camera_mount_rxyz_rad;	///< R = Rx Ry Rz
+	Eigen::Vector3d camera_mount_t_m;
+	JointLimitPolicy on_joint_limit = JointLimitPolicy::Stop;
+	ServoModel servo = ServoModel::Ideal;
+
+	/// servo = dynamic: mass of each moving body (x carriage, y carriage,
+	/// z column, three wrist links), kg; each body's inertia is that of a
+	/// sphere of radius dynamic_body_radius_m.
+	Vector6d dynamic_masses_kg;
+	double dynamic_body_radius_m = 0.1;
+	/// Closed-loop bandwidth of each axis velocity loop (Hz).
+	Vector6d dynamic_bandwidth_hz;
+	/// Drive limit per axis: N for prismatic, N m for revolute axes.
+	Vector6d dynamic_effort_max;
+	/// The drives' control period (and integration step), s.
+	double dynamic_substep_s = 0.001;
+	Eigen::Vector3d dynamic_gravity_mps2;
+
+	GantryOptions();
+
+	GantryGeometry geometry() const;
+
+	/// Reads [section] and validates it; throws config::ConfigError naming
+	/// the key and what was expected. Unknown keys are errors too.
+	void loadFromConfigFile(
+		const mrpt::config::CConfigFileBase& source,
+		const std::string& section) override;
+	/// Writes every key, defaults included, so that the file reloads to the
+	/// identical options.
+	void saveToConfigFile(
+		mrpt::config::CConfigFileBase& target,
+		const std::string& section) const override;
+	void dumpToTextStream(std::ostream& out) const override;
+
+	/// The key names of the section.
+	static const std::vector<std::string>& keys();
+};
+
+const char* toString(JointLimitPolicy p);
+const char* toString(ServoModel s);
+
+}  // namespace tfservo::robot

@@ -1,0 +1,24 @@
+#pragma once
+/// Closed-form Afma6 kinematics (PAPER-NOTES.md), independent of Simbody:
+/// the reference the Simbody model is tested against, and the allocation-free
+/// path benchmarked beside it.
+
+#include <tfservo/core/joints.h>
+#include <tfservo/robot/GantryGeometry.h>
+
+namespace tfservo::robot::afma6
+{
+/// Base -> end effector.
+Eigen::Isometry3d fMe(const GantryGeometry& g, const Vector6d& q);
+
+/// Base -> camera: fMe * eMc.
+Eigen::Isometry3d fMc(const GantryGeometry& g, const Vector6d& q);
+
+/// 6x6 camera Jacobian: camera twist (v, omega) expressed in the camera
+/// frame, v first, per joint rate qdot.
+Matrix6d cameraJacobian(const GantryGeometry& g, const Vector6d& q);
+
+/// det of cameraJacobian: cos q5 (the wrist singularity is q5 = +-90 deg).
+inline double jacobianDeterminant(const Vector6d& q) { return std::cos(q[4]); }
+
+}  // namespace tfservo::robot::afma6

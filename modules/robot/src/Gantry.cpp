@@ -1,0 +1,419 @@
+#include <Simbody.h>
+#include <tfservo/robot/Gantry.h>
+
+#include <cmath>
+#include <stdexcept>
+
+namespace tfservo::robot
+{
+namespace
+{
+/// Joint coordinates q (motor side) vs Simbody mobilizer coordinates Q: the
+/// wrist mobilizer turns Q6 = q6 - gamma q5 (the 5-6 coupling), all else is
+/// the identity. The same linear map A takes qdot to the mobilities u.
+struct Transmission
+{
+	double gamma = 0;
+
+	void toMobilizers(const Vector6d& q, SimTK::Vector& Q) const
+	{
+		for (int i = 0; i < kJoints; ++i) Q[i] = q[i];
+		Q[5] = q[5] - gamma * q[4];
+	}
+	Vector6d toJoints(const SimTK::Vector& Q) const
+	{
+		Vector6d q;
+		for (int i = 0; i < kJoints; ++i) q[i] = Q[i];
+		q[5] = Q[5] + gamma * Q[4];
+		return q;
+	}
+	/// Generalized forces: tau_q = A^T f_Q and its inverse.
+	Vector6d effortToJoints(const SimTK::Vector& f) const
+	{
+		Vector6d tau;
+		for (int i = 0; i < kJoints; ++i) tau[i] = f[i];
+		tau[4] = f[4] - gamma * f[5];
+		return tau;
+	}
+	void effortToMobilizers(const Vector6d& tau, SimTK::Vector& f) const
+	{
+		for (int i = 0; i < kJoints; ++i) f[i] = tau[i];
+		f[4] = tau[4] + gamma * tau[5];
+	}
+};
+
+Eigen::Matrix3d toEigen(const SimTK::Rotation& R)
+{
+	Eigen::Matrix3d m;
+	for (int r = 0; r < 3; ++r)
+		for (int c = 0; c < 3; ++c) m(r, c) = R[r][c];
+	return m;
+}
+
+SimTK::Vec3 toSimTK(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+}  // namespace
+
+double saturateVelocity(
+	const Vector6d& qdot, const Vector6d& dq_max, Vector6d& saturated)
+{
+	double scale = 1.0;
+	for (int i = 0; i < kJoints; ++i)
+	{
+		const double a = std::abs(qdot[i]);
+		if (a > dq_max[i]) scale = std::min(scale, dq_max[i] / a);
+	}
+	saturated = scale * qdot;
+	return scale;
+}
+
+struct Gantry::Impl
+{
+	GantryOptions options;
+	GantryGeometry geometry;
+	Transmission transmission;
+
+	SimTK::MultibodySystem system;
+	SimTK::SimbodyMatterSubsystem matter{system};
+	SimTK::GeneralForceSubsystem forces{system};
+	SimTK::Force::Gravity gravity;
+	SimTK::Force::DiscreteForces drives{forces, matter};
+	std::array<SimTK::MobilizedBody, kJoints> axes;
+	SimTK::State state;
+
+	// Cached views of the state, refreshed whenever Q changes.
+	Vector6d q = Vector6d::Zero();
+	Vector6d qdot = Vector6d::Zero();
+	bool halted = false;
+	/// clamp policy: axes held against a stop (+1 at max, -1 at min, 0 free).
+	std::array<int, kJoints> held{};
+
+	mutable SimTK::Matrix frame_jacobian{6, kJoints};
+
+	explicit Impl(const GantryOptions& o)
+		: options(o),
+		  geometry(o.geometry()),
+		  transmission{o.coupling_56},
+		  gravity(forces, matter, toSimTK(o.dynamic_gravity_mps2))
+	{
+		buildMultibody();
+		system.realizeTopology();
+		state = system.getDefaultState();
+		reset();
+	}
+
+	SimTK::Body::Rigid body(int i) const
+	{
+		const double m = options.dynamic_masses_kg[i];
+		const double r = options.dynamic_body_radius_m;
+		return SimTK::Body::Rigid(SimTK::MassProperties(
+			m, SimTK::Vec3(0), SimTK::UnitInertia::sphere(r)));
+	}
+
+	/// Chain of PAPER-NOTES: slides along base x, y, z; q4 about the vertical
+	/// z; q5 about the q4-rotated x axis at the wrist offset L; the wrist
+	/// about the tool z axis. The fixed frame offsets make the end-effector
+	/// frame coincide with the Afma6 fMe (checked against the closed form).
+	void buildMultibody()
+	{
+		using SimTK::Pi;
+		using SimTK::Rotation;
+		using SimTK::Transform;
+		using SimTK::XAxis;
+		using SimTK::YAxis;
+		using SimTK::ZAxis;
+		const Rotation slide_y(Pi / 2, ZAxis);	// Slider moves along F's x
+		const Rotation slide_z(-Pi / 2, YAxis);
+		const Rotation pin_about_x(Pi / 2, YAxis);	// Pin turns about F's z
+
+		axes[0] = SimTK::MobilizedBody::Slider(
+			matter.Ground(), Transform(), body(0), Transform());
+		axes[1] = SimTK::MobilizedBody::Slider(
+			axes[0], Transform(slide_y), body(1), Transform(slide_y));
+		axes[2] = SimTK::MobilizedBody::Slider(
+			axes[1], Transform(slide_z), body(2), Transform(slide_z));
+		axes[3] = SimTK::MobilizedBody::Pin(
+			axes[2], Transform(), body(3), Transform());
+		// Body 5 frame = Rx(q5 - pi/2) at (L, 0, 0) of body 4.
+		axes[4] = SimTK::MobilizedBody::Pin(
+			axes[3],
+			Transform(pin_about_x, SimTK::Vec3(geometry.wrist_offset_m, 0, 0)),
+			body(4), Transform(Rotation(Pi / 2, XAxis) * pin_about_x));
+		// End-effector frame = Rz(Q6 - pi/2) of body 5.
+		axes[5] = SimTK::MobilizedBody::Pin(
+			axes[4], Transform(), body(5), Transform(Rotation(Pi / 2, ZAxis)));
+	}
+
+	void writeJoints(const Vector6d& q_new, const Vector6d& qdot_new)
+	{
+		q = q_new;
+		qdot = qdot_new;
+		transmission.toMobilizers(q, state.updQ());
+		transmission.toMobilizers(qdot, state.updU());
+		system.realize(state, SimTK::Stage::Position);
+	}
+
+	void reset()
+	{
+		state.setTime(0);
+		halted = false;
+		held.fill(0);
+		drives.clearAllMobilityForces(state);
+		writeJoints(options.q_init, Vector6d::Zero());
+	}
+
+	StepReport step(const Vector6d& qdot_cmd, double dt);
+	void stepIdeal(const Vector6d& qdot_cmd, double dt, StepReport& report);
+	void stepDynamic(const Vector6d& qdot_cmd, double dt, StepReport& report);
+	void integrateRK4(double h);
+	Vector6d driveEffort(const Vector6d& qdot_cmd);
+	/// Clamps q_new to the limits given the motion from q_old over
+	/// [t0, t0 + h] of the step; returns the fraction of h at the first hit
+	/// (1 if none) and records the hits.
+	double applyStops(
+		const Vector6d& q_old, Vector6d& q_new, Vector6d& qdot_new,
+		const Vector6d& qdot_cmd, double t0, double h, StepReport& report);
+};
+
+StepReport Gantry::Impl::step(const Vector6d& qdot_cmd, double dt)
+{
+	if (!qdot_cmd.allFinite())
+		throw std::invalid_argument("Gantry::step: non-finite joint velocity");
+	if (!(dt > 0)) throw std::invalid_argument("Gantry::step: dt must be > 0");
+
+	StepReport report;
+	report.saturation_scale =
+		saturateVelocity(qdot_cmd, options.dq_max, report.qdot_applied);
+	if (halted)
+	{
+		report.halted = true;
+		report.qdot_applied.setZero();
+		state.setTime(state.getTime() + dt);
+		return report;
+	}
+	// A held axis is released as soon as the command leaves its stop.
+	for (int i = 0; i < kJoints; ++i)
+		if (held[i] * report.qdot_applied[i] < 0) held[i] = 0;
+
+	if (options.servo == ServoModel::Ideal)
+		stepIdeal(report.qdot_applied, dt, report);
+	else
+		stepDynamic(report.qdot_applied, dt, report);
+	report.halted = halted;
+	return report;
+}
+
+double Gantry::Impl::applyStops(
+	const Vector6d& q_old, Vector6d& q_new, Vector6d& qdot_new,
+	const Vector6d& qdot_cmd, double t0, double h, StepReport& report)
+{
+	const JointLimits& lim = options.limits;
+	// Fraction of the interval at which each axis meets its stop.
+	std::array<double, kJoints> fraction;
+	fraction.fill(2.0);
+	double first = 2.0;
+	for (int i = 0; i < kJoints; ++i)
+	{
+		const bool over = q_new[i] > lim.q_max[i] ||
+						  (q_old[i] >= lim.q_max[i] && qdot_cmd[i] > 0);
+		const bool under = q_new[i] < lim.q_min[i] ||
+						   (q_old[i] <= lim.q_min[i] && qdot_cmd[i] < 0);
+		if (!over && !under) continue;
+		const double limit = over ? lim.q_max[i] : lim.q_min[i];
+		const double travel = q_new[i] - q_old[i];
+		fraction[i] = travel != 0
+						  ? std::clamp((limit - q_old[i]) / travel, 0.0, 1.0)
+						  : 0.0;
+		first = std::min(first, fraction[i]);
+	}
+	if (first > 1.0) return 1.0;
+
+	auto recordHit = [&](int i) {
+		report.hit_mask |= static_cast<std::uint8_t>(1u << i);
+		report.hit_time_s[i] = t0 + fraction[i] * h;
+	};
+
+	if (options.on_joint_limit == JointLimitPolicy::Stop)
+	{
+		// The controller halts at the first contact: every axis stops where it
+		// was then, and the axes that touched sit exactly on their stop.
+		const Vector6d travel = q_new - q_old;
+		q_new = q_old + first * travel;
+		for (int i = 0; i < kJoints; ++i)
+		{
+			if (fraction[i] != first) continue;
+			recordHit(i);
+			q_new[i] = q_new[i] > lim.middle()[i] ? lim.q_max[i] : lim.q_min[i];
+		}
+		qdot_new.setZero();
+		halted = true;
+		return first;
+	}
+	for (int i = 0; i < kJoints; ++i)
+	{
+		if (fraction[i] > 1.0) continue;
+		recordHit(i);
+		const bool at_max = q_new[i] > lim.middle()[i];
+		q_new[i] = at_max ? lim.q_max[i] : lim.q_min[i];
+		qdot_new[i] = 0;
+		held[i] = at_max ? 1 : -1;
+	}
+	return 1.0;
+}
+
+void Gantry::Impl::stepIdeal(
+	const Vector6d& qdot_cmd, double dt, StepReport& report)
+{
+	const Vector6d q_old = q;
+	Vector6d q_new = q + dt * qdot_cmd;
+	Vector6d qdot_new = qdot_cmd;
+	applyStops(q_old, q_new, qdot_new, qdot_cmd, 0.0, dt, report);
+	state.setTime(state.getTime() + dt);
+	writeJoints(q_new, qdot_new);
+}
+
+Vector6d Gantry::Impl::driveEffort(const Vector6d& qdot_cmd)
+{
+	// Computed-torque velocity loop: the drive asks for the joint
+	// acceleration that closes the velocity error at the loop bandwidth,
+	// Simbody's inverse dynamics (inertia, Coriolis, gravity) turns it into
+	// an effort, and the drive saturates that effort per axis.
+	system.realize(state, SimTK::Stage::Velocity);
+	Vector6d qddot = (2 * M_PI * options.dynamic_bandwidth_hz.array() *
+					  (qdot_cmd - qdot).array())
+						 .matrix();
+	for (int i = 0; i < kJoints; ++i)
+		if (held[i] != 0) qddot[i] = 0;
+
+	SimTK::Vector udot(kJoints), residual(kJoints);
+	transmission.toMobilizers(qddot, udot);
+	matter.calcResidualForceIgnoringConstraints(
+		state, SimTK::Vector(kJoints, 0.0), gravity.getBodyForces(state), udot,
+		residual);
+	Vector6d effort = transmission.effortToJoints(residual);
+	return effort.cwiseMax(-options.dynamic_effort_max)
+		.cwiseMin(options.dynamic_effort_max);
+}
+
+void Gantry::Impl::integrateRK4(double h)
+{
+	// Classic RK4 on (Q, U) with the drive efforts held for the substep, as a
+	// digital drive holds its output over one control period.
+	const SimTK::Vector Q0 = state.getQ(), U0 = state.getU();
+	const double t0 = state.getTime();
+	SimTK::Vector kq[4], ku[4];
+	const double weights[4] = {0.0, 0.5, 0.5, 1.0};
+	for (int k = 0; k < 4; ++k)
+	{
+		if (k > 0)
+		{
+			state.setTime(t0 + weights[k] * h);
+			state.updQ() = Q0 + weights[k] * h * kq[k - 1];
+			state.updU() = U0 + weights[k] * h * ku[k - 1];
+		}
+		system.realize(state, SimTK::Stage::Acceleration);
+		kq[k] = state.getQDot();
+		ku[k] = state.getUDot();
+	}
+	state.setTime(t0 + h);
+	state.updQ() = Q0 + (h / 6) * (kq[0] + 2 * kq[1] + 2 * kq[2] + kq[3]);
+	state.updU() = U0 + (h / 6) * (ku[0] + 2 * ku[1] + 2 * ku[2] + ku[3]);
+}
+
+void Gantry::Impl::stepDynamic(
+	const Vector6d& qdot_cmd, double dt, StepReport& report)
+{
+	const int substeps =
+		std::max(1, static_cast<int>(std::ceil(dt / options.dynamic_substep_s - 1e-9)));
+	const double h = dt / substeps;
+	const double t_end = state.getTime() + dt;
+	SimTK::Vector f(kJoints);
+	for (int s = 0; s < substeps && !halted; ++s)
+	{
+		transmission.effortToMobilizers(driveEffort(qdot_cmd), f);
+		drives.setAllMobilityForces(state, f);
+
+		const Vector6d q_old = q;
+		integrateRK4(h);
+		Vector6d q_new = transmission.toJoints(state.getQ());
+		Vector6d qdot_new = transmission.toJoints(state.getU());
+		// toJoints maps coordinates; rates map the same linear way.
+		applyStops(q_old, q_new, qdot_new, qdot_cmd, s * h, h, report);
+		for (int i = 0; i < kJoints; ++i)
+			if (held[i] != 0) qdot_new[i] = 0;
+		writeJoints(q_new, qdot_new);
+	}
+	state.setTime(t_end);
+	system.realize(state, SimTK::Stage::Position);
+}
+
+Gantry::Gantry(const GantryOptions& options)
+	: impl_(std::make_unique<Impl>(options))
+{
+}
+Gantry::~Gantry() = default;
+Gantry::Gantry(Gantry&&) noexcept = default;
+Gantry& Gantry::operator=(Gantry&&) noexcept = default;
+
+const GantryOptions& Gantry::options() const { return impl_->options; }
+const GantryGeometry& Gantry::geometry() const { return impl_->geometry; }
+void Gantry::reset() { impl_->reset(); }
+
+void Gantry::setJointPositions(const Vector6d& q)
+{
+	if (!q.allFinite() || !impl_->options.limits.contains(q))
+		throw std::invalid_argument(
+			"Gantry::setJointPositions: q outside the joint limits");
+	impl_->held.fill(0);
+	impl_->writeJoints(q, Vector6d::Zero());
+}
+
+const Vector6d& Gantry::jointPositions() const { return impl_->q; }
+Vector6d Gantry::jointVelocities() const { return impl_->qdot; }
+double Gantry::time() const { return impl_->state.getTime(); }
+bool Gantry::halted() const { return impl_->halted; }
+
+Eigen::Isometry3d Gantry::cameraPose() const
+{
+	const SimTK::Transform& X = impl_->axes[5].getBodyTransform(impl_->state);
+	Eigen::Isometry3d fMe = Eigen::Isometry3d::Identity();
+	fMe.linear() = toEigen(X.R());
+	fMe.translation() << X.p()[0], X.p()[1], X.p()[2];
+	return fMe * impl_->geometry.eMc;
+}
+
+Matrix6d Gantry::cameraJacobian() const
+{
+	const Impl& m = *impl_;
+	const Eigen::Vector3d station = m.geometry.eMc.translation();
+	m.matter.calcFrameJacobian(
+		m.state, m.axes[5].getMobilizedBodyIndex(),
+		SimTK::Vec3(station.x(), station.y(), station.z()), m.frame_jacobian);
+
+	// Simbody rows: angular then linear velocity, in Ground, per mobility u.
+	const Eigen::Matrix3d cRf = cameraPose().linear().transpose();
+	Matrix6d J_u;
+	for (int r = 0; r < 3; ++r)
+		for (int c = 0; c < kJoints; ++c)
+		{
+			J_u(r, c) = m.frame_jacobian(3 + r, c);
+			J_u(3 + r, c) = m.frame_jacobian(r, c);
+		}
+	J_u.topRows<3>() = cRf * J_u.topRows<3>().eval();
+	J_u.bottomRows<3>() = cRf * J_u.bottomRows<3>().eval();
+	// u = A qdot: only u6 = qdot6 - gamma qdot5 differs from qdot.
+	Matrix6d J = J_u;
+	J.col(4) -= m.transmission.gamma * J_u.col(5);
+	return J;
+}
+
+double Gantry::jacobianDeterminant() const
+{
+	return cameraJacobian().determinant();
+}
+
+StepReport Gantry::step(const Vector6d& qdot_cmd, double dt)
+{
+	return impl_->step(qdot_cmd, dt);
+}
+
+}  // namespace tfservo::robot

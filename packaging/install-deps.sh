@@ -1,0 +1,36 @@
+#!/usr/bin/env bash
+# Installs every Debian (bookworm) package tfservo needs to build, test and run.
+# Idempotent: when everything is present it installs nothing.
+set -euo pipefail
+
+packages=(
+  build-essential cmake pkg-config
+  libmrpt-config-dev libmrpt-obs-dev libmrpt-io-dev libmrpt-img-dev
+  libmrpt-poses-dev libmrpt-math-dev libmrpt-system-dev libmrpt-opengl-dev
+  libmrpt-gui-dev libmrpt-tclap-dev mrpt-apps
+  libsimbody-dev
+  libopencv-dev
+  libapriltag-dev
+  libeigen3-dev
+  googletest libgtest-dev libbenchmark-dev
+  gnuplot-nox
+  libvisp-dev
+)
+
+missing=()
+for p in "${packages[@]}"; do
+  if ! dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "install ok installed"; then
+    missing+=("$p")
+  fi
+done
+
+if [ ${#missing[@]} -eq 0 ]; then
+  echo "install-deps: all ${#packages[@]} packages present"
+  exit 0
+fi
+
+SUDO=""
+[ "$(id -u)" -eq 0 ] || SUDO="sudo"
+echo "install-deps: installing ${missing[*]}"
+$SUDO apt-get update
+DEBIAN_FRONTEND=noninteractive $SUDO apt-get install -y --no-install-recommends "${missing[@]}"
