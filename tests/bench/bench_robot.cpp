@@ -1,0 +1,87 @@
+/// Gantry model costs: one frame step (ideal and dynamic servo), the camera
+/// Jacobian from Simbody and from the closed form (and ViSP's vpAfma6).
+
+#include <benchmark/benchmark.h>
+#include <tfservo/robot/Gantry.h>
+#include <tfservo/robot/afma6_closed_form.h>
+
+#ifdef TFSERVO_HAVE_VISP
+#include <visp3/robot/vpAfma6.h>
+#endif
+
+using namespace tfservo;
+
+namespace
+{
+/// A small command that keeps the robot well inside its limits for many
+/// steps, reversed every 50 frames.
+Vector6d wanderCommand(int k)
+{
+	Vector6d qdot;
+	qdot << 0.01, -0.01, 0.01, 0.02, 0.02, -0.02;
+	return ((k / 50) % 2 ? -1.0 : 1.0) * qdot;
+}
+
+void BM_GantryStep(benchmark::State& st, robot::ServoModel servo)
+{
+	robot::GantryOptions o;
+	o.servo = servo;
+	o.q_init.setZero();
+	robot::Gantry gantry(o);
+	int k = 0;
+	for (auto _ : st)
+	{
+		auto report = gantry.step(wanderCommand(k++), 0.04);
+		benchmark::DoNotOptimize(report);
+	}
+}
+BENCHMARK_CAPTURE(BM_GantryStep, ideal, robot::ServoModel::Ideal);
+BENCHMARK_CAPTURE(BM_GantryStep, dynamic, robot::ServoModel::Dynamic);
+
+void BM_JacobianSimbody(benchmark::State& st)
+{
+	robot::Gantry gantry(robot::GantryOptions{});
+	for (auto _ : st)
+	{
+		Matrix6d J = gantry.cameraJacobian();
+		benchmark::DoNotOptimize(J);
+	}
+}
+BENCHMARK(BM_JacobianSimbody);
+
+void BM_JacobianClosedForm(benchmark::State& st)
+{
+	const robot::GantryOptions o;
+	const robot::GantryGeometry g = o.geometry();
+	Vector6d q = o.q_init;
+	for (auto _ : st)
+	{
+		benchmark::DoNotOptimize(q);
+		Matrix6d J = robot::afma6::cameraJacobian(g, q);
+		benchmark::DoNotOptimize(J);
+	}
+}
+BENCHMARK(BM_JacobianClosedForm);
+
+#ifdef TFSERVO_HAVE_VISP
+void BM_JacobianViSP(benchmark::State& st)
+{
+	vpAfma6 afma6;
+	afma6.init(vpAfma6::TOOL_CCMOP, vpCameraParameters::perspectiveProjWithoutDistortion);
+	const robot::GantryOptions o;
+	vpColVector q(6);
+	for (int i = 0; i < 6; ++i) q[i] = o.q_init[i];
+	vpVelocityTwistMatrix cVe;
+	afma6.get_cVe(cVe);
+	vpMatrix eJe;
+	for (auto _ : st)
+	{
+		afma6.get_eJe(q, eJe);
+		vpMatrix J = cVe * eJe;
+		benchmark::DoNotOptimize(J);
+	}
+}
+BENCHMARK(BM_JacobianViSP);
+#endif
+
+}  // namespace
