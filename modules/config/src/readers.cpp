@@ -1,6 +1,7 @@
 #include <tfservo/config/readers.h>
 
 #include <algorithm>
+#include <charconv>
 #include <cerrno>
 #include <climits>
 #include <cstdint>
@@ -183,13 +184,11 @@ std::vector<double> readVector(
 
 std::string formatDouble(double v)
 {
+	// Shortest text that reads back to the same double (fixed or scientific,
+	// whichever is shorter), e.g. 760 rather than 7.6e+02.
 	char buf[32];
-	for (int precision = 1; precision <= 17; ++precision)
-	{
-		std::snprintf(buf, sizeof(buf), "%.*g", precision, v);
-		if (std::strtod(buf, nullptr) == v) break;
-	}
-	return buf;
+	const auto result = std::to_chars(buf, buf + sizeof(buf), v);
+	return std::string(buf, result.ptr);
 }
 
 std::string formatVector(const double* v, std::size_t n)
@@ -208,7 +207,8 @@ void writeValue(
 	const std::string& key, const std::string& value,
 	const std::string& comment)
 {
-	target.write(section, key, value, 24, 36, comment);
+	// Key names are not padded: MRPT would keep the padding in the name.
+	target.write(section, key, value, -1, 36, comment);
 }
 
 double radiansFromDegrees(double deg) { return deg * (M_PI / 180.0); }

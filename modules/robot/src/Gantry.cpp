@@ -363,6 +363,8 @@ void Gantry::setJointPositions(const Vector6d& q)
 	if (!q.allFinite() || !impl_->options.limits.contains(q))
 		throw std::invalid_argument(
 			"Gantry::setJointPositions: q outside the joint limits");
+	// A robot placed anew starts afresh: not halted, no axis held.
+	impl_->halted = false;
 	impl_->held.fill(0);
 	impl_->writeJoints(q, Vector6d::Zero());
 }

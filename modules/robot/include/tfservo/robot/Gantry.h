@@ -50,8 +50,8 @@ class Gantry
 
 	/// Back to q_init, at rest, not halted, time 0.
 	void reset();
-	/// Places the robot at rest at q; throws std::invalid_argument outside
-	/// the joint limits.
+	/// Places the robot at rest at q (not halted, time unchanged); throws
+	/// std::invalid_argument outside the joint limits.
 	void setJointPositions(const Vector6d& q);
 
 	const Vector6d& jointPositions() const;

@@ -1,0 +1,3 @@
+tfservo_add_test(test_config_readers
+  SOURCES test_readers.cpp
+  LIBS tfservo::config)

@@ -1,0 +1,125 @@
+/// INI readers: exact number round trips, inline comments, vector lengths,
+/// ranges and choices, and the closest-name suggestion for typos.
+
+#include <gtest/gtest.h>
+#include <mrpt/config/CConfigFileMemory.h>
+#include <tfservo/config/readers.h>
+
+#include <cstring>
+#include <random>
+
+using namespace tfservo::config;
+
+namespace
+{
+mrpt::config::CConfigFileMemory ini(const std::string& body)
+{
+	return mrpt::config::CConfigFileMemory("[s]\n" + body);
+}
+
+template <class F>
+std::string errorKey(F&& f)
+{
+	try
+	{
+		f();
+	}
+	catch (const ConfigError& e)
+	{
+		return e.key();
+	}
+	return "<no error>";
+}
+}  // namespace
+
+TEST(Readers, FormatDoubleRoundTripsExactly)
+{
+	std::mt19937_64 rng(1);
+	for (int k = 0; k < 100000; ++k)
+	{
+		double v;
+		const std::uint64_t bits = rng();
+		std::memcpy(&v, &bits, sizeof v);
+		if (!std::isfinite(v)) continue;
+		EXPECT_EQ(std::strtod(formatDouble(v).c_str(), nullptr), v);
+	}
+	EXPECT_EQ(formatDouble(760), "760");
+	EXPECT_EQ(formatDouble(0.1), "0.1");
+}
+
+TEST(Readers, DegreesRoundTripExactly)
+{
+	std::mt19937 rng(2);
+	std::uniform_real_distribution<double> deg(-360, 360);
+	for (int k = 0; k < 100000; ++k)
+	{
+		const double rad = radiansFromDegrees(deg(rng));
+		EXPECT_EQ(radiansFromDegrees(degreesFromRadians(rad)), rad);
+	}
+	EXPECT_EQ(degreesFromRadians(radiansFromDegrees(22)), 22.0);
+}
+
+TEST(Readers, InlineCommentsAndBrackets)
+{
+	const auto c = ini(
+		"a = 1.5 ; m\nb = [1, 2 3]  # three\nc = 2 // mrpt style\nd = yes\n");
+	EXPECT_EQ(readDouble(c, "s", "a", 0), 1.5);
+	EXPECT_EQ(readVector(c, "s", "b", {}, 3), (std::vector<double>{1, 2, 3}));
+	EXPECT_EQ(readInt(c, "s", "c", 0), 2);
+	EXPECT_TRUE(readBool(c, "s", "d", false));
+	EXPECT_EQ(readDouble(c, "s", "missing", 4.25), 4.25);
+}
+
+TEST(Readers, BadValuesAreErrorsOnTheirKey)
+{
+	const auto c = ini(
+		"v = [1 2]\nx = 1.5abc\nr = 0.6\nn = 2.5\nw = maybe\nk = up\ne =\n");
+	EXPECT_EQ(errorKey([&] { readVector(c, "s", "v", {0, 0, 0}, 3); }), "v");
+	EXPECT_EQ(errorKey([&] { readDouble(c, "s", "x", 0); }), "x");
+	EXPECT_EQ(errorKey([&] { readDouble(c, "s", "r", 0, Range::open(0, 0.5)); }), "r");
+	EXPECT_EQ(errorKey([&] { readInt(c, "s", "n", 0); }), "n");
+	EXPECT_EQ(errorKey([&] { readBool(c, "s", "w", false); }), "w");
+	EXPECT_EQ(errorKey([&] { readChoice(c, "s", "k", "a", {"a", "b"}); }), "k");
+	EXPECT_EQ(errorKey([&] { readDouble(c, "s", "e", 0); }), "e");
+}
+
+TEST(Readers, RangeDescriptionSaysWhatIsExpected)
+{
+	const auto c = ini("rho = 0.6\n");
+	try
+	{
+		readDouble(c, "s", "rho", 0.1, Range::open(0, 0.5));
+		FAIL();
+	}
+	catch (const ConfigError& e)
+	{
+		EXPECT_EQ(e.found(), "0.6");
+		EXPECT_EQ(e.expected(), "a number in (0, 0.5)");
+	}
+}
+
+TEST(Readers, UnknownKeySuggestsTheClosestName)
+{
+	const auto c = ini("lamda = 0.5\n");
+	try
+	{
+		requireKnownKeys(c, "s", {"lambda", "beta", "alpha"});
+		FAIL();
+	}
+	catch (const ConfigError& e)
+	{
+		EXPECT_EQ(e.key(), "lamda");
+		EXPECT_NE(e.expected().find("did you mean 'lambda'"), std::string::npos);
+	}
+	EXPECT_EQ(closestMatch("q_inti", {"q_min", "q_init", "q_max"}), "q_init");
+}
+
+TEST(Readers, WrittenValuesReadBack)
+{
+	mrpt::config::CConfigFileMemory c;
+	const double v[3] = {0.1, -2.5e-7, 1e300};
+	writeValue(c, "s", "a_rather_long_key_name_here", formatVector(v, 3), "units");
+	EXPECT_EQ(
+		readVector(c, "s", "a_rather_long_key_name_here", {}, 3),
+		(std::vector<double>{0.1, -2.5e-7, 1e300}));
+}

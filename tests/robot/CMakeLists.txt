@@ -1,0 +1,15 @@
+tfservo_add_test(test_robot_kinematics
+  SOURCES test_kinematics.cpp
+  LIBS tfservo::robot)
+tfservo_add_test(test_robot_stepping
+  SOURCES test_stepping.cpp
+  LIBS tfservo::robot)
+tfservo_add_test(test_robot_options
+  SOURCES test_options.cpp
+  LIBS tfservo::robot)
+if(VISP_FOUND)
+  tfservo_add_test(test_robot_visp
+    SOURCES test_visp_afma6.cpp
+    LIBS tfservo::robot ${VISP_LIBRARIES}
+    LABELS unit visp)
+endif()
