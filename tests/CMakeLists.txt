@@ -1,13 +1,19 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
-# tfservo_add_test(<name> SOURCES ... LIBS ... [LABELS ...])
-# One GoogleTest executable; each TEST is its own ctest entry. Default
-# label "unit"; long runs get "slow" and stay out of `make test`.
+# tfservo_add_test(<name> SOURCES ... LIBS ... [LABELS <label>])
+# One GoogleTest executable; each TEST is its own ctest entry with one label:
+# "unit" by default, "visp" for the ViSP cross-checks, "slow" for long runs
+# (kept out of `make test`). One label only: gtest_discover_tests cannot pass
+# a list through to the generated test properties.
 function(tfservo_add_test name)
   cmake_parse_arguments(T "" "" "SOURCES;LIBS;LABELS" ${ARGN})
   if(NOT T_LABELS)
     set(T_LABELS unit)
+  endif()
+  list(LENGTH T_LABELS label_count)
+  if(label_count GREATER 1)
+    message(FATAL_ERROR "tfservo_add_test(${name}): one label only, got ${T_LABELS}")
   endif()
   add_executable(${name} ${T_SOURCES})
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main tfservo_warnings)
@@ -15,7 +21,7 @@ function(tfservo_add_test name)
     TFSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
   gtest_discover_tests(${name}
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR}
-    PROPERTIES LABELS "${T_LABELS}"
+    PROPERTIES LABELS ${T_LABELS}
     DISCOVERY_TIMEOUT 60)
 endfunction()
 

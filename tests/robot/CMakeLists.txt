@@ -11,5 +11,5 @@ if(VISP_FOUND)
   tfservo_add_test(test_robot_visp
     SOURCES test_visp_afma6.cpp
     LIBS tfservo::robot ${VISP_LIBRARIES}
-    LABELS unit visp)
+    LABELS visp)
 endif()
