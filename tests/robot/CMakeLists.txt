@@ -13,3 +13,7 @@ if(VISP_FOUND)
     LIBS tfservo::robot ${VISP_LIBRARIES}
     LABELS visp)
 endif()
+# Its own binary: it replaces the global operator new to count allocations.
+tfservo_add_test(test_robot_allocations
+  SOURCES test_allocations.cpp
+  LIBS tfservo::robot)

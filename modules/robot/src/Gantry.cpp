@@ -87,7 +87,6 @@ struct Gantry::Impl
 	/// clamp policy: axes held against a stop (+1 at max, -1 at min, 0 free).
 	std::array<int, kJoints> held{};
 
-	mutable SimTK::Matrix frame_jacobian{6, kJoints};
 
 	explicit Impl(const GantryOptions& o)
 		: options(o),
@@ -385,23 +384,41 @@ Eigen::Isometry3d Gantry::cameraPose() const
 
 Matrix6d Gantry::cameraJacobian() const
 {
+	// Column j is the camera twist per unit mobility u_j, built from the
+	// mobilizer frames M of the state Simbody has realized: a Slider moves
+	// along M's x axis, a Pin turns about M's z axis through M's origin.
+	// This is what SimbodyMatterSubsystem::calcFrameJacobian computes (the
+	// tests check it against the closed form and ViSP), without its ~30 heap
+	// allocations per call, so the per-frame control path stays
+	// allocation-free.
 	const Impl& m = *impl_;
-	const Eigen::Vector3d station = m.geometry.eMc.translation();
-	m.matter.calcFrameJacobian(
-		m.state, m.axes[5].getMobilizedBodyIndex(),
-		SimTK::Vec3(station.x(), station.y(), station.z()), m.frame_jacobian);
+	const Eigen::Isometry3d f_M_c = cameraPose();
+	const Eigen::Vector3d camera_origin = f_M_c.translation();
+	const Eigen::Matrix3d cRf = f_M_c.linear().transpose();
 
-	// Simbody rows: angular then linear velocity, in Ground, per mobility u.
-	const Eigen::Matrix3d cRf = cameraPose().linear().transpose();
 	Matrix6d J_u;
-	for (int r = 0; r < 3; ++r)
-		for (int c = 0; c < kJoints; ++c)
+	for (int j = 0; j < kJoints; ++j)
+	{
+		const SimTK::MobilizedBody& mobod = m.axes[j];
+		const SimTK::Transform X_GM =
+			mobod.getBodyTransform(m.state) * mobod.getOutboardFrame(m.state);
+		Eigen::Vector3d v, w;
+		if (isPrismatic(j))
 		{
-			J_u(r, c) = m.frame_jacobian(3 + r, c);
-			J_u(3 + r, c) = m.frame_jacobian(r, c);
+			const SimTK::UnitVec3& x = X_GM.x();
+			v << x[0], x[1], x[2];
+			w.setZero();
 		}
-	J_u.topRows<3>() = cRf * J_u.topRows<3>().eval();
-	J_u.bottomRows<3>() = cRf * J_u.bottomRows<3>().eval();
+		else
+		{
+			const SimTK::UnitVec3& z = X_GM.z();
+			w << z[0], z[1], z[2];
+			const Eigen::Vector3d origin(X_GM.p()[0], X_GM.p()[1], X_GM.p()[2]);
+			v = w.cross(camera_origin - origin);
+		}
+		J_u.block<3, 1>(0, j) = cRf * v;
+		J_u.block<3, 1>(3, j) = cRf * w;
+	}
 	// u = A qdot: only u6 = qdot6 - gamma qdot5 differs from qdot.
 	Matrix6d J = J_u;
 	J.col(4) -= m.transmission.gamma * J_u.col(5);

@@ -62,8 +62,9 @@ class Gantry
 
 	/// fMc: camera pose in the base frame, from the Simbody model.
 	Eigen::Isometry3d cameraPose() const;
-	/// 6x6 camera Jacobian from Simbody's frame Jacobian: camera twist
-	/// (v, omega) in the camera frame, v first, per joint rate.
+	/// 6x6 camera Jacobian from the Simbody model's mobilizer axes: camera
+	/// twist (v, omega) in the camera frame, v first, per joint rate.
+	/// Allocation-free.
 	Matrix6d cameraJacobian() const;
 	double jacobianDeterminant() const;
 

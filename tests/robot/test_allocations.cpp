@@ -1,0 +1,52 @@
+/// The per-frame robot path (ideal step, camera pose, camera Jacobian) makes
+/// no heap allocation: counted by replacing the global operator new.
+
+#include <gtest/gtest.h>
+#include <tfservo/robot/Gantry.h>
+
+#include <atomic>
+#include <cstdlib>
+#include <new>
+
+namespace
+{
+std::atomic<long> g_allocations{0};
+}
+
+void* operator new(std::size_t n)
+{
+	++g_allocations;
+	if (void* p = std::malloc(n ? n : 1)) return p;
+	throw std::bad_alloc();
+}
+void operator delete(void* p) noexcept { std::free(p); }
+void operator delete(void* p, std::size_t) noexcept { std::free(p); }
+
+using namespace tfservo;
+
+TEST(Allocations, IdealStepPoseAndJacobianAllocateNothing)
+{
+	robot::GantryOptions o;
+	o.q_init.setZero();
+	robot::Gantry gantry(o);
+	Vector6d qdot;
+	qdot << 0.01, -0.01, 0.01, 0.02, 0.02, -0.02;
+	gantry.step(qdot, 0.04);  // warm-up: lazily sized caches
+
+	const long before = g_allocations.load();
+	double sink = 0;
+	for (int k = 0; k < 100; ++k)
+	{
+		const auto report = gantry.step(qdot, 0.04);
+		sink += report.saturation_scale;
+		sink += gantry.cameraPose().translation().x();
+		sink += gantry.cameraJacobian()(0, 0);
+	}
+	EXPECT_EQ(g_allocations.load() - before, 0);
+	EXPECT_TRUE(std::isfinite(sink));
+	// The counter works: an allocation is seen.
+	const long probe = g_allocations.load();
+	auto* p = new robot::StepReport;
+	EXPECT_EQ(g_allocations.load() - probe, 1);
+	delete p;
+}
