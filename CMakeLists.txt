@@ -29,6 +29,7 @@ find_package(Simbody REQUIRED)
 find_package(mrpt-img REQUIRED)
 find_package(mrpt-obs REQUIRED)
 find_package(mrpt-io REQUIRED)
+find_package(ZLIB REQUIRED)
 # Found here, at the top, so that their imported targets are visible to every
 # module and to the tests.
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)

@@ -1,0 +1,83 @@
+#pragma once
+/// Streams a run as an observations-only MRPT rawlog (gzip), flushed after
+/// every frame: standard MRPT classes only, so RawLogViewer and rawlog-edit
+/// open it with no plugin.
+///
+/// Per frame, all with the frame's timestamp:
+///   CObservationImage     CAMERA        the camera image (unless none),
+///                                       with cameraParams and cameraPose = fMc
+///   CObservationRobotPose CAMERA_POSE   fMc (base -> camera)
+///   CObservationRawDAQ    JOINT_Q       AIN_double = q (m, rad)
+///   CObservationRawDAQ    JOINT_DQ      AIN_double = commanded qdot (m/s, rad/s)
+///   CObservationRawDAQ    FEATURES      AIN_double = s, AOUT_double = s*
+///   CObservationRawDAQ    FEATURE_ERROR AIN_double = e = s - s* (theta wrapped)
+///   CObservationRawDAQ    COST          AIN_double = [h_s, det J]
+
+#include <mrpt/core/Clock.h>
+#include <mrpt/img/CImage.h>
+#include <mrpt/img/TCamera.h>
+#include <tfservo/core/joints.h>
+#include <tfservo/record/FlushingGzStream.h>
+
+#include <Eigen/Geometry>
+#include <string>
+
+namespace tfservo::record
+{
+enum class ImageStorage
+{
+	Inline,	   ///< inside the rawlog
+	External,  ///< PNG files in <name>_Images/ beside the rawlog
+	None
+};
+
+const char* toString(ImageStorage s);
+
+/// Everything of one frame that goes into the rawlog.
+struct RawlogFrame
+{
+	mrpt::Clock::time_point stamp;
+	/// Null when this frame carries no image (images = none, or not every
+	/// frame recorded).
+	const mrpt::img::CImage* image = nullptr;
+	Eigen::Isometry3d fMc = Eigen::Isometry3d::Identity();
+	Vector6d q = Vector6d::Zero();
+	Vector6d qdot = Vector6d::Zero();
+	Eigen::VectorXd features, desired, error;
+	double h_s = 0;
+	double det_j = 0;
+};
+
+class RawlogWriter
+{
+   public:
+	/// Creates `rawlog_path`; with External storage, images go to
+	/// `<rawlog stem>_Images/` beside it (created here).
+	RawlogWriter(
+		const std::string& rawlog_path, ImageStorage images,
+		const mrpt::img::TCamera& camera);
+
+	/// A CObservationComment, e.g. the effective INI (MRPT does not store a
+	/// comment's sensor label).
+	void writeComment(const std::string& text, mrpt::Clock::time_point stamp);
+	/// Writes the frame's observations and flushes them to disk.
+	void writeFrame(int frame_index, const RawlogFrame& frame);
+	void close();
+
+	std::size_t observationsWritten() const { return observations_; }
+	const std::string& imagesDirectory() const { return images_dir_; }
+
+   private:
+	void write(const mrpt::serialization::CSerializable& obj);
+
+	FlushingGzStream stream_;
+	ImageStorage images_;
+	mrpt::img::TCamera camera_;
+	std::string images_dir_;
+	std::size_t observations_ = 0;
+};
+
+/// mrpt::poses::CPose3D of an isometry.
+mrpt::poses::CPose3D toCPose3D(const Eigen::Isometry3d& pose);
+
+}  // namespace tfservo::record

@@ -1,0 +1,50 @@
+#pragma once
+/// trace.csv: one row per frame, full double precision, flushed row by row
+/// so that an interrupted run keeps every frame it recorded. Columns:
+/// frame,t,q1..q6,dq1..dq6,err_px,h_s,det_j,jl1..jl6,status,s1..sm,sd1..sdm
+/// (SI units; jl = (q - q_end) / (q_max - q_end)).
+
+#include <tfservo/core/joints.h>
+
+#include <cstdio>
+#include <string>
+
+namespace tfservo::record
+{
+struct TraceRow
+{
+	int frame = 0;
+	double t = 0;
+	Vector6d q = Vector6d::Zero();
+	Vector6d dq = Vector6d::Zero();
+	double err_px = 0;
+	double h_s = 0;
+	double det_j = 0;
+	Vector6d jl = Vector6d::Zero();
+	const char* status = "running";
+	const double* s = nullptr;	///< feature_count values
+	const double* sd = nullptr;	 ///< feature_count values
+};
+
+class TraceWriter
+{
+   public:
+	/// Creates `path` and writes the header; throws std::runtime_error
+	/// naming the file on failure.
+	TraceWriter(const std::string& path, int feature_count);
+	~TraceWriter();
+	TraceWriter(const TraceWriter&) = delete;
+	TraceWriter& operator=(const TraceWriter&) = delete;
+
+	void write(const TraceRow& row);
+	void close();
+
+	static std::string header(int feature_count);
+
+   private:
+	std::FILE* file_ = nullptr;
+	std::string path_;
+	int feature_count_;
+};
+
+}  // namespace tfservo::record

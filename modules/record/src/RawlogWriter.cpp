@@ -1,0 +1,125 @@
+#include <mrpt/obs/CObservationComment.h>
+#include <mrpt/obs/CObservationImage.h>
+#include <mrpt/obs/CObservationRawDAQ.h>
+#include <mrpt/obs/CObservationRobotPose.h>
+#include <mrpt/serialization/CArchive.h>
+#include <tfservo/record/RawlogWriter.h>
+
+#include <cstdio>
+#include <filesystem>
+
+namespace tfservo::record
+{
+namespace fs = std::filesystem;
+
+const char* toString(ImageStorage s)
+{
+	switch (s)
+	{
+		case ImageStorage::Inline: return "inline";
+		case ImageStorage::External: return "external";
+		case ImageStorage::None: return "none";
+	}
+	return "?";
+}
+
+mrpt::poses::CPose3D toCPose3D(const Eigen::Isometry3d& pose)
+{
+	mrpt::math::CMatrixDouble44 m;
+	for (int r = 0; r < 4; ++r)
+		for (int c = 0; c < 4; ++c) m(r, c) = pose.matrix()(r, c);
+	return mrpt::poses::CPose3D(m);
+}
+
+namespace
+{
+std::vector<double> toStd(const Eigen::VectorXd& v)
+{
+	return std::vector<double>(v.data(), v.data() + v.size());
+}
+
+mrpt::obs::CObservationRawDAQ daq(
+	const char* label, mrpt::Clock::time_point stamp, std::vector<double> in,
+	std::vector<double> out = {})
+{
+	mrpt::obs::CObservationRawDAQ o;
+	o.sensorLabel = label;
+	o.timestamp = stamp;
+	o.AIN_channel_count = static_cast<uint16_t>(in.size());
+	o.AIN_double = std::move(in);
+	o.AOUT_double = std::move(out);
+	return o;
+}
+}  // namespace
+
+RawlogWriter::RawlogWriter(
+	const std::string& rawlog_path, ImageStorage images,
+	const mrpt::img::TCamera& camera)
+	: stream_(rawlog_path), images_(images), camera_(camera)
+{
+	if (images_ == ImageStorage::External)
+	{
+		const fs::path p(rawlog_path);
+		images_dir_ = (p.parent_path() / (p.stem().string() + "_Images")).string();
+		fs::create_directories(images_dir_);
+	}
+}
+
+void RawlogWriter::write(const mrpt::serialization::CSerializable& obj)
+{
+	auto arch = mrpt::serialization::archiveFrom(stream_);
+	arch << obj;
+	++observations_;
+}
+
+void RawlogWriter::writeComment(
+	const std::string& text, mrpt::Clock::time_point stamp)
+{
+	mrpt::obs::CObservationComment c;
+	c.timestamp = stamp;
+	c.text = text;
+	write(c);
+	stream_.flush();
+}
+
+void RawlogWriter::writeFrame(int frame_index, const RawlogFrame& f)
+{
+	const mrpt::poses::CPose3D camera_pose = toCPose3D(f.fMc);
+	if (f.image && images_ != ImageStorage::None)
+	{
+		mrpt::obs::CObservationImage obs;
+		obs.sensorLabel = "CAMERA";
+		obs.timestamp = f.stamp;
+		obs.cameraParams = camera_;
+		obs.cameraPose = camera_pose;
+		if (images_ == ImageStorage::External)
+		{
+			char name[64];
+			std::snprintf(name, sizeof(name), "img_CAMERA_%06d.png", frame_index);
+			const std::string path = (fs::path(images_dir_) / name).string();
+			if (!f.image->saveToFile(path))
+				throw std::runtime_error(path + ": cannot write image");
+			obs.image.setExternalStorage(name);
+		}
+		else
+			obs.image = *f.image;
+		write(obs);
+	}
+
+	mrpt::obs::CObservationRobotPose pose;
+	pose.sensorLabel = "CAMERA_POSE";
+	pose.timestamp = f.stamp;
+	pose.pose.mean = camera_pose;
+	write(pose);
+
+	write(daq("JOINT_Q", f.stamp, {f.q.data(), f.q.data() + kJoints}));
+	write(daq("JOINT_DQ", f.stamp, {f.qdot.data(), f.qdot.data() + kJoints}));
+	write(daq("FEATURES", f.stamp, toStd(f.features), toStd(f.desired)));
+	write(daq("FEATURE_ERROR", f.stamp, toStd(f.error)));
+	write(daq("COST", f.stamp, {f.h_s, f.det_j}));
+	stream_.flush();
+}
+
+void RawlogWriter::close() { stream_.close(); }
+
+}  // namespace tfservo::record

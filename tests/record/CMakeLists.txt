@@ -1,0 +1,3 @@
+tfservo_add_test(test_record
+  SOURCES test_record.cpp
+  LIBS tfservo::record)
