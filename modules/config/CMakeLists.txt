@@ -1,5 +1,6 @@
 add_library(tfservo_config
   src/ConfigError.cpp
+  src/ConfigText.cpp
   src/readers.cpp)
 add_library(tfservo::config ALIAS tfservo_config)
 target_include_directories(tfservo_config PUBLIC

@@ -1,5 +1,6 @@
 #include <mrpt/config/CConfigFile.h>
 #include <tfservo/config/ConfigError.h>
+#include <tfservo/config/ConfigText.h>
 
 namespace tfservo::config
 {
@@ -9,11 +10,15 @@ std::string formatMessage(
 	const std::string& file, const std::string& section, const std::string& key,
 	const std::string& found, const std::string& expected)
 {
-	std::string msg = file + ": [" + section + "]";
+	// file: [section] key = 'found': expected ...   (parts omitted when empty)
+	std::string msg = file + ":";
+	if (!section.empty()) msg += " [" + section + "]";
 	if (!key.empty()) msg += " " + key;
-	msg += found.empty() ? ": missing" : " = '" + found + "'";
-	msg += ": expected " + expected;
-	return msg;
+	if (!found.empty())
+		msg += (key.empty() ? " '" : " = '") + found + "'";
+	else if (!key.empty())
+		msg += ": missing";
+	return msg + ": expected " + expected;
 }
 }  // namespace
 
@@ -31,6 +36,8 @@ ConfigError::ConfigError(
 
 std::string sourceName(const mrpt::config::CConfigFileBase& source)
 {
+	if (const auto* text = dynamic_cast<const ConfigText*>(&source))
+		return text->name();
 	if (const auto* file = dynamic_cast<const mrpt::config::CConfigFile*>(&source))
 		return file->getAssociatedFile();
 	return "<memory>";
