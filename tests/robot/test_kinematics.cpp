@@ -141,6 +141,37 @@ TEST(Kinematics, DeterminantIsCosQ5)
 	EXPECT_LE(err, 1e-9);
 }
 
+TEST(Kinematics, DeterminantGradientIsTheDerivativeOfSimbodysDeterminant)
+{
+	const robot::GantryOptions options;
+	robot::Gantry gantry(options);
+	JointLimits inner = options.limits;
+	const double h = 1e-6;
+	inner.q_min.array() += 2 * h;
+	inner.q_max.array() -= 2 * h;
+	std::mt19937 rng(4);
+	double err = 0;
+	for (int k = 0; k < 200; ++k)
+	{
+		const Vector6d q = test::randomJoints(inner, rng);
+		for (int i = 0; i < kJoints; ++i)
+		{
+			Vector6d qp = q, qm = q;
+			qp[i] += h;
+			qm[i] -= h;
+			gantry.setJointPositions(qp);
+			const double det_plus = gantry.jacobianDeterminant();
+			gantry.setJointPositions(qm);
+			const double det_minus = gantry.jacobianDeterminant();
+			err = std::max(
+				err, std::abs(
+						 (det_plus - det_minus) / (2 * h) -
+						 robot::afma6::jacobianDeterminantGradient(q)[i]));
+		}
+	}
+	EXPECT_LE(err, 1e-7);
+}
+
 TEST(Kinematics, WristSingularityAtQ5NinetyDegrees)
 {
 	robot::Gantry gantry(robot::GantryOptions{});

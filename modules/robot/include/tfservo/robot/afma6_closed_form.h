@@ -21,4 +21,15 @@ Matrix6d cameraJacobian(const GantryGeometry& g, const Vector6d& q);
 /// det of cameraJacobian: cos q5 (the wrist singularity is q5 = +-90 deg).
 inline double jacobianDeterminant(const Vector6d& q) { return std::cos(q[4]); }
 
+/// d(det J)/dq = (0, 0, 0, 0, -sin q5, 0), whatever L, gamma and the camera
+/// mount: the slides give an identity block, the mount is a rigid motion of
+/// determinant 1, and the wrist axes (z, a5 - gamma z_e, z_e) span a volume
+/// of cos q5.
+inline Vector6d jacobianDeterminantGradient(const Vector6d& q)
+{
+	Vector6d g = Vector6d::Zero();
+	g[4] = -std::sin(q[4]);
+	return g;
+}
+
 }  // namespace tfservo::robot::afma6
