@@ -28,6 +28,7 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> q_arg(
 			"q", "q", "joint position \"[q1 q2 q3 q4 q5 q6]\" in m m m deg deg deg",
 			false, "", "VECTOR", cmd);
+		cmd.setExceptionHandling(false);
 		cmd.parse(argc, argv);
 
 		robot::GantryOptions options;
@@ -81,6 +82,10 @@ int main(int argc, char** argv)
 	{
 		std::cerr << "tfservo-gantry: " << e.what() << "\n";
 		return 2;
+	}
+	catch (const TCLAP::ExitException& e)
+	{
+		return e.getExitStatus();  // --help, --version
 	}
 	catch (const TCLAP::ArgException& e)
 	{

@@ -1,0 +1,37 @@
+/// tfservo-run: one visual-servoing experiment from an INI file.
+
+#include <mrpt/3rdparty/tclap/CmdLine.h>
+#include <tfservo/apps/RunApp.h>
+#include <tfservo/config/ConfigError.h>
+
+#include <iostream>
+
+int main(int argc, char** argv)
+{
+	try
+	{
+		tfservo::apps::RunApp app;
+		app.initialize(argc, const_cast<const char**>(argv));
+		return app.run();
+	}
+	catch (const tfservo::config::ConfigError& e)
+	{
+		std::cerr << "tfservo-run: " << e.what() << "\n";
+		return 2;
+	}
+	catch (const TCLAP::ExitException& e)
+	{
+		return e.getExitStatus();  // --help, --version
+	}
+	catch (const TCLAP::ArgException& e)
+	{
+		std::cerr << "tfservo-run: " << e.error() << " (" << e.argId()
+				  << "); see tfservo-run --help\n";
+		return 2;
+	}
+	catch (const std::exception& e)
+	{
+		std::cerr << "tfservo-run: error: " << e.what() << "\n";
+		return 1;
+	}
+}

@@ -1,0 +1,74 @@
+#pragma once
+/// One closed-loop experiment, frame by frame (docs/architecture.md):
+///   1. measure the features at q(k) (rendered image + detector, or exact
+///      projection);
+///   2. compute qdot(k) with the task-function controller;
+///   3. record frame k (trace.csv, rawlog);
+///   4. error below the stop thresholds: status converged, end;
+///   5. apply qdot(k) for one frame period (saturation, hard stops); an axis
+///      at its limit with on_joint_limit = stop: record that frame, status
+///      joint_limit, end.
+/// Other ends: target lost for more than lost_frames_max frames
+/// (target_lost, the robot stopped), max_frames reached (max_frames), a stop
+/// request such as SIGINT (interrupted).
+
+#include <mrpt/system/COutputLogger.h>
+#include <tfservo/apps/ExperimentConfig.h>
+
+#include <atomic>
+#include <string>
+#include <vector>
+
+namespace tfservo::apps
+{
+enum class RunStatus
+{
+	Running,
+	Converged,
+	JointLimit,
+	TargetLost,
+	MaxFrames,
+	Interrupted
+};
+const char* toString(RunStatus s);
+
+struct RunSummary
+{
+	std::string name;
+	RunStatus status = RunStatus::Running;
+	int frames = 0;	 ///< rows recorded
+	double final_err_px = 0;
+	Vector6d q_init = Vector6d::Zero(), q_final = Vector6d::Zero();
+	std::vector<int> joints_at_limit;  ///< 1-based
+	/// min over time and joints of the distance to the nearest limit over
+	/// the axis range.
+	double min_limit_margin = 0.5;
+	/// Mean err_px over the frames where the target moves (NaN if static).
+	double mean_err_moving_px = 0;
+	double wall_time_s = 0;
+};
+
+class Experiment
+{
+   public:
+	explicit Experiment(ExperimentConfig config);
+
+	/// Runs into `out_dir` (created): effective.ini, trace.csv,
+	/// <name>.rawlog, summary.json. `stop` (may be null) is polled once per
+	/// frame. Every frame is on disk as soon as it is recorded.
+	RunSummary run(
+		const std::string& out_dir, const std::atomic<bool>* stop,
+		mrpt::system::COutputLogger& log);
+
+	const ExperimentConfig& config() const { return config_; }
+
+   private:
+	ExperimentConfig config_;
+};
+
+/// summary.json of a run.
+void writeSummary(
+	const RunSummary& s, const ExperimentConfig& config,
+	const std::string& path);
+
+}  // namespace tfservo::apps

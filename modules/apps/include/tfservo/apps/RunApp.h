@@ -1,0 +1,37 @@
+#pragma once
+/// tfservo-run as a class, in the mrpt::apps style: initialize() parses the
+/// command line and validates the whole configuration (nothing is created
+/// before it succeeds); run() runs the experiment.
+///
+///   tfservo-run EXPERIMENT.ini [--out DIR] [--set section.key=value]...
+///               [--no-images] [--quiet] [--verbosity LEVEL]
+
+#include <mrpt/system/COutputLogger.h>
+#include <tfservo/apps/Experiment.h>
+
+#include <optional>
+#include <string>
+
+namespace tfservo::apps
+{
+class RunApp : public mrpt::system::COutputLogger
+{
+   public:
+	RunApp();
+
+	/// Throws config::ConfigError for bad input (exit code 2 in main) and
+	/// TCLAP::ArgException for a bad command line.
+	void initialize(int argc, const char** argv);
+	/// Runs the experiment; returns the process exit code (0: the run
+	/// completed, whatever its status).
+	int run();
+
+	const ExperimentConfig& config() const { return *config_; }
+	const std::string& outputDirectory() const { return out_dir_; }
+
+   private:
+	std::optional<ExperimentConfig> config_;
+	std::string out_dir_;
+};
+
+}  // namespace tfservo::apps

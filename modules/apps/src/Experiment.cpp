@@ -1,0 +1,316 @@
+#include <mrpt/img/CImage.h>
+#include <tfservo/apps/Experiment.h>
+#include <tfservo/control/TaskFunctionController.h>
+#include <tfservo/record/JsonWriter.h>
+#include <tfservo/record/RawlogWriter.h>
+#include <tfservo/record/TraceWriter.h>
+#include <tfservo/robot/Gantry.h>
+#include <tfservo/robot/afma6_closed_form.h>
+#include <tfservo/vision/FeatureExtractor.h>
+
+#include <chrono>
+#include <filesystem>
+#include <fstream>
+#include <memory>
+
+namespace tfservo::apps
+{
+namespace fs = std::filesystem;
+
+const char* toString(RunStatus s)
+{
+	switch (s)
+	{
+		case RunStatus::Running: return "running";
+		case RunStatus::Converged: return "converged";
+		case RunStatus::JointLimit: return "joint_limit";
+		case RunStatus::TargetLost: return "target_lost";
+		case RunStatus::MaxFrames: return "max_frames";
+		case RunStatus::Interrupted: return "interrupted";
+	}
+	return "?";
+}
+
+namespace
+{
+bool isLine(const ExperimentConfig& c)
+{
+	return c.target.type == vision::TargetType::Line;
+}
+
+/// The image-space error of the stop test: point |P - Pd| in pixels, line
+/// |rho - rho*| fx; also the theta error for a line.
+struct ImageError
+{
+	double px = std::numeric_limits<double>::quiet_NaN();
+	double theta_rad = std::numeric_limits<double>::quiet_NaN();
+};
+
+ImageError imageError(
+	const ExperimentConfig& c, const Eigen::Vector2d& error)
+{
+	const auto& K = c.camera.intrinsics;
+	ImageError e;
+	if (isLine(c))
+	{
+		e.px = std::abs(error[0]) * K.fx;
+		e.theta_rad = std::abs(error[1]);
+	}
+	else
+		e.px = std::hypot(K.fx * error[0], K.fy * error[1]);
+	return e;
+}
+
+bool targetMovesAt(const vision::TargetOptions& target, double t)
+{
+	const vision::MotionSegment* active = nullptr;
+	for (const auto& seg : target.motion_schedule)
+		if (seg.t_s <= t) active = &seg;
+	return active && active->v_mps.norm() > 0;
+}
+
+/// Everything about the current frame that goes to the trace and the rawlog.
+struct FrameState
+{
+	int k = 0;
+	double t = 0;
+	Vector6d q, qdot = Vector6d::Zero();
+	Eigen::Isometry3d fMc;
+	Eigen::Vector2d s, s_star, error;
+	ImageError err;
+	double h_s = std::numeric_limits<double>::quiet_NaN();
+	double det_j = 0;
+	RunStatus status = RunStatus::Running;
+};
+
+class Recorder
+{
+   public:
+	Recorder(
+		const ExperimentConfig& c, const std::string& out_dir,
+		mrpt::Clock::time_point start)
+		: config_(c), start_(start)
+	{
+		if (c.output.csv)
+			trace_ = std::make_unique<record::TraceWriter>(
+				(fs::path(out_dir) / "trace.csv").string(), 2);
+		if (c.output.rawlog)
+		{
+			rawlog_ = std::make_unique<record::RawlogWriter>(
+				(fs::path(out_dir) / (c.experiment.name + ".rawlog")).string(),
+				c.output.images, c.camera.toTCamera());
+			rawlog_->writeComment(c.effectiveIni(), start);
+		}
+	}
+
+	void write(const FrameState& f, const cv::Mat& image)
+	{
+		if (trace_)
+		{
+			record::TraceRow row;
+			row.frame = f.k;
+			row.t = f.t;
+			row.q = f.q;
+			row.dq = f.qdot;
+			row.err_px = f.err.px;
+			row.h_s = f.h_s;
+			row.det_j = f.det_j;
+			row.jl = config_.robot.limits.normalized(f.q);
+			row.status = toString(f.status);
+			row.s = f.s.data();
+			row.sd = f.s_star.data();
+			trace_->write(row);
+		}
+		if (rawlog_)
+		{
+			record::RawlogFrame r;
+			r.stamp = mrpt::Clock::fromDouble(mrpt::Clock::toDouble(start_) + f.t);
+			mrpt::img::CImage cimage;
+			if (!image.empty() && f.k % config_.output.images_every == 0)
+			{
+				cimage = mrpt::img::CImage(image, mrpt::img::SHALLOW_COPY);
+				r.image = &cimage;
+			}
+			r.fMc = f.fMc;
+			r.q = f.q;
+			r.qdot = f.qdot;
+			r.features = f.s;
+			r.desired = f.s_star;
+			r.error = f.error;
+			r.h_s = f.h_s;
+			r.det_j = f.det_j;
+			rawlog_->writeFrame(f.k, r);
+		}
+	}
+
+   private:
+	const ExperimentConfig& config_;
+	mrpt::Clock::time_point start_;
+	std::unique_ptr<record::TraceWriter> trace_;
+	std::unique_ptr<record::RawlogWriter> rawlog_;
+};
+}  // namespace
+
+Experiment::Experiment(ExperimentConfig config) : config_(std::move(config)) {}
+
+RunSummary Experiment::run(
+	const std::string& out_dir, const std::atomic<bool>* stop,
+	mrpt::system::COutputLogger& log)
+{
+	const ExperimentConfig& c = config_;
+	const auto wall_start = std::chrono::steady_clock::now();
+	fs::create_directories(out_dir);
+	{
+		std::ofstream ini(fs::path(out_dir) / "effective.ini");
+		ini << c.effectiveIni();
+	}
+
+	robot::Gantry gantry(c.robot);
+	const Eigen::Isometry3d fMc_init = gantry.cameraPose();
+	vision::FeatureExtractor extractor(
+		c.camera, c.target, c.features, c.experiment.seed);
+	control::TaskFunctionController controller(
+		c.controller.params, c.robot.limits, c.kalman.params);
+	controller.reset(c.robot.q_init, 0.0);
+	Recorder recorder(c, out_dir, mrpt::Clock::now());
+
+	const double dt = c.experiment.frame_period_s;
+	const Eigen::Vector2d s_star = c.features.desiredFeature(c.target.type);
+	RunSummary summary;
+	summary.name = c.experiment.name;
+	summary.q_init = c.robot.q_init;
+	double moving_err_sum = 0;
+	int moving_frames = 0, lost_frames = 0;
+
+	FrameState f;
+	f.s_star = s_star;
+	// Measures the features at the robot's current pose into f.
+	auto measure = [&](int k) -> const vision::FeatureMeasurement& {
+		f.k = k;
+		f.t = k * dt;
+		f.q = gantry.jointPositions();
+		f.fMc = gantry.cameraPose();
+		f.det_j = gantry.jacobianDeterminant();
+		const Eigen::Isometry3d fMt = c.target.poseInBase(fMc_init, f.t);
+		const auto& m = extractor.measure(f.fMc.inverse() * fMt);
+		f.s = m.s;
+		f.error = m.s - s_star;	 // NaN when lost
+		if (m.found && isLine(c))
+			f.error[1] = control::wrapAngle(f.error[1]);
+		f.err = m.found ? imageError(c, f.error) : ImageError{};
+		return m;
+	};
+
+	control::Task task;
+	control::RobotState robot_state;
+	for (int k = 0;; ++k)
+	{
+		const auto& m = measure(k);
+		f.qdot.setZero();
+		f.status = RunStatus::Running;
+		if (!m.found)
+		{
+			if (++lost_frames > c.experiment.lost_frames_max)
+				f.status = RunStatus::TargetLost;
+		}
+		else
+		{
+			lost_frames = 0;
+			task.clear();
+			// With depth_source = true the controller takes the scene's truth;
+			// the goal's depth is unknown, the current one stands for it.
+			if (isLine(c))
+				task.add(control::Feature::line(m.s, s_star, m.plane, m.plane));
+			else
+				task.add(control::Feature::point(m.s, s_star, m.depth_m, m.depth_m));
+			robot_state.q = f.q;
+			robot_state.J = gantry.cameraJacobian();
+			robot_state.det_J = f.det_j;
+			robot_state.ddet_dq = robot::afma6::jacobianDeterminantGradient(f.q);
+			const auto& rep = controller.step(task, robot_state, f.t);
+			f.qdot = rep.qdot;
+			f.h_s = rep.cost.h_s;
+			const bool theta_ok =
+				!isLine(c) || f.err.theta_rad < c.experiment.stop_error_theta_rad;
+			if (f.err.px < c.experiment.stop_error_px && theta_ok)
+				f.status = RunStatus::Converged;
+		}
+		if (f.status == RunStatus::Running && stop && stop->load())
+			f.status = RunStatus::Interrupted;
+		if (f.status == RunStatus::Running && k + 1 >= c.experiment.max_frames)
+			f.status = RunStatus::MaxFrames;
+		if (f.status == RunStatus::TargetLost) f.qdot.setZero();
+
+		recorder.write(f, extractor.image());
+		summary.frames = k + 1;
+		summary.min_limit_margin = std::min(
+			summary.min_limit_margin, c.robot.limits.margin(f.q).minCoeff());
+		if (targetMovesAt(c.target, f.t) && m.found)
+		{
+			moving_err_sum += f.err.px;
+			++moving_frames;
+		}
+		if (f.status != RunStatus::Running) break;
+
+		const auto step = gantry.step(f.qdot, dt);
+		if (step.halted)
+		{
+			// The controller halted on a hard stop: the final frame is the
+			// robot where it stopped.
+			measure(k + 1);
+			f.qdot.setZero();
+			f.h_s = std::nan("");
+			f.status = RunStatus::JointLimit;
+			recorder.write(f, extractor.image());
+			summary.frames = k + 2;
+			summary.min_limit_margin = 0;
+			break;
+		}
+		if (k % 100 == 0)
+			log.logFmt(
+				mrpt::system::LVL_DEBUG, "frame %d: err %.3f px", k, f.err.px);
+	}
+
+	summary.status = f.status;
+	summary.final_err_px = f.err.px;
+	summary.q_final = f.q;
+	for (int i = 0; i < kJoints; ++i)
+		if (f.q[i] <= c.robot.limits.q_min[i] || f.q[i] >= c.robot.limits.q_max[i])
+			summary.joints_at_limit.push_back(i + 1);
+	summary.mean_err_moving_px =
+		moving_frames ? moving_err_sum / moving_frames : std::nan("");
+	summary.wall_time_s =
+		std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start)
+			.count();
+	writeSummary(summary, c, (fs::path(out_dir) / "summary.json").string());
+	return summary;
+}
+
+void writeSummary(
+	const RunSummary& s, const ExperimentConfig& c, const std::string& path)
+{
+	auto joints = [](const Vector6d& q) {
+		record::JsonObject o;
+		o.add("si", std::vector<double>(q.data(), q.data() + kJoints));
+		const Vector6d d = toDisplayUnits(q);
+		o.add("mm_deg", std::vector<double>(d.data(), d.data() + kJoints));
+		return o;
+	};
+	record::JsonObject o;
+	o.add("name", s.name)
+		.add("description", c.experiment.description)
+		.add("status", toString(s.status))
+		.add("frames", s.frames)
+		.add("final_err_px", s.final_err_px)
+		.add("q_init", joints(s.q_init))
+		.add("q_final", joints(s.q_final))
+		.add("joints_at_limit", s.joints_at_limit)
+		.add("min_limit_margin", s.min_limit_margin)
+		.add("mean_err_moving_px", s.mean_err_moving_px)
+		.add("feature_source", vision::toString(c.features.source))
+		.add("secondary", control::toString(c.controller.params.secondary.joint))
+		.add("wall_time_s", s.wall_time_s);
+	o.writeFile(path);
+}
+
+}  // namespace tfservo::apps
