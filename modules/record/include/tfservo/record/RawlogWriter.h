@@ -16,6 +16,7 @@
 #include <mrpt/core/Clock.h>
 #include <mrpt/img/CImage.h>
 #include <mrpt/img/TCamera.h>
+#include <mrpt/poses/CPose3D.h>
 #include <tfservo/core/joints.h>
 #include <tfservo/record/FlushingGzStream.h>
 
