@@ -28,8 +28,15 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> q_arg(
 			"q", "q", "joint position \"[q1 q2 q3 q4 q5 q6]\" in m m m deg deg deg",
 			false, "", "VECTOR", cmd);
-		cmd.setExceptionHandling(false);
-		cmd.parse(argc, argv);
+		// MRPT's TCLAP prints the problem itself and returns false, for a bad
+		// command line as for --help.
+		if (!cmd.parse(argc, argv))
+		{
+			for (int i = 1; i < argc; ++i)
+				if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h")
+					return 0;
+			return 2;
+		}
 
 		robot::GantryOptions options;
 		if (!ini.getValue().empty())
@@ -81,15 +88,6 @@ int main(int argc, char** argv)
 	catch (const config::ConfigError& e)
 	{
 		std::cerr << "tfservo-gantry: " << e.what() << "\n";
-		return 2;
-	}
-	catch (const TCLAP::ExitException& e)
-	{
-		return e.getExitStatus();  // --help, --version
-	}
-	catch (const TCLAP::ArgException& e)
-	{
-		std::cerr << "tfservo-gantry: " << e.error() << " (" << e.argId() << ")\n";
 		return 2;
 	}
 	catch (const std::exception& e)

@@ -1,6 +1,5 @@
 /// tfservo-run: one visual-servoing experiment from an INI file.
 
-#include <mrpt/3rdparty/tclap/CmdLine.h>
 #include <tfservo/apps/RunApp.h>
 #include <tfservo/config/ConfigError.h>
 
@@ -19,15 +18,9 @@ int main(int argc, char** argv)
 		std::cerr << "tfservo-run: " << e.what() << "\n";
 		return 2;
 	}
-	catch (const TCLAP::ExitException& e)
+	catch (const tfservo::apps::ExitRequest& e)
 	{
-		return e.getExitStatus();  // --help, --version
-	}
-	catch (const TCLAP::ArgException& e)
-	{
-		std::cerr << "tfservo-run: " << e.error() << " (" << e.argId()
-				  << "); see tfservo-run --help\n";
-		return 2;
+		return e.code;
 	}
 	catch (const std::exception& e)
 	{

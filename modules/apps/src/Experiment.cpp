@@ -229,7 +229,7 @@ RunSummary Experiment::run(
 			robot_state.ddet_dq = robot::afma6::jacobianDeterminantGradient(f.q);
 			const auto& rep = controller.step(task, robot_state, f.t);
 			f.qdot = rep.qdot;
-			f.h_s = rep.cost.h_s;
+			f.h_s = rep.cost.h;
 			const bool theta_ok =
 				!isLine(c) || f.err.theta_rad < c.experiment.stop_error_theta_rad;
 			if (f.err.px < c.experiment.stop_error_px && theta_ok)

@@ -1,4 +1,3 @@
-#include <mrpt/3rdparty/tclap/CmdLine.h>
 #include <tfservo/apps/RunApp.h>
 #include <tfservo/config/ConfigError.h>
 
@@ -13,6 +12,19 @@ std::atomic<bool> g_stop_requested{false};
 
 void requestStop(int) { g_stop_requested = true; }
 }  // namespace
+
+void parseCommandLine(TCLAP::CmdLine& cmd, int argc, const char** argv)
+{
+	// MRPT's TCLAP prints the problem and returns false both for a bad
+	// command line and for --help / --version.
+	if (cmd.parse(argc, argv)) return;
+	for (int i = 1; i < argc; ++i)
+	{
+		const std::string a = argv[i];
+		if (a == "-h" || a == "--help" || a == "--version") throw ExitRequest{0};
+	}
+	throw ExitRequest{2};
+}
 
 RunApp::RunApp() : mrpt::system::COutputLogger("tfservo-run") {}
 
@@ -37,8 +49,7 @@ void RunApp::initialize(int argc, const char** argv)
 	TCLAP::ValueArg<std::string> verbosity(
 		"v", "verbosity", "DEBUG | INFO | WARN | ERROR (default INFO)", false,
 		"INFO", "LEVEL", cmd);
-	cmd.setExceptionHandling(false);
-	cmd.parse(argc, argv);
+	parseCommandLine(cmd, argc, argv);
 
 	using mrpt::system::VerbosityLevel;
 	static const std::pair<const char*, VerbosityLevel> levels[] = {

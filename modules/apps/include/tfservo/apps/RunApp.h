@@ -6,6 +6,7 @@
 ///   tfservo-run EXPERIMENT.ini [--out DIR] [--set section.key=value]...
 ///               [--no-images] [--quiet] [--verbosity LEVEL]
 
+#include <mrpt/3rdparty/tclap/CmdLine.h>
 #include <mrpt/system/COutputLogger.h>
 #include <tfservo/apps/Experiment.h>
 
@@ -14,13 +15,24 @@
 
 namespace tfservo::apps
 {
+/// Thrown by initialize() when the program must end before running: --help
+/// or --version (code 0) or a bad command line, already explained on the
+/// console by TCLAP (code 2).
+struct ExitRequest
+{
+	int code;
+};
+
+/// TCLAP's parse, mapped to ExitRequest.
+void parseCommandLine(TCLAP::CmdLine& cmd, int argc, const char** argv);
+
 class RunApp : public mrpt::system::COutputLogger
 {
    public:
 	RunApp();
 
 	/// Throws config::ConfigError for bad input (exit code 2 in main) and
-	/// TCLAP::ArgException for a bad command line.
+	/// ExitRequest for --help or a bad command line.
 	void initialize(int argc, const char** argv);
 	/// Runs the experiment; returns the process exit code (0: the run
 	/// completed, whatever its status).
