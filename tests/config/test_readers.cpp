@@ -56,7 +56,8 @@ TEST(Readers, DegreesRoundTripExactly)
 		const double rad = radiansFromDegrees(deg(rng));
 		EXPECT_EQ(radiansFromDegrees(degreesFromRadians(rad)), rad);
 	}
-	EXPECT_EQ(degreesFromRadians(radiansFromDegrees(22)), 22.0);
+	for (const double deg : {22.0, 30.0, -45.0, 164.35, 89.64, -73.05, 0.1})
+		EXPECT_EQ(formatDouble(degreesFromRadians(radiansFromDegrees(deg))), formatDouble(deg));
 }
 
 TEST(Readers, InlineCommentsAndBrackets)

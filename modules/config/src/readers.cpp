@@ -215,18 +215,29 @@ double radiansFromDegrees(double deg) { return deg * (M_PI / 180.0); }
 
 double degreesFromRadians(double rad)
 {
+	// Several degree values within a few ulps of rad * 180 / pi map back to
+	// exactly `rad`; the one with the shortest decimal text is the one a user
+	// wrote (30, not 29.999999999999996).
 	const double guess = rad * (180.0 / M_PI);
-	// The division can land one or two ulps off the degree value that
-	// produced `rad`; search the neighbourhood for an exact preimage.
+	double best = guess;
+	std::size_t best_length = SIZE_MAX;
 	double lo = guess, hi = guess;
 	for (int step = 0; step < 8; ++step)
 	{
-		if (radiansFromDegrees(lo) == rad) return lo;
-		if (radiansFromDegrees(hi) == rad) return hi;
+		for (const double candidate : {lo, hi})
+		{
+			if (radiansFromDegrees(candidate) != rad) continue;
+			const std::size_t length = formatDouble(candidate).size();
+			if (length < best_length)
+			{
+				best = candidate;
+				best_length = length;
+			}
+		}
 		lo = std::nextafter(lo, -INFINITY);
 		hi = std::nextafter(hi, INFINITY);
 	}
-	return guess;
+	return best;
 }
 
 }  // namespace tfservo::config

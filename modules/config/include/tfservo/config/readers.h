@@ -96,9 +96,9 @@ void writeValue(
 	const std::string& comment = {});
 
 /// Degrees <-> radians such that radiansFromDegrees(degreesFromRadians(r)) == r
-/// exactly for every r that came from radiansFromDegrees: INI files are in
-/// degrees, the code in radians, and a written-back file must reload to the
-/// same bits.
+/// exactly for every r that came from radiansFromDegrees, and 30 degrees
+/// writes back as 30: INI files are in degrees, the code in radians, and a
+/// written-back file must reload to the same bits and read as the user wrote.
 double radiansFromDegrees(double deg);
 double degreesFromRadians(double rad);
 
