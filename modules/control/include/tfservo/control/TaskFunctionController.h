@@ -1,0 +1,151 @@
+#pragma once
+/// The task-function control law of eq. (2)-(6), expressed in joint space:
+///   H = L J                                   (eq. 3)
+///   e1 = C (P - Pd),  C = W H+                (eq. 4)
+///   e = W+ e1 + (I - W+W) g_s                 (eq. 5)
+///   qdot = -lambda e - W+ d(e1)/dt_hat - (I - W+W) d(g_s)/dt   (eq. 6)
+/// W is the r x 6 matrix of the right singular vectors of H for its r
+/// non-zero singular values (relative threshold), so that Ker W = Ker H,
+/// W+ = W^T, W+W is the orthogonal projector onto the row space of H and
+/// W+ e1 = H+ (P - Pd). When the task constrains all 6 joints, I - W+W = 0
+/// exactly and the secondary task has no effect.
+///
+/// A step allocates nothing: every matrix is fixed-size (at most 6 rows)
+/// and lives in the controller's workspace (the StepReport).
+
+#include <tfservo/control/TargetMotionKalman.h>
+#include <tfservo/control/features.h>
+#include <tfservo/control/secondary.h>
+#include <tfservo/core/joints.h>
+
+#include <Eigen/SVD>
+
+namespace tfservo::control
+{
+/// Where the interaction matrix is evaluated (section 2, choice of C).
+enum class InteractionMode
+{
+	Desired,  ///< at P_d, p_d: constant if the robot Jacobian were
+	Current,  ///< at the measured P, p
+	Mean	  ///< the mean of the two matrices
+};
+
+/// Which depth (point) or plane (line) the interaction matrix uses.
+enum class DepthSource
+{
+	/// ControllerParams::depth_m, for the current and the desired pose; a
+	/// line is assumed in the fronto-parallel plane Z = depth_m.
+	Config,
+	/// The scene's true values carried by each Feature (the simulator's).
+	True
+};
+
+enum class GainMode
+{
+	Constant,  ///< lambda
+	/// ViSP's vpAdaptiveGain: lambda(x) = a exp(-b x) + c with
+	/// a = lambda_at_zero - lambda_at_infinity, b = lambda_slope_at_zero / a,
+	/// c = lambda_at_infinity and x = |W+ e1|_inf.
+	Adaptive
+};
+
+enum class TargetMotion
+{
+	None,	///< static scene: d(e1)/dt_hat = 0
+	Kalman	///< TargetMotionKalman (section 4.2)
+};
+
+struct ControllerParams
+{
+	GainMode gain = GainMode::Constant;
+	double lambda = 0.5;  ///< 1/s
+	double lambda_at_zero = 1.0;
+	double lambda_at_infinity = 0.3;
+	double lambda_slope_at_zero = 10.0;
+	InteractionMode interaction = InteractionMode::Desired;
+	double depth_m = 2.0;  ///< paper: 2 m assumed, about 1 m true
+	DepthSource depth_source = DepthSource::Config;
+	SecondaryParams secondary;
+	TargetMotion target_motion = TargetMotion::None;
+	/// A singular value of H counts when it exceeds this fraction of the
+	/// largest one (ViSP's vpServo uses 1e-6 the same way).
+	double rank_threshold = 1e-6;
+
+	/// The gain for a primary-task correction W+ e1.
+	double gainFor(const Vector6d& primary) const;
+};
+
+/// What the robot model supplies at each step.
+struct RobotState
+{
+	Vector6d q = Vector6d::Zero();
+	Matrix6d J = Matrix6d::Identity();	///< camera Jacobian, twist (v, omega)
+	double det_J = 1.0;	 ///< det J(q)
+	Vector6d ddet_dq = Vector6d::Zero();  ///< d(det J)/dq
+};
+
+/// Everything one step computed.
+struct StepReport
+{
+	int rows = 0;
+	int rank = 0;
+	TaskVector error;  ///< P - Pd (theta wrapped)
+	TaskMatrix L;  ///< interaction matrix used (eq. 1, 23)
+	TaskMatrix H;  ///< L J (eq. 3)
+	TaskVector e1;	///< C (P - Pd) = W H+ (P - Pd), rank rows (eq. 4)
+	Vector6d primary = Vector6d::Zero();  ///< W+ e1 = H+ (P - Pd)
+	Matrix6d WpW = Matrix6d::Zero();  ///< projector onto the row space of H
+	Matrix6d I_WpW = Matrix6d::Identity();	///< I - W+W, onto Ker H
+	CostValue cost;	 ///< h_s, g_s, d(g_s)/dt
+	Vector6d e = Vector6d::Zero();	///< eq. (5)
+	TaskVector target_motion;  ///< d(P - Pd)/dt not caused by the robot
+	double lambda = 0.0;
+	Vector6d qdot = Vector6d::Zero();  ///< eq. (6)
+};
+
+class TaskFunctionController
+{
+   public:
+	TaskFunctionController(
+		const ControllerParams& params, const JointLimits& limits,
+		const KalmanParams& kalman = {});
+
+	/// Start of a run: the velocity specification's (q0, t0) and a fresh
+	/// target-motion filter.
+	void reset(const Vector6d& q0, double t0);
+
+	/// One control iteration at time t (s).
+	const StepReport& step(const Task& task, const RobotState& robot, double t);
+
+	const StepReport& report() const { return r_; }
+	const ControllerParams& params() const { return p_; }
+
+	/// The interaction matrix of `task` as this controller evaluates it.
+	void interaction(const Task& task, TaskMatrix& L) const;
+
+   private:
+	ControllerParams p_;
+	SecondaryTask secondary_;
+	TargetMotionKalman kalman_;
+	StepReport r_;
+
+	// Workspace.
+	Eigen::JacobiSVD<Matrix6d> svd_;
+	Matrix6d Hpad_;
+	Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxRows> Hpinv_;
+	TaskVector measurement_;
+
+	// The previous step, for the target-motion measurement.
+	bool has_previous_ = false;
+	double t_prev_ = 0.0;
+	TaskVector error_prev_;
+	TaskMatrix H_prev_;
+	Vector6d qdot_prev_ = Vector6d::Zero();
+};
+
+const char* toString(InteractionMode m);
+const char* toString(DepthSource d);
+const char* toString(GainMode g);
+const char* toString(TargetMotion t);
+
+}  // namespace tfservo::control

@@ -1,0 +1,102 @@
+#pragma once
+/// Secondary cost functions h_s(q, t) of section 3, with their gradient
+/// g_s = dh_s/dq and partial time derivative d(g_s)/dt at fixed q, as used
+/// by eq. (5)-(6). SI units (m, rad, s) throughout.
+
+#include <tfservo/core/joints.h>
+
+namespace tfservo::control
+{
+struct CostValue
+{
+	double h = 0.0;
+	Vector6d g = Vector6d::Zero();
+	Vector6d dg_dt = Vector6d::Zero();
+
+	CostValue& operator+=(const CostValue& o);
+};
+CostValue operator*(double k, const CostValue& c);
+
+/// Eq. (7)-(9), joint position specification:
+/// h = beta/2 sum (q_i - q_end_i)^2 / (q_max_i - q_min_i).
+CostValue positionCost(const JointLimits& lim, double beta, const Vector6d& q);
+
+/// Eq. (10)-(14), joint velocity specification, corrected (PAPER-NOTES 1-2):
+/// q*(t) = (q0 - q_end) exp(-alpha (t - t0) / (q_max - q_min)) + q_end,
+/// h = beta/2 sum (q - q*(t))^2, g = beta (q - q*),
+/// d(g)/dt = -beta dq*/dt = +alpha beta (q* - q_end) / (q_max - q_min).
+CostValue velocityCost(
+	const JointLimits& lim, double alpha, double beta, const Vector6d& q0,
+	double t0, const Vector6d& q, double t);
+
+/// q*(t) of the corrected eq. (11).
+Vector6d velocityReference(
+	const JointLimits& lim, double alpha, const Vector6d& q0, double t0,
+	double t);
+
+/// Eq. (15)-(18), activation thresholds, 0 < rho < 1/2:
+/// h = beta/2 sum s_i^2 / (q_max - q_min), s_i the overshoot past the
+/// thresholds of eq. (15) (zero between them).
+CostValue thresholdCost(
+	const JointLimits& lim, double beta, double rho, const Vector6d& q);
+
+/// Eq. (19)-(21), singularity avoidance, corrected (PAPER-NOTES 3-4):
+/// h = 1 / |det_sat|, g = -sign(det) d(det)/dq / det_sat^2, with
+/// det_sat = det if |det| >= epsilon, else sign(det) epsilon, and
+/// sign(0) := +1 so that a robot exactly in the singularity gets a
+/// deterministic push. Inside |det| < epsilon, h is flat but g keeps the
+/// true derivative of det (over epsilon^2), so the robot is still driven out.
+CostValue singularityCost(double det, const Vector6d& ddet_dq, double epsilon);
+
+/// Which joint-limit cost of section 3.1 is used.
+enum class JointCost
+{
+	None,
+	Position,	///< eq. (7)-(9)
+	Velocity,	///< eq. (10)-(14)
+	Thresholds	///< eq. (15)-(18)
+};
+
+struct SecondaryParams
+{
+	JointCost joint = JointCost::Thresholds;
+	double beta = 0.4;
+	double alpha = 1.0;
+	double rho = 0.1;
+	double singularity_K = 0.0;	 ///< eq. (22); 0 turns it off
+	double singularity_epsilon = 0.1;
+};
+
+/// Eq. (22): h_s = h_joint + K h_sing. Holds the start (q0, t0) that the
+/// velocity specification needs.
+class SecondaryTask
+{
+   public:
+	SecondaryTask() = default;
+	SecondaryTask(const SecondaryParams& p, const JointLimits& lim)
+		: p_(p), lim_(lim)
+	{
+	}
+
+	void reset(const Vector6d& q0, double t0)
+	{
+		q0_ = q0;
+		t0_ = t0;
+	}
+
+	CostValue evaluate(
+		const Vector6d& q, double t, double det, const Vector6d& ddet_dq) const;
+
+	const SecondaryParams& params() const { return p_; }
+	const JointLimits& limits() const { return lim_; }
+
+   private:
+	SecondaryParams p_;
+	JointLimits lim_;
+	Vector6d q0_ = Vector6d::Zero();
+	double t0_ = 0.0;
+};
+
+const char* toString(JointCost c);
+
+}  // namespace tfservo::control

@@ -1,0 +1,140 @@
+#include <tfservo/control/secondary.h>
+
+#include <cmath>
+
+namespace tfservo::control
+{
+CostValue& CostValue::operator+=(const CostValue& o)
+{
+	h += o.h;
+	g += o.g;
+	dg_dt += o.dg_dt;
+	return *this;
+}
+
+CostValue operator*(double k, const CostValue& c)
+{
+	CostValue r;
+	r.h = k * c.h;
+	r.g = k * c.g;
+	r.dg_dt = k * c.dg_dt;
+	return r;
+}
+
+CostValue positionCost(const JointLimits& lim, double beta, const Vector6d& q)
+{
+	const Vector6d d = q - lim.middle();  // q_end of eq. (7)
+	const Vector6d r = lim.range();
+	CostValue c;
+	// Eq. (8).
+	c.h = 0.5 * beta * (d.array().square() / r.array()).sum();
+	// Eq. (9): g in [-beta/2, beta/2] inside the limits, static.
+	c.g = beta * (d.array() / r.array()).matrix();
+	return c;
+}
+
+Vector6d velocityReference(
+	const JointLimits& lim, double alpha, const Vector6d& q0, double t0,
+	double t)
+{
+	const Vector6d q_end = lim.middle();
+	// Eq. (11) as corrected in PAPER-NOTES 1: the printed exponent carries a
+	// stray "+ q_end" in its denominator.
+	const Eigen::Array<double, 6, 1> decay =
+		(-alpha * (t - t0) / lim.range().array()).exp();
+	return ((q0 - q_end).array() * decay).matrix() + q_end;
+}
+
+CostValue velocityCost(
+	const JointLimits& lim, double alpha, double beta, const Vector6d& q0,
+	double t0, const Vector6d& q, double t)
+{
+	const Vector6d q_star = velocityReference(lim, alpha, q0, t0, t);
+	const Vector6d d = q - q_star;
+	CostValue c;
+	c.h = 0.5 * beta * d.squaredNorm();	 // eq. (12)
+	c.g = beta * d;	 // eq. (13)
+	// Eq. (14) corrected (PAPER-NOTES 2): d(g)/dt = -beta dq*/dt and, by
+	// eq. (10), dq*/dt = -alpha (q* - q_end) / (q_max - q_min).
+	c.dg_dt = (alpha * beta * (q_star - lim.middle()).array() /
+			   lim.range().array())
+				  .matrix();
+	return c;
+}
+
+CostValue thresholdCost(
+	const JointLimits& lim, double beta, double rho, const Vector6d& q)
+{
+	// Eq. (15).
+	const Vector6d lo = lim.activationMin(rho), hi = lim.activationMax(rho);
+	const Vector6d r = lim.range();
+	CostValue c;
+	for (int i = 0; i < kJoints; ++i)
+	{
+		// Eq. (17).
+		const double s = q[i] > hi[i] ? q[i] - hi[i]
+						 : q[i] < lo[i] ? q[i] - lo[i]
+										: 0.0;
+		c.h += 0.5 * beta * s * s / r[i];  // eq. (16)
+		c.g[i] = beta * s / r[i];  // eq. (18), continuous at the thresholds
+	}
+	return c;
+}
+
+CostValue singularityCost(double det, const Vector6d& ddet_dq, double epsilon)
+{
+	// Eq. (21) with a deterministic sign at det = 0 (PAPER-NOTES 4).
+	const double sign = det < 0 ? -1.0 : 1.0;
+	const double det_sat = std::abs(det) >= epsilon ? det : sign * epsilon;
+	CostValue c;
+	// Eq. (19) on |det_sat| (PAPER-NOTES 3): 1/det is unbounded below for
+	// det < 0 and would attract the robot into the singularity.
+	c.h = 1.0 / std::abs(det_sat);
+	// Eq. (20) with the true derivative of |det| (PAPER-NOTES 4): the
+	// saturated determinant is flat inside the band, its own gradient zero.
+	c.g = (-sign / (det_sat * det_sat)) * ddet_dq;
+	return c;
+}
+
+CostValue SecondaryTask::evaluate(
+	const Vector6d& q, double t, double det, const Vector6d& ddet_dq) const
+{
+	CostValue c;
+	switch (p_.joint)
+	{
+		case JointCost::None:
+			break;
+		case JointCost::Position:
+			c = positionCost(lim_, p_.beta, q);
+			break;
+		case JointCost::Velocity:
+			c = velocityCost(lim_, p_.alpha, p_.beta, q0_, t0_, q, t);
+			break;
+		case JointCost::Thresholds:
+			c = thresholdCost(lim_, p_.beta, p_.rho, q);
+			break;
+	}
+	// Eq. (22).
+	if (p_.singularity_K != 0.0)
+		c += p_.singularity_K *
+			 singularityCost(det, ddet_dq, p_.singularity_epsilon);
+	return c;
+}
+
+const char* toString(JointCost c)
+{
+	switch (c)
+	{
+		case JointCost::None:
+			return "none";
+		case JointCost::Position:
+			return "position";
+		case JointCost::Velocity:
+			return "velocity";
+		case JointCost::Thresholds:
+			return "thresholds";
+	}
+	return "?";
+}
+
+}  // namespace tfservo::control
