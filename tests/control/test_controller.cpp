@@ -1,0 +1,238 @@
+/// The control law of eq. (2)-(6): the projector, the primary task against
+/// Eigen's own pseudo-inverse, the full-rank case and the closed loop on
+/// the linearised model.
+
+#include <gtest/gtest.h>
+#include <tfservo/control/TaskFunctionController.h>
+#include <tfservo/robot/GantryOptions.h>
+#include <tfservo/robot/afma6_closed_form.h>
+
+#include <Eigen/QR>
+
+#include "helpers.h"
+
+using namespace tfservo;
+using namespace tfservo::control;
+
+namespace
+{
+Task pointTask(test::Random& rnd)
+{
+	Task t;
+	t.add(Feature::point(
+		{rnd.uniform(-0.3, 0.3), rnd.uniform(-0.3, 0.3)},
+		{rnd.uniform(-0.1, 0.1), rnd.uniform(-0.1, 0.1)},
+		rnd.uniform(0.5, 2), rnd.uniform(0.5, 2)));
+	return t;
+}
+
+Task pointLineTask(test::Random& rnd)
+{
+	Task t = pointTask(rnd);
+	t.add(Feature::line(
+		{rnd.uniform(-0.3, 0.3), rnd.uniform(-M_PI, M_PI)},
+		{rnd.uniform(-0.3, 0.3), rnd.uniform(-M_PI, M_PI)}, rnd.plane(),
+		rnd.plane()));
+	return t;
+}
+
+Task threePointTask(test::Random& rnd)
+{
+	Task t = pointTask(rnd);
+	t.add(pointTask(rnd)[0]);
+	t.add(pointTask(rnd)[0]);
+	return t;
+}
+
+ControllerParams trueDepthParams(JointCost joint = JointCost::Thresholds)
+{
+	ControllerParams p;
+	p.depth_source = DepthSource::True;
+	p.interaction = InteractionMode::Current;
+	p.secondary.joint = joint;
+	p.secondary.beta = 2.0;	 // large, so that a leak would show
+	return p;
+}
+
+/// A robot state with a random J of the given rank (6: full).
+RobotState randomRobot(test::Random& rnd, const JointLimits& lim, int rank)
+{
+	RobotState r;
+	r.q = rnd.jointsWithin(lim);
+	Matrix6d J = Matrix6d::Zero();
+	for (int k = 0; k < rank; ++k)
+		J += rnd.matrix<6, 1>() * rnd.matrix<1, 6>();
+	r.J = J;
+	return r;
+}
+
+void expectProjectorProperties(const StepReport& r, const char* what)
+{
+	const Matrix6d& P = r.WpW;
+	EXPECT_LE((P * P - P).lpNorm<Eigen::Infinity>(), 1e-12) << what;
+	EXPECT_LE((P - P.transpose()).lpNorm<Eigen::Infinity>(), 1e-12) << what;
+	EXPECT_LE((P + r.I_WpW - Matrix6d::Identity()).lpNorm<Eigen::Infinity>(), 1e-12)
+		<< what;
+	const double scale = std::max(1.0, r.H.lpNorm<Eigen::Infinity>());
+	EXPECT_LE((r.H * r.I_WpW).lpNorm<Eigen::Infinity>(), 1e-12 * scale) << what;
+	EXPECT_NEAR(P.trace(), r.rank, 1e-12) << what;
+}
+}  // namespace
+
+TEST(Controller, ProjectorOfRank2And4)
+{
+	const JointLimits lim = test::paperLimits();
+	test::Random rnd(20);
+	TaskFunctionController c(trueDepthParams(), lim);
+	for (int k = 0; k < 50; ++k)
+	{
+		// rows 2 rank 2; rows 4 rank 4; rows 4 but J of rank 2: rank 2.
+		const StepReport& r2 = c.step(pointTask(rnd), randomRobot(rnd, lim, 6), 0);
+		EXPECT_EQ(r2.rank, 2);
+		expectProjectorProperties(r2, "rank 2");
+		const StepReport& r4 =
+			c.step(pointLineTask(rnd), randomRobot(rnd, lim, 6), 0);
+		EXPECT_EQ(r4.rank, 4);
+		expectProjectorProperties(r4, "rank 4");
+		const StepReport& d2 =
+			c.step(pointLineTask(rnd), randomRobot(rnd, lim, 2), 0);
+		EXPECT_EQ(d2.rank, 2);
+		expectProjectorProperties(d2, "4 rows of rank 2");
+	}
+}
+
+TEST(Controller, PrimaryTaskIsPseudoInverseOfH)
+{
+	const JointLimits lim = test::paperLimits();
+	test::Random rnd(21);
+	TaskFunctionController c(trueDepthParams(), lim);
+	for (int k = 0; k < 50; ++k)
+	{
+		const int rank = k % 2 ? 6 : 3;
+		const Task t = pointLineTask(rnd);
+		const StepReport& r = c.step(t, randomRobot(rnd, lim, rank), 0);
+		const Eigen::MatrixXd H = r.H;
+		const Eigen::MatrixXd Hp =
+			Eigen::CompleteOrthogonalDecomposition<Eigen::MatrixXd>(H)
+				.pseudoInverse();
+		const Eigen::VectorXd err = r.error;
+		EXPECT_LE((r.primary - Hp * err).lpNorm<Eigen::Infinity>(),
+				  1e-9 * std::max(1.0, r.primary.lpNorm<Eigen::Infinity>()));
+		// W+ e1 = W^T e1 reproduces it, and e1 has rank rows.
+		EXPECT_EQ(r.e1.size(), r.rank);
+		EXPECT_LE((r.WpW * r.primary - r.primary).norm(), 1e-9 * (1 + r.primary.norm()));
+	}
+}
+
+TEST(Controller, FullRankTaskHasNoSecondaryMotion)
+{
+	const JointLimits lim = test::paperLimits();
+	test::Random rnd(22);
+	TaskFunctionController with(trueDepthParams(JointCost::Position), lim);
+	TaskFunctionController without(trueDepthParams(JointCost::None), lim);
+	for (int k = 0; k < 20; ++k)
+	{
+		const Task t = threePointTask(rnd);
+		const RobotState robot = randomRobot(rnd, lim, 6);
+		const StepReport& a = with.step(t, robot, 0);
+		EXPECT_EQ(a.rank, 6);
+		EXPECT_EQ(a.I_WpW, Matrix6d::Zero());
+		EXPECT_GT(a.cost.g.norm(), 0.0);
+		const StepReport& b = without.step(t, robot, 0);
+		EXPECT_EQ(a.qdot, b.qdot);
+	}
+}
+
+TEST(Controller, ClosedLoopDecreasesErrorAtRateLambda)
+{
+	// The linearised model with the exact H: P(k+1) = P(k) + dt H qdot(k).
+	const JointLimits lim = test::paperLimits();
+	const robot::GantryGeometry geo = robot::GantryOptions{}.geometry();
+	test::Random rnd(23);
+	for (JointCost joint : {JointCost::None, JointCost::Thresholds})
+	{
+		ControllerParams p;
+		p.interaction = InteractionMode::Desired;
+		p.depth_source = DepthSource::True;
+		p.lambda = 0.7;
+		p.secondary.joint = joint;
+		TaskFunctionController c(p, lim);
+		RobotState robot;
+		robot.q = rnd.jointsWithin(lim, 0.02);
+		robot.J = robot::afma6::cameraJacobian(geo, robot.q);
+		c.reset(robot.q, 0);
+		Task t = pointLineTask(rnd);
+		const double dt = 1e-3;
+		const int steps = 1000;
+		double norm_e0 = 0, norm_err0 = 0;
+		StepReport last;
+		for (int k = 0; k <= steps; ++k)
+		{
+			const StepReport& r = c.step(t, robot, k * dt);
+			if (k == 0)
+			{
+				norm_e0 = r.e.norm();
+				norm_err0 = r.error.norm();
+			}
+			else
+			{
+				// Primary error: exactly (1 - lambda dt) per step, with or
+				// without secondary task (H (I - W+W) = 0).
+				EXPECT_NEAR(r.error.norm(), (1 - p.lambda * dt) * last.error.norm(),
+							1e-9 * norm_err0);
+				if (joint == JointCost::None)
+				{
+					EXPECT_NEAR(r.e.norm(), (1 - p.lambda * dt) * last.e.norm(),
+								1e-9 * norm_e0);
+				}
+			}
+			last = r;
+			// Advance the features along H (J and H held: linearised model).
+			const TaskVector dP = r.H * r.qdot * dt;
+			for (int i = 0; i < t.size(); ++i) t[i].s += dP.segment<2>(2 * i);
+			robot.q += dt * r.qdot;
+		}
+		// Continuous limit: exp(-lambda t) after t = 1 s.
+		EXPECT_NEAR(last.error.norm() / norm_err0, std::exp(-p.lambda * 1.0), 1e-3);
+	}
+}
+
+TEST(Controller, ConfigDepthUsesDepthMForPointsAndFrontoParallelPlaneForLines)
+{
+	const JointLimits lim = test::paperLimits();
+	test::Random rnd(24);
+	ControllerParams p;
+	p.depth_m = 2.0;
+	p.interaction = InteractionMode::Mean;
+	TaskFunctionController c(p, lim);
+	const Task t = pointLineTask(rnd);
+	TaskMatrix L;
+	c.interaction(t, L);
+	const Feature& pt = t[0];
+	const Feature& ln = t[1];
+	const Eigen::Vector4d plane(0, 0, 1, -2.0);
+	EXPECT_LE((L.topRows<2>() - 0.5 * (pointInteraction(pt.s[0], pt.s[1], 2.0) +
+									   pointInteraction(pt.s_star[0], pt.s_star[1], 2.0)))
+				  .norm(),
+			  1e-15);
+	EXPECT_LE((L.bottomRows<2>() -
+			   0.5 * (lineInteraction(ln.s[0], ln.s[1], plane) +
+					  lineInteraction(ln.s_star[0], ln.s_star[1], plane)))
+				  .norm(),
+			  1e-15);
+}
+
+TEST(Controller, AdaptiveGainFollowsViSPFormula)
+{
+	ControllerParams p;
+	p.gain = GainMode::Adaptive;
+	p.lambda_at_zero = 2.0;
+	p.lambda_at_infinity = 0.5;
+	p.lambda_slope_at_zero = 30.0;
+	Vector6d x = Vector6d::Zero();
+	EXPECT_DOUBLE_EQ(p.gainFor(x), 2.0);
+	x[2] = -0.1;
+	EXPECT_DOUBLE_EQ(p.gainFor(x), 1.5 * std::exp(-20.0 * 0.1) + 0.5);
+	x[2] = -1e3;
+	EXPECT_NEAR(p.gainFor(x), 0.5, 1e-12);
+}

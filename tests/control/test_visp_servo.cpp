@@ -1,0 +1,167 @@
+/// The joint velocity of eq. (6) against ViSP's vpServo (EYEINHAND_L_cVe_eJe,
+/// PSEUDO_INVERSE, cVe = I, eJe = our camera Jacobian, so that ViSP's task
+/// Jacobian J1 = L cVe eJe is our H) with our secondary costs fed through
+/// vpServo::secondaryTask(e2, de2dt).
+///
+/// ViSP returns -lambda W+W J1+ (s - s*) - lambda (I - W+W) e2
+/// + (I - W+W) de2dt, whereas eq. (6) subtracts (I - W+W) d(g_s)/dt: the
+/// same law with e2 = g_s and de2dt = -d(g_s)/dt.
+
+#include <gtest/gtest.h>
+#include <tfservo/control/TaskFunctionController.h>
+#include <tfservo/robot/GantryOptions.h>
+#include <tfservo/robot/afma6_closed_form.h>
+#include <visp3/visual_features/vpFeatureLine.h>
+#include <visp3/visual_features/vpFeaturePoint.h>
+#include <visp3/vs/vpServo.h>
+
+#include "helpers.h"
+
+using namespace tfservo;
+using namespace tfservo::control;
+
+namespace
+{
+vpMatrix toVisp(const Matrix6d& m)
+{
+	vpMatrix r(6, 6);
+	for (int i = 0; i < 6; ++i)
+		for (int j = 0; j < 6; ++j) r[i][j] = m(i, j);
+	return r;
+}
+vpColVector toVisp(const Vector6d& v)
+{
+	vpColVector r(6);
+	for (int i = 0; i < 6; ++i) r[i] = v[i];
+	return r;
+}
+
+struct Outcome
+{
+	double diff = 0, scale = 0;
+	double secondary = 0;  ///< |(I - W+W) (lambda g_s + d(g_s)/dt)|
+};
+
+Outcome compareOne(test::Random& rnd, bool with_line, InteractionMode mode)
+{
+	const JointLimits lim = test::paperLimits();
+	const robot::GantryGeometry geo = robot::GantryOptions{}.geometry();
+
+	ControllerParams p;
+	p.interaction = mode;
+	p.depth_source = rnd.integer(0, 1) ? DepthSource::True : DepthSource::Config;
+	p.depth_m = rnd.uniform(0.5, 3);
+	p.lambda = rnd.uniform(0.1, 2);
+	if (rnd.integer(0, 3) == 0)
+	{
+		p.gain = GainMode::Adaptive;
+		p.lambda_at_infinity = rnd.uniform(0.1, 1);
+		p.lambda_at_zero = p.lambda_at_infinity + rnd.uniform(0.1, 2);
+		p.lambda_slope_at_zero = rnd.uniform(1, 50);
+	}
+	p.secondary.joint = static_cast<JointCost>(rnd.integer(0, 3));
+	p.secondary.beta = rnd.uniform(0.1, 1);
+	p.secondary.alpha = rnd.uniform(0.2, 3);
+	p.secondary.rho = rnd.uniform(0.05, 0.3);
+	const double Ks[] = {0.0, 0.0005, 0.01};
+	p.secondary.singularity_K = Ks[rnd.integer(0, 2)];
+	p.secondary.singularity_epsilon = rnd.uniform(0.05, 0.2);
+
+	Task task;
+	task.add(Feature::point(
+		{rnd.uniform(-0.4, 0.4), rnd.uniform(-0.4, 0.4)},
+		{rnd.uniform(-0.2, 0.2), rnd.uniform(-0.2, 0.2)}, rnd.uniform(0.5, 2),
+		rnd.uniform(0.5, 2)));
+	if (with_line)
+		task.add(Feature::line(
+			{rnd.uniform(-0.4, 0.4), rnd.uniform(-M_PI, M_PI)},
+			{rnd.uniform(-0.4, 0.4), rnd.uniform(-M_PI, M_PI)}, rnd.plane(),
+			rnd.plane()));
+
+	RobotState robot;
+	robot.q = rnd.jointsWithin(lim);
+	robot.J = robot::afma6::cameraJacobian(geo, robot.q);
+	robot.det_J = robot::afma6::jacobianDeterminant(robot.q);
+	robot.ddet_dq = Vector6d::Unit(4) * -std::sin(robot.q[4]);
+	const double t = rnd.uniform(0, 5);
+
+	TaskFunctionController c(p, lim);
+	c.reset(rnd.jointsWithin(lim), 0.0);
+	const StepReport& r = c.step(task, robot, t);
+
+	// ViSP on identical inputs.
+	const bool use_true = p.depth_source == DepthSource::True;
+	const Feature& pt = task[0];
+	vpFeaturePoint vp, vpd;
+	vp.buildFrom(pt.s[0], pt.s[1], use_true ? pt.Z : p.depth_m);
+	vpd.buildFrom(pt.s_star[0], pt.s_star[1], use_true ? pt.Z_star : p.depth_m);
+	vpFeatureLine vl, vld;
+	const Eigen::Vector4d cfg_plane(0, 0, 1, -p.depth_m);
+	vpServo servo;
+	servo.setServo(vpServo::EYEINHAND_L_cVe_eJe);
+	servo.setInteractionMatrixType(
+		mode == InteractionMode::Desired ? vpServo::DESIRED : vpServo::CURRENT,
+		vpServo::PSEUDO_INVERSE);
+	if (p.gain == GainMode::Constant)
+		servo.setLambda(p.lambda);
+	else
+		servo.setLambda(
+			p.lambda_at_zero, p.lambda_at_infinity, p.lambda_slope_at_zero);
+	servo.set_cVe(vpVelocityTwistMatrix());
+	servo.set_eJe(toVisp(robot.J));
+	servo.addFeature(vp, vpd);
+	if (with_line)
+	{
+		const Feature& ln = task[1];
+		const Eigen::Vector4d pl = use_true ? ln.plane : cfg_plane;
+		const Eigen::Vector4d pld = use_true ? ln.plane_star : cfg_plane;
+		vl.buildFrom(ln.s[0], ln.s[1], pl[0], pl[1], pl[2], pl[3]);
+		vld.buildFrom(ln.s_star[0], ln.s_star[1], pld[0], pld[1], pld[2], pld[3]);
+		servo.addFeature(vl, vld);
+	}
+	vpColVector v = servo.computeControlLaw();
+	v += servo.secondaryTask(toVisp(r.cost.g), toVisp(Vector6d(-r.cost.dg_dt)));
+
+	Outcome o;
+	for (int i = 0; i < 6; ++i)
+	{
+		o.diff = std::max(o.diff, std::abs(v[i] - r.qdot[i]));
+		o.scale = std::max(o.scale, std::abs(r.qdot[i]));
+	}
+	o.secondary = (r.I_WpW * (r.lambda * r.cost.g + r.cost.dg_dt)).norm();
+	EXPECT_EQ(static_cast<int>(servo.getTaskRank()), r.rank);
+	return o;
+}
+
+void crossCheck(bool with_line, InteractionMode mode, unsigned seed)
+{
+	test::Random rnd(seed);
+	int with_secondary = 0;
+	for (int k = 0; k < 120; ++k)
+	{
+		const Outcome o = compareOne(rnd, with_line, mode);
+		EXPECT_LE(o.diff, 1e-9 * std::max(1.0, o.scale)) << "case " << k;
+		with_secondary += o.secondary > 1e-3;
+	}
+	// The secondary task really contributes in most cases.
+	EXPECT_GT(with_secondary, 60);
+}
+}  // namespace
+
+// 4 x 120 = 480 random cases in all.
+TEST(ViSPServo, PointTaskDesiredInteraction)
+{
+	crossCheck(false, InteractionMode::Desired, 50);
+}
+TEST(ViSPServo, PointTaskCurrentInteraction)
+{
+	crossCheck(false, InteractionMode::Current, 51);
+}
+TEST(ViSPServo, PointAndLineTaskDesiredInteraction)
+{
+	crossCheck(true, InteractionMode::Desired, 52);
+}
+TEST(ViSPServo, PointAndLineTaskCurrentInteraction)
+{
+	crossCheck(true, InteractionMode::Current, 53);
+}
