@@ -78,24 +78,20 @@ const StepReport& TaskFunctionController::step(
 	interaction(task, r_.L);
 	r_.H.noalias() = r_.L * robot.J;
 
-	// SVD of H, padded with zero rows to a fixed 6 x 6 (the padding changes
-	// neither V nor the non-zero singular values).
-	Hpad_.setZero();
-	Hpad_.topRows(m) = r_.H;
-	svd_.compute(Hpad_, Eigen::ComputeFullU | Eigen::ComputeFullV);
+	// SVD of H; the full V also spans Ker H.
+	svd_.compute(r_.H, Eigen::ComputeFullU | Eigen::ComputeFullV);
 	const auto& sv = svd_.singularValues();
 	int rank = 0;
-	if (sv[0] > 0.0)
-		while (rank < 6 && sv[rank] > p_.rank_threshold * sv[0]) ++rank;
+	if (m > 0 && sv[0] > 0.0)
+		while (rank < m && sv[rank] > p_.rank_threshold * sv[0]) ++rank;
 	r_.rank = rank;
 
-	// H+ = V_r S_r^-1 U_r^T (U restricted to the m real rows).
-	const Matrix6d& U = svd_.matrixU();
-	const Matrix6d& V = svd_.matrixV();
+	// H+ = V_r S_r^-1 U_r^T.
+	const auto& U = svd_.matrixU();
+	const auto& V = svd_.matrixV();
 	Hpinv_.setZero(6, m);
 	for (int k = 0; k < rank; ++k)
-		Hpinv_.noalias() +=
-			(V.col(k) / sv[k]) * U.col(k).head(m).transpose();
+		Hpinv_.noalias() += (V.col(k) / sv[k]) * U.col(k).transpose();
 
 	// W = V_r^T, so W+ = V_r, W+W = V_r V_r^T; eq. (4): e1 = W H+ (P - Pd).
 	r_.primary.noalias() = Hpinv_ * r_.error;

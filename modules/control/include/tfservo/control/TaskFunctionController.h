@@ -130,8 +130,7 @@ class TaskFunctionController
 	StepReport r_;
 
 	// Workspace.
-	Eigen::JacobiSVD<Matrix6d> svd_;
-	Matrix6d Hpad_;
+	Eigen::JacobiSVD<TaskMatrix> svd_;
 	Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxRows> Hpinv_;
 	TaskVector measurement_;
 

@@ -1,0 +1,120 @@
+/// One controller step (eq. 2-6 with thresholds + singularity avoidance) for
+/// a point task (2 x 6) and a point + line task (4 x 6), and ViSP's vpServo
+/// on identical inputs.
+
+#include <benchmark/benchmark.h>
+#include <tfservo/control/TaskFunctionController.h>
+#include <tfservo/robot/GantryOptions.h>
+#include <tfservo/robot/afma6_closed_form.h>
+
+#ifdef TFSERVO_HAVE_VISP
+#include <visp3/visual_features/vpFeatureLine.h>
+#include <visp3/visual_features/vpFeaturePoint.h>
+#include <visp3/vs/vpServo.h>
+#endif
+
+using namespace tfservo;
+using namespace tfservo::control;
+
+namespace
+{
+struct Inputs
+{
+	Task task;
+	RobotState robot;
+	ControllerParams params;
+	JointLimits limits;
+};
+
+Inputs makeInputs(bool with_line, bool kalman)
+{
+	Inputs in;
+	const robot::GantryOptions ro;
+	in.limits = ro.limits;
+	in.robot.q = ro.q_init;
+	in.robot.J = robot::afma6::cameraJacobian(ro.geometry(), in.robot.q);
+	in.robot.det_J = robot::afma6::jacobianDeterminant(in.robot.q);
+	in.robot.ddet_dq = Vector6d::Unit(4) * -std::sin(in.robot.q[4]);
+	in.task.add(Feature::point({0.2, -0.1}, {0, 0}, 1.0, 1.0));
+	if (with_line)
+		in.task.add(Feature::line(
+			{0.1, 0.3}, {0, M_PI / 2}, {0, 0.2, 1, -1}, {0, 0, 1, -1}));
+	in.params.interaction = InteractionMode::Current;
+	in.params.depth_source = DepthSource::True;
+	in.params.secondary.joint = JointCost::Thresholds;
+	in.params.secondary.singularity_K = 0.0005;
+	in.params.target_motion = kalman ? TargetMotion::Kalman : TargetMotion::None;
+	return in;
+}
+
+void BM_ControllerStep(benchmark::State& st, bool with_line, bool kalman)
+{
+	Inputs in = makeInputs(with_line, kalman);
+	TaskFunctionController c(in.params, in.limits);
+	c.reset(in.robot.q, 0.0);
+	double t = 0;
+	for (auto _ : st)
+	{
+		benchmark::DoNotOptimize(in.robot);
+		const StepReport& r = c.step(in.task, in.robot, t += 0.04);
+		benchmark::DoNotOptimize(r.qdot);
+	}
+}
+BENCHMARK_CAPTURE(BM_ControllerStep, point, false, false);
+BENCHMARK_CAPTURE(BM_ControllerStep, point_line, true, false);
+BENCHMARK_CAPTURE(BM_ControllerStep, point_kalman, false, true);
+BENCHMARK_CAPTURE(BM_ControllerStep, point_line_kalman, true, true);
+
+#ifdef TFSERVO_HAVE_VISP
+/// vpServo with the same H (cVe = I, eJe = J), the same L (current, true
+/// depth) and our secondary cost fed as e2, de2dt: the ViSP way of writing
+/// the same step. The cost function is evaluated outside ViSP, as the
+/// caller would have to.
+void BM_ViSPServoStep(benchmark::State& st, bool with_line)
+{
+	Inputs in = makeInputs(with_line, false);
+	const SecondaryTask sec(in.params.secondary, in.limits);
+	vpMatrix eJe(6, 6);
+	for (int i = 0; i < 6; ++i)
+		for (int j = 0; j < 6; ++j) eJe[i][j] = in.robot.J(i, j);
+	const Feature& pt = in.task[0];
+	vpFeaturePoint p, pd;
+	p.buildFrom(pt.s[0], pt.s[1], pt.Z);
+	pd.buildFrom(pt.s_star[0], pt.s_star[1], pt.Z_star);
+	vpFeatureLine l, ld;
+	vpServo servo;
+	servo.setServo(vpServo::EYEINHAND_L_cVe_eJe);
+	servo.setInteractionMatrixType(vpServo::CURRENT, vpServo::PSEUDO_INVERSE);
+	servo.setLambda(in.params.lambda);
+	servo.set_cVe(vpVelocityTwistMatrix());
+	servo.addFeature(p, pd);
+	if (with_line)
+	{
+		const Feature& ln = in.task[1];
+		l.buildFrom(ln.s[0], ln.s[1], ln.plane[0], ln.plane[1], ln.plane[2], ln.plane[3]);
+		ld.buildFrom(
+			ln.s_star[0], ln.s_star[1], ln.plane_star[0], ln.plane_star[1],
+			ln.plane_star[2], ln.plane_star[3]);
+		servo.addFeature(l, ld);
+	}
+	vpColVector e2(6), de2dt(6);
+	for (auto _ : st)
+	{
+		servo.set_eJe(eJe);
+		const CostValue c =
+			sec.evaluate(in.robot.q, 0.0, in.robot.det_J, in.robot.ddet_dq);
+		for (int i = 0; i < 6; ++i)
+		{
+			e2[i] = c.g[i];
+			de2dt[i] = -c.dg_dt[i];
+		}
+		vpColVector v = servo.computeControlLaw();
+		v += servo.secondaryTask(e2, de2dt);
+		benchmark::DoNotOptimize(v.data);
+	}
+}
+BENCHMARK_CAPTURE(BM_ViSPServoStep, point, false);
+BENCHMARK_CAPTURE(BM_ViSPServoStep, point_line, true);
+#endif
+
+}  // namespace
