@@ -127,7 +127,9 @@ TEST(Secondary, ThresholdGradientMatchesFiniteDifferences)
 		expectGradient(
 			[&](const Vector6d& qq) { return thresholdCost(lim, 0.4, 0.1, qq); },
 			q, "thresholds");
-		active += thresholdCost(lim, 0.4, 0.1, q).g.count() > 0;
+		const CostValue c = thresholdCost(lim, 0.4, 0.1, q);
+		EXPECT_EQ(c.dg_dt, Vector6d::Zero());
+		active += c.g.count() > 0;
 	}
 	EXPECT_GT(active, 50);	// most draws do activate some axis
 }

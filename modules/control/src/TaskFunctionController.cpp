@@ -116,7 +116,8 @@ const StepReport& TaskFunctionController::step(
 	r_.e = r_.primary;
 	r_.e.noalias() += r_.I_WpW * r_.cost.g;
 
-	// Section 4.2: the feature motion the robot did not cause.
+	// Section 4.2: the feature motion the robot did not cause, i.e. beyond
+	// the H qdot of eq. (2).
 	r_.target_motion.setZero(m);
 	if (p_.target_motion == TargetMotion::Kalman)
 	{
@@ -127,8 +128,9 @@ const StepReport& TaskFunctionController::step(
 			measurement_.noalias() -= H_prev_ * qdot_prev_;
 			r_.target_motion = kalman_.update(measurement_, dt);
 		}
-		else if (has_previous_)
-			kalman_.reset();
+		else if (kalman_.estimate().size() == m)
+			// No new measurement (time did not advance): keep the estimate.
+			r_.target_motion = kalman_.estimate();
 	}
 
 	// Eq. (6); W+ d(e1)/dt_hat = W+ W H+ d(P - Pd)/dt_hat = H+ d(P - Pd)/dt_hat.

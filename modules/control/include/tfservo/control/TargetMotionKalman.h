@@ -38,7 +38,11 @@ class TargetMotionKalman
 	explicit TargetMotionKalman(const KalmanParams& p = {}) : p_(p) {}
 
 	/// Forgets every row; the next update starts from the prior.
-	void reset() { rows_ = 0; }
+	void reset()
+	{
+		rows_ = 0;
+		estimate_.resize(0);
+	}
 
 	/// One measurement of `rows` feature rows over a frame of dt seconds;
 	/// returns the predicted target-induced feature velocity. A change in

@@ -1,9 +1,10 @@
 #pragma once
 /// The task-function control law of eq. (2)-(6), expressed in joint space:
-///   H = L J                                   (eq. 3)
-///   e1 = C (P - Pd),  C = W H+                (eq. 4)
-///   e = W+ e1 + (I - W+W) g_s                 (eq. 5)
-///   qdot = -lambda e - W+ d(e1)/dt_hat - (I - W+W) d(g_s)/dt   (eq. 6)
+///   Pdot = H qdot                             eq. (2)
+///   H = L J                                   eq. (3)
+///   e1 = C (P - Pd),  C = W H+                eq. (4)
+///   e = W+ e1 + (I - W+W) g_s                 eq. (5)
+///   qdot = -lambda e - W+ d(e1)/dt_hat - (I - W+W) d(g_s)/dt   eq. (6)
 /// W is the r x 6 matrix of the right singular vectors of H for its r
 /// non-zero singular values (relative threshold), so that Ker W = Ker H,
 /// W+ = W^T, W+W is the orthogonal projector onto the row space of H and
@@ -68,7 +69,7 @@ struct ControllerParams
 	SecondaryParams secondary;
 	TargetMotion target_motion = TargetMotion::None;
 	/// A singular value of H counts when it exceeds this fraction of the
-	/// largest one (ViSP's vpServo uses 1e-6 the same way).
+	/// largest one (vpServo uses 1e-6).
 	double rank_threshold = 1e-6;
 
 	/// The gain for a primary-task correction W+ e1.
@@ -90,9 +91,9 @@ struct StepReport
 	int rows = 0;
 	int rank = 0;
 	TaskVector error;  ///< P - Pd (theta wrapped)
-	TaskMatrix L;  ///< interaction matrix used (eq. 1, 23)
-	TaskMatrix H;  ///< L J (eq. 3)
-	TaskVector e1;	///< C (P - Pd) = W H+ (P - Pd), rank rows (eq. 4)
+	TaskMatrix L;  ///< interaction matrix used, eq. (1), (23)
+	TaskMatrix H;  ///< L J, eq. (3)
+	TaskVector e1;	///< C (P - Pd) = W H+ (P - Pd), rank rows, eq. (4)
 	Vector6d primary = Vector6d::Zero();  ///< W+ e1 = H+ (P - Pd)
 	Matrix6d WpW = Matrix6d::Zero();  ///< projector onto the row space of H
 	Matrix6d I_WpW = Matrix6d::Identity();	///< I - W+W, onto Ker H

@@ -1,5 +1,5 @@
 #pragma once
-/// Visual features, their error and interaction matrix L (eq. 1: Pdot = L Tc,
+/// Visual features, their error and interaction matrix L (eq. (1): Pdot = L Tc,
 /// Tc = camera twist (v, omega) in the camera frame, v first).
 ///
 /// Conventions (shared with the vision module, see docs/control.md):
@@ -9,7 +9,6 @@
 /// - the 3D line lies in the plane A X + B Y + C Z + D = 0 (camera frame,
 ///   D != 0, i.e. a plane not through the optical centre).
 
-#include <tfservo/core/joints.h>
 
 #include <Eigen/Core>
 #include <array>
