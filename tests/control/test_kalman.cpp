@@ -129,3 +129,29 @@ TEST(Kalman, CompensationRemovesTrackingError)
 	EXPECT_LT(cv_with, 0.1 * cv_without);
 	EXPECT_LT(ca_with, 0.1 * ca_without);
 }
+
+TEST(Kalman, LineThetaCrossingPiIsASmallMotion)
+{
+	// A line turning steadily through theta = +-pi: the measured motion must
+	// stay the true small rate, not a 2 pi jump.
+	ControllerParams p;
+	p.target_motion = TargetMotion::Kalman;
+	p.secondary.joint = JointCost::None;
+	KalmanParams kp;
+	kp.measurement_noise = 1e-3;
+	TaskFunctionController c(p, test::paperLimits(), kp);
+	RobotState robot;
+	robot.J.setZero();	// the robot does not move the features
+	const double rate = 0.5, dt = 0.04;
+	for (int k = 0; k < 20; ++k)
+	{
+		const double theta = wrapAngle(M_PI - 0.2 + rate * k * dt);
+		Task task;
+		task.add(Feature::line({0.1, theta}, {0.1, 0.0}, {0, 0, 1, -1}, {0, 0, 1, -1}));
+		const StepReport& r = c.step(task, robot, k * dt);
+		if (k > 0)
+		{
+			EXPECT_NEAR(r.target_motion[1], rate, 1e-6) << "k " << k;
+		}
+	}
+}

@@ -240,3 +240,42 @@ TEST(Secondary, GlobalCostIsJointPlusKSingularity)
 	EXPECT_EQ(none.h, 0.0);
 	EXPECT_EQ(none.g, Vector6d::Zero());
 }
+
+TEST(Secondary, EverySecondaryTaskAgainstFiniteDifferencesInQAndT)
+{
+	// Through SecondaryTask, every joint cost with the singularity term on,
+	// det J(q) a smooth function of q: g against d(h)/dq, d(g)/dt against
+	// the time difference of g at fixed q.
+	const JointLimits lim = test::paperLimits();
+	test::Random rnd(17);
+	for (JointCost joint :
+		 {JointCost::None, JointCost::Position, JointCost::Velocity,
+		  JointCost::Thresholds})
+	{
+		SecondaryParams p;
+		p.joint = joint;
+		p.singularity_K = 0.0005;
+		SecondaryTask task(p, lim);
+		task.reset(rnd.jointsWithin(lim), 0.3);
+		for (int k = 0; k < 20; ++k)
+		{
+			const Vector6d q = rnd.jointsWithin(lim);
+			if (std::abs(fakeDet(q)) < p.singularity_epsilon + 1e-3) continue;
+			const double t = rnd.uniform(0.3, 4);
+			expectGradient(
+				[&](const Vector6d& qq) {
+					return task.evaluate(qq, t, fakeDet(qq), fakeDetGradient(qq));
+				},
+				q, toString(joint));
+			const double det = fakeDet(q);
+			const Vector6d dd = fakeDetGradient(q);
+			const CostValue c = task.evaluate(q, t, det, dd);
+			const Vector6d fd = (task.evaluate(q, t + kStep, det, dd).g -
+								 task.evaluate(q, t - kStep, det, dd).g) /
+								(2 * kStep);
+			EXPECT_LE((fd - c.dg_dt).lpNorm<Eigen::Infinity>(),
+					  1e-6 * std::max(1.0, c.dg_dt.lpNorm<Eigen::Infinity>()))
+				<< toString(joint);
+		}
+	}
+}

@@ -124,7 +124,12 @@ const StepReport& TaskFunctionController::step(
 		if (has_previous_ && error_prev_.size() == m && t > t_prev_)
 		{
 			const double dt = t - t_prev_;
-			measurement_ = (r_.error - error_prev_) / dt;
+			measurement_ = r_.error - error_prev_;
+			// A theta crossing +-pi between frames is a small motion.
+			for (int i = 0; i < task.size(); ++i)
+				if (task[i].kind == FeatureKind::Line)
+					measurement_[2 * i + 1] = wrapAngle(measurement_[2 * i + 1]);
+			measurement_ /= dt;
 			measurement_.noalias() -= H_prev_ * qdot_prev_;
 			r_.target_motion = kalman_.update(measurement_, dt);
 		}
