@@ -109,3 +109,12 @@ TEST(NoAllocation, PointAndLineTaskStep)
 	t.add(Feature::line({0.1, 0.3}, {0, M_PI / 2}, {0, 0.2, 1, -1}, {0, 0, 1, -1}));
 	expectNoAllocation(t, InteractionMode::Mean);
 }
+
+TEST(NoAllocation, FullRankThreePointTaskStep)
+{
+	Task t;
+	t.add(Feature::point({0.2, -0.1}, {0, 0}, 1.0, 1.0));
+	t.add(Feature::point({-0.2, 0.1}, {-0.1, 0}, 1.2, 1.0));
+	t.add(Feature::point({0.1, 0.25}, {0, 0.1}, 0.9, 1.0));
+	expectNoAllocation(t, InteractionMode::Current);
+}
