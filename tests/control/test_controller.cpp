@@ -236,3 +236,47 @@ TEST(Controller, AdaptiveGainFollowsViSPFormula)
 	x[2] = -1e3;
 	EXPECT_NEAR(p.gainFor(x), 0.5, 1e-12);
 }
+
+TEST(Controller, SingularityAvoidanceLeavesTheSingularity)
+{
+	// Table 2 in spirit: start exactly in the wrist singularity (q5 = 90 deg,
+	// det J = cos q5 = 0) with K = 0.0005, beta = 0.4. The point task stays of
+	// rank 2, converges, and the secondary task drives q5 out.
+	const JointLimits lim = test::paperLimits();
+	const robot::GantryGeometry geo = robot::GantryOptions{}.geometry();
+	double det_end[2] = {0, 0};
+	for (int run = 0; run < 2; ++run)
+	{
+		const double K = run ? 0.0005 : 0.0;
+		ControllerParams p;
+		p.interaction = InteractionMode::Current;
+		p.depth_source = DepthSource::True;
+		p.secondary.joint = JointCost::Thresholds;
+		p.secondary.singularity_K = K;
+		TaskFunctionController c(p, lim);
+		RobotState robot;
+		robot.q << 0, 0, 0, 0, M_PI / 2, 0;
+		c.reset(robot.q, 0);
+		Task t;
+		t.add(Feature::point({0.15, -0.1}, {0, 0}, 1.0, 1.0));
+		const double dt = 0.04;
+		double err0 = 0;
+		for (int k = 0; k < 250; ++k)
+		{
+			robot.J = robot::afma6::cameraJacobian(geo, robot.q);
+			robot.det_J = robot::afma6::jacobianDeterminant(robot.q);
+			robot.ddet_dq = Vector6d::Unit(4) * -std::sin(robot.q[4]);
+			const StepReport& r = c.step(t, robot, k * dt);
+			EXPECT_EQ(r.rank, 2);
+			if (k == 0) err0 = r.error.norm();
+			t[0].s += dt * r.H * r.qdot;
+			robot.q += dt * r.qdot;
+		}
+		EXPECT_LT(t[0].error().norm(), 0.01 * err0);
+		det_end[run] = std::abs(std::cos(robot.q[4]));
+	}
+	// The visual task alone moves q5 a little; the singularity cost moves
+	// it out of the epsilon band.
+	EXPECT_GT(det_end[1], 0.1);
+	EXPECT_GT(det_end[1], 2 * det_end[0]) << "without K: " << det_end[0];
+}
