@@ -61,6 +61,16 @@ ImageError imageError(
 	return e;
 }
 
+/// The time from which the target stays still (0 for a static target,
+/// infinity if its last segment moves): a run cannot converge before it.
+double restTime(const vision::TargetOptions& target)
+{
+	if (target.motion_schedule.empty()) return 0;
+	const auto& last = target.motion_schedule.back();
+	return last.v_mps.norm() > 0 ? std::numeric_limits<double>::infinity()
+								 : last.t_s;
+}
+
 bool targetMovesAt(const vision::TargetOptions& target, double t)
 {
 	const vision::MotionSegment* active = nullptr;
@@ -176,6 +186,7 @@ RunSummary Experiment::run(
 
 	const double dt = c.experiment.frame_period_s;
 	const Eigen::Vector2d s_star = c.features.desiredFeature(c.target.type);
+	const double target_rest_s = restTime(c.target);
 	RunSummary summary;
 	summary.name = c.experiment.name;
 	summary.q_init = c.robot.q_init;
@@ -232,7 +243,8 @@ RunSummary Experiment::run(
 			f.h_s = rep.cost.h;
 			const bool theta_ok =
 				!isLine(c) || f.err.theta_rad < c.experiment.stop_error_theta_rad;
-			if (f.err.px < c.experiment.stop_error_px && theta_ok)
+			if (f.err.px < c.experiment.stop_error_px && theta_ok &&
+				f.t >= target_rest_s)
 				f.status = RunStatus::Converged;
 		}
 		if (f.status == RunStatus::Running && stop && stop->load())

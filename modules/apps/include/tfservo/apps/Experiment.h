@@ -4,7 +4,8 @@
 ///      projection);
 ///   2. compute qdot(k) with the task-function controller;
 ///   3. record frame k (trace.csv, rawlog);
-///   4. error below the stop thresholds: status converged, end;
+///   4. error below the stop thresholds (and the target at rest for good):
+///      status converged, end;
 ///   5. apply qdot(k) for one frame period (saturation, hard stops); an axis
 ///      at its limit with on_joint_limit = stop: record that frame, status
 ///      joint_limit, end.
