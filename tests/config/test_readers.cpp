@@ -63,7 +63,10 @@ TEST(Readers, DegreesRoundTripExactly)
 TEST(Readers, InlineCommentsAndBrackets)
 {
 	const auto c = ini(
-		"a = 1.5 ; m\nb = [1, 2 3]  # three\nc = 2 // mrpt style\nd = yes\n");
+		"a = 1.5 ; m\nb = [1, 2 3]  # three\nc = 2 // mrpt style\nd = yes\n"
+		"m = [1 2; 3 4] ; rows\n");
+	EXPECT_EQ(readString(c, "s", "m", ""), "[1 2; 3 4]");
+	EXPECT_EQ(readVector(c, "s", "m", {}, 4), (std::vector<double>{1, 2, 3, 4}));
 	EXPECT_EQ(readDouble(c, "s", "a", 0), 1.5);
 	EXPECT_EQ(readVector(c, "s", "b", {}, 3), (std::vector<double>{1, 2, 3}));
 	EXPECT_EQ(readInt(c, "s", "c", 0), 2);

@@ -61,8 +61,19 @@ std::optional<std::string> rawValue(
 {
 	if (!source.keyExists(section, key)) return std::nullopt;
 	std::string v = source.read_string(section, key, "");
-	const auto comment = v.find_first_of(";#");
-	if (comment != std::string::npos) v.erase(comment);
+	// A ';' inside brackets separates matrix rows (MRPT's "[1 2; 3 4]");
+	// outside them it starts a comment.
+	int depth = 0;
+	for (std::size_t i = 0; i < v.size(); ++i)
+	{
+		if (v[i] == '[') ++depth;
+		if (v[i] == ']') --depth;
+		if ((v[i] == ';' && depth <= 0) || v[i] == '#')
+		{
+			v.erase(i);
+			break;
+		}
+	}
 	return trim(v);
 }
 
@@ -166,8 +177,9 @@ std::vector<double> readVector(
 		if (body.back() != ']') throw error(source, section, key, *text, expected);
 		body = body.substr(1, body.size() - 2);
 	}
+	// Matrix rows ("[1 2; 3 4]") read as one flat vector, row after row.
 	for (char& c : body)
-		if (c == ',') c = ' ';
+		if (c == ',' || c == ';') c = ' ';
 
 	std::vector<double> values;
 	std::istringstream tokens(body);

@@ -5,7 +5,8 @@
 ///
 /// Inline comments: MRPT strips "//" comments only; tfservo INI files also
 /// use "; comment" and "# comment" after a value (as the paper tables' units),
-/// so readers cut the value at the first ';' or '#'.
+/// so readers cut the value at the first '#', or ';' outside brackets (inside
+/// them ';' separates matrix rows, as in MRPT's "[1 2; 3 4]").
 
 #include <mrpt/config/CConfigFileBase.h>
 #include <tfservo/config/ConfigError.h>
@@ -61,7 +62,8 @@ std::string readChoice(
 	const std::string& key, const std::string& default_value,
 	std::initializer_list<const char*> choices);
 
-/// A vector written "[a b c]" (brackets optional, spaces or commas).
+/// A vector written "[a b c]" (brackets optional, spaces or commas); matrix
+/// rows separated by ';' are read row after row.
 /// `length` 0 accepts any length.
 std::vector<double> readVector(
 	const mrpt::config::CConfigFileBase& source, const std::string& section,
