@@ -1,0 +1,11 @@
+# The paper's experiments end to end, through the library (outcomes) and
+# through the tfservo-run executable (CLI, rawlog, reproducibility, bad input).
+tfservo_add_test(test_paper_experiments
+  SOURCES test_paper_experiments.cpp
+  LIBS tfservo::apps)
+tfservo_add_test(test_run_cli
+  SOURCES test_run_cli.cpp
+  LIBS tfservo::apps)
+target_compile_definitions(test_run_cli PRIVATE
+  TFSERVO_RUN_EXE="$<TARGET_FILE:tfservo-run>")
+add_dependencies(test_run_cli tfservo-run)

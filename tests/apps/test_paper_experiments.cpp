@@ -1,0 +1,131 @@
+/// The paper's experiments (ini/paper/) reproduce its qualitative results,
+/// with features from rendered images and detectors and from exact
+/// projection: without avoidance the robot halts at a joint limit; with
+/// it the task converges (< 1 px) with no axis at a limit; thresholds
+/// converge fastest, then the velocity specification, then the position
+/// specification; after table1_thresholds the joints that started beyond a
+/// threshold end within it; in table2 q5 leaves the singularity; the Kalman
+/// motion compensation halves the tracking error (at least). No joint ever
+/// leaves its limits in any trace.
+
+#include <gtest/gtest.h>
+#include <mrpt/system/COutputLogger.h>
+#include <tfservo/apps/Experiment.h>
+
+#include "apps_test_util.h"
+
+using namespace tfservo;
+using apps::RunStatus;
+
+namespace
+{
+struct Run
+{
+	apps::ExperimentConfig config;
+	apps::RunSummary summary;
+	test::fs::path dir;
+};
+
+Run run(const std::string& name, const std::string& source)
+{
+	Run r;
+	r.config = apps::ExperimentConfig::load(
+		test::paperIni(name),
+		{"features.source=" + source, "output.rawlog=false"});
+	r.dir = test::scratch(name + "_" + source);
+	mrpt::system::COutputLogger log("test");
+	log.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+	r.summary = apps::Experiment(r.config).run(r.dir.string(), nullptr, log);
+	// Whatever the outcome, the hard stops hold in every recorded frame.
+	const test::Trace trace(r.dir / "trace.csv");
+	EXPECT_EQ(static_cast<int>(trace.rows.size()), r.summary.frames);
+	const JointLimits& lim = r.config.robot.limits;
+	for (std::size_t k = 0; k < trace.rows.size(); ++k)
+		for (int i = 0; i < kJoints; ++i)
+		{
+			const double q = trace.number(k, "q" + std::to_string(i + 1));
+			EXPECT_GE(q, lim.q_min[i]) << name << " frame " << k;
+			EXPECT_LE(q, lim.q_max[i]) << name << " frame " << k;
+		}
+	return r;
+}
+
+void expectConverged(const Run& r)
+{
+	EXPECT_EQ(r.summary.status, RunStatus::Converged) << r.summary.name;
+	EXPECT_LT(r.summary.final_err_px, 1.0) << r.summary.name;
+	EXPECT_TRUE(r.summary.joints_at_limit.empty()) << r.summary.name;
+}
+
+class PaperExperiments : public ::testing::TestWithParam<std::string>
+{
+};
+}  // namespace
+
+TEST_P(PaperExperiments, Table1MethodsRankAsInThePaper)
+{
+	const std::string source = GetParam();
+	const Run none = run("table1_none", source);
+	EXPECT_EQ(none.summary.status, RunStatus::JointLimit);
+	EXPECT_FALSE(none.summary.joints_at_limit.empty());
+
+	const Run position = run("table1_position", source);
+	const Run velocity = run("table1_velocity", source);
+	const Run thresholds = run("table1_thresholds", source);
+	for (const Run* r : {&position, &velocity, &thresholds}) expectConverged(*r);
+	EXPECT_LT(velocity.summary.frames, position.summary.frames);
+	EXPECT_LT(thresholds.summary.frames, velocity.summary.frames);
+
+	// The joints that started beyond an activation threshold end within it.
+	const JointLimits& lim = thresholds.config.robot.limits;
+	const double rho = thresholds.config.controller.params.secondary.rho;
+	const Vector6d q0 = thresholds.summary.q_init;
+	const Vector6d jl = lim.normalized(thresholds.summary.q_final);
+	int started_beyond = 0;
+	for (int i = 0; i < kJoints; ++i)
+	{
+		if (q0[i] >= lim.activationMin(rho)[i] && q0[i] <= lim.activationMax(rho)[i])
+			continue;
+		++started_beyond;
+		EXPECT_LE(std::abs(jl[i]), 0.8 + 0.02) << "axis " << i + 1;
+	}
+	EXPECT_EQ(started_beyond, 3);  // q1, q3, q5 as in the paper
+}
+
+TEST_P(PaperExperiments, Table2LeavesTheSingularity)
+{
+	const std::string source = GetParam();
+	const Run none = run("table2_none", source);
+	EXPECT_EQ(none.summary.status, RunStatus::JointLimit);
+	const Run avoid = run("table2_thresholds_singularity", source);
+	expectConverged(avoid);
+	EXPECT_DOUBLE_EQ(avoid.summary.q_init[4], M_PI / 2);
+	EXPECT_GT(std::abs(avoid.summary.q_final[4] - M_PI / 2), 5 * M_PI / 180);
+	EXPECT_GT(std::abs(std::cos(avoid.summary.q_final[4])), 0.08);
+}
+
+TEST_P(PaperExperiments, KalmanHalvesTheTrackingError)
+{
+	const std::string source = GetParam();
+	const Run plain = run("tracking_thresholds", source);
+	const Run kalman = run("tracking_kalman", source);
+	expectConverged(plain);
+	expectConverged(kalman);
+	EXPECT_LE(kalman.summary.mean_err_moving_px, 0.5 * plain.summary.mean_err_moving_px);
+}
+
+TEST_P(PaperExperiments, LineWithThresholdsAvoidsTheQ4Limit)
+{
+	const std::string source = GetParam();
+	const Run none = run("line_none", source);
+	EXPECT_EQ(none.summary.status, RunStatus::JointLimit);
+	EXPECT_EQ(none.summary.joints_at_limit, std::vector<int>{4});
+	const Run avoid = run("line_thresholds", source);
+	expectConverged(avoid);
+	const JointLimits& lim = avoid.config.robot.limits;
+	EXPECT_LE(lim.normalized(avoid.summary.q_final)[3], 0.8 + 0.02);
+}
+
+INSTANTIATE_TEST_SUITE_P(
+	Sources, PaperExperiments, ::testing::Values("image", "projection"),
+	[](const auto& info) { return info.param; });
