@@ -12,6 +12,7 @@
 #include <mrpt/serialization/CArchive.h>
 #include <signal.h>
 #include <sys/wait.h>
+#include <tfservo/core/joints.h>
 
 #include <chrono>
 #include <cstdlib>
