@@ -19,16 +19,16 @@ using apps::RunStatus;
 
 namespace
 {
-struct Run
+struct Outcome
 {
 	apps::ExperimentConfig config;
 	apps::RunSummary summary;
 	test::fs::path dir;
 };
 
-Run run(const std::string& name, const std::string& source)
+Outcome run(const std::string& name, const std::string& source)
 {
-	Run r;
+	Outcome r;
 	r.config = apps::ExperimentConfig::load(
 		test::paperIni(name),
 		{"features.source=" + source, "output.rawlog=false"});
@@ -50,7 +50,7 @@ Run run(const std::string& name, const std::string& source)
 	return r;
 }
 
-void expectConverged(const Run& r)
+void expectConverged(const Outcome& r)
 {
 	EXPECT_EQ(r.summary.status, RunStatus::Converged) << r.summary.name;
 	EXPECT_LT(r.summary.final_err_px, 1.0) << r.summary.name;
@@ -65,14 +65,14 @@ class PaperExperiments : public ::testing::TestWithParam<std::string>
 TEST_P(PaperExperiments, Table1MethodsRankAsInThePaper)
 {
 	const std::string source = GetParam();
-	const Run none = run("table1_none", source);
+	const Outcome none = run("table1_none", source);
 	EXPECT_EQ(none.summary.status, RunStatus::JointLimit);
 	EXPECT_FALSE(none.summary.joints_at_limit.empty());
 
-	const Run position = run("table1_position", source);
-	const Run velocity = run("table1_velocity", source);
-	const Run thresholds = run("table1_thresholds", source);
-	for (const Run* r : {&position, &velocity, &thresholds}) expectConverged(*r);
+	const Outcome position = run("table1_position", source);
+	const Outcome velocity = run("table1_velocity", source);
+	const Outcome thresholds = run("table1_thresholds", source);
+	for (const Outcome* r : {&position, &velocity, &thresholds}) expectConverged(*r);
 	EXPECT_LT(velocity.summary.frames, position.summary.frames);
 	EXPECT_LT(thresholds.summary.frames, velocity.summary.frames);
 
@@ -95,9 +95,9 @@ TEST_P(PaperExperiments, Table1MethodsRankAsInThePaper)
 TEST_P(PaperExperiments, Table2LeavesTheSingularity)
 {
 	const std::string source = GetParam();
-	const Run none = run("table2_none", source);
+	const Outcome none = run("table2_none", source);
 	EXPECT_EQ(none.summary.status, RunStatus::JointLimit);
-	const Run avoid = run("table2_thresholds_singularity", source);
+	const Outcome avoid = run("table2_thresholds_singularity", source);
 	expectConverged(avoid);
 	EXPECT_DOUBLE_EQ(avoid.summary.q_init[4], M_PI / 2);
 	EXPECT_GT(std::abs(avoid.summary.q_final[4] - M_PI / 2), 5 * M_PI / 180);
@@ -107,8 +107,8 @@ TEST_P(PaperExperiments, Table2LeavesTheSingularity)
 TEST_P(PaperExperiments, KalmanHalvesTheTrackingError)
 {
 	const std::string source = GetParam();
-	const Run plain = run("tracking_thresholds", source);
-	const Run kalman = run("tracking_kalman", source);
+	const Outcome plain = run("tracking_thresholds", source);
+	const Outcome kalman = run("tracking_kalman", source);
 	expectConverged(plain);
 	expectConverged(kalman);
 	EXPECT_LE(kalman.summary.mean_err_moving_px, 0.5 * plain.summary.mean_err_moving_px);
@@ -117,10 +117,10 @@ TEST_P(PaperExperiments, KalmanHalvesTheTrackingError)
 TEST_P(PaperExperiments, LineWithThresholdsAvoidsTheQ4Limit)
 {
 	const std::string source = GetParam();
-	const Run none = run("line_none", source);
+	const Outcome none = run("line_none", source);
 	EXPECT_EQ(none.summary.status, RunStatus::JointLimit);
 	EXPECT_EQ(none.summary.joints_at_limit, std::vector<int>{4});
-	const Run avoid = run("line_thresholds", source);
+	const Outcome avoid = run("line_thresholds", source);
 	expectConverged(avoid);
 	const JointLimits& lim = avoid.config.robot.limits;
 	EXPECT_LE(lim.normalized(avoid.summary.q_final)[3], 0.8 + 0.02);

@@ -18,7 +18,7 @@ std::string formatMessage(
 		msg += (key.empty() ? " '" : " = '") + found + "'";
 	else if (!key.empty())
 		msg += ": missing";
-	return msg + ": expected " + expected;
+	return msg + (msg.back() == ':' ? " expected " : ": expected ") + expected;
 }
 }  // namespace
 
