@@ -1,5 +1,6 @@
 # Thin wrapper over CMake, so that the README commands stay short.
-#   make run      build, then run the main job (the gantry demo for now)
+#   make run      build, then run the main job: the paper's Table 1 experiment
+#                 with activation thresholds (outputs in out/table1_thresholds/)
 #   make test     build with the ViSP cross-checks required, run ctest
 #   make bench    build and run the Google Benchmark suite
 BUILD_DIR ?= build
@@ -17,7 +18,7 @@ build: configure
 	cmake --build $(BUILD_DIR) -j$(JOBS)
 
 run: build
-	$(BUILD_DIR)/apps/tfservo-gantry/tfservo-gantry ini/robot/afma6.ini
+	$(BUILD_DIR)/apps/tfservo-run/tfservo-run ini/paper/table1_thresholds.ini --out out/table1_thresholds
 
 test: CMAKE_FLAGS += -DTFSERVO_REQUIRE_VISP=ON
 test: build

@@ -5,6 +5,7 @@
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/poses/CPose3D.h>
+#include <tfservo/apps/RunApp.h>
 #include <tfservo/config/readers.h>
 #include <tfservo/robot/Gantry.h>
 #include <tfservo/robot/afma6_closed_form.h>
@@ -28,15 +29,7 @@ int main(int argc, char** argv)
 		TCLAP::ValueArg<std::string> q_arg(
 			"q", "q", "joint position \"[q1 q2 q3 q4 q5 q6]\" in m m m deg deg deg",
 			false, "", "VECTOR", cmd);
-		// MRPT's TCLAP prints the problem itself and returns false, for a bad
-		// command line as for --help.
-		if (!cmd.parse(argc, argv))
-		{
-			for (int i = 1; i < argc; ++i)
-				if (std::string(argv[i]) == "--help" || std::string(argv[i]) == "-h")
-					return 0;
-			return 2;
-		}
+		apps::parseCommandLine(cmd, argc, const_cast<const char**>(argv));
 
 		robot::GantryOptions options;
 		if (!ini.getValue().empty())
@@ -84,6 +77,10 @@ int main(int argc, char** argv)
 			"det J = %.12f (closed form cos q5 = %.12f)\n", J.determinant(),
 			robot::afma6::jacobianDeterminant(q));
 		return 0;
+	}
+	catch (const apps::ExitRequest& e)
+	{
+		return e.code;
 	}
 	catch (const config::ConfigError& e)
 	{
