@@ -2,6 +2,7 @@
 #include <tfservo/config/ConfigError.h>
 
 #include <csignal>
+#include <iostream>
 #include <filesystem>
 
 namespace tfservo::apps
@@ -46,6 +47,11 @@ void RunApp::initialize(int argc, const char** argv)
 	TCLAP::SwitchArg no_images(
 		"", "no-images", "record no camera images (output.images = none)", cmd);
 	TCLAP::SwitchArg quiet("q", "quiet", "print errors only", cmd);
+	TCLAP::SwitchArg print_config(
+		"", "print-config",
+		"print the effective configuration (every key, defaults included) and "
+		"exit without running",
+		cmd);
 	TCLAP::ValueArg<std::string> verbosity(
 		"v", "verbosity", "DEBUG | INFO | WARN | ERROR (default INFO)", false,
 		"INFO", "LEVEL", cmd);
@@ -72,6 +78,11 @@ void RunApp::initialize(int argc, const char** argv)
 	std::vector<std::string> overrides = set.getValue();
 	if (no_images.getValue()) overrides.push_back("output.images=none");
 	config_ = ExperimentConfig::load(ini.getValue(), overrides);
+	if (print_config.getValue())
+	{
+		std::cout << config_->effectiveIni();
+		throw ExitRequest{0};
+	}
 	out_dir_ = out.isSet() ? out.getValue()
 						   : (std::filesystem::path("out") / config_->experiment.name)
 								 .string();

@@ -4,7 +4,7 @@
 /// before it succeeds); run() runs the experiment.
 ///
 ///   tfservo-run EXPERIMENT.ini [--out DIR] [--set section.key=value]...
-///               [--no-images] [--quiet] [--verbosity LEVEL]
+///               [--no-images] [--quiet] [--verbosity LEVEL] [--print-config]
 
 #include <mrpt/3rdparty/tclap/CmdLine.h>
 #include <mrpt/system/COutputLogger.h>
