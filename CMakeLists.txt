@@ -31,7 +31,7 @@ find_package(mrpt-obs REQUIRED)
 find_package(mrpt-io REQUIRED)
 # Found here, at the top, so that their imported targets are visible to every
 # module and to the tests.
-find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
+find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc imgcodecs)
 find_package(apriltag REQUIRED)
 # MRPT ships TCLAP as headers without a CMake target (libmrpt-tclap-dev).
 find_path(TCLAP_INCLUDE_DIR mrpt/3rdparty/tclap/CmdLine.h

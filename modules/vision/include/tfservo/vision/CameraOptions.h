@@ -1,0 +1,59 @@
+#pragma once
+/// The [camera] section: pinhole intrinsics (no distortion) and the image
+/// formation defects of the simulated sensor (blur, pixel noise).
+///
+/// Frames and units: camera frame x right, y down, z along the optical axis.
+/// Normalized coordinates x = X/Z, y = Y/Z; pixels u = cx + fx x,
+/// v = cy + fy y, with the centre of pixel (i, j) at u = i, v = j.
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <mrpt/img/TCamera.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace tfservo::vision
+{
+/// The pinhole model as plain numbers, for the per-frame code.
+struct Intrinsics
+{
+	int width = 640, height = 480;
+	double fx = 800, fy = 800, cx = 320, cy = 240;
+
+	Eigen::Vector2d pixel(const Eigen::Vector2d& xy) const
+	{
+		return {cx + fx * xy.x(), cy + fy * xy.y()};
+	}
+	Eigen::Vector2d normalized(const Eigen::Vector2d& uv) const
+	{
+		return {(uv.x() - cx) / fx, (uv.y() - cy) / fy};
+	}
+	/// Whether pixel coordinates fall on the sensor (pixel edges included).
+	bool inside(const Eigen::Vector2d& uv) const
+	{
+		return uv.x() >= -0.5 && uv.y() >= -0.5 && uv.x() <= width - 0.5 &&
+			   uv.y() <= height - 0.5;
+	}
+};
+
+struct CameraOptions : public mrpt::config::CLoadableOptions
+{
+	Intrinsics intrinsics;
+	double noise_std = 0;  ///< Gaussian pixel noise, grey levels
+	double blur_sigma_px = 0;  ///< Gaussian optical blur, px (0 = sharp)
+
+	mrpt::img::TCamera toTCamera() const;
+
+	void loadFromConfigFile(
+		const mrpt::config::CConfigFileBase& source,
+		const std::string& section) override;
+	void saveToConfigFile(
+		mrpt::config::CConfigFileBase& target,
+		const std::string& section) const override;
+	void dumpToTextStream(std::ostream& out) const override;
+
+	static const std::vector<std::string>& keys();
+};
+
+}  // namespace tfservo::vision

@@ -1,0 +1,65 @@
+#pragma once
+/// The [features] section: where the visual features come from, their
+/// desired value, and the tuning of the two detectors.
+
+#include <mrpt/config/CLoadableOptions.h>
+#include <tfservo/vision/TargetOptions.h>
+
+#include <Eigen/Core>
+#include <string>
+#include <vector>
+
+namespace tfservo::vision
+{
+enum class FeatureSource
+{
+	Image,		///< render the camera image and run the detector on it
+	Projection	///< exact projection of the 3D target (no image)
+};
+
+struct FeatureOptions : public mrpt::config::CLoadableOptions
+{
+	FeatureSource source = FeatureSource::Image;
+	/// As written in the file: point x y (normalized); line rho (normalized)
+	/// theta (deg). desiredFeature() gives it in SI.
+	Eigen::Vector2d desired = Eigen::Vector2d::Zero();
+
+	// AprilTag detector (libapriltag's apriltag_detector_t fields).
+	double apriltag_decimate = 2;  ///< quad_decimate: quad search on a 1/n image
+	int apriltag_threads = 1;
+	bool apriltag_refine_edges = true;	///< re-fit quad edges at full resolution
+	double apriltag_sigma_px = 0;  ///< quad_sigma: Gaussian blur before the quad search
+	/// Tracking window: the previous detection's bounding box grown by this
+	/// margin on every side (px); 0 disables tracking (full image always).
+	double roi_margin_px = 40;
+
+	// Line detector.
+	/// Half-width of the band around the previous line where edges are
+	/// searched (px); the full image is searched when there is no previous line.
+	double line_band_px = 20;
+	double line_canny_low = 100;  ///< Canny hysteresis thresholds on the
+	double line_canny_high = 300;  ///< L2 Sobel 3x3 gradient (grey levels / px x 8)
+	int line_hough_votes = 60;	///< minimum Hough accumulator count (edge px)
+	/// Hough search window around the previous theta (deg), +-.
+	double line_hough_window_deg = 10;
+	/// A line whose visible part (or fitted edge support) is shorter than
+	/// this is reported lost (px).
+	double line_min_length_px = 40;
+
+	/// `desired` in SI: point (x, y); line (rho, theta rad).
+	Eigen::Vector2d desiredFeature(TargetType type) const;
+
+	void loadFromConfigFile(
+		const mrpt::config::CConfigFileBase& source,
+		const std::string& section) override;
+	void saveToConfigFile(
+		mrpt::config::CConfigFileBase& target,
+		const std::string& section) const override;
+	void dumpToTextStream(std::ostream& out) const override;
+
+	static const std::vector<std::string>& keys();
+};
+
+const char* toString(FeatureSource s);
+
+}  // namespace tfservo::vision

@@ -1,0 +1,63 @@
+#pragma once
+/// The line detector: the centre line of a dark stripe on a light plane.
+///  1. Sobel gradients and Canny edges, in a band around the previous line
+///     when there is one (else the whole image);
+///  2. cv::HoughLines restricted to a window of angles around the previous
+///     line: a coarse line;
+///  3. the edge points near the coarse line, located to sub-pixel along the
+///     gradient, split by the sign of the gradient into the stripe's two
+///     edges, each fitted by weighted total least squares with outlier
+///     rejection; the centre line is the mean of the two.
+/// Output is a pixel line; the normalized (rho, theta) and its unwrapping
+/// are line_convention.h's.
+
+#include <tfservo/vision/CameraOptions.h>
+#include <tfservo/vision/FeatureOptions.h>
+#include <tfservo/vision/line_convention.h>
+
+#include <opencv2/core.hpp>
+#include <optional>
+#include <vector>
+
+namespace tfservo::vision
+{
+class LineDetector
+{
+   public:
+	LineDetector(const FeatureOptions& options, const Intrinsics& K);
+
+	/// The stripe's centre line, or nullopt when it is lost (which also
+	/// ends the track).
+	std::optional<PixelLine> detect(const cv::Mat& image);
+
+	void reset() { previous_.reset(); }
+	bool tracking() const { return previous_.has_value(); }
+
+	/// An edge point: sub-pixel position and gradient weight.
+	struct EdgePoint
+	{
+		double u, v, w;
+	};
+
+   private:
+	cv::Rect searchRegion(const cv::Size& size) const;
+	std::optional<PixelLine> coarseLine(
+		const cv::Rect& roi, const std::optional<PixelLine>& previous);
+	void collectEdges(const PixelLine& coarse, const cv::Rect& roi);
+
+	FeatureOptions options_;
+	Intrinsics K_;
+	std::optional<PixelLine> previous_;
+	cv::Mat dx_, dy_, edges_;
+	std::vector<cv::Vec3f> hough_;
+	std::vector<EdgePoint> rising_, falling_;  ///< gradient along +n / -n
+};
+
+/// Weighted total least squares line through points (a u + b v = c,
+/// a^2 + b^2 = 1); repeated `passes` times dropping points farther than
+/// `inlier_px` from the previous fit. nullopt with fewer than min_points.
+std::optional<PixelLine> fitLine(
+	std::vector<LineDetector::EdgePoint>& points, double inlier_px, int passes,
+	std::size_t min_points);
+
+}  // namespace tfservo::vision

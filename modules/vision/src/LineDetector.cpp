@@ -1,0 +1,218 @@
+#include <tfservo/vision/LineDetector.h>
+
+#include <algorithm>
+#include <cmath>
+#include <opencv2/imgproc.hpp>
+
+namespace tfservo::vision
+{
+namespace
+{
+/// Hough angle resolution (rad): full search, and in the tracking window.
+/// It only seeds the least-squares fit, which sets the accuracy.
+const double kHoughStepFull = M_PI / 360;
+const double kHoughStepWindow = M_PI / 720;
+/// Gradients must be within acos(0.9) = 26 deg of the coarse line's normal.
+constexpr double kDirectionCos = 0.9;
+/// Border kept around the search band for the 3x3 Sobel support (px).
+constexpr int kPad = 2;
+}  // namespace
+
+std::optional<PixelLine> fitLine(
+	std::vector<LineDetector::EdgePoint>& pts, double inlier_px, int passes,
+	std::size_t min_points)
+{
+	std::optional<PixelLine> line;
+	for (int pass = 0; pass < passes; ++pass)
+	{
+		if (line)
+		{
+			const PixelLine l = *line;
+			pts.erase(
+				std::remove_if(pts.begin(), pts.end(), [&](const auto& p) {
+					return std::fabs(l.x() * p.u + l.y() * p.v - l.z()) > inlier_px;
+				}),
+				pts.end());
+		}
+		if (pts.size() < min_points) return std::nullopt;
+		double sw = 0, su = 0, sv = 0;
+		for (const auto& p : pts)
+		{
+			sw += p.w;
+			su += p.w * p.u;
+			sv += p.w * p.v;
+		}
+		const double mu = su / sw, mv = sv / sw;
+		double cuu = 0, cuv = 0, cvv = 0;
+		for (const auto& p : pts)
+		{
+			const double du = p.u - mu, dv = p.v - mv;
+			cuu += p.w * du * du;
+			cuv += p.w * du * dv;
+			cvv += p.w * dv * dv;
+		}
+		// The normal is the eigenvector of the smaller eigenvalue of the
+		// scatter matrix, i.e. perpendicular to the principal direction.
+		const double phi = 0.5 * std::atan2(2 * cuv, cuu - cvv);
+		const double a = -std::sin(phi), b = std::cos(phi);
+		line = PixelLine(a, b, a * mu + b * mv);
+	}
+	return line;
+}
+
+LineDetector::LineDetector(const FeatureOptions& options, const Intrinsics& K)
+	: options_(options), K_(K)
+{
+	hough_.reserve(64);
+}
+
+cv::Rect LineDetector::searchRegion(const cv::Size& size) const
+{
+	const cv::Rect image(0, 0, size.width, size.height);
+	if (!previous_) return image;
+	const PixelLine& l = *previous_;
+	const double band = options_.line_band_px + kPad;
+	// The band |a u + b v - c| <= band over the image: bound the coordinate
+	// the line is the more oblique to at both ends of the other one.
+	const bool horizontal = std::fabs(l.y()) >= std::fabs(l.x());
+	const double a = horizontal ? l.x() : l.y(), b = horizontal ? l.y() : l.x();
+	const double end = horizontal ? size.width - 1 : size.height - 1;
+	const double w1 = (l.z() - band) / b, w2 = (l.z() + band) / b;
+	const double lo = std::min({w1, w2, w1 - a * end / b, w2 - a * end / b});
+	const double hi = std::max({w1, w2, w1 - a * end / b, w2 - a * end / b});
+	const int ilo = static_cast<int>(std::floor(std::max(lo, -1.0)));
+	const int ihi = static_cast<int>(std::ceil(std::min(hi, end + 1.0)));
+	const cv::Rect r = horizontal ? cv::Rect(0, ilo, size.width, ihi - ilo + 1)
+								  : cv::Rect(ilo, 0, ihi - ilo + 1, size.height);
+	return r & image;
+}
+
+std::optional<PixelLine> LineDetector::coarseLine(
+	const cv::Rect& roi, const std::optional<PixelLine>& previous)
+{
+	hough_.clear();
+	const double votes = options_.line_hough_votes;
+	if (!previous)
+		cv::HoughLines(edges_, hough_, 1, kHoughStepFull, votes);
+	else
+	{
+		// OpenCV's lines are u cos t + v sin t = r in the window, t in [0, pi).
+		const PixelLine& l = *previous;
+		double t0 = std::atan2(l.y(), l.x());
+		if (t0 < 0) t0 += M_PI;
+		const double w = options_.line_hough_window_deg * M_PI / 180;
+		auto search = [&](double from, double to) {
+			std::vector<cv::Vec3f> part;
+			cv::HoughLines(edges_, part, 1, kHoughStepWindow, votes, 0, 0, from, to);
+			hough_.insert(hough_.end(), part.begin(), part.end());
+		};
+		if (t0 - w < 0)
+		{
+			search(0, t0 + w);
+			search(t0 - w + M_PI, M_PI);
+		}
+		else if (t0 + w > M_PI)
+		{
+			search(t0 - w, M_PI);
+			search(0, t0 + w - M_PI);
+		}
+		else
+			search(t0 - w, t0 + w);
+	}
+	if (hough_.empty()) return std::nullopt;
+	const cv::Vec3f best = *std::max_element(
+		hough_.begin(), hough_.end(),
+		[](const cv::Vec3f& p, const cv::Vec3f& q) { return p[2] < q[2]; });
+	const double a = std::cos(best[1]), b = std::sin(best[1]);
+	return PixelLine(a, b, best[0] + a * roi.x + b * roi.y);
+}
+
+void LineDetector::collectEdges(const PixelLine& l, const cv::Rect& roi)
+{
+	rising_.clear();
+	falling_.clear();
+	const double band = options_.line_band_px;
+	// Sub-pixel search along the image axis closest to the line's normal: the
+	// located point stays on the edge line whatever the axis.
+	const bool along_u = std::fabs(l.x()) >= std::fabs(l.y());
+	for (int y = 1; y < edges_.rows - 1; ++y)
+	{
+		const uint8_t* e = edges_.ptr<uint8_t>(y);
+		const int16_t* gx = dx_.ptr<int16_t>(y);
+		const int16_t* gy = dy_.ptr<int16_t>(y);
+		for (int x = 1; x < edges_.cols - 1; ++x)
+		{
+			if (!e[x]) continue;
+			const double u = x + roi.x, v = y + roi.y;
+			if (std::fabs(l.x() * u + l.y() * v - l.z()) > band) continue;
+			const double g = l.x() * gx[x] + l.y() * gy[x];
+			if (std::fabs(g) < kDirectionCos * std::hypot(gx[x], gy[x])) continue;
+			auto along = [&](int ox, int oy) {
+				return std::fabs(
+					l.x() * dx_.at<int16_t>(y + oy, x + ox) +
+					l.y() * dy_.at<int16_t>(y + oy, x + ox));
+			};
+			const double m0 = std::fabs(g);
+			const double mm = along_u ? along(-1, 0) : along(0, -1);
+			const double mp = along_u ? along(1, 0) : along(0, 1);
+			const double curvature = mm - 2 * m0 + mp;
+			if (!(curvature < 0) || mm > m0 || mp > m0) continue;
+			const double delta = 0.5 * (mm - mp) / curvature;
+			const EdgePoint p{along_u ? u + delta : u, along_u ? v : v + delta, m0};
+			(g > 0 ? rising_ : falling_).push_back(p);
+		}
+	}
+}
+
+std::optional<PixelLine> LineDetector::detect(const cv::Mat& image)
+{
+	CV_Assert(image.type() == CV_8UC1);
+	const cv::Rect roi = searchRegion(image.size());
+	const std::optional<PixelLine> previous = previous_;
+	previous_.reset();	// set again only by a successful detection
+	if (roi.width < 3 || roi.height < 3) return std::nullopt;
+
+	cv::Sobel(image(roi), dx_, CV_16S, 1, 0, 3);
+	cv::Sobel(image(roi), dy_, CV_16S, 0, 1, 3);
+	cv::Canny(dx_, dy_, edges_, options_.line_canny_low, options_.line_canny_high, true);
+	if (previous)
+	{
+		// Keep the Hough transform to the band around the previous line.
+		const PixelLine& l = *previous;
+		for (int y = 0; y < edges_.rows; ++y)
+		{
+			uint8_t* e = edges_.ptr<uint8_t>(y);
+			for (int x = 0; x < edges_.cols; ++x)
+				if (e[x] &&
+					std::fabs(l.x() * (x + roi.x) + l.y() * (y + roi.y) - l.z()) >
+						options_.line_band_px)
+					e[x] = 0;
+		}
+	}
+
+	const std::optional<PixelLine> coarse = coarseLine(roi, previous);
+	if (!coarse) return std::nullopt;
+
+	collectEdges(*coarse, roi);
+	const auto min_points = static_cast<std::size_t>(0.5 * options_.line_min_length_px);
+	const auto a = fitLine(falling_, 1.0, 3, min_points);
+	const auto b = fitLine(rising_, 1.0, 3, min_points);
+	if (!a || !b) return std::nullopt;
+	// Orient both as the coarse line; a dark stripe falls then rises along
+	// the normal, and its two edges are close to parallel.
+	auto oriented = [&](PixelLine l) {
+		return l.head<2>().dot(coarse->head<2>()) < 0 ? PixelLine(-l) : l;
+	};
+	const PixelLine la = oriented(*a), lb = oriented(*b);
+	if (la.head<2>().dot(lb.head<2>()) < std::cos(10 * M_PI / 180)) return std::nullopt;
+	const Eigen::Vector2d mid(0.5 * image.cols, 0.5 * image.rows);
+	const double da = la.head<2>().dot(mid) - la.z(), db = lb.head<2>().dot(mid) - lb.z();
+	if (!(da > db)) return std::nullopt;	 // falling edge first along +n
+
+	PixelLine centre = 0.5 * (la + lb);
+	centre /= centre.head<2>().norm();
+	previous_ = centre;
+	return centre;
+}
+
+}  // namespace tfservo::vision

@@ -1,0 +1,279 @@
+#include <apriltag/apriltag.h>
+#include <apriltag/tag36h11.h>
+#include <tfservo/vision/Scene.h>
+
+#include <algorithm>
+#include <cmath>
+#include <cstdlib>
+#include <opencv2/imgproc.hpp>
+#include <stdexcept>
+
+namespace tfservo::vision
+{
+namespace
+{
+constexpr double kNearZ = 1e-3;
+/// Samples per pixel side where a tag pixel straddles cell boundaries.
+constexpr int kSuper = 8;
+
+/// Coverage for a fixed edge direction: s1 <= s2 are |nx|, |ny| sorted.
+inline double coverage(double d, double s1, double s2)
+{
+	const double outer = 0.5 * (s1 + s2), inner = 0.5 * (s2 - s1);
+	if (d <= -outer) return 0;
+	if (d >= outer) return 1;
+	if (s1 < 1e-9) return 0.5 + d / s2;
+	if (d < -inner) return (d + outer) * (d + outer) / (2 * s1 * s2);
+	if (d <= inner) return 0.5 + d / s2;
+	return 1 - (outer - d) * (outer - d) / (2 * s1 * s2);
+}
+
+/// A linear image function g(u, v) = a u + b v + c scaled to a signed
+/// distance (px) to its zero line, with what coverage() needs.
+struct Edge
+{
+	double a = 0, b = 0, c = 1, s1 = 0, s2 = 1;
+	bool constant = false;	///< the zero line is at infinity: g has one sign
+
+	explicit Edge(const Eigen::Vector3d& g)
+	{
+		const double n = std::hypot(g.x(), g.y());
+		if (n < 1e-12 * std::fabs(g.z()))
+		{
+			constant = true;
+			c = g.z() > 0 ? 1e9 : -1e9;
+			return;
+		}
+		a = g.x() / n;
+		b = g.y() / n;
+		c = g.z() / n;
+		s1 = std::min(std::fabs(a), std::fabs(b));
+		s2 = std::max(std::fabs(a), std::fabs(b));
+	}
+	double distance(double u, double v) const { return a * u + b * v + c; }
+	double cover(double d) const { return constant ? (d > 0) : coverage(d, s1, s2); }
+};
+}  // namespace
+
+double edgeCoverage(double d, double nx, double ny)
+{
+	return coverage(d, std::min(std::fabs(nx), std::fabs(ny)),
+		std::max(std::fabs(nx), std::fabs(ny)));
+}
+
+Scene::Scene(const CameraOptions& camera, const TargetOptions& target, std::uint64_t seed)
+	: camera_(camera), target_(target), rng_(seed)
+{
+	const Intrinsics& K = camera_.intrinsics;
+	background_.create(K.height, K.width, CV_8UC1);
+	if (target_.background == Background::Uniform)
+		background_.setTo(cv::Scalar(target_.background_grey));
+	else
+	{
+		// Smooth blobs about 20 px across, +-40 grey levels around the mean;
+		// its own generator so that the noise sequence does not depend on it.
+		cv::RNG texture_rng(seed ^ 0x9e3779b97f4a7c15ULL);
+		cv::Mat coarse(K.height / 16 + 2, K.width / 16 + 2, CV_32F), fine;
+		texture_rng.fill(coarse, cv::RNG::UNIFORM, -40.0, 40.0);
+		cv::resize(coarse, fine, cv::Size(K.width, K.height), 0, 0, cv::INTER_CUBIC);
+		fine.convertTo(background_, CV_8U, 1.0, target_.background_grey);
+	}
+
+	if (target_.type == TargetType::Point)
+	{
+		if (target_.tag_family != "tag36h11")
+			throw std::invalid_argument("Scene: unsupported tag family " + target_.tag_family);
+		apriltag_family_t* family = tag36h11_create();
+		if (target_.tag_id < 0 || target_.tag_id >= static_cast<int>(family->ncodes))
+		{
+			tag36h11_destroy(family);
+			throw std::invalid_argument("Scene: tag id out of the family's range");
+		}
+		// The library's own rendering of the code: total_width cells with the
+		// black border width_at_border cells wide, white ring outside it.
+		image_u8_t* bitmap = apriltag_to_image(family, target_.tag_id);
+		cells_.create(bitmap->height, bitmap->width, CV_32F);
+		for (int r = 0; r < bitmap->height; ++r)
+			for (int c = 0; c < bitmap->width; ++c)
+				cells_.at<float>(r, c) = static_cast<float>(
+					bitmap->buf[r * bitmap->stride + c] > 127 ? target_.light_grey
+															  : target_.dark_grey);
+		cell_m_ = target_.size_m / family->width_at_border;
+		// image_u8_destroy() is not exported by the Debian library; the image
+		// is two calloc'ed blocks (image_u8_create_stride).
+		free(bitmap->buf);
+		free(bitmap);
+		tag36h11_destroy(family);
+	}
+	if (camera_.noise_std > 0) noise_.create(K.height, K.width, CV_16S);
+}
+
+Eigen::Matrix3d Scene::planeToImage(const Eigen::Isometry3d& cMt) const
+{
+	const Intrinsics& K = camera_.intrinsics;
+	Eigen::Matrix3d Km;
+	Km << K.fx, 0, K.cx, 0, K.fy, K.cy, 0, 0, 1;
+	Eigen::Matrix3d M;
+	M << cMt.linear().col(0), cMt.linear().col(1), cMt.translation();
+	return Km * M;
+}
+
+void Scene::render(const Eigen::Isometry3d& cMt, cv::Mat& image)
+{
+	background_.copyTo(image);
+	if (target_.type == TargetType::Point)
+		renderTag(cMt, image);
+	else
+		renderLine(cMt, image);
+	if (camera_.blur_sigma_px > 0)
+		cv::GaussianBlur(image, image, cv::Size(0, 0), camera_.blur_sigma_px);
+	if (camera_.noise_std > 0)
+	{
+		rng_.fill(noise_, cv::RNG::NORMAL, 0.0, camera_.noise_std);
+		cv::add(image, noise_, image, cv::noArray(), CV_8U);
+	}
+}
+
+void Scene::renderTag(const Eigen::Isometry3d& cMt, cv::Mat& image)
+{
+	const Intrinsics& K = camera_.intrinsics;
+	const int n_cells = cells_.cols;
+	const double half_m = 0.5 * n_cells * cell_m_;	// quiet zone included
+
+	// Pixel bounds of the target: its projected corners when all are in
+	// front of the camera, else the whole image with a per-sample depth test.
+	double u0 = 0, u1 = K.width - 1, v0 = 0, v1 = K.height - 1;
+	bool clipped = false;
+	{
+		double umin = 1e300, umax = -1e300, vmin = 1e300, vmax = -1e300;
+		for (int i = 0; i < 4; ++i)
+		{
+			const Eigen::Vector3d P =
+				cMt * Eigen::Vector3d((i & 1 ? 1 : -1) * half_m, (i & 2 ? 1 : -1) * half_m, 0);
+			if (P.z() < kNearZ)
+			{
+				clipped = true;
+				break;
+			}
+			const Eigen::Vector2d p = K.pixel(P.head<2>() / P.z());
+			umin = std::min(umin, p.x());
+			umax = std::max(umax, p.x());
+			vmin = std::min(vmin, p.y());
+			vmax = std::max(vmax, p.y());
+		}
+		if (!clipped)
+		{
+			u0 = std::max(u0, std::floor(umin));
+			u1 = std::min(u1, std::ceil(umax));
+			v0 = std::max(v0, std::floor(vmin));
+			v1 = std::min(v1, std::ceil(vmax));
+		}
+	}
+	if (u0 > u1 || v0 > v1) return;
+	const int iu0 = static_cast<int>(u0), iu1 = static_cast<int>(u1);
+	const int iv0 = static_cast<int>(v0), iv1 = static_cast<int>(v1);
+
+	const Eigen::Matrix3d Hinv = planeToImage(cMt).inverse();
+	const double inv_cell = 1.0 / cell_m_, shift = 0.5 * n_cells;
+	// Cell coordinates of an image point, or NaN off the (front of the) target.
+	auto cellAt = [&](double u, double v, float& cx, float& cy) {
+		const Eigen::Vector3d p = Hinv * Eigen::Vector3d(u, v, 1);
+		if (p.z() <= 0)
+		{
+			cx = cy = std::numeric_limits<float>::quiet_NaN();
+			return;
+		}
+		cx = static_cast<float>(p.x() / p.z() * inv_cell + shift);
+		cy = static_cast<float>(p.y() / p.z() * inv_cell + shift);
+	};
+	// A cell label: its index, or -1 for background.
+	auto label = [&](float cx, float cy) {
+		if (!(cx >= 0 && cy >= 0 && cx < n_cells && cy < n_cells)) return -1;
+		return static_cast<int>(cy) * n_cells + static_cast<int>(cx);
+	};
+
+	// Pixel corners are shared by four pixels: one row of them at a time.
+	const int n = iu1 - iu0 + 2;
+	corner_x_.resize(2 * n);
+	corner_y_.resize(2 * n);
+	float* top_x = corner_x_.data();
+	float* top_y = corner_y_.data();
+	float* bot_x = top_x + n;
+	float* bot_y = top_y + n;
+	for (int i = 0; i < n; ++i) cellAt(iu0 + i - 0.5, iv0 - 0.5, top_x[i], top_y[i]);
+
+	const float* cells = cells_.ptr<float>();
+	for (int v = iv0; v <= iv1; ++v)
+	{
+		for (int i = 0; i < n; ++i) cellAt(iu0 + i - 0.5, v + 0.5, bot_x[i], bot_y[i]);
+		uint8_t* row = image.ptr<uint8_t>(v);
+		const uint8_t* bg = background_.ptr<uint8_t>(v);
+		for (int u = iu0; u <= iu1; ++u)
+		{
+			const int i = u - iu0;
+			const int l = label(top_x[i], top_y[i]);
+			if (l == label(top_x[i + 1], top_y[i + 1]) &&
+				l == label(bot_x[i], bot_y[i]) &&
+				l == label(bot_x[i + 1], bot_y[i + 1]))
+			{
+				if (l >= 0) row[u] = static_cast<uint8_t>(std::lround(cells[l]));
+				continue;
+			}
+			// Straddles a boundary: average kSuper x kSuper samples.
+			double sum = 0;
+			for (int sy = 0; sy < kSuper; ++sy)
+				for (int sx = 0; sx < kSuper; ++sx)
+				{
+					float cx, cy;
+					cellAt(u - 0.5 + (sx + 0.5) / kSuper, v - 0.5 + (sy + 0.5) / kSuper, cx, cy);
+					const int ls = label(cx, cy);
+					sum += ls >= 0 ? cells[ls] : bg[u];
+				}
+			row[u] = static_cast<uint8_t>(std::lround(sum / (kSuper * kSuper)));
+		}
+		std::swap(top_x, bot_x);
+		std::swap(top_y, bot_y);
+	}
+}
+
+void Scene::renderLine(const Eigen::Isometry3d& cMt, cv::Mat& image)
+{
+	const Intrinsics& K = camera_.intrinsics;
+	// Hinv maps a pixel to (X', Y', W'), the plane point being (X'/W', Y'/W')
+	// and the point in front of the camera iff W' > 0. The stripe |Y| < w/2
+	// is then {w/2 W' - Y' > 0} and {w/2 W' + Y' > 0}: two image half-planes
+	// (whose intersection lies in front), the plane's visible part a third.
+	const Eigen::Matrix3d Hinv = planeToImage(cMt).inverse();
+	const Eigen::Vector3d W = Hinv.row(2).transpose(), Y = Hinv.row(1).transpose();
+	const double hw = 0.5 * target_.line_width_m;
+	const Edge front(W), side_a(hw * W - Y), side_b(hw * W + Y);
+	const double light = target_.light_grey, dark = target_.dark_grey;
+
+	for (int v = 0; v < K.height; ++v)
+	{
+		uint8_t* row = image.ptr<uint8_t>(v);
+		double df = front.distance(0, v), da = side_a.distance(0, v),
+			   db = side_b.distance(0, v);
+		for (int u = 0; u < K.width; ++u, df += front.a, da += side_a.a, db += side_b.a)
+		{
+			if (df <= -1) continue;	 // background only
+			double plane, stripe;
+			if (df >= 1 && std::fabs(da) >= 1 && std::fabs(db) >= 1)
+			{
+				plane = 1;
+				stripe = da > 0 && db > 0;
+			}
+			else
+			{
+				plane = front.cover(df);
+				stripe = std::max(0.0, side_a.cover(da) + side_b.cover(db) - 1);
+				stripe = std::min(stripe, plane);
+			}
+			const double value =
+				row[u] * (1 - plane) + light * (plane - stripe) + dark * stripe;
+			row[u] = static_cast<uint8_t>(std::lround(value));
+		}
+	}
+}
+
+}  // namespace tfservo::vision

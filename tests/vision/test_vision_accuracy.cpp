@@ -1,0 +1,123 @@
+/// Detector accuracy against the exact projection at the same pose, over
+/// random poses across the image (tilt up to 60 deg from the line of sight,
+/// depth 0.5-2 m).
+
+#include <gtest/gtest.h>
+#include <tfservo/vision/FeatureExtractor.h>
+#include <tfservo/vision/projection.h>
+
+#include <iostream>
+
+#include "vision_test_util.h"
+
+using namespace tfservo::vision;
+using tfservo::vision::test::median;
+using tfservo::vision::test::randomPose;
+
+namespace
+{
+constexpr int kPoses = 200;
+
+struct Errors
+{
+	std::vector<double> a, b;
+	int lost = 0;
+	void print(const char* what, const char* ua, const char* ub) const
+	{
+		std::cout << what << ": median " << median(a) << ' ' << ua << " max "
+				  << *std::max_element(a.begin(), a.end()) << ' ' << ua;
+		if (!b.empty())
+			std::cout << "; median " << median(b) << ' ' << ub << " max "
+					  << *std::max_element(b.begin(), b.end()) << ' ' << ub;
+		std::cout << "; lost " << lost << "/" << kPoses << '\n';
+	}
+};
+
+Errors pointErrors(double noise_std, unsigned seed)
+{
+	CameraOptions camera;
+	camera.noise_std = noise_std;
+	TargetOptions target;
+	FeatureOptions features;
+	FeatureExtractor extractor(camera, target, features, seed);
+	const Intrinsics& K = camera.intrinsics;
+	std::mt19937 rng(seed);
+	Errors e;
+	for (int i = 0; i < kPoses; ++i)
+	{
+		Eigen::Isometry3d cMt;
+		FeatureMeasurement truth;
+		do
+		{
+			cMt = randomPose(K, rng);
+			truth = projectPoint(cMt, target.size_m, K);
+		} while (!truth.found);
+		extractor.reset();
+		const FeatureMeasurement& m = extractor.measure(cMt);
+		if (!m.found)
+		{
+			++e.lost;
+			std::cout << "lost point at\n" << cMt.matrix() << "\n";
+			continue;
+		}
+		e.a.push_back((m.s_px - truth.s_px).norm());
+		for (int c = 0; c < 4; ++c)
+			e.b.push_back((m.corners_px[c] - truth.corners_px[c]).norm());
+	}
+	return e;
+}
+}  // namespace
+
+TEST(VisionAccuracy, PointNoiseFree)
+{
+	const Errors e = pointErrors(0, 1);
+	e.print("point centre (noise 0)", "px", "px (corners)");
+	EXPECT_EQ(e.lost, 0);
+	EXPECT_LE(median(e.a), 0.1);
+	EXPECT_LE(*std::max_element(e.a.begin(), e.a.end()), 0.5);
+}
+
+TEST(VisionAccuracy, PointNoise5)
+{
+	const Errors e = pointErrors(5, 2);
+	e.print("point centre (noise 5)", "px", "px (corners)");
+	EXPECT_LE(e.lost, kPoses / 50);
+	EXPECT_LE(median(e.a), 0.3);
+}
+
+TEST(VisionAccuracy, LineNoiseFree)
+{
+	CameraOptions camera;
+	TargetOptions target;
+	target.type = TargetType::Line;
+	FeatureOptions features;
+	FeatureExtractor extractor(camera, target, features, 3);
+	const Intrinsics& K = camera.intrinsics;
+	std::mt19937 rng(3);
+	Errors e;
+	for (int i = 0; i < kPoses; ++i)
+	{
+		Eigen::Isometry3d cMt;
+		FeatureMeasurement truth;
+		do
+		{
+			cMt = randomPose(K, rng);
+			truth = projectLine(cMt, K, 200);
+		} while (!truth.found);
+		extractor.reset();
+		const FeatureMeasurement& m = extractor.measure(cMt);
+		if (!m.found)
+		{
+			++e.lost;
+			std::cout << "lost line at\n" << cMt.matrix() << "\n";
+			continue;
+		}
+		const Eigen::Vector2d t = unwrapLine(truth.s, m.s.y());
+		e.a.push_back(std::fabs(m.s.x() - t.x()) * K.fx);
+		e.b.push_back(std::fabs(m.s.y() - t.y()) * 180 / M_PI);
+	}
+	e.print("line (noise 0)", "px (rho)", "deg (theta)");
+	EXPECT_EQ(e.lost, 0);
+	EXPECT_LE(median(e.a), 0.2);
+	EXPECT_LE(median(e.b), 0.05);
+}
