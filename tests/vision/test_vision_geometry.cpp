@@ -1,1 +1,171 @@
+/// Exact-projection features, the line convention and the renderer's
+/// pixel coverage, against independent references.
+
 #include <gtest/gtest.h>
+#include <mrpt/poses/CPose3D.h>
+#include <tfservo/vision/Scene.h>
+#include <tfservo/vision/line_convention.h>
+#include <tfservo/vision/projection.h>
+
+#include <random>
+
+#include "vision_test_util.h"
+
+using namespace tfservo::vision;
+
+TEST(VisionGeometry, EdgeCoverageMatchesSampling)
+{
+	std::mt19937 rng(7);
+	std::uniform_real_distribution<double> U(-1, 1);
+	for (int k = 0; k < 200; ++k)
+	{
+		const double angle = U(rng) * M_PI, d = 1.2 * U(rng);
+		const double nx = std::cos(angle), ny = std::sin(angle);
+		const int n = 400;
+		int inside = 0;
+		for (int i = 0; i < n; ++i)
+			for (int j = 0; j < n; ++j)
+			{
+				const double x = (i + 0.5) / n - 0.5, y = (j + 0.5) / n - 0.5;
+				inside += nx * x + ny * y + d > 0;
+			}
+		EXPECT_NEAR(edgeCoverage(d, nx, ny), double(inside) / (n * n), 2e-3);
+	}
+}
+
+TEST(VisionGeometry, PoseConventionIsMrptCPose3D)
+{
+	tfservo::Vector6d p;
+	p << 0.1, -0.2, 0.9, 0.3, -0.4, 1.1;
+	const mrpt::poses::CPose3D ref(p[0], p[1], p[2], p[3], p[4], p[5]);
+	const auto M = ref.getHomogeneousMatrixVal<mrpt::math::CMatrixDouble44>();
+	const Eigen::Matrix4d T = poseFromXyzYpr(p).matrix();
+	for (int r = 0; r < 4; ++r)
+		for (int c = 0; c < 4; ++c) EXPECT_NEAR(T(r, c), M(r, c), 1e-15);
+}
+
+TEST(VisionGeometry, MotionSchedule)
+{
+	TargetOptions t;
+	t.pose_frame = PoseFrame::Base;
+	t.motion_schedule = {{1, {0.1, 0, 0}}, {2, {0, 0.2, 0}}};
+	const Eigen::Isometry3d T0 = t.poseInBase(Eigen::Isometry3d::Identity(), 0);
+	EXPECT_TRUE(t.poseInBase(Eigen::Isometry3d::Identity(), 0.5).isApprox(T0));
+	const Eigen::Vector3d d = t.poseInBase(Eigen::Isometry3d::Identity(), 3).translation() - T0.translation();
+	EXPECT_NEAR((d - Eigen::Vector3d(0.1, 0.2, 0)).norm(), 0, 1e-15);
+
+	// camera_init: the pose is composed with the camera at q_init.
+	t.pose_frame = PoseFrame::CameraInit;
+	Eigen::Isometry3d fMc = Eigen::Isometry3d::Identity();
+	fMc.translation() << 1, 2, 3;
+	fMc.linear() = Eigen::AngleAxisd(0.5, Eigen::Vector3d::UnitX()).toRotationMatrix();
+	const Eigen::Isometry3d fMt = t.poseInBase(fMc, 0);
+	EXPECT_TRUE(fMt.isApprox(fMc * t.initialPose()));
+}
+
+TEST(VisionGeometry, ProjectedPointAndTruth)
+{
+	Intrinsics K;
+	TargetOptions t;
+	const FeatureMeasurement m = projectPoint(t.initialPose(), t.size_m, K);
+	ASSERT_TRUE(m.found);
+	EXPECT_DOUBLE_EQ(m.s.x(), 0.2);
+	EXPECT_DOUBLE_EQ(m.s.y(), 0.1);
+	EXPECT_DOUBLE_EQ(m.s_px.x(), 320 + 800 * 0.2);
+	EXPECT_DOUBLE_EQ(m.depth_m, 1.0);
+	// Corners: (-h, h), (h, h), (h, -h), (-h, -h) with h = 0.04 at Z = 1.
+	EXPECT_DOUBLE_EQ(m.corners_px[1].x(), 320 + 800 * 0.24);
+	EXPECT_DOUBLE_EQ(m.corners_px[1].y(), 240 + 800 * 0.14);
+
+	// Out of the image: lost, NaN values, truth kept.
+	Eigen::Isometry3d far = t.initialPose();
+	far.translation().x() = 0.45;
+	const FeatureMeasurement lost = projectPoint(far, t.size_m, K);
+	EXPECT_FALSE(lost.found);
+	EXPECT_TRUE(std::isnan(lost.s.x()) && std::isnan(lost.s_px.y()));
+	EXPECT_TRUE(std::isnan(lost.corners_px[0].x()));
+	EXPECT_DOUBLE_EQ(lost.depth_m, 1.0);
+	// Behind the camera.
+	far.translation() << 0, 0, -1;
+	EXPECT_FALSE(projectPoint(far, t.size_m, K).found);
+}
+
+TEST(VisionGeometry, ProjectedLineContainsTheAxisAndPlaneIsTheTarget)
+{
+	Intrinsics K;
+	std::mt19937 rng(11);
+	for (int k = 0; k < 100; ++k)
+	{
+		const Eigen::Isometry3d cMt = test::randomPose(K, rng);
+		const FeatureMeasurement m = projectLine(cMt, K, 1);
+		if (!m.found) continue;
+		const double rho = m.s.x(), th = m.s.y();
+		EXPECT_GT(th, -M_PI);
+		EXPECT_LE(th, M_PI);
+		for (double lambda : {-0.3, 0.0, 0.2})
+		{
+			const Eigen::Vector3d P = cMt * Eigen::Vector3d(lambda, 0, 0);
+			if (P.z() <= 0) continue;
+			EXPECT_NEAR(P.x() / P.z() * std::cos(th) + P.y() / P.z() * std::sin(th), rho, 1e-12);
+		}
+		// Any point of the target plane satisfies the plane equation.
+		const Eigen::Vector3d Q = cMt * Eigen::Vector3d(0.3, -0.7, 0);
+		EXPECT_NEAR(m.plane.head<3>().dot(Q) + m.plane[3], 0, 1e-12);
+		EXPECT_NEAR(m.plane.head<3>().norm(), 1, 1e-12);
+		EXPECT_GT(m.plane[3], 0);
+		// Pixel-space rho/theta: pixels of the line satisfy it.
+		const Eigen::Vector3d P = cMt.translation();
+		const Eigen::Vector2d uv = K.pixel(P.head<2>() / P.z());
+		EXPECT_NEAR((uv.x() - K.cx) * std::cos(m.s_px.y()) + (uv.y() - K.cy) * std::sin(m.s_px.y()), m.s_px.x(), 1e-9);
+		EXPECT_GT(std::cos(m.s_px.y() - th), 0);
+	}
+}
+
+TEST(VisionGeometry, LineVisibility)
+{
+	Intrinsics K;
+	Eigen::Isometry3d cMt = Eigen::Isometry3d::Identity();
+	cMt.translation() << 0, 0, 1;
+	// The x axis at depth 1 crosses the image: 640 px.
+	EXPECT_NEAR(visibleLineLength(cMt, K), 640, 1e-9);
+	cMt.translation() << 0, 0.5, 1;	// below the image
+	EXPECT_EQ(visibleLineLength(cMt, K), 0);
+	EXPECT_FALSE(projectLine(cMt, K, 40).found);
+}
+
+TEST(VisionGeometry, PixelAndNormalizedLines)
+{
+	Intrinsics K{640, 480, 810, 790, 321.5, 238.25};
+	for (double th = -3.1; th < 3.2; th += 0.37)
+	{
+		const Eigen::Vector2d rt(0.07, th);
+		const PixelLine l = pixelLineFromNormalized(rt, K);
+		EXPECT_NEAR(l.head<2>().norm(), 1, 1e-12);
+		const Eigen::Vector2d back = normalizedFromPixelLine(l, K);
+		const Eigen::Vector2d same = unwrapLine(back, th);
+		EXPECT_NEAR(same.x(), rt.x(), 1e-12);
+		EXPECT_NEAR(same.y(), rt.y(), 1e-12);
+	}
+}
+
+TEST(VisionGeometry, UnwrapPicksTheNearestRepresentation)
+{
+	const Eigen::Vector2d a = unwrapLine({0.1, -M_PI / 2 + 0.01}, M_PI / 2);
+	EXPECT_NEAR(a.x(), -0.1, 1e-15);
+	EXPECT_NEAR(a.y(), M_PI / 2 + 0.01, 1e-15);
+	const Eigen::Vector2d b = unwrapLine({0.1, 3.0}, -3.0);
+	EXPECT_NEAR(b.x(), 0.1, 1e-15);	 // 3 - 2 pi is nearer -3 than 3 - pi
+	EXPECT_NEAR(b.y(), 3.0 - 2 * M_PI, 1e-15);
+	const Eigen::Vector2d c = unwrapLine({0.1, 3.0}, 2 * M_PI + 3.0);
+	EXPECT_NEAR(c.x(), 0.1, 1e-15);
+	EXPECT_NEAR(c.y(), 3.0 + 2 * M_PI, 1e-12);
+
+	LineUnwrapper u(M_PI / 2);
+	EXPECT_NEAR(u.apply({0.2, -M_PI / 2}).y(), M_PI / 2, 1e-15);  // first: near desired
+	EXPECT_NEAR(u.apply({0.2, 2.5}).y(), 2.5, 1e-15);
+	const Eigen::Vector2d d = u.apply({-0.2, -M_PI + 0.1});  // continuity across pi
+	EXPECT_NEAR(d.x(), -0.2, 1e-15);  // theta + 2 pi: the same rho
+	EXPECT_NEAR(d.y(), M_PI + 0.1, 1e-15);
+	u.reset();
+	EXPECT_NEAR(u.apply({0.2, -M_PI / 2}).y(), M_PI / 2, 1e-15);  // a new track
+}

@@ -1,1 +1,163 @@
+/// [camera], [target], [features]: validation names the key; save -> load
+/// is exact.
+
 #include <gtest/gtest.h>
+#include <mrpt/config/CConfigFileMemory.h>
+#include <tfservo/config/ConfigError.h>
+#include <tfservo/config/readers.h>
+#include <tfservo/vision/CameraOptions.h>
+#include <tfservo/vision/FeatureOptions.h>
+#include <tfservo/vision/TargetOptions.h>
+
+using namespace tfservo::vision;
+using tfservo::config::ConfigError;
+
+namespace
+{
+template <class Options>
+void expectKeyError(const std::string& section, const std::string& body, const std::string& key)
+{
+	mrpt::config::CConfigFileMemory mem("[" + section + "]\n" + body + "\n");
+	Options o;
+	try
+	{
+		o.loadFromConfigFile(mem, section);
+		ADD_FAILURE() << "no error for: " << body;
+	}
+	catch (const ConfigError& e)
+	{
+		EXPECT_EQ(e.key(), key) << body << " -> " << e.what();
+		EXPECT_EQ(e.section(), section);
+	}
+}
+
+template <class Options>
+std::string saved(const Options& o, const std::string& section)
+{
+	mrpt::config::CConfigFileMemory mem;
+	o.saveToConfigFile(mem, section);
+	return mem.getContent();
+}
+
+template <class Options>
+Options reloaded(const Options& o, const std::string& section)
+{
+	mrpt::config::CConfigFileMemory mem(saved(o, section));
+	Options back;
+	back.loadFromConfigFile(mem, section);
+	return back;
+}
+}  // namespace
+
+TEST(VisionOptions, IssueExampleLoads)
+{
+	mrpt::config::CConfigFileMemory mem(
+		"[camera]\nresolution = [640 480]\ncx = 320\ncy = 240\nfx = 800\nfy = 800\n"
+		"noise_std = 0                 ; grey levels\n"
+		"[target]\ntype = point                  ; point | line\n"
+		"pose = [0.2 0.1 1.0 0 0 0]    ; x y z (m) yaw pitch roll (deg)\n"
+		"pose_frame = camera_init\ntag_family = tag36h11\ntag_id = 0\nsize_m = 0.08\n"
+		"line_width_m = 0.01\nmotion_schedule = []\n"
+		"[features]\nsource = image\ndesired = [0 0]\n");
+	CameraOptions c;
+	c.loadFromConfigFile(mem, "camera");
+	TargetOptions t;
+	t.loadFromConfigFile(mem, "target");
+	FeatureOptions f;
+	f.loadFromConfigFile(mem, "features");
+	EXPECT_EQ(c.intrinsics.width, 640);
+	EXPECT_EQ(c.intrinsics.fy, 800);
+	EXPECT_EQ(t.pose[2], 1.0);
+	EXPECT_TRUE(t.motion_schedule.empty());
+	EXPECT_EQ(f.source, FeatureSource::Image);
+
+	const mrpt::img::TCamera cam = c.toTCamera();
+	EXPECT_EQ(cam.ncols, 640u);
+	EXPECT_EQ(cam.nrows, 480u);
+	EXPECT_EQ(cam.fx(), 800);
+	EXPECT_EQ(cam.cx(), 320);
+	EXPECT_EQ(cam.cy(), 240);
+}
+
+TEST(VisionOptions, BadValuesNameTheKey)
+{
+	expectKeyError<CameraOptions>("camera", "resolution = [640]", "resolution");
+	expectKeyError<CameraOptions>("camera", "resolution = [640.5 480]", "resolution");
+	expectKeyError<CameraOptions>("camera", "resolution = [0 480]", "resolution");
+	expectKeyError<CameraOptions>("camera", "fx = 0", "fx");
+	expectKeyError<CameraOptions>("camera", "fy = -800", "fy");
+	expectKeyError<CameraOptions>("camera", "noise_std = -1", "noise_std");
+	expectKeyError<CameraOptions>("camera", "focal = 800", "focal");
+
+	expectKeyError<TargetOptions>("target", "type = circle", "type");
+	expectKeyError<TargetOptions>("target", "pose = [0 0 1]", "pose");
+	expectKeyError<TargetOptions>("target", "pose_frame = world", "pose_frame");
+	expectKeyError<TargetOptions>("target", "tag_family = tag16h5", "tag_family");
+	expectKeyError<TargetOptions>("target", "tag_id = 587", "tag_id");
+	expectKeyError<TargetOptions>("target", "tag_id = -1", "tag_id");
+	expectKeyError<TargetOptions>("target", "size_m = 0", "size_m");
+	expectKeyError<TargetOptions>("target", "line_width_m = -0.01", "line_width_m");
+	expectKeyError<TargetOptions>("target", "motion_schedule = [0 0.1 0]", "motion_schedule");
+	expectKeyError<TargetOptions>("target", "motion_schedule = [1 0 0 0  1 0 0 0]", "motion_schedule");
+	expectKeyError<TargetOptions>("target", "motion_schedule = [-1 0 0 0]", "motion_schedule");
+	expectKeyError<TargetOptions>("target", "dark_grey = 210", "dark_grey");
+
+	expectKeyError<FeatureOptions>("features", "source = camera", "source");
+	expectKeyError<FeatureOptions>("features", "desired = [0]", "desired");
+	expectKeyError<FeatureOptions>("features", "apriltag_decimate = 0.5", "apriltag_decimate");
+	expectKeyError<FeatureOptions>("features", "apriltag_threads = 0", "apriltag_threads");
+	expectKeyError<FeatureOptions>("features", "apriltag_refine_edges = maybe", "apriltag_refine_edges");
+	expectKeyError<FeatureOptions>("features", "line_canny_low = 50\nline_canny_high = 40", "line_canny_high");
+	expectKeyError<FeatureOptions>("features", "line_hough_window_deg = 0", "line_hough_window_deg");
+}
+
+TEST(VisionOptions, SaveLoadIsExact)
+{
+	CameraOptions c;
+	c.intrinsics = {800, 600, 701.1, 702.3, 399.7, 301.9};
+	c.noise_std = 2.5;
+	c.blur_sigma_px = 0.7;
+	const CameraOptions c2 = reloaded(c, "camera");
+	EXPECT_EQ(c2.intrinsics.width, 800);
+	EXPECT_EQ(c2.intrinsics.height, 600);
+	EXPECT_EQ(c2.intrinsics.fx, c.intrinsics.fx);
+	EXPECT_EQ(c2.intrinsics.cy, c.intrinsics.cy);
+	EXPECT_EQ(c2.blur_sigma_px, c.blur_sigma_px);
+	EXPECT_EQ(saved(c2, "camera"), saved(c, "camera"));
+
+	TargetOptions t;
+	t.type = TargetType::Line;
+	// Angles as they come from a file in degrees (the exact round trip).
+	t.pose << 0.1, -0.2, 1.3, tfservo::config::radiansFromDegrees(12.3),
+		tfservo::config::radiansFromDegrees(-45), tfservo::config::radiansFromDegrees(179.9);
+	t.pose_frame = PoseFrame::Base;
+	t.tag_id = 586;
+	t.size_m = 0.1234;
+	t.motion_schedule = {{0, {0.01, 0, 0}}, {2.5, {0, -0.02, 1.0 / 3}}};
+	t.background = Background::Texture;
+	const TargetOptions t2 = reloaded(t, "target");
+	EXPECT_EQ(t2.type, t.type);
+	for (int i = 0; i < 6; ++i) EXPECT_EQ(t2.pose[i], t.pose[i]) << i;
+	EXPECT_EQ(t2.pose_frame, t.pose_frame);
+	EXPECT_EQ(t2.tag_id, 586);
+	ASSERT_EQ(t2.motion_schedule.size(), 2u);
+	EXPECT_EQ(t2.motion_schedule[1].t_s, 2.5);
+	EXPECT_EQ(t2.motion_schedule[1].v_mps.z(), 1.0 / 3);
+	EXPECT_EQ(t2.background, Background::Texture);
+	EXPECT_EQ(saved(t2, "target"), saved(t, "target"));
+
+	FeatureOptions f;
+	f.source = FeatureSource::Projection;
+	f.desired = {0.013, 91.7};
+	f.apriltag_decimate = 1.5;
+	f.apriltag_refine_edges = false;
+	f.line_hough_votes = 77;
+	const FeatureOptions f2 = reloaded(f, "features");
+	EXPECT_EQ(f2.source, f.source);
+	EXPECT_EQ(f2.desired, f.desired);
+	EXPECT_EQ(f2.apriltag_decimate, 1.5);
+	EXPECT_FALSE(f2.apriltag_refine_edges);
+	EXPECT_EQ(f2.line_hough_votes, 77);
+	EXPECT_EQ(saved(f2, "features"), saved(f, "features"));
+	EXPECT_DOUBLE_EQ(f.desiredFeature(TargetType::Line).y(), 91.7 * M_PI / 180);
+}

@@ -16,6 +16,8 @@ const double kHoughStepWindow = M_PI / 720;
 constexpr double kDirectionCos = 0.9;
 /// Border kept around the search band for the 3x3 Sobel support (px).
 constexpr int kPad = 2;
+/// Hough lines tried, strongest first.
+constexpr std::size_t kCandidates = 6;
 }  // namespace
 
 std::optional<PixelLine> fitLine(
@@ -87,7 +89,7 @@ cv::Rect LineDetector::searchRegion(const cv::Size& size) const
 	return r & image;
 }
 
-std::optional<PixelLine> LineDetector::coarseLine(
+void LineDetector::coarseLines(
 	const cv::Rect& roi, const std::optional<PixelLine>& previous)
 {
 	hough_.clear();
@@ -102,9 +104,8 @@ std::optional<PixelLine> LineDetector::coarseLine(
 		if (t0 < 0) t0 += M_PI;
 		const double w = options_.line_hough_window_deg * M_PI / 180;
 		auto search = [&](double from, double to) {
-			std::vector<cv::Vec3f> part;
-			cv::HoughLines(edges_, part, 1, kHoughStepWindow, votes, 0, 0, from, to);
-			hough_.insert(hough_.end(), part.begin(), part.end());
+			cv::HoughLines(edges_, part_, 1, kHoughStepWindow, votes, 0, 0, from, to);
+			hough_.insert(hough_.end(), part_.begin(), part_.end());
 		};
 		if (t0 - w < 0)
 		{
@@ -119,12 +120,16 @@ std::optional<PixelLine> LineDetector::coarseLine(
 		else
 			search(t0 - w, t0 + w);
 	}
-	if (hough_.empty()) return std::nullopt;
-	const cv::Vec3f best = *std::max_element(
-		hough_.begin(), hough_.end(),
-		[](const cv::Vec3f& p, const cv::Vec3f& q) { return p[2] < q[2]; });
-	const double a = std::cos(best[1]), b = std::sin(best[1]);
-	return PixelLine(a, b, best[0] + a * roi.x + b * roi.y);
+	std::sort(hough_.begin(), hough_.end(), [](const cv::Vec3f& p, const cv::Vec3f& q) {
+		return p[2] > q[2];
+	});
+	coarse_.clear();
+	for (const cv::Vec3f& h : hough_)
+	{
+		if (coarse_.size() == kCandidates) break;
+		const double a = std::cos(h[1]), b = std::sin(h[1]);
+		coarse_.emplace_back(a, b, h[0] + a * roi.x + b * roi.y);
+	}
 }
 
 void LineDetector::collectEdges(const PixelLine& l, const cv::Rect& roi)
@@ -190,10 +195,21 @@ std::optional<PixelLine> LineDetector::detect(const cv::Mat& image)
 		}
 	}
 
-	const std::optional<PixelLine> coarse = coarseLine(roi, previous);
-	if (!coarse) return std::nullopt;
+	coarseLines(roi, previous);
+	// The strongest Hough line may be another edge (the plane's horizon, the
+	// background): the first candidate that fits a stripe wins.
+	for (const PixelLine& coarse : coarse_)
+		if (const auto centre = stripeAt(coarse, roi))
+		{
+			previous_ = centre;
+			return centre;
+		}
+	return std::nullopt;
+}
 
-	collectEdges(*coarse, roi);
+std::optional<PixelLine> LineDetector::stripeAt(const PixelLine& coarse, const cv::Rect& roi)
+{
+	collectEdges(coarse, roi);
 	const auto min_points = static_cast<std::size_t>(0.5 * options_.line_min_length_px);
 	const auto a = fitLine(falling_, 1.0, 3, min_points);
 	const auto b = fitLine(rising_, 1.0, 3, min_points);
@@ -201,18 +217,16 @@ std::optional<PixelLine> LineDetector::detect(const cv::Mat& image)
 	// Orient both as the coarse line; a dark stripe falls then rises along
 	// the normal, and its two edges are close to parallel.
 	auto oriented = [&](PixelLine l) {
-		return l.head<2>().dot(coarse->head<2>()) < 0 ? PixelLine(-l) : l;
+		return l.head<2>().dot(coarse.head<2>()) < 0 ? PixelLine(-l) : l;
 	};
 	const PixelLine la = oriented(*a), lb = oriented(*b);
 	if (la.head<2>().dot(lb.head<2>()) < std::cos(10 * M_PI / 180)) return std::nullopt;
-	const Eigen::Vector2d mid(0.5 * image.cols, 0.5 * image.rows);
+	const Eigen::Vector2d mid(roi.x + 0.5 * roi.width, roi.y + 0.5 * roi.height);
 	const double da = la.head<2>().dot(mid) - la.z(), db = lb.head<2>().dot(mid) - lb.z();
 	if (!(da > db)) return std::nullopt;	 // falling edge first along +n
 
 	PixelLine centre = 0.5 * (la + lb);
-	centre /= centre.head<2>().norm();
-	previous_ = centre;
-	return centre;
+	return PixelLine(centre / centre.head<2>().norm());
 }
 
 }  // namespace tfservo::vision

@@ -9,7 +9,7 @@ namespace tfservo::vision
 {
 TagDetector::TagDetector(
 	const FeatureOptions& o, const std::string& family, int tag_id, const Intrinsics& K)
-	: tag_id_(tag_id), K_(K), margin_px_(o.roi_margin_px)
+	: tag_id_(tag_id), K_(K), margin_px_(o.roi_margin_px), decimate_(o.apriltag_decimate)
 {
 	if (family != "tag36h11")
 		throw std::invalid_argument("TagDetector: unsupported tag family " + family);
@@ -37,11 +37,19 @@ void TagDetector::detect(const cv::Mat& image, FeatureMeasurement& m)
 		last_in_window_ = true;
 		return;
 	}
-	if (!detectIn(image, cv::Rect(0, 0, image.cols, image.rows), m))
+	const cv::Rect full(0, 0, image.cols, image.rows);
+	if (detectIn(image, full, m)) return;
+	if (decimate_ > 1)
 	{
-		m.setLost();
-		window_.reset();
+		// A small tag (~20 px) vanishes in the decimated quad search: last
+		// chance at full resolution.
+		td_->quad_decimate = 1;
+		const bool found = detectIn(image, full, m);
+		td_->quad_decimate = static_cast<float>(decimate_);
+		if (found) return;
 	}
+	m.setLost();
+	window_.reset();
 }
 
 bool TagDetector::detectIn(const cv::Mat& image, const cv::Rect& roi, FeatureMeasurement& m)

@@ -3,7 +3,7 @@
 ///  1. Sobel gradients and Canny edges, in a band around the previous line
 ///     when there is one (else the whole image);
 ///  2. cv::HoughLines restricted to a window of angles around the previous
-///     line: a coarse line;
+///     line: coarse lines, tried strongest first;
 ///  3. the edge points near the coarse line, located to sub-pixel along the
 ///     gradient, split by the sign of the gradient into the stripe's two
 ///     edges, each fitted by weighted total least squares with outlier
@@ -41,15 +41,16 @@ class LineDetector
 
    private:
 	cv::Rect searchRegion(const cv::Size& size) const;
-	std::optional<PixelLine> coarseLine(
-		const cv::Rect& roi, const std::optional<PixelLine>& previous);
+	void coarseLines(const cv::Rect& roi, const std::optional<PixelLine>& previous);
+	std::optional<PixelLine> stripeAt(const PixelLine& coarse, const cv::Rect& roi);
 	void collectEdges(const PixelLine& coarse, const cv::Rect& roi);
 
 	FeatureOptions options_;
 	Intrinsics K_;
 	std::optional<PixelLine> previous_;
 	cv::Mat dx_, dy_, edges_;
-	std::vector<cv::Vec3f> hough_;
+	std::vector<cv::Vec3f> hough_, part_;
+	std::vector<PixelLine> coarse_;	 ///< Hough candidates, strongest first
 	std::vector<EdgePoint> rising_, falling_;  ///< gradient along +n / -n
 };
 

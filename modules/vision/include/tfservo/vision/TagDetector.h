@@ -3,7 +3,8 @@
 /// image. The point feature is the tag centre, the image of the tag's
 /// centre by the homography libapriltag fits to the refined quad (det->c).
 /// Tracking: after a detection the next frame searches only a window around
-/// it; if the tag is not there the full image is searched in the same frame.
+/// it; if the tag is not there the full image is searched in the same frame,
+/// and then once more without decimation.
 
 #include <tfservo/vision/CameraOptions.h>
 #include <tfservo/vision/FeatureMeasurement.h>
@@ -42,6 +43,7 @@ class TagDetector
 	int tag_id_;
 	Intrinsics K_;
 	double margin_px_;
+	double decimate_;
 	std::optional<cv::Rect> window_;
 	bool last_in_window_ = false;
 };
