@@ -33,11 +33,12 @@ struct Errors
 	}
 };
 
-Errors pointErrors(double noise_std, unsigned seed)
+Errors pointErrors(double noise_std, unsigned seed, Background background = Background::Uniform)
 {
 	CameraOptions camera;
 	camera.noise_std = noise_std;
 	TargetOptions target;
+	target.background = background;
 	FeatureOptions features;
 	FeatureExtractor extractor(camera, target, features, seed);
 	const Intrinsics& K = camera.intrinsics;
@@ -66,34 +67,17 @@ Errors pointErrors(double noise_std, unsigned seed)
 	}
 	return e;
 }
-}  // namespace
-
-TEST(VisionAccuracy, PointNoiseFree)
-{
-	const Errors e = pointErrors(0, 1);
-	e.print("point centre (noise 0)", "px", "px (corners)");
-	EXPECT_EQ(e.lost, 0);
-	EXPECT_LE(median(e.a), 0.1);
-	EXPECT_LE(*std::max_element(e.a.begin(), e.a.end()), 0.5);
-}
-
-TEST(VisionAccuracy, PointNoise5)
-{
-	const Errors e = pointErrors(5, 2);
-	e.print("point centre (noise 5)", "px", "px (corners)");
-	EXPECT_LE(e.lost, kPoses / 50);
-	EXPECT_LE(median(e.a), 0.3);
-}
-
-TEST(VisionAccuracy, LineNoiseFree)
+Errors lineErrors(double noise_std, unsigned seed, Background background = Background::Uniform)
 {
 	CameraOptions camera;
+	camera.noise_std = noise_std;
 	TargetOptions target;
 	target.type = TargetType::Line;
+	target.background = background;
 	FeatureOptions features;
-	FeatureExtractor extractor(camera, target, features, 3);
+	FeatureExtractor extractor(camera, target, features, seed);
 	const Intrinsics& K = camera.intrinsics;
-	std::mt19937 rng(3);
+	std::mt19937 rng(seed);
 	Errors e;
 	for (int i = 0; i < kPoses; ++i)
 	{
@@ -116,8 +100,54 @@ TEST(VisionAccuracy, LineNoiseFree)
 		e.a.push_back(std::fabs(m.s.x() - t.x()) * K.fx);
 		e.b.push_back(std::fabs(m.s.y() - t.y()) * 180 / M_PI);
 	}
+	return e;
+}
+}  // namespace
+
+TEST(VisionAccuracy, PointNoiseFree)
+{
+	const Errors e = pointErrors(0, 1);
+	e.print("point centre (noise 0)", "px", "px (corners)");
+	EXPECT_EQ(e.lost, 0);
+	EXPECT_LE(median(e.a), 0.1);
+	EXPECT_LE(*std::max_element(e.a.begin(), e.a.end()), 0.5);
+}
+
+TEST(VisionAccuracy, PointNoise5)
+{
+	const Errors e = pointErrors(5, 2);
+	e.print("point centre (noise 5)", "px", "px (corners)");
+	EXPECT_LE(e.lost, kPoses / 50);
+	EXPECT_LE(median(e.a), 0.3);
+}
+
+TEST(VisionAccuracy, LineNoiseFree)
+{
+	const Errors e = lineErrors(0, 3);
 	e.print("line (noise 0)", "px (rho)", "deg (theta)");
 	EXPECT_EQ(e.lost, 0);
 	EXPECT_LE(median(e.a), 0.2);
 	EXPECT_LE(median(e.b), 0.05);
+}
+
+TEST(VisionAccuracy, LineNoise5)
+{
+	const Errors e = lineErrors(5, 4);
+	e.print("line (noise 5)", "px (rho)", "deg (theta)");
+	EXPECT_LE(e.lost, kPoses / 50);
+	EXPECT_LE(median(e.a), 0.2);
+	EXPECT_LE(median(e.b), 0.05);
+}
+
+TEST(VisionAccuracy, TexturedBackgroundNoise5)
+{
+	const Errors p = pointErrors(5, 5, Background::Texture);
+	p.print("point centre (texture, noise 5)", "px", "px (corners)");
+	EXPECT_LE(p.lost, kPoses / 50);
+	EXPECT_LE(median(p.a), 0.3);
+	const Errors l = lineErrors(5, 6, Background::Texture);
+	l.print("line (texture, noise 5)", "px (rho)", "deg (theta)");
+	EXPECT_LE(l.lost, kPoses / 50);
+	EXPECT_LE(median(l.a), 0.2);
+	EXPECT_LE(median(l.b), 0.05);
 }

@@ -12,11 +12,12 @@ using namespace tfservo::vision;
 
 namespace
 {
-void render(TargetType type, const Eigen::Isometry3d& cMt, const char* file)
+void render(TargetType type, Background background, const Eigen::Isometry3d& cMt, const char* file)
 {
 	CameraOptions camera;
 	TargetOptions target;
 	target.type = type;
+	target.background = background;
 	FeatureExtractor extractor(camera, target, FeatureOptions(), 0);
 	const FeatureMeasurement& m = extractor.measure(cMt);
 	EXPECT_TRUE(m.found);
@@ -29,18 +30,18 @@ void render(TargetType type, const Eigen::Isometry3d& cMt, const char* file)
 
 TEST(VisionDocImages, Point)
 {
-	// The default [target] pose relative to camera_init, seen from there,
-	// turned a little to show the perspective.
+	// At 0.7 m, turned and tilted to show the perspective; textured background.
 	TargetOptions t;
-	t.pose << 0.2, 0.1, 1.0, 20, 0, 25;
+	t.pose << 0.1, 0.05, 0.7, 20, 25, 30;
 	t.pose.tail<3>() *= M_PI / 180;
-	render(TargetType::Point, t.initialPose(), "vision_point.png");
+	render(TargetType::Point, Background::Texture, t.initialPose(), "vision_point.png");
 }
 
 TEST(VisionDocImages, Line)
 {
+	// At 0.6 m, pitched 50 deg: the stripe narrows as it recedes.
 	TargetOptions t;
-	t.pose << 0.05, 0.05, 1.0, 70, 30, 0;
+	t.pose << 0.05, 0.05, 0.6, 70, 50, 0;
 	t.pose.tail<3>() *= M_PI / 180;
-	render(TargetType::Line, t.initialPose(), "vision_line.png");
+	render(TargetType::Line, Background::Uniform, t.initialPose(), "vision_line.png");
 }

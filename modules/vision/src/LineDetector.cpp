@@ -177,6 +177,14 @@ std::optional<PixelLine> LineDetector::detect(const cv::Mat& image)
 	previous_.reset();	// set again only by a successful detection
 	if (roi.width < 3 || roi.height < 3) return std::nullopt;
 
+	// Views into full-size buffers: no allocation as the window changes.
+	dx_buf_.create(image.size(), CV_16S);
+	dy_buf_.create(image.size(), CV_16S);
+	edges_buf_.create(image.size(), CV_8U);
+	const cv::Rect local(0, 0, roi.width, roi.height);
+	dx_ = dx_buf_(local);
+	dy_ = dy_buf_(local);
+	edges_ = edges_buf_(local);
 	cv::Sobel(image(roi), dx_, CV_16S, 1, 0, 3);
 	cv::Sobel(image(roi), dy_, CV_16S, 0, 1, 3);
 	cv::Canny(dx_, dy_, edges_, options_.line_canny_low, options_.line_canny_high, true);

@@ -48,7 +48,8 @@ class LineDetector
 	FeatureOptions options_;
 	Intrinsics K_;
 	std::optional<PixelLine> previous_;
-	cv::Mat dx_, dy_, edges_;
+	cv::Mat dx_buf_, dy_buf_, edges_buf_;  ///< image-sized, reused
+	cv::Mat dx_, dy_, edges_;  ///< this frame's search window in them
 	std::vector<cv::Vec3f> hough_, part_;
 	std::vector<PixelLine> coarse_;	 ///< Hough candidates, strongest first
 	std::vector<EdgePoint> rising_, falling_;  ///< gradient along +n / -n
