@@ -214,3 +214,20 @@ TEST(VisionTracking, TargetSeenFromBehindAndBehindTheCamera)
 	// without the depth test.
 	EXPECT_EQ(cv::countNonZero(image.rowRange(400, 480) != 128), 0);
 }
+
+TEST(VisionTracking, TagSeenFromItsBackIsLostByBothSources)
+{
+	CameraOptions camera;
+	TargetOptions target;
+	Eigen::Isometry3d cMt = target.initialPose();
+	cMt.linear() = Eigen::AngleAxisd(M_PI, Eigen::Vector3d::UnitY()).toRotationMatrix();
+	for (FeatureSource source : {FeatureSource::Image, FeatureSource::Projection})
+	{
+		FeatureOptions features;
+		features.source = source;
+		FeatureExtractor extractor(camera, target, features, 0);
+		EXPECT_TRUE(extractor.measure(target.initialPose()).found) << toString(source);
+		// Turned about y: the camera sees the back (mirrored) face.
+		EXPECT_FALSE(extractor.measure(cMt).found) << toString(source);
+	}
+}

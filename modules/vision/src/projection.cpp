@@ -38,6 +38,9 @@ FeatureMeasurement projectPoint(
 {
 	FeatureMeasurement m;
 	fillTruth(cMt, TargetType::Point, m);
+	// Only the printed (-z) face can be read: the camera centre must be on
+	// the target's -z side, i.e. the plane normal points away from it.
+	if (!(cMt.linear().col(2).dot(cMt.translation()) > 0)) return m;
 	const auto corners = tagCorners(size_m);
 	for (int i = 0; i < 4; ++i)
 	{

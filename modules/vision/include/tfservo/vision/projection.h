@@ -15,8 +15,9 @@ namespace tfservo::vision
 /// FeatureMeasurement::corners_px.
 std::array<Eigen::Vector3d, 4> tagCorners(double size_m);
 
-/// The tag centre; found when the four border corners are in front of the
-/// camera and inside the image (what a detector needs to see). Fills truth.
+/// The tag centre; found when the camera faces the printed side (-z) and the
+/// four border corners are in front of it and inside the image (what a
+/// detector needs to see). Fills truth.
 FeatureMeasurement projectPoint(
 	const Eigen::Isometry3d& cMt, double size_m, const Intrinsics& K);
 
