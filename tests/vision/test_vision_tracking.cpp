@@ -231,3 +231,27 @@ TEST(VisionTracking, TagSeenFromItsBackIsLostByBothSources)
 		EXPECT_FALSE(extractor.measure(cMt).found) << toString(source);
 	}
 }
+
+TEST(VisionTracking, LineOfAnyImageWidth)
+{
+	// The stripe's image width from 32 px (0.25 m) down to 2.7 px (3 m).
+	CameraOptions camera;
+	TargetOptions target;
+	target.type = TargetType::Line;
+	for (double z : {0.25, 0.4, 1.0, 2.0, 3.0})
+	{
+		FeatureExtractor extractor(camera, target, FeatureOptions(), 0);
+		Eigen::Isometry3d cMt = Eigen::Isometry3d::Identity();
+		cMt.linear() = Eigen::AngleAxisd(0.3, Eigen::Vector3d::UnitZ()).toRotationMatrix();
+		cMt.translation() << 0.01, 0.02, z;
+		const FeatureMeasurement truth = projectLine(cMt, camera.intrinsics, 1);
+		for (int frame = 0; frame < 2; ++frame)	 // from scratch, then tracked
+		{
+			const FeatureMeasurement& m = extractor.measure(cMt);
+			ASSERT_TRUE(m.found) << "z = " << z << " frame " << frame;
+			const Eigen::Vector2d t = unwrapLine(truth.s, m.s.y());
+			EXPECT_NEAR(m.s.x() * camera.intrinsics.fx, t.x() * camera.intrinsics.fx, 0.1) << "z = " << z;
+			EXPECT_NEAR(m.s.y(), t.y(), 0.1 * M_PI / 180) << "z = " << z;
+		}
+	}
+}

@@ -17,7 +17,16 @@ constexpr double kDirectionCos = 0.9;
 /// Border kept around the search band for the 3x3 Sobel support (px).
 constexpr int kPad = 2;
 /// Hough lines tried, strongest first.
-constexpr std::size_t kCandidates = 6;
+constexpr std::size_t kCandidates = 16;
+/// Edge points gathered around a Hough line (px): its angle quantization
+/// moves its ends by up to 320 px x tan(0.25 deg) = 1.4 px.
+constexpr double kCandidateReach = 2.5;
+/// Two fitted edges of one polarity within 1 px and 1 deg are one edge.
+const double kSameCos = std::cos(M_PI / 180);
+/// The two edges of the stripe are within 10 deg of parallel (perspective).
+const double kParallelCos = std::cos(10 * M_PI / 180);
+/// Narrowest stripe accepted (px).
+constexpr double kMinWidth = 0.5;
 }  // namespace
 
 std::optional<PixelLine> fitLine(
@@ -73,7 +82,7 @@ cv::Rect LineDetector::searchRegion(const cv::Size& size) const
 	const cv::Rect image(0, 0, size.width, size.height);
 	if (!previous_) return image;
 	const PixelLine& l = *previous_;
-	const double band = options_.line_band_px + kPad;
+	const double band = bandHalfWidth() + kPad;
 	// The band |a u + b v - c| <= band over the image: bound the coordinate
 	// the line is the more oblique to at both ends of the other one.
 	const bool horizontal = std::fabs(l.y()) >= std::fabs(l.x());
@@ -132,40 +141,34 @@ void LineDetector::coarseLines(
 	}
 }
 
-void LineDetector::collectEdges(const PixelLine& l, const cv::Rect& roi)
+void LineDetector::edgesNear(const PixelLine& l, const cv::Rect& roi)
 {
 	rising_.clear();
 	falling_.clear();
-	const double band = options_.line_band_px;
 	// Sub-pixel search along the image axis closest to the line's normal: the
 	// located point stays on the edge line whatever the axis.
 	const bool along_u = std::fabs(l.x()) >= std::fabs(l.y());
-	for (int y = 1; y < edges_.rows - 1; ++y)
+	for (const cv::Point& q : edge_px_)
 	{
-		const uint8_t* e = edges_.ptr<uint8_t>(y);
-		const int16_t* gx = dx_.ptr<int16_t>(y);
-		const int16_t* gy = dy_.ptr<int16_t>(y);
-		for (int x = 1; x < edges_.cols - 1; ++x)
-		{
-			if (!e[x]) continue;
-			const double u = x + roi.x, v = y + roi.y;
-			if (std::fabs(l.x() * u + l.y() * v - l.z()) > band) continue;
-			const double g = l.x() * gx[x] + l.y() * gy[x];
-			if (std::fabs(g) < kDirectionCos * std::hypot(gx[x], gy[x])) continue;
-			auto along = [&](int ox, int oy) {
-				return std::fabs(
-					l.x() * dx_.at<int16_t>(y + oy, x + ox) +
-					l.y() * dy_.at<int16_t>(y + oy, x + ox));
-			};
-			const double m0 = std::fabs(g);
-			const double mm = along_u ? along(-1, 0) : along(0, -1);
-			const double mp = along_u ? along(1, 0) : along(0, 1);
-			const double curvature = mm - 2 * m0 + mp;
-			if (!(curvature < 0) || mm > m0 || mp > m0) continue;
-			const double delta = 0.5 * (mm - mp) / curvature;
-			const EdgePoint p{along_u ? u + delta : u, along_u ? v : v + delta, m0};
-			(g > 0 ? rising_ : falling_).push_back(p);
-		}
+		const int x = q.x, y = q.y;
+		const double u = x + roi.x, v = y + roi.y;
+		if (std::fabs(l.x() * u + l.y() * v - l.z()) > kCandidateReach) continue;
+		const double gx = dx_.at<int16_t>(y, x), gy = dy_.at<int16_t>(y, x);
+		const double g = l.x() * gx + l.y() * gy;
+		if (std::fabs(g) < kDirectionCos * std::hypot(gx, gy)) continue;
+		auto along = [&](int ox, int oy) {
+			return std::fabs(
+				l.x() * dx_.at<int16_t>(y + oy, x + ox) +
+				l.y() * dy_.at<int16_t>(y + oy, x + ox));
+		};
+		const double m0 = std::fabs(g);
+		const double mm = along_u ? along(-1, 0) : along(0, -1);
+		const double mp = along_u ? along(1, 0) : along(0, 1);
+		const double curvature = mm - 2 * m0 + mp;
+		if (!(curvature < 0) || mm > m0 || mp > m0) continue;
+		const double delta = 0.5 * (mm - mp) / curvature;
+		const EdgePoint p{along_u ? u + delta : u, along_u ? v : v + delta, m0};
+		(g > 0 ? rising_ : falling_).push_back(p);
 	}
 }
 
@@ -188,53 +191,98 @@ std::optional<PixelLine> LineDetector::detect(const cv::Mat& image)
 	cv::Sobel(image(roi), dx_, CV_16S, 1, 0, 3);
 	cv::Sobel(image(roi), dy_, CV_16S, 0, 1, 3);
 	cv::Canny(dx_, dy_, edges_, options_.line_canny_low, options_.line_canny_high, true);
-	if (previous)
+
+	// The edge pixels (away from the window border, for the sub-pixel step),
+	// only those of the band around the previous line when tracking.
+	edge_px_.clear();
+	const double band = bandHalfWidth();
+	for (int y = 0; y < edges_.rows; ++y)
 	{
-		// Keep the Hough transform to the band around the previous line.
-		const PixelLine& l = *previous;
-		for (int y = 0; y < edges_.rows; ++y)
+		uint8_t* e = edges_.ptr<uint8_t>(y);
+		for (int x = 0; x < edges_.cols; ++x)
 		{
-			uint8_t* e = edges_.ptr<uint8_t>(y);
-			for (int x = 0; x < edges_.cols; ++x)
-				if (e[x] &&
-					std::fabs(l.x() * (x + roi.x) + l.y() * (y + roi.y) - l.z()) >
-						options_.line_band_px)
-					e[x] = 0;
+			if (!e[x]) continue;
+			if (previous &&
+				std::fabs(previous->x() * (x + roi.x) + previous->y() * (y + roi.y) - previous->z()) > band)
+				e[x] = 0;
+			else if (x > 0 && y > 0 && x < edges_.cols - 1 && y < edges_.rows - 1)
+				edge_px_.emplace_back(x, y);
 		}
 	}
 
 	coarseLines(roi, previous);
-	// The strongest Hough line may be another edge (the plane's horizon, the
-	// background): the first candidate that fits a stripe wins.
+	// Each Hough line is an edge of the stripe, or of something else (the
+	// plane's horizon, the background); fit the edges of both polarities near
+	// each, then pair a falling edge with the nearest rising edge after it.
+	edge_lines_.clear();
+	const auto min_points = static_cast<std::size_t>(0.5 * options_.line_min_length_px);
+	const Eigen::Vector2d mid(roi.x + 0.5 * roi.width, roi.y + 0.5 * roi.height);
 	for (const PixelLine& coarse : coarse_)
-		if (const auto centre = stripeAt(coarse, roi))
+	{
+		edgesNear(coarse, roi);
+		for (int polarity : {-1, 1})
 		{
-			previous_ = centre;
-			return centre;
+			auto fit = fitLine(polarity < 0 ? falling_ : rising_, 1.0, 3, min_points);
+			if (!fit) continue;
+			// The polarity is along the coarse line's normal; all edges are
+			// then oriented like the strongest Hough line, so that polarities
+			// and offsets compare.
+			PixelLine l = fit->head<2>().dot(coarse.head<2>()) < 0 ? PixelLine(-*fit) : *fit;
+			int pol = polarity;
+			if (l.head<2>().dot(coarse_.front().head<2>()) < 0)
+			{
+				l = -l;
+				pol = -pol;
+			}
+			const EdgeLine e{l, pol, l.head<2>().dot(mid) - l.z()};
+			const bool known = std::any_of(edge_lines_.begin(), edge_lines_.end(), [&](const EdgeLine& k) {
+				return k.polarity == e.polarity && std::fabs(k.offset - e.offset) < 1 &&
+					   k.line.head<2>().dot(e.line.head<2>()) > kSameCos;
+			});
+			if (!known) edge_lines_.push_back(e);
 		}
+	}
+	for (const EdgeLine& p : edge_lines_)
+	{
+		const EdgeLine* best = nullptr;
+		double best_width = 0;
+		for (const EdgeLine& q : edge_lines_)
+		{
+			if (q.polarity == p.polarity) continue;
+			if (p.line.head<2>().dot(q.line.head<2>()) < kParallelCos) continue;
+			// Along the normal a dark stripe falls, then rises.
+			const double width = p.polarity < 0 ? p.offset - q.offset : q.offset - p.offset;
+			if (width > kMinWidth && (!best || width < best_width))
+			{
+				best = &q;
+				best_width = width;
+			}
+		}
+		if (!best) continue;
+		// The Hough line's angle step may have left part of an edge out of
+		// reach: gather and fit again around each fitted edge.
+		auto refined = [&](const EdgeLine& e) {
+			PixelLine l = e.line;
+			for (int pass = 0; pass < 2; ++pass)
+			{
+				edgesNear(l, roi);
+				const auto fit = fitLine(e.polarity < 0 ? falling_ : rising_, 1.0, 3, min_points);
+				if (!fit) break;
+				l = fit->head<2>().dot(e.line.head<2>()) < 0 ? PixelLine(-*fit) : *fit;
+			}
+			return l;
+		};
+		const PixelLine centre = 0.5 * (refined(p) + refined(*best));
+		previous_ = PixelLine(centre / centre.head<2>().norm());
+		previous_width_px_ = best_width;
+		return previous_;
+	}
 	return std::nullopt;
 }
 
-std::optional<PixelLine> LineDetector::stripeAt(const PixelLine& coarse, const cv::Rect& roi)
+double LineDetector::bandHalfWidth() const
 {
-	collectEdges(coarse, roi);
-	const auto min_points = static_cast<std::size_t>(0.5 * options_.line_min_length_px);
-	const auto a = fitLine(falling_, 1.0, 3, min_points);
-	const auto b = fitLine(rising_, 1.0, 3, min_points);
-	if (!a || !b) return std::nullopt;
-	// Orient both as the coarse line; a dark stripe falls then rises along
-	// the normal, and its two edges are close to parallel.
-	auto oriented = [&](PixelLine l) {
-		return l.head<2>().dot(coarse.head<2>()) < 0 ? PixelLine(-l) : l;
-	};
-	const PixelLine la = oriented(*a), lb = oriented(*b);
-	if (la.head<2>().dot(lb.head<2>()) < std::cos(10 * M_PI / 180)) return std::nullopt;
-	const Eigen::Vector2d mid(roi.x + 0.5 * roi.width, roi.y + 0.5 * roi.height);
-	const double da = la.head<2>().dot(mid) - la.z(), db = lb.head<2>().dot(mid) - lb.z();
-	if (!(da > db)) return std::nullopt;	 // falling edge first along +n
-
-	PixelLine centre = 0.5 * (la + lb);
-	return PixelLine(centre / centre.head<2>().norm());
+	return options_.line_band_px + 0.5 * previous_width_px_;
 }
 
 }  // namespace tfservo::vision
