@@ -95,7 +95,7 @@ void BM_LineDetection(benchmark::State& st)
 {
 	CameraOptions camera;
 	Scene scene(camera, target(TargetType::Line), 0);
-	LineDetector detector(FeatureOptions(), camera.intrinsics);
+	LineDetector detector{FeatureOptions()};
 	cv::Mat image;
 	scene.render(viewPose(), image);
 	if (!detector.detect(image)) st.SkipWithError("line not found");

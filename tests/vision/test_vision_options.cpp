@@ -9,6 +9,9 @@
 #include <tfservo/vision/FeatureOptions.h>
 #include <tfservo/vision/TargetOptions.h>
 
+#include <fstream>
+#include <sstream>
+
 using namespace tfservo::vision;
 using tfservo::config::ConfigError;
 
@@ -160,4 +163,23 @@ TEST(VisionOptions, SaveLoadIsExact)
 	EXPECT_EQ(f2.line_hough_votes, 77);
 	EXPECT_EQ(saved(f2, "features"), saved(f, "features"));
 	EXPECT_DOUBLE_EQ(f.desiredFeature(TargetType::Line).y(), 91.7 * M_PI / 180);
+}
+
+TEST(VisionOptions, DefaultsFileIsTheDefaults)
+{
+	mrpt::config::CConfigFileMemory mem;
+	std::ifstream in(std::string(TFSERVO_SOURCE_DIR) + "/ini/vision/defaults.ini");
+	ASSERT_TRUE(in.good());
+	std::stringstream text;
+	text << in.rdbuf();
+	mem.setContent(text.str());
+	CameraOptions c;
+	c.loadFromConfigFile(mem, "camera");
+	TargetOptions t;
+	t.loadFromConfigFile(mem, "target");
+	FeatureOptions f;
+	f.loadFromConfigFile(mem, "features");
+	EXPECT_EQ(saved(c, "camera"), saved(CameraOptions(), "camera"));
+	EXPECT_EQ(saved(t, "target"), saved(TargetOptions(), "target"));
+	EXPECT_EQ(saved(f, "features"), saved(FeatureOptions(), "features"));
 }

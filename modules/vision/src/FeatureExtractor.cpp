@@ -16,7 +16,7 @@ FeatureExtractor::FeatureExtractor(
 		tag_ = std::make_unique<TagDetector>(
 			features_, target_.tag_family, target_.tag_id, camera.intrinsics);
 	else
-		line_ = std::make_unique<LineDetector>(features_, camera.intrinsics);
+		line_ = std::make_unique<LineDetector>(features_);
 }
 
 void FeatureExtractor::reset()

@@ -71,8 +71,7 @@ std::optional<PixelLine> fitLine(
 	return line;
 }
 
-LineDetector::LineDetector(const FeatureOptions& options, const Intrinsics& K)
-	: options_(options), K_(K)
+LineDetector::LineDetector(const FeatureOptions& options) : options_(options)
 {
 	hough_.reserve(64);
 }

@@ -14,7 +14,6 @@
 /// Output is a pixel line; the normalized (rho, theta) and its unwrapping
 /// are line_convention.h's.
 
-#include <tfservo/vision/CameraOptions.h>
 #include <tfservo/vision/FeatureOptions.h>
 #include <tfservo/vision/line_convention.h>
 
@@ -27,7 +26,7 @@ namespace tfservo::vision
 class LineDetector
 {
    public:
-	LineDetector(const FeatureOptions& options, const Intrinsics& K);
+	explicit LineDetector(const FeatureOptions& options);
 
 	/// The stripe's centre line, or nullopt when it is lost (which also
 	/// ends the track).
@@ -58,7 +57,6 @@ class LineDetector
 	};
 
 	FeatureOptions options_;
-	Intrinsics K_;
 	std::optional<PixelLine> previous_;
 	double previous_width_px_ = 0;
 	cv::Mat dx_buf_, dy_buf_, edges_buf_;  ///< image-sized, reused
