@@ -33,10 +33,13 @@ struct Errors
 	}
 };
 
-Errors pointErrors(double noise_std, unsigned seed, Background background = Background::Uniform)
+Errors pointErrors(
+	double noise_std, unsigned seed, Background background = Background::Uniform,
+	double blur_sigma_px = 0)
 {
 	CameraOptions camera;
 	camera.noise_std = noise_std;
+	camera.blur_sigma_px = blur_sigma_px;
 	TargetOptions target;
 	target.background = background;
 	FeatureOptions features;
@@ -67,10 +70,13 @@ Errors pointErrors(double noise_std, unsigned seed, Background background = Back
 	}
 	return e;
 }
-Errors lineErrors(double noise_std, unsigned seed, Background background = Background::Uniform)
+Errors lineErrors(
+	double noise_std, unsigned seed, Background background = Background::Uniform,
+	double blur_sigma_px = 0)
 {
 	CameraOptions camera;
 	camera.noise_std = noise_std;
+	camera.blur_sigma_px = blur_sigma_px;
 	TargetOptions target;
 	target.type = TargetType::Line;
 	target.background = background;
@@ -147,6 +153,19 @@ TEST(VisionAccuracy, TexturedBackgroundNoise5)
 	EXPECT_LE(median(p.a), 0.3);
 	const Errors l = lineErrors(5, 6, Background::Texture);
 	l.print("line (texture, noise 5)", "px (rho)", "deg (theta)");
+	EXPECT_LE(l.lost, kPoses / 50);
+	EXPECT_LE(median(l.a), 0.2);
+	EXPECT_LE(median(l.b), 0.05);
+}
+
+TEST(VisionAccuracy, BlurredNoisy)
+{
+	const Errors p = pointErrors(2, 7, Background::Uniform, 1.0);
+	p.print("point centre (blur 1 px, noise 2)", "px", "px (corners)");
+	EXPECT_LE(p.lost, kPoses / 50);
+	EXPECT_LE(median(p.a), 0.3);
+	const Errors l = lineErrors(2, 8, Background::Uniform, 1.0);
+	l.print("line (blur 1 px, noise 2)", "px (rho)", "deg (theta)");
 	EXPECT_LE(l.lost, kPoses / 50);
 	EXPECT_LE(median(l.a), 0.2);
 	EXPECT_LE(median(l.b), 0.05);
