@@ -71,7 +71,7 @@ Scene::Scene(const CameraOptions& camera, const TargetOptions& target, std::uint
 		background_.setTo(cv::Scalar(target_.background_grey));
 	else
 	{
-		// Smooth blobs about 20 px across, +-40 grey levels around the mean;
+		// Smooth blobs about 16 px across, +-40 grey levels around the mean;
 		// its own generator so that the noise sequence does not depend on it.
 		cv::RNG texture_rng(seed ^ 0x9e3779b97f4a7c15ULL);
 		cv::Mat coarse(K.height / 16 + 2, K.width / 16 + 2, CV_32F), fine;
