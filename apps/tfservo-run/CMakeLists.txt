@@ -1,4 +1,3 @@
 add_executable(tfservo-run main.cpp)
 target_link_libraries(tfservo-run PRIVATE tfservo::apps tfservo_warnings)
-target_include_directories(tfservo-run SYSTEM PRIVATE ${TCLAP_INCLUDE_DIR})
 install(TARGETS tfservo-run RUNTIME DESTINATION ${CMAKE_INSTALL_BINDIR})

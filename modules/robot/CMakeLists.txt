@@ -1,15 +1,8 @@
-add_library(tfservo_robot
-  src/GantryGeometry.cpp
-  src/afma6_closed_form.cpp
-  src/GantryOptions.cpp
-  src/Gantry.cpp)
-add_library(tfservo::robot ALIAS tfservo_robot)
-target_include_directories(tfservo_robot PUBLIC
-  $<BUILD_INTERFACE:${CMAKE_CURRENT_SOURCE_DIR}/include>
-  $<INSTALL_INTERFACE:${CMAKE_INSTALL_INCLUDEDIR}>)
-target_link_libraries(tfservo_robot
+tfservo_add_module(robot
+  SOURCES src/GantryGeometry.cpp src/afma6_closed_form.cpp
+    src/GantryOptions.cpp src/Gantry.cpp
   PUBLIC tfservo::core tfservo::config mrpt::config
-  PRIVATE ${Simbody_LIBRARIES} tfservo_warnings)
+  PRIVATE ${Simbody_LIBRARIES})
 target_include_directories(tfservo_robot SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 # Debian builds Simbody with CMAKE_BUILD_TYPE=None, i.e. without NDEBUG, and
 # some of its inline header classes change layout with NDEBUG: code that

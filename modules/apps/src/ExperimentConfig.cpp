@@ -86,9 +86,7 @@ std::string ExperimentConfig::effectiveIni() const
 		"# tfservo effective configuration: every key, defaults included.\n"
 		"# `tfservo-run` on this file reproduces the run.\n";
 	auto section = [&out](const mrpt::config::CLoadableOptions& o, const char* name) {
-		mrpt::config::CConfigFileMemory mem;
-		o.saveToConfigFile(mem, name);
-		out += "\n" + mem.getContent();
+		out += "\n" + config::sectionText(o, name);
 	};
 	section(experiment, "experiment");
 	section(output, "output");

@@ -1,4 +1,3 @@
-#include <mrpt/config/CConfigFileMemory.h>
 #include <tfservo/apps/ExperimentOptions.h>
 #include <tfservo/config/readers.h>
 
@@ -19,14 +18,6 @@ bool isValidName(const std::string& name)
 			c != '-' && c != '.')
 			return false;
 	return true;
-}
-
-template <class Options>
-void dumpSection(const Options& o, const char* section, std::ostream& out)
-{
-	mrpt::config::CConfigFileMemory mem;
-	o.saveToConfigFile(mem, section);
-	out << mem.getContent();
 }
 }  // namespace
 
@@ -87,7 +78,7 @@ void ExperimentOptions::saveToConfigFile(
 
 void ExperimentOptions::dumpToTextStream(std::ostream& out) const
 {
-	dumpSection(*this, "experiment", out);
+	out << sectionText(*this, "experiment");
 }
 
 const std::vector<std::string>& OutputOptions::keys()
@@ -126,7 +117,7 @@ void OutputOptions::saveToConfigFile(
 
 void OutputOptions::dumpToTextStream(std::ostream& out) const
 {
-	dumpSection(*this, "output", out);
+	out << sectionText(*this, "output");
 }
 
 }  // namespace tfservo::apps

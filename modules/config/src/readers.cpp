@@ -1,3 +1,4 @@
+#include <mrpt/config/CConfigFileMemory.h>
 #include <tfservo/config/readers.h>
 
 #include <algorithm>
@@ -221,6 +222,14 @@ void writeValue(
 {
 	// Key names are not padded: MRPT would keep the padding in the name.
 	target.write(section, key, value, -1, 36, comment);
+}
+
+std::string sectionText(
+	const mrpt::config::CLoadableOptions& options, const std::string& section)
+{
+	mrpt::config::CConfigFileMemory mem;
+	options.saveToConfigFile(mem, section);
+	return mem.getContent();
 }
 
 double radiansFromDegrees(double deg) { return deg * (M_PI / 180.0); }

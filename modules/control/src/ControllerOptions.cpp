@@ -130,9 +130,7 @@ void ControllerOptions::saveToConfigFile(
 
 void ControllerOptions::dumpToTextStream(std::ostream& out) const
 {
-	mrpt::config::CConfigFileMemory mem;
-	saveToConfigFile(mem, "controller");
-	out << mem.getContent();
+	out << config::sectionText(*this, "controller");
 }
 
 const std::vector<std::string>& KalmanOptions::keys()
@@ -175,9 +173,7 @@ void KalmanOptions::saveToConfigFile(
 
 void KalmanOptions::dumpToTextStream(std::ostream& out) const
 {
-	mrpt::config::CConfigFileMemory mem;
-	saveToConfigFile(mem, "kalman");
-	out << mem.getContent();
+	out << config::sectionText(*this, "kalman");
 }
 
 }  // namespace tfservo::control

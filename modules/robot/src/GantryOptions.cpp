@@ -224,9 +224,7 @@ void GantryOptions::saveToConfigFile(
 
 void GantryOptions::dumpToTextStream(std::ostream& out) const
 {
-	mrpt::config::CConfigFileMemory mem;
-	saveToConfigFile(mem, "robot");
-	out << mem.getContent();
+	out << config::sectionText(*this, "robot");
 }
 
 const char* toString(JointLimitPolicy p)

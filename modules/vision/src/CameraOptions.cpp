@@ -74,9 +74,7 @@ void CameraOptions::saveToConfigFile(
 
 void CameraOptions::dumpToTextStream(std::ostream& out) const
 {
-	mrpt::config::CConfigFileMemory mem;
-	saveToConfigFile(mem, "camera");
-	out << mem.getContent();
+	out << config::sectionText(*this, "camera");
 }
 
 }  // namespace tfservo::vision

@@ -95,9 +95,7 @@ void FeatureOptions::saveToConfigFile(
 
 void FeatureOptions::dumpToTextStream(std::ostream& out) const
 {
-	mrpt::config::CConfigFileMemory mem;
-	saveToConfigFile(mem, "features");
-	out << mem.getContent();
+	out << config::sectionText(*this, "features");
 }
 
 const char* toString(FeatureSource s)

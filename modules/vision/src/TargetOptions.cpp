@@ -171,9 +171,7 @@ void TargetOptions::saveToConfigFile(
 
 void TargetOptions::dumpToTextStream(std::ostream& out) const
 {
-	mrpt::config::CConfigFileMemory mem;
-	saveToConfigFile(mem, "target");
-	out << mem.getContent();
+	out << config::sectionText(*this, "target");
 }
 
 const char* toString(TargetType t) { return t == TargetType::Point ? "point" : "line"; }

@@ -9,6 +9,7 @@
 /// them ';' separates matrix rows, as in MRPT's "[1 2; 3 4]").
 
 #include <mrpt/config/CConfigFileBase.h>
+#include <mrpt/config/CLoadableOptions.h>
 #include <tfservo/config/ConfigError.h>
 
 #include <Eigen/Core>
@@ -96,6 +97,11 @@ void writeValue(
 	mrpt::config::CConfigFileBase& target, const std::string& section,
 	const std::string& key, const std::string& value,
 	const std::string& comment = {});
+
+/// The INI text of `options` saved as [section]: what every
+/// dumpToTextStream prints, and the pieces of an effective configuration.
+std::string sectionText(
+	const mrpt::config::CLoadableOptions& options, const std::string& section);
 
 /// Degrees <-> radians such that radiansFromDegrees(degreesFromRadians(r)) == r
 /// exactly for every r that came from radiansFromDegrees, and 30 degrees
