@@ -2,7 +2,8 @@
 # mrpt::apps pattern); apps/<exe>/main.cpp only calls them.
 tfservo_add_module(apps
   SOURCES src/ExperimentOptions.cpp src/ExperimentConfig.cpp
-    src/Experiment.cpp src/RunApp.cpp
+    src/Experiment.cpp src/RunApp.cpp src/Plots.cpp src/Campaign.cpp
+    src/CampaignApp.cpp
   PUBLIC tfservo::robot tfservo::control_config tfservo::vision
     tfservo::record tfservo::config mrpt::system)
 target_include_directories(tfservo_apps SYSTEM PUBLIC ${TCLAP_INCLUDE_DIR})

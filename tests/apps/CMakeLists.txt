@@ -9,3 +9,11 @@ tfservo_add_test(test_run_cli
 target_compile_definitions(test_run_cli PRIVATE
   TFSERVO_RUN_EXE="$<TARGET_FILE:tfservo-run>")
 add_dependencies(test_run_cli tfservo-run)
+tfservo_add_test(test_campaign
+  SOURCES test_campaign.cpp
+  LIBS tfservo::apps)
+target_compile_definitions(test_campaign PRIVATE
+  TFSERVO_CAMPAIGN_EXE="$<TARGET_FILE:tfservo-campaign>"
+  TFSERVO_PLOT_EXE="$<TARGET_FILE:tfservo-plot>"
+  TFSERVO_RUN_EXE="$<TARGET_FILE:tfservo-run>")
+add_dependencies(test_campaign tfservo-campaign tfservo-plot tfservo-run)

@@ -1,11 +1,13 @@
 #pragma once
-/// Scratch folders and trace.csv reading for the end-to-end tests.
+/// Scratch folders and shell commands for the end-to-end tests.
 
+#include <sys/wait.h>
 #include <unistd.h>
+
+#include <cstdlib>
 
 #include <filesystem>
 #include <fstream>
-#include <map>
 #include <sstream>
 #include <string>
 #include <vector>
@@ -37,45 +39,31 @@ inline std::string paperIni(const std::string& name)
 	return std::string(TFSERVO_SOURCE_DIR) + "/ini/paper/" + name + ".ini";
 }
 
-/// trace.csv as columns by header name (numbers; status kept as text).
-struct Trace
-{
-	std::vector<std::string> header;
-	std::vector<std::vector<std::string>> rows;
-
-	explicit Trace(const fs::path& path)
-	{
-		std::ifstream in(path);
-		std::string line;
-		std::getline(in, line);
-		header = split(line);
-		while (std::getline(in, line)) rows.push_back(split(line));
-	}
-	int column(const std::string& name) const
-	{
-		for (std::size_t i = 0; i < header.size(); ++i)
-			if (header[i] == name) return static_cast<int>(i);
-		return -1;
-	}
-	double number(std::size_t row, const std::string& name) const
-	{
-		return std::stod(rows.at(row).at(column(name)));
-	}
-	static std::vector<std::string> split(const std::string& line)
-	{
-		std::vector<std::string> cells;
-		std::stringstream ss(line);
-		for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
-		return cells;
-	}
-};
-
 inline std::string readFile(const fs::path& p)
 {
 	std::ifstream in(p, std::ios::binary);
 	std::ostringstream s;
 	s << in.rdbuf();
 	return s.str();
+}
+
+struct CommandResult
+{
+	int exit_code;
+	std::string out, err;
+};
+
+inline std::string quote(const std::string& s) { return "'" + s + "'"; }
+
+/// Runs a shell command line, capturing stdout and stderr.
+inline CommandResult shell(const std::string& command)
+{
+	static int n = 0;
+	const fs::path out = scratch("cmd_" + std::to_string(++n) + ".out");
+	const fs::path err = scratch("cmd_" + std::to_string(n) + ".err");
+	const int status = std::system(
+		(command + " >" + quote(out.string()) + " 2>" + quote(err.string())).c_str());
+	return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(out), readFile(err)};
 }
 
 }  // namespace tfservo::test

@@ -11,6 +11,7 @@
 #include <gtest/gtest.h>
 #include <mrpt/system/COutputLogger.h>
 #include <tfservo/apps/Experiment.h>
+#include <tfservo/record/TraceReader.h>
 
 #include "apps_test_util.h"
 
@@ -37,16 +38,18 @@ Outcome run(const std::string& name, const std::string& source)
 	log.setMinLoggingLevel(mrpt::system::LVL_ERROR);
 	r.summary = apps::Experiment(r.config).run(r.dir.string(), nullptr, log);
 	// Whatever the outcome, the hard stops hold in every recorded frame.
-	const test::Trace trace(r.dir / "trace.csv");
-	EXPECT_EQ(static_cast<int>(trace.rows.size()), r.summary.frames);
+	const record::TraceReader trace((r.dir / "trace.csv").string());
+	EXPECT_EQ(static_cast<int>(trace.rows()), r.summary.frames);
 	const JointLimits& lim = r.config.robot.limits;
-	for (std::size_t k = 0; k < trace.rows.size(); ++k)
-		for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < kJoints; ++i)
+	{
+		const auto q = trace.column("q" + std::to_string(i + 1));
+		for (std::size_t k = 0; k < q.size(); ++k)
 		{
-			const double q = trace.number(k, "q" + std::to_string(i + 1));
-			EXPECT_GE(q, lim.q_min[i]) << name << " frame " << k;
-			EXPECT_LE(q, lim.q_max[i]) << name << " frame " << k;
+			EXPECT_GE(q[k], lim.q_min[i]) << name << " frame " << k;
+			EXPECT_LE(q[k], lim.q_max[i]) << name << " frame " << k;
 		}
+	}
 	return r;
 }
 

@@ -13,6 +13,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <tfservo/core/joints.h>
+#include <tfservo/record/TraceReader.h>
 
 #include <chrono>
 #include <cstdlib>
@@ -25,25 +26,9 @@ using test::fs::path;
 
 namespace
 {
-struct Result
-{
-	int exit_code;
-	std::string out, err;
-};
-
-std::string quote(const std::string& s) { return "'" + s + "'"; }
-
-/// Runs a shell command line, capturing stdout and stderr.
-Result shell(const std::string& command)
-{
-	static int n = 0;
-	const path out = test::scratch("cmd_" + std::to_string(++n) + ".out");
-	const path err = test::scratch("cmd_" + std::to_string(n) + ".err");
-	const int status = std::system(
-		(command + " >" + quote(out.string()) + " 2>" + quote(err.string())).c_str());
-	return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, test::readFile(out),
-			test::readFile(err)};
-}
+using test::quote;
+using test::shell;
+using Result = test::CommandResult;
 
 Result tfservoRun(const std::string& args) { return shell(std::string(TFSERVO_RUN_EXE) + " " + args); }
 
@@ -139,15 +124,15 @@ TEST(RunCli, RawlogOpensInMrptToolsAndMatchesTheTrace)
 		" --set experiment.max_frames=25");
 	ASSERT_EQ(r.exit_code, 0) << r.err;
 	const path rawlog = out / "table1_thresholds.rawlog";
-	const test::Trace trace(out / "trace.csv");
-	ASSERT_EQ(trace.rows.size(), 25u);
+	const record::TraceReader trace((out / "trace.csv").string());
+	ASSERT_EQ(trace.rows(), 25u);
 
 	const auto objs = readRawlog(rawlog);
-	ASSERT_EQ(objs.size(), 1 + 7 * trace.rows.size());	 // comment + 7 per frame
+	ASSERT_EQ(objs.size(), 1 + 7 * trace.rows());	 // comment + 7 per frame
 	auto comment = std::dynamic_pointer_cast<mrpt::obs::CObservationComment>(objs[0]);
 	ASSERT_TRUE(comment);
 	EXPECT_EQ(comment->text, test::readFile(out / "effective.ini"));
-	for (std::size_t k = 0; k < trace.rows.size(); ++k)
+	for (std::size_t k = 0; k < trace.rows(); ++k)
 	{
 		auto image = std::dynamic_pointer_cast<mrpt::obs::CObservationImage>(objs[1 + 7 * k]);
 		ASSERT_TRUE(image);
@@ -156,7 +141,7 @@ TEST(RunCli, RawlogOpensInMrptToolsAndMatchesTheTrace)
 		ASSERT_TRUE(q);
 		EXPECT_EQ(q->sensorLabel, "JOINT_Q");
 		for (int i = 0; i < kJoints; ++i)
-			EXPECT_EQ(q->AIN_double.at(i), trace.number(k, "q" + std::to_string(i + 1)));
+			EXPECT_EQ(q->AIN_double.at(i), trace.column("q" + std::to_string(i + 1))[k]);
 	}
 
 	const Result info = shell("rawlog-edit --info -i " + quote(rawlog.string()));
@@ -186,23 +171,23 @@ TEST(RunCli, KilledRunLeavesEveryCompleteFrameReadable)
 	while (std::chrono::steady_clock::now() < deadline)
 	{
 		std::this_thread::sleep_for(std::chrono::milliseconds(50));
-		if (test::fs::exists(out / "trace.csv") && test::Trace(out / "trace.csv").rows.size() > 40) break;
+		if (test::fs::exists(out / "trace.csv") && record::TraceReader((out / "trace.csv").string()).rows() > 40) break;
 	}
 	kill(child, SIGKILL);
 	int status = 0;
 	waitpid(child, &status, 0);
 	ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
 
-	const test::Trace trace(out / "trace.csv");
+	const record::TraceReader trace((out / "trace.csv").string());
 	const auto objs = readRawlog(out / "table1_position.rawlog");
 	const std::size_t frames = (objs.size() - 1) / 7;
 	EXPECT_GT(frames, 30u);
-	EXPECT_LE(frames, trace.rows.size() + 1);
+	EXPECT_LE(frames, trace.rows() + 1);
 	EXPECT_FALSE(test::fs::exists(out / "summary.json"));
-	for (std::size_t k = 0; k < std::min(frames, trace.rows.size()); ++k)
+	for (std::size_t k = 0; k < std::min(frames, trace.rows()); ++k)
 	{
 		auto q = std::dynamic_pointer_cast<mrpt::obs::CObservationRawDAQ>(objs[3 + 7 * k]);
 		ASSERT_TRUE(q) << "frame " << k;
-		EXPECT_EQ(q->AIN_double.at(0), trace.number(k, "q1"));
+		EXPECT_EQ(q->AIN_double.at(0), trace.column("q1")[k]);
 	}
 }

@@ -227,6 +227,10 @@ TEST(Json, EscapesAndNests)
 		o.str(),
 		"{\n  \"name\": \"a \\\"quoted\\\"\\nname\",\n  \"frames\": 12,\n  \"ok\": true,\n"
 		"  \"q\": {\n    \"mm\": [740, -241.5]\n  },\n  \"err\": null\n}");
+	EXPECT_EQ(jsonScalar(o.str(), "name").value(), "a \"quoted\"\nname");
+	EXPECT_EQ(jsonScalar(o.str(), "frames").value(), "12");
+	EXPECT_EQ(jsonScalar(o.str(), "err").value(), "null");
+	EXPECT_FALSE(jsonScalar(o.str(), "mm"));  // nested, not top level
 	const fs::path path = scratch("s.json");
 	o.writeFile(path.string());
 	EXPECT_TRUE(fs::exists(path));

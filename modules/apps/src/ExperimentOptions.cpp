@@ -84,7 +84,7 @@ void ExperimentOptions::dumpToTextStream(std::ostream& out) const
 const std::vector<std::string>& OutputOptions::keys()
 {
 	static const std::vector<std::string> k = {
-		"rawlog", "images", "images_every", "csv"};
+		"rawlog", "images", "images_every", "csv", "plots"};
 	return k;
 }
 
@@ -103,6 +103,11 @@ void OutputOptions::loadFromConfigFile(
 	o.images_every = readInt(
 		source, section, "images_every", images_every, Range{1.0, std::nullopt});
 	o.csv = readBool(source, section, "csv", csv);
+	o.plots = readBool(source, section, "plots", plots);
+	if (o.plots && !o.csv)
+		throw ConfigError(
+			sourceName(source), section, "plots", "true",
+			"plots = false when csv = false (the figures are drawn from trace.csv)");
 	*this = o;
 }
 
@@ -113,6 +118,7 @@ void OutputOptions::saveToConfigFile(
 	writeValue(target, section, "images", record::toString(images), "inline | external | none");
 	writeValue(target, section, "images_every", std::to_string(images_every), "record one image every N frames");
 	writeValue(target, section, "csv", csv ? "true" : "false", "trace.csv");
+	writeValue(target, section, "plots", plots ? "true" : "false", "figures in plots/ at the end (gnuplot)");
 }
 
 void OutputOptions::dumpToTextStream(std::ostream& out) const

@@ -1,3 +1,4 @@
+#include <tfservo/apps/Plots.h>
 #include <tfservo/apps/RunApp.h>
 #include <tfservo/config/ConfigError.h>
 
@@ -118,6 +119,22 @@ int RunApp::run()
 		mrpt::system::LVL_INFO, "outputs in %s/: effective.ini%s%s summary.json",
 		out_dir_.c_str(), c.output.csv ? " trace.csv" : "",
 		c.output.rawlog ? (" " + c.experiment.name + ".rawlog").c_str() : "");
+	if (c.output.plots)
+	{
+		// The run is recorded whatever happens here: a missing gnuplot only
+		// costs the figures.
+		try
+		{
+			const auto files = plotRun(out_dir_);
+			logFmt(
+				mrpt::system::LVL_INFO, "%zu figures in %s/plots/", files.size(),
+				out_dir_.c_str());
+		}
+		catch (const PlotError& e)
+		{
+			logFmt(mrpt::system::LVL_WARN, "no figures: %s", e.what());
+		}
+	}
 	return 0;
 }
 

@@ -45,6 +45,32 @@ std::string jsonQuote(const std::string& s)
 	return out + "\"";
 }
 
+std::optional<std::string> jsonScalar(const std::string& json, const std::string& key)
+{
+	// JsonObject writes top-level members one per line, indented by two.
+	const std::string marker = "\n  " + jsonQuote(key) + ": ";
+	const auto at = json.find(marker);
+	if (at == std::string::npos) return std::nullopt;
+	std::size_t i = at + marker.size();
+	if (i < json.size() && json[i] == '"')
+	{
+		std::string value;
+		for (++i; i < json.size() && json[i] != '"'; ++i)
+		{
+			if (json[i] == '\\' && i + 1 < json.size())
+			{
+				const char c = json[++i];
+				value += c == 'n' ? '\n' : c == 't' ? '\t' : c == 'r' ? '\r' : c;
+			}
+			else
+				value += json[i];
+		}
+		return value;
+	}
+	const auto end = json.find_first_of(",\n", i);
+	return json.substr(i, end == std::string::npos ? std::string::npos : end - i);
+}
+
 JsonObject& JsonObject::add(const std::string& key, const std::string& value)
 {
 	members_.emplace_back(key, jsonQuote(value));

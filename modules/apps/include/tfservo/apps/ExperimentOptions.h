@@ -43,6 +43,8 @@ struct OutputOptions : public mrpt::config::CLoadableOptions
 	record::ImageStorage images = record::ImageStorage::Inline;
 	int images_every = 1;  ///< record the image of one frame in this many
 	bool csv = true;
+	/// Draw the run's figures (tfservo-plot) at its end; needs gnuplot.
+	bool plots = false;
 
 	void loadFromConfigFile(
 		const mrpt::config::CConfigFileBase& source,

@@ -2,6 +2,7 @@
 /// A small JSON object writer for summary.json, written atomically (temp
 /// file, then rename) so that a reader never sees half a summary.
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -33,5 +34,10 @@ class JsonObject
 
 /// JSON string literal with escapes.
 std::string jsonQuote(const std::string& s);
+
+/// The value of a top-level scalar member of a JSON object written by
+/// JsonObject: a string unquoted and unescaped, a number or literal as
+/// written; nullopt when absent.
+std::optional<std::string> jsonScalar(const std::string& json, const std::string& key);
 
 }  // namespace tfservo::record

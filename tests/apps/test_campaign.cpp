@@ -1,0 +1,266 @@
+/// tfservo-campaign and tfservo-plot as a user runs them: a sweep runs every
+/// run in parallel with a summary and a campaign.csv row each; a bad override
+/// fails only its run; a campaign killed (SIGTERM or SIGKILL) and resumed
+/// ends with every run present once, the finished ones not recomputed; the
+/// figures are PNG files of the expected size; a missing gnuplot is a clear
+/// message; a bad campaign file runs nothing.
+
+#include <gtest/gtest.h>
+#include <signal.h>
+#include <tfservo/apps/Campaign.h>
+#include <tfservo/apps/Plots.h>
+#include <tfservo/record/JsonWriter.h>
+
+#include <chrono>
+#include <set>
+#include <thread>
+
+#include "apps_test_util.h"
+
+using namespace tfservo;
+using test::fs::path;
+using test::quote;
+
+namespace
+{
+/// A campaign file in a scratch folder, its experiments taken from ini/paper.
+path campaignFile(const std::string& name, const std::string& body)
+{
+	const path file = test::scratch(name + ".ini");
+	std::ofstream(file) << "[campaign]\nname = " << name << "\n" << body;
+	return file;
+}
+
+std::string base(const std::string& experiment) { return test::paperIni(experiment); }
+
+test::CommandResult campaign(const path& file, const path& out, const std::string& extra = "")
+{
+	return test::shell(
+		std::string(TFSERVO_CAMPAIGN_EXE) + " " + quote(file.string()) + " --out " +
+		quote(out.string()) + " " + extra);
+}
+
+/// campaign.csv rows by run name (name -> status).
+std::map<std::string, std::string> csvStatus(const path& csv)
+{
+	std::map<std::string, std::string> rows;
+	std::ifstream in(csv);
+	std::string line;
+	std::getline(in, line);
+	while (std::getline(in, line))
+	{
+		const auto first = line.find(',');
+		// name,group,overrides,status,...: overrides has no commas here.
+		std::stringstream ss(line);
+		std::vector<std::string> cells;
+		for (std::string c; std::getline(ss, c, ',');) cells.push_back(c);
+		EXPECT_FALSE(rows.count(line.substr(0, first))) << "duplicate row " << line;
+		rows[cells.at(0)] = cells.at(3);
+	}
+	return rows;
+}
+
+std::string summaryStatus(const path& dir)
+{
+	return record::jsonScalar(test::readFile(dir / "summary.json"), "status").value_or("?");
+}
+
+/// width and height from a PNG's IHDR chunk; 0 0 if not a PNG.
+std::pair<int, int> pngSize(const path& file)
+{
+	const std::string b = test::readFile(file);
+	if (b.size() < 24 || b.compare(0, 8, "\x89PNG\r\n\x1a\n") != 0) return {0, 0};
+	auto be32 = [&](std::size_t i) {
+		return (static_cast<unsigned char>(b[i]) << 24) | (static_cast<unsigned char>(b[i + 1]) << 16) |
+			   (static_cast<unsigned char>(b[i + 2]) << 8) | static_cast<unsigned char>(b[i + 3]);
+	};
+	return {static_cast<int>(be32(16)), static_cast<int>(be32(20))};
+}
+}  // namespace
+
+TEST(Campaign, SweepRunsEveryRunInParallel)
+{
+	const path file = campaignFile(
+		"sweep8",
+		"set = [features.source=projection output.rawlog=false experiment.max_frames=60]\n"
+		"[sweep.grid]\nbase = " + base("table1_thresholds") + "\n"
+		"controller.secondary = position thresholds\ncontroller.rho = 0.05 0.1 0.15 0.2\n");
+	const path out = test::scratch("out_sweep8");
+	const auto r = campaign(file, out, "-j 2");
+	ASSERT_EQ(r.exit_code, 0) << r.err;
+	const auto rows = csvStatus(out / "campaign.csv");
+	ASSERT_EQ(rows.size(), 8u);
+	std::set<std::string> overrides;
+	for (const auto& [name, status] : rows)
+	{
+		EXPECT_EQ(status, "max_frames") << name;
+		EXPECT_EQ(summaryStatus(out / name), "max_frames") << name;
+		const auto eff = test::readFile(out / name / "effective.ini");
+		overrides.insert(eff);
+	}
+	EXPECT_EQ(overrides.size(), 8u) << "every grid point is a different configuration";
+	EXPECT_TRUE(test::fs::exists(out / "report.md"));
+	EXPECT_NE(r.err.find("[8/8]"), std::string::npos) << r.err;	// plain progress lines
+}
+
+TEST(Campaign, BadOverrideFailsOnlyItsRun)
+{
+	const path file = campaignFile(
+		"badrun",
+		"set = [features.source=projection output.rawlog=false experiment.max_frames=30]\n"
+		"[sweep.rho]\nbase = " + base("table1_thresholds") + "\ncontroller.rho = 0.1 0.7 0.2\n");
+	const path out = test::scratch("out_badrun");
+	const auto r = campaign(file, out, "-j 2");
+	ASSERT_EQ(r.exit_code, 0) << r.err;
+	const auto rows = csvStatus(out / "campaign.csv");
+	ASSERT_EQ(rows.size(), 3u);
+	EXPECT_EQ(rows.at("rho-001"), "max_frames");
+	EXPECT_EQ(rows.at("rho-002"), "error");
+	EXPECT_EQ(rows.at("rho-003"), "max_frames");
+	const std::string err = record::jsonScalar(test::readFile(out / "rho-002/summary.json"), "error").value_or("");
+	EXPECT_NE(err.find("[controller] rho = '0.7': expected a number in (0, 0.5)"), std::string::npos) << err;
+}
+
+TEST(Campaign, RandomStartsStayInsideTheLimits)
+{
+	const path file = campaignFile(
+		"random3",
+		"[random.starts]\nbase = " + base("table1_thresholds") + "\ncount = 3\nseed = 5\nmargin = 0.1\n"
+		"set = [features.source=projection output.rawlog=false experiment.max_frames=5]\n");
+	const auto plan = apps::CampaignPlan::load(file.string());
+	ASSERT_EQ(plan.runs.size(), 3u);
+	std::set<double> q1s;
+	for (const auto& run : plan.runs)
+	{
+		ASSERT_TRUE(run.config) << run.config_error;
+		const JointLimits& lim = run.config->robot.limits;
+		const Vector6d m = lim.margin(run.config->robot.q_init);
+		EXPECT_GE(m.minCoeff(), 0.1 - 1e-12);
+		q1s.insert(run.config->robot.q_init[0]);
+	}
+	EXPECT_EQ(q1s.size(), 3u);
+	// The same seed plans the same starts.
+	EXPECT_EQ(
+		apps::CampaignPlan::load(file.string()).runs[2].config->robot.q_init,
+		plan.runs[2].config->robot.q_init);
+}
+
+class CampaignKill : public ::testing::TestWithParam<int>
+{
+};
+
+TEST_P(CampaignKill, ResumeEndsWithEveryRunOnceAndKeepsFinishedOnes)
+{
+	const int signal = GetParam();
+	const path file = campaignFile(
+		"kill" + std::to_string(signal),
+		"set = [output.images=none experiment.max_frames=150 experiment.stop_error_px=1e-9]\n"
+		"[sweep.k]\nbase = " + base("table1_thresholds") + "\n"
+		"controller.rho = 0.05 0.08 0.1 0.12 0.15 0.18\n");
+	const path out = test::scratch("out_kill" + std::to_string(signal));
+	const pid_t pid = fork();
+	ASSERT_GE(pid, 0);
+	if (pid == 0)
+	{
+		execl(TFSERVO_CAMPAIGN_EXE, TFSERVO_CAMPAIGN_EXE, file.c_str(), "--out", out.c_str(),
+			  "-j", "2", "--quiet", static_cast<char*>(nullptr));
+		_exit(127);
+	}
+	// Kill once at least one run is complete and others are under way.
+	const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
+	auto complete = [&] {
+		int n = 0;
+		for (int i = 1; i <= 6; ++i)
+			n += test::fs::exists(out / ("k-00" + std::to_string(i)) / "summary.json");
+		return n;
+	};
+	while (complete() < 1 && std::chrono::steady_clock::now() < deadline)
+		std::this_thread::sleep_for(std::chrono::milliseconds(20));
+	std::this_thread::sleep_for(std::chrono::milliseconds(100));
+	kill(pid, signal);
+	int status = 0;
+	waitpid(pid, &status, 0);
+	const int done_before = complete();
+	ASSERT_GE(done_before, 1);
+	ASSERT_LT(done_before, 6) << "the campaign ended before it was killed";
+
+	// The finished runs, as left by the killed campaign.
+	std::map<std::string, std::string> finished;
+	for (int i = 1; i <= 6; ++i)
+	{
+		const path dir = out / ("k-00" + std::to_string(i));
+		if (test::fs::exists(dir / "summary.json") && summaryStatus(dir) == "max_frames")
+			finished[dir.filename()] = test::readFile(dir / "summary.json");
+	}
+	const auto r = campaign(file, out, "-j 2 --resume");
+	ASSERT_EQ(r.exit_code, 0) << r.err;
+	const auto rows = csvStatus(out / "campaign.csv");
+	ASSERT_EQ(rows.size(), 6u);
+	for (const auto& [name, status] : rows) EXPECT_EQ(status, "max_frames") << name;
+	for (const auto& [name, summary] : finished)
+		EXPECT_EQ(test::readFile(out / name / "summary.json"), summary)
+			<< name << " was recomputed";	 // its wall time would differ
+	EXPECT_NE(r.err.find("reused"), std::string::npos) << r.err;
+}
+
+INSTANTIATE_TEST_SUITE_P(
+	Signals, CampaignKill, ::testing::Values(SIGTERM, SIGKILL),
+	[](const auto& info) { return info.param == SIGTERM ? "SIGTERM" : "SIGKILL"; });
+
+TEST(Campaign, BadCampaignFileRunsNothing)
+{
+	for (const auto& [body, expected] : std::vector<std::pair<std::string, std::string>>{
+			 {"experiments = [nowhere.ini]\n", "[campaign] experiments = 'nowhere.ini': expected existing experiment files"},
+			 {"experimnts = [a.ini]\n", "did you mean 'experiments'"},
+			 {"[sweep.x]\ncontroller.rho = 0.1\n", "[sweep.x] base: missing"},
+			 {"[sweep.x]\nbase = " + base("table1_thresholds") + "\nrho = 0.1\n", "[sweep.x] rho = '0.1': expected base, set, or a swept section.key"},
+			 {"[swept]\nbase = a.ini\n", "[swept]: expected [campaign], [sweep.NAME] or [random.NAME]"},
+			 {"", "expected at least one run"}})
+	{
+		const path file = campaignFile("bad", body);
+		const path out = test::scratch("out_bad");
+		const auto r = campaign(file, out);
+		EXPECT_EQ(r.exit_code, 2) << body;
+		EXPECT_NE(r.err.find(expected), std::string::npos) << body << "\n" << r.err;
+		EXPECT_FALSE(test::fs::exists(out)) << body;
+	}
+}
+
+TEST(Plots, EveryFigureIsAPngOfTheExpectedSize)
+{
+	for (const std::string experiment : {"table1_thresholds", "line_thresholds"})
+	{
+		const path out = test::scratch("plot_" + experiment);
+		const auto run = test::shell(
+			std::string(TFSERVO_RUN_EXE) + " " + quote(base(experiment)) + " --quiet --out " +
+			quote(out.string()) + " --set features.source=projection --set output.plots=true");
+		ASSERT_EQ(run.exit_code, 0) << run.err;
+		const bool line = experiment == "line_thresholds";
+		for (const auto& figure : apps::figureNames(line))
+		{
+			EXPECT_EQ(pngSize(out / "plots" / (figure + ".png")), std::make_pair(900, 600)) << figure;
+			EXPECT_NE(test::readFile(out / "plots" / (figure + ".svg")).find("<svg"), std::string::npos);
+		}
+		EXPECT_EQ(apps::figureNames(line).size(), line ? 5u : 6u);
+		// tfservo-plot redraws them from the folder.
+		const auto plot = test::shell(std::string(TFSERVO_PLOT_EXE) + " " + quote(out.string()));
+		EXPECT_EQ(plot.exit_code, 0) << plot.err;
+	}
+}
+
+TEST(Plots, MissingGnuplotIsAClearMessage)
+{
+	const path out = test::scratch("plot_nognuplot");
+	ASSERT_EQ(test::shell(std::string(TFSERVO_RUN_EXE) + " " + quote(base("table1_none")) +
+						  " --quiet --out " + quote(out.string()))
+				  .exit_code,
+			  0);
+	const auto r = test::shell(
+		"PATH=/nonexistent " + std::string(TFSERVO_PLOT_EXE) + " " + quote(out.string()));
+	EXPECT_EQ(r.exit_code, 1);
+	EXPECT_NE(r.err.find("gnuplot not found"), std::string::npos) << r.err;
+	EXPECT_NE(r.err.find("apt-get install gnuplot-nox"), std::string::npos) << r.err;
+	const auto not_a_run = test::shell(std::string(TFSERVO_PLOT_EXE) + " /tmp");
+	EXPECT_EQ(not_a_run.exit_code, 2);
+	EXPECT_NE(not_a_run.err.find("expected a tfservo run folder"), std::string::npos);
+}
