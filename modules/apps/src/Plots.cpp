@@ -160,7 +160,8 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 			 "set ylabel '(q - q_{end}) / (q_{max} - q_{end})'\nset yrange [-1.05:1.05]",
 		 joints});
 	figures.push_back(
-		{"q5", frames + "set title '" + title + ": position of q5' noenhanced\nset ylabel 'q5 (deg)'",
+		{"q5", frames + "set title '" + title + ": position of q5' noenhanced\nset ylabel 'q5 (deg)'\n"
+			 "set offsets 0, 0, 2, 2  # keep the 90 deg line off the border",
 		 "plot $trace using 1:11 with lines lw 2 title 'q5', 90 with lines dt 2 lc 'red' "
 		 "title 'singularity (90 deg)'"});
 	std::string velocities = "plot ";
