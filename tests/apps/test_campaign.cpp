@@ -264,3 +264,36 @@ TEST(Plots, MissingGnuplotIsAClearMessage)
 	EXPECT_EQ(not_a_run.exit_code, 2);
 	EXPECT_NE(not_a_run.err.find("expected a tfservo run folder"), std::string::npos);
 }
+
+TEST(Campaign, PaperCampaignReproducesTheTablesAndFigures)
+{
+	const path out = test::scratch("out_paper");
+	const auto r = test::shell(
+		std::string(TFSERVO_CAMPAIGN_EXE) + " " +
+		quote(std::string(TFSERVO_SOURCE_DIR) + "/ini/campaigns/paper.ini") + " --out " +
+		quote(out.string()) + " -j 2");
+	ASSERT_EQ(r.exit_code, 0) << r.err;
+	const auto rows = csvStatus(out / "campaign.csv");
+	ASSERT_EQ(rows.size(), 10u);
+	for (const auto& [name, status] : rows)
+	{
+		const bool none = name.find("_none") != std::string::npos;
+		EXPECT_EQ(status, none ? "joint_limit" : "converged") << name;
+		const bool line = name.rfind("line_", 0) == 0;
+		for (const auto& figure : apps::figureNames(line))
+			EXPECT_EQ(pngSize(out / name / "plots" / (figure + ".png")), std::make_pair(900, 600))
+				<< name << " " << figure;
+	}
+	const std::string report = test::readFile(out / "report.md");
+	// Table 1 and Table 2 of the paper: limits, thresholds (rho = 0.1), starts.
+	for (const char* row :
+		 {"| Joint limit max | 750 | 640 | 500 | 162 | 141 | 90 |",
+		  "| Joint limit min | -740 | -750 | -496 | -171 | -5 | -90 |",
+		  "| Initial joint position | 740 | -241 | -495 | 22 | 3 | -45 |",
+		  "| Initial joint position | 741 | 634 | 170 | -145 | 90 | 83 |",
+		  "| Act. threshold max (rho = 0.1) | 601 | 501 | 400 | 129 | 126 | 72 |",
+		  "| Final position: table1_thresholds (thresholds, converged,",
+		  "| Final position: table2_thresholds_singularity (thresholds, converged,",
+		  "[error](table1_position/plots/error.png)"})
+		EXPECT_NE(report.find(row), std::string::npos) << row;
+}
