@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# Installs every Debian (bookworm) package tfservo needs to build, test and run.
+# Installs every Debian (bookworm) package tfservo needs to build, test and run,
+# package it (debhelper, help2man, lintian) and test the rawlogs in RawLogViewer
+# under Xvfb (xvfb, xauth, imagemagick).
 # Idempotent: when everything is present it installs nothing.
 set -euo pipefail
 
@@ -15,6 +17,8 @@ packages=(
   googletest libgtest-dev libbenchmark-dev
   gnuplot-nox
   libvisp-dev
+  debhelper dpkg-dev fakeroot help2man lintian
+  xvfb xauth imagemagick
 )
 
 missing=()
