@@ -1,0 +1,77 @@
+#!/usr/bin/env bash
+# rawlogviewer_test.sh TFSERVO_RUN SOURCE_DIR OUT_DIR
+# Records a 50-frame tfservo rawlog, opens it in MRPT's RawLogViewer under
+# Xvfb and takes two screenshots: the viewer as the file loads
+# (OUT_DIR/rawlogviewer.png: tree of observations, rawlog comment, dataset
+# statistics) and with the first camera image selected
+# (OUT_DIR/rawlogviewer-image.png). Fails if the viewer died or printed a
+# load error, or if a screenshot is blank.
+set -euo pipefail
+run_exe=$1 src=$2 out=$3
+
+for tool in RawLogViewer xvfb-run xdotool import identify; do
+  command -v "$tool" >/dev/null || {
+    echo "FAIL: $tool not found (bash packaging/install-deps.sh installs it)"; exit 1; }
+done
+
+work=$out/work
+rm -rf "$work" && mkdir -p "$work/home/.RawLogViewer"
+rm -f "$out"/rawlogviewer*.png
+
+"$run_exe" "$src/ini/paper/table1_thresholds.ini" --out "$work/run" --quiet \
+  --set experiment.max_frames=50
+rawlog=$work/run/table1_thresholds.rawlog
+test -s "$rawlog" || { echo "FAIL: no rawlog $rawlog"; exit 1; }
+
+# A private HOME: RawLogViewer keeps its settings in ~/.RawLogViewer/; no
+# "tip of the day" dialog over the main window.
+printf '[tips]\nshow=false\n' > "$work/home/.RawLogViewer/config.cfg"
+
+cat > "$work/drive.sh" <<'DRIVE'
+set -u
+rawlog=$1 work=$2 out=$3
+RawLogViewer "$rawlog" > "$work/viewer.log" 2>&1 &
+pid=$!
+# No window manager under Xvfb: place and size the main window ourselves.
+win=$(timeout 60 xdotool search --sync --onlyvisible --pid "$pid" | head -1)
+[ -n "$win" ] || { echo "FAIL: no RawLogViewer window"; kill "$pid"; exit 1; }
+xdotool windowmove "$win" 0 0 windowsize "$win" 1280 1024
+sleep 5
+kill -0 "$pid" 2>/dev/null || { echo "FAIL: RawLogViewer exited"; exit 1; }
+xdotool getwindowname "$win" > "$work/window-title.txt"
+import -window root "$out/rawlogviewer.png"
+# Select the first observation of the tree, the camera image of frame 0.
+xdotool mousemove 120 122 click 1
+sleep 2
+import -window root "$out/rawlogviewer-image.png"
+kill -0 "$pid" 2>/dev/null || { echo "FAIL: RawLogViewer exited"; exit 1; }
+kill "$pid"
+wait "$pid" 2>/dev/null
+exit 0
+DRIVE
+
+HOME=$work/home xvfb-run -a -s "-screen 0 1280x1024x24" \
+  bash "$work/drive.sh" "$rawlog" "$work" "$out"
+
+echo "--- RawLogViewer output"
+cat "$work/viewer.log"
+echo "---"
+# GTK's own assertions under Xvfb (Gtk-CRITICAL about scrollbars) are not
+# load errors; anything about classes, exceptions or errors is.
+if grep -v -e 'Gtk-CRITICAL' -e 'Gtk-WARNING' "$work/viewer.log" |
+     grep -i -E 'not registered|exception|error|unknown class|cannot|failed'; then
+  echo "FAIL: RawLogViewer reported a problem loading $rawlog"
+  exit 1
+fi
+grep -q "RawlogViewer" "$work/window-title.txt" ||
+  { echo "FAIL: window title $(cat "$work/window-title.txt")"; exit 1; }
+
+for png in "$out/rawlogviewer.png" "$out/rawlogviewer-image.png"; do
+  read -r w h colours stddev < <(identify -format '%w %h %k %[fx:standard_deviation]\n' "$png")
+  echo "$png: ${w}x${h}, $colours colours, std-dev $stddev"
+  if [ "$colours" -lt 256 ] || awk "BEGIN{exit !($stddev < 0.05)}"; then
+    echo "FAIL: $png looks blank"
+    exit 1
+  fi
+done
+echo "PASS: screenshots in $out"
