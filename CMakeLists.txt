@@ -13,6 +13,8 @@ set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 option(TFSERVO_BUILD_TESTS "Build the test suite" ON)
 option(TFSERVO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(TFSERVO_REQUIRE_VISP "Fail configuration when ViSP (cross-check peer) is missing" OFF)
+option(TFSERVO_SOURCE_TREE_FALLBACK
+  "Binaries run from the build tree find the shared files (ini/) in the source tree" ON)
 
 include(GNUInstallDirs)
 
@@ -49,8 +51,9 @@ else()
   message(STATUS "tfservo: ViSP not found, cross-check tests not built")
 endif()
 
-# Shared data (INI files) are found by install prefix at run time; the build
-# tree points at the source tree so that uninstalled binaries work too.
+# Shared data (INI files) are found by install prefix at run time
+# (tfservo/config/paths.h); the build tree points at the source tree so that
+# uninstalled binaries work too.
 set(TFSERVO_SOURCE_SHARE_DIR "${PROJECT_SOURCE_DIR}")
 set(TFSERVO_INSTALL_SHARE_DIR "${CMAKE_INSTALL_FULL_DATADIR}/tfservo")
 

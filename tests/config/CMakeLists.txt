@@ -1,3 +1,8 @@
 tfservo_add_test(test_config_readers
   SOURCES test_readers.cpp
   LIBS tfservo::config)
+tfservo_add_test(test_config_paths
+  SOURCES test_paths.cpp
+  LIBS tfservo::config)
+target_compile_definitions(test_config_paths PRIVATE
+  TFSERVO_TEST_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")

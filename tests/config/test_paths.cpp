@@ -1,0 +1,88 @@
+/// tfservo/config/paths.h: the shared data folder by install prefix, by the
+/// executable's location, by TFSERVO_SHARE_DIR, and the source tree for
+/// binaries run from the build tree.
+
+#include <gtest/gtest.h>
+#include <tfservo/config/paths.h>
+
+#include <fstream>
+#include <random>
+#include <string>
+
+namespace fs = std::filesystem;
+using namespace tfservo::config;
+
+namespace
+{
+/// A fresh folder under the system's temporary folder, removed at the end.
+struct TempDir
+{
+	fs::path path;
+	TempDir()
+	{
+		std::random_device rd;
+		path = fs::temp_directory_path() /
+			   ("tfservo-paths-" + std::to_string(rd()) + std::to_string(rd()));
+		fs::create_directories(path);
+	}
+	~TempDir()
+	{
+		std::error_code ec;
+		fs::remove_all(path, ec);
+	}
+};
+}  // namespace
+
+TEST(Paths, ExecutablePathIsThisTestBinary)
+{
+	const fs::path exe = executablePath();
+	ASSERT_FALSE(exe.empty());
+	EXPECT_TRUE(exe.is_absolute());
+	EXPECT_EQ(exe.filename(), "test_config_paths");
+	EXPECT_TRUE(fs::is_regular_file(exe));
+	// The test runs in its build folder, next to its binary.
+	EXPECT_EQ(fs::canonical(exe.parent_path()), fs::canonical(fs::current_path()));
+}
+
+TEST(Paths, InstalledDirIsUnderTheInstallPrefix)
+{
+	const fs::path dir = installedSharedDataDir();
+	EXPECT_TRUE(dir.is_absolute());
+	EXPECT_EQ(dir, fs::path(TFSERVO_TEST_INSTALL_PREFIX) / "share" / "tfservo");
+}
+
+TEST(Paths, EnvironmentOverrideComesFirst)
+{
+	EXPECT_EQ(findSharedDataDir(executablePath(), "/opt/elsewhere"), "/opt/elsewhere");
+	// Empty means unset.
+	EXPECT_NE(findSharedDataDir(executablePath(), ""), "");
+}
+
+TEST(Paths, BuildTreeBinaryFindsTheSourceTree)
+{
+	// This test binary lives in the build tree; the source tree holds ini/.
+	const fs::path dir = findSharedDataDir(executablePath(), nullptr);
+	EXPECT_EQ(fs::canonical(dir), fs::canonical(TFSERVO_SOURCE_DIR));
+	EXPECT_TRUE(fs::is_regular_file(dir / "ini" / "paper" / "table1_thresholds.ini"));
+}
+
+TEST(Paths, InstalledLayoutIsFoundRelativeToTheExecutable)
+{
+	// <prefix>/bin/tool finds <prefix>/share/tfservo, wherever the prefix is.
+	TempDir prefix;
+	fs::create_directories(prefix.path / "bin");
+	fs::create_directories(prefix.path / "share" / "tfservo" / "ini");
+	const fs::path exe = prefix.path / "bin" / "tfservo-run";
+	std::ofstream(exe) << "#!/bin/sh\n";
+	EXPECT_EQ(findSharedDataDir(exe, nullptr), prefix.path / "share" / "tfservo");
+	EXPECT_EQ(findSharedDataDir(exe, "/x"), "/x");
+}
+
+TEST(Paths, WithoutASharedFolderTheInstallPrefixIsUsed)
+{
+	TempDir prefix;
+	fs::create_directories(prefix.path / "bin");
+	const fs::path exe = prefix.path / "bin" / "tfservo-run";
+	EXPECT_EQ(findSharedDataDir(exe, nullptr), installedSharedDataDir());
+	EXPECT_EQ(findSharedDataDir(fs::path(), nullptr), installedSharedDataDir());
+}

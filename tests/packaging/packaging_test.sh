@@ -1,0 +1,94 @@
+#!/usr/bin/env bash
+# packaging_test.sh SOURCE_DIR OUT_DIR
+# Builds the Debian package (packaging/build-deb.sh, lintian included) into
+# OUT_DIR/deb, installs it with apt-get, runs the installed tfservo-run on
+# the installed Table 1 experiment, checks the result and the installed
+# files, then purges the package, on failure too. Any tfservo package
+# installed before is replaced, then purged. Exit 77 (skipped) when not root
+# or without apt-get / dpkg-buildpackage.
+set -euo pipefail
+src=$1 out=$2
+
+if [ "$(id -u)" -ne 0 ]; then
+  echo "SKIP: the packaging test installs a package with apt-get: run it as root"
+  exit 77
+fi
+for tool in apt-get dpkg dpkg-buildpackage; do
+  command -v "$tool" >/dev/null || { echo "SKIP: $tool not found"; exit 77; }
+done
+
+fail() { echo "FAIL: $*"; exit 1; }
+
+rm -rf "$out/deb" "$out/run"
+mkdir -p "$out/deb" "$out/run"
+bash "$src/packaging/build-deb.sh" "$out/deb"
+
+version=$(dpkg-parsechangelog -l "$src/packaging/debian/changelog" -S Version)
+arch=$(dpkg-architecture -qDEB_HOST_ARCH)
+deb=tfservo_${version}_${arch}.deb
+test -f "$out/deb/$deb" || fail "no $deb in $out/deb"
+
+echo "--- dpkg-deb --info"
+dpkg-deb --info "$out/deb/$deb"
+dpkg-deb --contents "$out/deb/$deb" > "$out/deb/contents.txt"
+depends=$(dpkg-deb -f "$out/deb/$deb" Depends)
+recommends=$(dpkg-deb -f "$out/deb/$deb" Recommends)
+if grep -qi visp <<< "$depends"; then fail "ViSP in Depends: $depends"; fi
+for p in gnuplot-nox mrpt-apps; do
+  grep -q "$p" <<< "$recommends" || fail "$p not in Recommends: $recommends"
+done
+
+if dpkg-query -W -f='${Status}' tfservo 2>/dev/null | grep -q "ok installed"; then
+  echo "NOTE: tfservo $(dpkg-query -W -f='${Version}' tfservo) was installed: replaced, then purged"
+fi
+purge() {
+  echo "--- apt-get purge -y tfservo"
+  DEBIAN_FRONTEND=noninteractive apt-get purge -y tfservo || true
+}
+trap purge EXIT
+
+echo "--- apt-get install -y ./$deb"
+(cd "$out/deb" && DEBIAN_FRONTEND=noninteractive apt-get install -y "./$deb")
+
+dpkg -L tfservo > "$out/deb/installed.txt"
+for f in /usr/bin/tfservo-run /usr/bin/tfservo-gantry \
+         /usr/share/tfservo/ini/paper/table1_thresholds.ini \
+         /usr/share/tfservo/ini/robot/afma6.ini \
+         /usr/share/man/man1/tfservo-run.1.gz /usr/share/man/man1/tfservo-gantry.1.gz \
+         /usr/share/doc/tfservo/copyright /usr/share/doc/tfservo/changelog.Debian.gz \
+         /usr/share/doc/tfservo/README.md /usr/share/doc/tfservo/docs/experiments.md \
+         /usr/share/doc/tfservo/docs/inspecting-rawlogs.md; do
+  grep -qx "$f" "$out/deb/installed.txt" || fail "$f is not in the package"
+  test -e "$f" || fail "$f is not installed"
+done
+# A man page for every installed command.
+for exe in $(grep '^/usr/bin/' "$out/deb/installed.txt"); do
+  grep -qx "/usr/share/man/man1/$(basename "$exe").1.gz" "$out/deb/installed.txt" ||
+    fail "no man page for $exe"
+done
+if ldd /usr/bin/tfservo-run | grep -i visp; then fail "tfservo-run links ViSP"; fi
+
+# From /usr/bin, through PATH, away from the source tree.
+cd "$out/run"
+[ "$(command -v tfservo-run)" = /usr/bin/tfservo-run ] ||
+  fail "tfservo-run on PATH is $(command -v tfservo-run)"
+tfservo-run --help > help.txt
+tfservo-gantry /usr/share/tfservo/ini/robot/afma6.ini > gantry.txt
+grep -q "det J" gantry.txt || fail "tfservo-gantry printed no det J"
+echo "--- tfservo-run /usr/share/tfservo/ini/paper/table1_thresholds.ini --out $out/run/t1"
+tfservo-run /usr/share/tfservo/ini/paper/table1_thresholds.ini --out "$out/run/t1"
+for f in effective.ini trace.csv summary.json table1_thresholds.rawlog; do
+  test -s "$out/run/t1/$f" || fail "no $f in $out/run/t1"
+done
+grep -q '"status": *"converged"' "$out/run/t1/summary.json" ||
+  fail "status is not converged: $(cat "$out/run/t1/summary.json")"
+
+trap - EXIT
+purge
+if dpkg-query -W -f='${Status}' tfservo 2>/dev/null | grep -q "ok installed"; then
+  fail "tfservo still installed after purge"
+fi
+for f in /usr/bin/tfservo-run /usr/share/tfservo /usr/share/doc/tfservo; do
+  test ! -e "$f" || fail "$f left after purge"
+done
+echo "PASS: $deb ($(du -k "$out/deb/$deb" | cut -f1) KiB) built, installed, run (converged) and purged"
