@@ -1,7 +1,7 @@
 #!/usr/bin/env bash
 # Installs every Debian (bookworm) package tfservo needs to build, test and run,
 # package it (debhelper, help2man, lintian) and test the rawlogs in RawLogViewer
-# under Xvfb (xvfb, xauth, xdotool, imagemagick).
+# under Xvfb (xvfb, xauth, xdotool, xclip, imagemagick).
 # Idempotent: when everything is present it installs nothing.
 set -euo pipefail
 
@@ -18,7 +18,7 @@ packages=(
   gnuplot-nox
   libvisp-dev
   debhelper dpkg-dev fakeroot help2man lintian
-  xvfb xauth xdotool imagemagick
+  xvfb xauth xdotool xclip imagemagick
 )
 
 missing=()

@@ -4,12 +4,14 @@
 # Xvfb and takes two screenshots: the viewer as the file loads
 # (OUT_DIR/rawlogviewer.png: tree of observations, rawlog comment, dataset
 # statistics) and with the first camera image selected
-# (OUT_DIR/rawlogviewer-image.png). Fails if the viewer died or printed a
-# load error, or if a screenshot is blank.
+# (OUT_DIR/rawlogviewer-image.png). Reads the viewer's statistics and load
+# message back through the clipboard. Fails if the viewer died, printed or
+# showed a load error, loaded fewer observations than recorded, or if a
+# screenshot is blank.
 set -euo pipefail
 run_exe=$1 src=$2 out=$3
 
-for tool in RawLogViewer xvfb-run xdotool import identify; do
+for tool in RawLogViewer xvfb-run xdotool xclip import identify; do
   command -v "$tool" >/dev/null || {
     echo "FAIL: $tool not found (bash packaging/install-deps.sh installs it)"; exit 1; }
 done
@@ -32,19 +34,32 @@ set -u
 rawlog=$1 work=$2 out=$3
 RawLogViewer "$rawlog" > "$work/viewer.log" 2>&1 &
 pid=$!
-# No window manager under Xvfb: place and size the main window ourselves.
+alive() { kill -0 "$pid" 2>/dev/null || { echo "FAIL: RawLogViewer exited"; exit 1; }; }
+# The text of the viewer's text control under (x, y), through the clipboard.
+copy_text() {
+  xdotool mousemove "$1" "$2" click 1; sleep 0.5
+  xdotool key ctrl+a; xdotool key ctrl+c; sleep 0.5
+  xclip -selection clipboard -o > "$3" 2>&1 || true
+}
+# No window manager under Xvfb: place and size the main window ourselves;
+# the coordinates below are those of this 1280x1024 layout.
 win=$(timeout 60 xdotool search --sync --onlyvisible --pid "$pid" | head -1)
 [ -n "$win" ] || { echo "FAIL: no RawLogViewer window"; kill "$pid"; exit 1; }
 xdotool windowmove "$win" 0 0 windowsize "$win" 1280 1024
 sleep 5
-kill -0 "$pid" 2>/dev/null || { echo "FAIL: RawLogViewer exited"; exit 1; }
+alive
 xdotool getwindowname "$win" > "$work/window-title.txt"
 import -window root "$out/rawlogviewer.png"
+# The viewer's own account of the load: "Dataset statistics & info", then
+# the "End of load message" tab.
+copy_text 627 680 "$out/viewer-statistics.txt"
+xdotool mousemove 682 554 click 1; sleep 1
+copy_text 627 680 "$out/viewer-load-message.txt"
 # Select the first observation of the tree, the camera image of frame 0.
 xdotool mousemove 120 122 click 1
 sleep 2
 import -window root "$out/rawlogviewer-image.png"
-kill -0 "$pid" 2>/dev/null || { echo "FAIL: RawLogViewer exited"; exit 1; }
+alive
 kill "$pid"
 wait "$pid" 2>/dev/null
 exit 0
@@ -63,6 +78,30 @@ if grep -v -e 'Gtk-CRITICAL' -e 'Gtk-WARNING' "$work/viewer.log" |
   echo "FAIL: RawLogViewer reported a problem loading $rawlog"
   exit 1
 fi
+# The viewer reads a rawlog until its stream ends: the one exception its
+# load message may hold is that end of file.
+echo "--- RawLogViewer load message"
+cat "$out/viewer-load-message.txt"
+echo "---"
+if grep -i -q 'not registered' "$out/viewer-load-message.txt" ||
+   grep '^Message:' "$out/viewer-load-message.txt" | grep -v -q 'Cannot read object due to EOF'; then
+  echo "FAIL: RawLogViewer did not load $rawlog to its end"
+  exit 1
+fi
+# Every observation loaded: 7 per frame (frames from the run's summary.json),
+# the rawlog comment apart; every class and sensor label there.
+frames=$(sed -n 's/^ *"frames": *\([0-9]*\).*/\1/p' "$work/run/summary.json")
+echo "--- RawLogViewer statistics"
+cat "$out/viewer-statistics.txt"
+echo "---"
+grep -E -q "^Rawlog entries +: $((7 * frames))\$" "$out/viewer-statistics.txt" ||
+  { echo "FAIL: the viewer did not load $((7 * frames)) entries ($frames frames)"; exit 1; }
+for name in mrpt::obs::CObservationImage mrpt::obs::CObservationRobotPose \
+            mrpt::obs::CObservationRawDAQ CAMERA CAMERA_POSE JOINT_Q JOINT_DQ \
+            FEATURES FEATURE_ERROR COST; do
+  grep -q " $name :" "$out/viewer-statistics.txt" ||
+    { echo "FAIL: $name not in the viewer's statistics"; exit 1; }
+done
 grep -q "RawlogViewer" "$work/window-title.txt" ||
   { echo "FAIL: window title $(cat "$work/window-title.txt")"; exit 1; }
 
