@@ -56,10 +56,14 @@ for f in /usr/bin/tfservo-run /usr/bin/tfservo-gantry \
          /usr/share/tfservo/ini/robot/afma6.ini \
          /usr/share/man/man1/tfservo-run.1.gz /usr/share/man/man1/tfservo-gantry.1.gz \
          /usr/share/doc/tfservo/copyright /usr/share/doc/tfservo/changelog.Debian.gz \
-         /usr/share/doc/tfservo/README.md /usr/share/doc/tfservo/docs/experiments.md \
-         /usr/share/doc/tfservo/docs/inspecting-rawlogs.md; do
+         /usr/share/doc/tfservo/docs/images/rawlogviewer.png; do
   grep -qx "$f" "$out/deb/installed.txt" || fail "$f is not in the package"
   test -e "$f" || fail "$f is not installed"
+done
+# The docs, compressed by dh_compress when larger than 4 KiB.
+for f in README.md docs/experiments.md docs/architecture.md docs/inspecting-rawlogs.md; do
+  test -e "/usr/share/doc/tfservo/$f" || test -e "/usr/share/doc/tfservo/$f.gz" ||
+    fail "/usr/share/doc/tfservo/$f(.gz) is not installed"
 done
 # A man page for every installed command.
 for exe in $(grep '^/usr/bin/' "$out/deb/installed.txt"); do
