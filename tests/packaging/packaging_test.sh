@@ -65,10 +65,23 @@ for f in README.md docs/experiments.md docs/architecture.md docs/inspecting-rawl
   test -e "/usr/share/doc/tfservo/$f" || test -e "/usr/share/doc/tfservo/$f.gz" ||
     fail "/usr/share/doc/tfservo/$f(.gz) is not installed"
 done
-# A man page for every installed command.
+# A man page for every installed command: its synopsis is the command's
+# name then its options, with no build path left in the page.
 for exe in $(grep '^/usr/bin/' "$out/deb/installed.txt"); do
-  grep -qx "/usr/share/man/man1/$(basename "$exe").1.gz" "$out/deb/installed.txt" ||
-    fail "no man page for $exe"
+  name=$(basename "$exe")
+  page=/usr/share/man/man1/$name.1.gz
+  grep -qx "$page" "$out/deb/installed.txt" || fail "no man page for $exe"
+  # (roff font escapes removed)
+  synopsis=$(zcat "$page" | sed -n '/^\.SH SYNOPSIS/{n;n;p;q}' | sed 's/\\f[BIRP]//g; s/\\[,\/]//g')
+  [ "$(zcat "$page" | sed -n '/^\.SH SYNOPSIS/{n;p;q}')" = ".B $name" ] ||
+    fail "$page: the synopsis does not start with $name"
+  case "$synopsis" in
+    "["*|"<"*) ;;
+    *) fail "$page: synopsis '$synopsis' does not start with an option or argument" ;;
+  esac
+  if zcat "$page" | grep -E -q 'debian/tmp|man-wrap|/usr/bin/'"$name"' '; then
+    fail "$page holds a build path"
+  fi
 done
 if ldd /usr/bin/tfservo-run | grep -i visp; then fail "tfservo-run links ViSP"; fi
 
