@@ -191,3 +191,14 @@ TEST(RunCli, KilledRunLeavesEveryCompleteFrameReadable)
 		EXPECT_EQ(q->AIN_double.at(0), trace.column("q1")[k]);
 	}
 }
+
+TEST(RunCli, ShippedExperimentsRunByNameFromAnyFolder)
+{
+	const path out = test::scratch("by_name");
+	const Result r = shell(
+		"cd / && " + std::string(TFSERVO_RUN_EXE) +
+		" paper/table1_none.ini --quiet --set features.source=projection --out " +
+		quote(out.string()));
+	EXPECT_EQ(r.exit_code, 0) << r.err;
+	EXPECT_NE(test::readFile(out / "summary.json").find("\"status\": \"joint_limit\""), std::string::npos);
+}

@@ -40,8 +40,9 @@ TEST(Paths, ExecutablePathIsThisTestBinary)
 	EXPECT_TRUE(exe.is_absolute());
 	EXPECT_EQ(exe.filename(), "test_config_paths");
 	EXPECT_TRUE(fs::is_regular_file(exe));
-	// The test runs in its build folder, next to its binary.
-	EXPECT_EQ(fs::canonical(exe.parent_path()), fs::canonical(fs::current_path()));
+	// The binary lies in the build tree's tests/config folder.
+	EXPECT_EQ(exe.parent_path().filename(), "config");
+	EXPECT_EQ(exe.parent_path().parent_path().filename(), "tests");
 }
 
 TEST(Paths, InstalledDirIsUnderTheInstallPrefix)
@@ -85,4 +86,17 @@ TEST(Paths, WithoutASharedFolderTheInstallPrefixIsUsed)
 	const fs::path exe = prefix.path / "bin" / "tfservo-run";
 	EXPECT_EQ(findSharedDataDir(exe, nullptr), installedSharedDataDir());
 	EXPECT_EQ(findSharedDataDir(fs::path(), nullptr), installedSharedDataDir());
+}
+
+TEST(Paths, IniFilesAreFoundInTheSharedFolder)
+{
+	const fs::path source(TFSERVO_SOURCE_DIR);
+	// Shipped experiment by its path under ini/, from any working folder.
+	EXPECT_EQ(
+		resolveIniFile("paper/table1_thresholds.ini", source),
+		source / "ini" / "paper" / "table1_thresholds.ini");
+	// A file that exists as given wins; absolute and unknown paths are kept.
+	EXPECT_EQ(resolveIniFile(source / "README.md", "/nonexistent"), source / "README.md");
+	EXPECT_EQ(resolveIniFile("no/such.ini", source), fs::path("no/such.ini"));
+	EXPECT_EQ(resolveIniFile("/abs/no.ini", source), fs::path("/abs/no.ini"));
 }

@@ -1,6 +1,7 @@
 #include <tfservo/apps/CampaignApp.h>
 #include <tfservo/apps/RunApp.h>
 #include <tfservo/config/ConfigError.h>
+#include <tfservo/config/paths.h>
 
 #include <filesystem>
 #include <map>
@@ -18,7 +19,7 @@ void CampaignApp::initialize(int argc, const char** argv)
 		"report.md with the paper's tables.",
 		' ', TFSERVO_VERSION);
 	TCLAP::UnlabeledValueArg<std::string> ini(
-		"campaign", "campaign INI file", true, "", "CAMPAIGN.ini", cmd);
+		"campaign", "campaign INI file (a relative path not found here is looked up in the shipped ini/ folder, e.g. campaigns/paper.ini)", true, "", "CAMPAIGN.ini", cmd);
 	TCLAP::ValueArg<std::string> out(
 		"o", "out", "output folder (default ./out/<campaign name>)", false, "", "DIR", cmd);
 	TCLAP::ValueArg<int> jobs(
@@ -33,7 +34,7 @@ void CampaignApp::initialize(int argc, const char** argv)
 	if (jobs.getValue() < 1)
 		throw config::ConfigError(
 			"-j", "", "", std::to_string(jobs.getValue()), "a number of runs >= 1");
-	plan_ = CampaignPlan::load(ini.getValue());
+	plan_ = CampaignPlan::load(config::resolveIniFile(ini.getValue()).string());
 	options_.out_dir = out.isSet() ? out.getValue()
 								   : (std::filesystem::path("out") / plan_->name).string();
 	options_.jobs = jobs.getValue();

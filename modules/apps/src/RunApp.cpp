@@ -1,6 +1,7 @@
 #include <tfservo/apps/Plots.h>
 #include <tfservo/apps/RunApp.h>
 #include <tfservo/config/ConfigError.h>
+#include <tfservo/config/paths.h>
 
 #include <csignal>
 #include <iostream>
@@ -38,7 +39,7 @@ void RunApp::initialize(int argc, const char** argv)
 		"rawlog.",
 		' ', TFSERVO_VERSION);
 	TCLAP::UnlabeledValueArg<std::string> ini(
-		"experiment", "experiment INI file", true, "", "EXPERIMENT.ini", cmd);
+		"experiment", "experiment INI file (a relative path not found here is looked up in the shipped ini/ folder, e.g. paper/table1_thresholds.ini)", true, "", "EXPERIMENT.ini", cmd);
 	TCLAP::ValueArg<std::string> out(
 		"o", "out", "output folder (default ./out/<experiment name>)", false, "",
 		"DIR", cmd);
@@ -78,7 +79,7 @@ void RunApp::initialize(int argc, const char** argv)
 
 	std::vector<std::string> overrides = set.getValue();
 	if (no_images.getValue()) overrides.push_back("output.images=none");
-	config_ = ExperimentConfig::load(ini.getValue(), overrides);
+	config_ = ExperimentConfig::load(config::resolveIniFile(ini.getValue()).string(), overrides);
 	if (print_config.getValue())
 	{
 		std::cout << config_->effectiveIni();

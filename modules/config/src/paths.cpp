@@ -62,6 +62,14 @@ fs::path findSharedDataDir(const fs::path& exe, const char* env_override)
 	return installedSharedDataDir();
 }
 
+fs::path resolveIniFile(const fs::path& path, const fs::path& shared_dir)
+{
+	std::error_code ec;
+	if (path.is_absolute() || fs::exists(path, ec)) return path;
+	const fs::path shipped = shared_dir / "ini" / path;
+	return fs::is_regular_file(shipped, ec) ? shipped : path;
+}
+
 fs::path sharedDataDir()
 {
 	return findSharedDataDir(executablePath(), std::getenv("TFSERVO_SHARE_DIR"));

@@ -27,4 +27,12 @@ std::filesystem::path findSharedDataDir(
 /// findSharedDataDir(executablePath(), getenv("TFSERVO_SHARE_DIR")).
 std::filesystem::path sharedDataDir();
 
+/// An INI file named on the command line: `path` itself when it exists or is
+/// absolute; else the same relative path under <shared_dir>/ini when a file is
+/// there, so that `tfservo-run paper/table1_thresholds.ini` runs the shipped
+/// experiment from any folder; else `path` unchanged (its error names it).
+std::filesystem::path resolveIniFile(
+	const std::filesystem::path& path,
+	const std::filesystem::path& shared_dir = sharedDataDir());
+
 }  // namespace tfservo::config
