@@ -65,6 +65,76 @@ void TaskFunctionController::interaction(const Task& task, TaskMatrix& L) const
 	}
 }
 
+namespace
+{
+/// The usual case without an SVD. Householder QR of the 6 x M matrix
+/// H^T = Q [R; 0] (R upper triangular, M x M), so that H = R^T Q_M^T. When
+/// |R|_F |R^-1|_F, an upper bound on the condition number s_max / s_min of
+/// H (= that of R), stays below 1 / (2 rank_threshold), every singular
+/// value exceeds rank_threshold s_max with a margin: the rank is M, Q's
+/// columns are an orthogonal basis whose first M span the row space of H,
+/// and H+ = Q_M R^-T. Returns false (nothing decided) otherwise, including
+/// for non-finite input.
+template <int M>
+bool fullRowRank(
+	const TaskMatrix& H, double rank_threshold, Matrix6d& Q,
+	Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxRows>& Hpinv)
+{
+	Eigen::Matrix<double, 6, M> A = H.transpose();
+	Eigen::Matrix<double, 6, M> v;	// Householder vectors, v(j, j) = 1
+	Eigen::Matrix<double, M, 1> tau;
+	for (int j = 0; j < M; ++j)
+	{
+		// LAPACK's dlarfg: (I - tau v v^T) A(j:6, j) = (beta, 0, ...).
+		const double x0 = A(j, j);
+		double tail2 = 0;
+		for (int i = j + 1; i < 6; ++i) tail2 += A(i, j) * A(i, j);
+		v.col(j).setZero();
+		v(j, j) = 1;
+		if (tail2 == 0)
+		{
+			tau[j] = 0;
+			continue;
+		}
+		const double beta = -std::copysign(std::sqrt(x0 * x0 + tail2), x0);
+		tau[j] = (beta - x0) / beta;
+		const double scale = 1.0 / (x0 - beta);
+		for (int i = j + 1; i < 6; ++i) v(i, j) = A(i, j) * scale;
+		A(j, j) = beta;
+		for (int k = j + 1; k < M; ++k)
+		{
+			double d = 0;
+			for (int i = j; i < 6; ++i) d += v(i, j) * A(i, k);
+			d *= tau[j];
+			for (int i = j; i < 6; ++i) A(i, k) -= d * v(i, j);
+		}
+	}
+	const Eigen::Matrix<double, M, M> R =
+		A.template topRows<M>().template triangularView<Eigen::Upper>();
+	for (int j = 0; j < M; ++j)
+		if (R(j, j) == 0.0) return false;
+	const Eigen::Matrix<double, M, M> Rinv =
+		R.template triangularView<Eigen::Upper>().solve(
+			Eigen::Matrix<double, M, M>::Identity());
+	const double cond_bound = R.norm() * Rinv.norm();
+	if (!(cond_bound * rank_threshold < 0.5)) return false;	 // NaN too
+
+	// Q = (I - tau_0 v_0 v_0^T) ... (I - tau_{M-1} v_{M-1} v_{M-1}^T).
+	Q.setIdentity();
+	for (int j = M - 1; j >= 0; --j)
+		for (int k = j; k < 6; ++k)
+		{
+			double d = 0;
+			for (int i = j; i < 6; ++i) d += v(i, j) * Q(i, k);
+			d *= tau[j];
+			for (int i = j; i < 6; ++i) Q(i, k) -= d * v(i, j);
+		}
+	Hpinv.resize(6, M);
+	Hpinv.noalias() = Q.template leftCols<M>() * Rinv.transpose();
+	return true;
+}
+}  // namespace
+
 const StepReport& TaskFunctionController::step(
 	const Task& task, const RobotState& robot, double t)
 {
@@ -78,22 +148,44 @@ const StepReport& TaskFunctionController::step(
 	interaction(task, r_.L);
 	r_.H.noalias() = r_.L * robot.J;
 
-	// SVD of H; the full V also spans Ker H.
-	svd_.compute(r_.H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-	const auto& sv = svd_.singularValues();
-	int rank = 0;
-	if (m > 0 && sv[0] > 0.0)
-		while (rank < m && sv[rank] > p_.rank_threshold * sv[0]) ++rank;
+	// Rank, H+ and an orthogonal basis_ whose first rank columns span the
+	// row space of H (W = their transpose) and the others Ker H.
+	bool full_rank = false;
+	switch (m)
+	{
+		case 2:
+			full_rank = fullRowRank<2>(r_.H, p_.rank_threshold, basis_, Hpinv_);
+			break;
+		case 4:
+			full_rank = fullRowRank<4>(r_.H, p_.rank_threshold, basis_, Hpinv_);
+			break;
+		case 6:
+			full_rank = fullRowRank<6>(r_.H, p_.rank_threshold, basis_, Hpinv_);
+			break;
+		default:
+			break;
+	}
+	int rank = m;
+	if (!full_rank)
+	{
+		// Possibly rank deficient: the SVD decides, with vpServo's rule. The
+		// full V also spans Ker H.
+		svd_.compute(r_.H, Eigen::ComputeFullU | Eigen::ComputeFullV);
+		const auto& sv = svd_.singularValues();
+		rank = 0;
+		if (m > 0 && sv[0] > 0.0)
+			while (rank < m && sv[rank] > p_.rank_threshold * sv[0]) ++rank;
+		// H+ = V_r S_r^-1 U_r^T.
+		const auto& U = svd_.matrixU();
+		basis_ = svd_.matrixV();
+		Hpinv_.setZero(6, m);
+		for (int k = 0; k < rank; ++k)
+			Hpinv_.noalias() += (basis_.col(k) / sv[k]) * U.col(k).transpose();
+	}
 	r_.rank = rank;
 
-	// H+ = V_r S_r^-1 U_r^T.
-	const auto& U = svd_.matrixU();
-	const auto& V = svd_.matrixV();
-	Hpinv_.setZero(6, m);
-	for (int k = 0; k < rank; ++k)
-		Hpinv_.noalias() += (V.col(k) / sv[k]) * U.col(k).transpose();
-
-	// W = V_r^T, so W+ = V_r, W+W = V_r V_r^T; eq. (4): e1 = W H+ (P - Pd).
+	// W+ = basis_.leftCols(rank), W+W = W+ W+^T; eq. (4): e1 = W H+ (P - Pd).
+	const auto& V = basis_;
 	r_.primary.noalias() = Hpinv_ * r_.error;
 	r_.e1.resize(rank);
 	r_.e1.noalias() = V.leftCols(rank).transpose() * r_.primary;

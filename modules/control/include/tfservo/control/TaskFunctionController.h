@@ -5,11 +5,15 @@
 ///   e1 = C (P - Pd),  C = W H+                eq. (4)
 ///   e = W+ e1 + (I - W+W) g_s                 eq. (5)
 ///   qdot = -lambda e - W+ d(e1)/dt_hat - (I - W+W) d(g_s)/dt   eq. (6)
-/// W is the r x 6 matrix of the right singular vectors of H for its r
-/// non-zero singular values (relative threshold), so that Ker W = Ker H,
-/// W+ = W^T, W+W is the orthogonal projector onto the row space of H and
-/// W+ e1 = H+ (P - Pd). When the task constrains all 6 joints, I - W+W = 0
-/// exactly and the secondary task has no effect.
+/// W is an r x 6 matrix with orthonormal rows spanning the row space of H
+/// (r = rank, relative threshold), so that Ker W = Ker H, W+ = W^T, W+W is
+/// the orthogonal projector onto the row space of H and W+ e1 = H+ (P - Pd).
+/// When H certainly has full row rank m (a cheap bound on its condition
+/// number, the usual case), W = Q_m^T from the Householder QR of
+/// H^T = Q [R; 0] and H+ = Q_m R^-T; otherwise W = V_r^T, the right singular
+/// vectors of H for its r non-zero singular values (SVD). When the task
+/// constrains all 6 joints, I - W+W = 0 exactly and the secondary task has
+/// no effect.
 ///
 /// A step allocates nothing: every matrix is fixed-size (at most 6 rows)
 /// and lives in the controller's workspace (the StepReport).
@@ -130,8 +134,10 @@ class TaskFunctionController
 	TargetMotionKalman kalman_;
 	StepReport r_;
 
-	// Workspace.
+	// Workspace. basis_ is orthogonal, its first rank columns span the row
+	// space of H (W = their transpose), the others Ker H.
 	Eigen::JacobiSVD<TaskMatrix> svd_;
+	Matrix6d basis_ = Matrix6d::Identity();
 	Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxRows> Hpinv_;
 	TaskVector measurement_;
 
