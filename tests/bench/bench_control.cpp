@@ -7,6 +7,8 @@
 #include <tfservo/robot/GantryOptions.h>
 #include <tfservo/robot/afma6_closed_form.h>
 
+#include "alloc_counter.h"
+
 #ifdef TFSERVO_HAVE_VISP
 #include <visp3/visual_features/vpFeatureLine.h>
 #include <visp3/visual_features/vpFeaturePoint.h>
@@ -53,12 +55,15 @@ void BM_ControllerStep(benchmark::State& st, bool with_line, bool kalman)
 	TaskFunctionController c(in.params, in.limits);
 	c.reset(in.robot.q, 0.0);
 	double t = 0;
+	bench::AllocationMeter allocs(st);
+	allocs.start();
 	for (auto _ : st)
 	{
 		benchmark::DoNotOptimize(in.robot);
 		const StepReport& r = c.step(in.task, in.robot, t += 0.04);
 		benchmark::DoNotOptimize(r.qdot);
 	}
+	allocs.stop();
 }
 BENCHMARK_CAPTURE(BM_ControllerStep, point, false, false);
 BENCHMARK_CAPTURE(BM_ControllerStep, point_line, true, false);
@@ -98,6 +103,8 @@ void BM_ViSPServoStep(benchmark::State& st, bool with_line)
 		servo.addFeature(l, ld);
 	}
 	vpColVector e2(6), de2dt(6);
+	bench::AllocationMeter allocs(st);
+	allocs.start();
 	for (auto _ : st)
 	{
 		servo.set_eJe(eJe);
@@ -112,6 +119,7 @@ void BM_ViSPServoStep(benchmark::State& st, bool with_line)
 		v += servo.secondaryTask(e2, de2dt);
 		benchmark::DoNotOptimize(v.data);
 	}
+	allocs.stop();
 }
 BENCHMARK_CAPTURE(BM_ViSPServoStep, point, false);
 BENCHMARK_CAPTURE(BM_ViSPServoStep, point_line, true);

@@ -5,6 +5,8 @@
 #include <tfservo/robot/Gantry.h>
 #include <tfservo/robot/afma6_closed_form.h>
 
+#include "alloc_counter.h"
+
 #ifdef TFSERVO_HAVE_VISP
 #include <visp3/robot/vpAfma6.h>
 #endif
@@ -29,11 +31,14 @@ void BM_GantryStep(benchmark::State& st, robot::ServoModel servo)
 	o.q_init.setZero();
 	robot::Gantry gantry(o);
 	int k = 0;
+	bench::AllocationMeter allocs(st);
+	allocs.start();
 	for (auto _ : st)
 	{
 		auto report = gantry.step(wanderCommand(k++), 0.04);
 		benchmark::DoNotOptimize(report);
 	}
+	allocs.stop();
 }
 BENCHMARK_CAPTURE(BM_GantryStep, ideal, robot::ServoModel::Ideal);
 BENCHMARK_CAPTURE(BM_GantryStep, dynamic, robot::ServoModel::Dynamic);

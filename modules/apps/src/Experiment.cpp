@@ -161,44 +161,66 @@ class Recorder
 };
 }  // namespace
 
-Experiment::Experiment(ExperimentConfig config) : config_(std::move(config)) {}
-
-RunSummary Experiment::run(
-	const std::string& out_dir, const std::atomic<bool>* stop,
-	mrpt::system::COutputLogger& log)
+/// The closed loop's state between frames: what run() used to keep on its
+/// stack, in the same order of construction.
+struct ExperimentSession::Impl
 {
-	const ExperimentConfig& c = config_;
-	const auto wall_start = std::chrono::steady_clock::now();
-	fs::create_directories(out_dir);
-	{
-		std::ofstream ini(fs::path(out_dir) / "effective.ini");
-		ini << c.effectiveIni();
-	}
+	const ExperimentConfig& c;
+	const std::atomic<bool>* stop;
+	mrpt::system::COutputLogger& log;
+	std::string out_dir;
+	std::chrono::steady_clock::time_point wall_start =
+		std::chrono::steady_clock::now();
+	bool out_dir_ready = prepareOutDir();
+	robot::Gantry gantry{c.robot};
+	Eigen::Isometry3d fMc_init = gantry.cameraPose();
+	vision::FeatureExtractor extractor{
+		c.camera, c.target, c.features, c.experiment.seed};
+	control::TaskFunctionController controller{
+		c.controller.params, c.robot.limits, c.kalman.params};
+	Recorder recorder;
 
-	robot::Gantry gantry(c.robot);
-	const Eigen::Isometry3d fMc_init = gantry.cameraPose();
-	vision::FeatureExtractor extractor(
-		c.camera, c.target, c.features, c.experiment.seed);
-	control::TaskFunctionController controller(
-		c.controller.params, c.robot.limits, c.kalman.params);
-	controller.reset(c.robot.q_init, 0.0);
-	Recorder recorder(c, out_dir, mrpt::Clock::now());
-
-	const double dt = c.experiment.frame_period_s;
-	const Eigen::Vector2d s_star = c.features.desiredFeature(c.target.type);
-	const double target_rest_s = restTime(c.target);
+	double dt = c.experiment.frame_period_s;
+	Eigen::Vector2d s_star = c.features.desiredFeature(c.target.type);
+	double target_rest_s = restTime(c.target);
 	RunSummary summary;
-	summary.name = c.experiment.name;
-	summary.q_init = c.robot.q_init;
 	double moving_err_sum = 0;
 	int moving_frames = 0, lost_frames = 0;
-
 	FrameState f;
-	f.s_star = s_star;
-	// Measures the features at the robot's current pose into f.
-	auto measure = [&](int k) -> const vision::FeatureMeasurement& {
-		f.k = k;
-		f.t = k * dt;
+	control::Task task;
+	control::RobotState robot_state;
+	int k = 0;	///< the next frame
+	bool ended = false;
+
+	Impl(
+		const ExperimentConfig& config, const std::string& dir,
+		const std::atomic<bool>* stop_request,
+		mrpt::system::COutputLogger& logger)
+		: c(config),
+		  stop(stop_request),
+		  log(logger),
+		  out_dir(dir),
+		  recorder(c, out_dir, mrpt::Clock::now())
+	{
+		controller.reset(c.robot.q_init, 0.0);
+		summary.name = c.experiment.name;
+		summary.q_init = c.robot.q_init;
+		f.s_star = s_star;
+	}
+
+	bool prepareOutDir()
+	{
+		fs::create_directories(out_dir);
+		std::ofstream ini(fs::path(out_dir) / "effective.ini");
+		ini << c.effectiveIni();
+		return true;
+	}
+
+	/// Measures the features at the robot's current pose into f.
+	const vision::FeatureMeasurement& measure(int frame)
+	{
+		f.k = frame;
+		f.t = frame * dt;
 		f.q = gantry.jointPositions();
 		f.fMc = gantry.cameraPose();
 		f.det_j = gantry.jacobianDeterminant();
@@ -210,11 +232,10 @@ RunSummary Experiment::run(
 			f.error[1] = control::wrapAngle(f.error[1]);
 		f.err = m.found ? imageError(c, f.error) : ImageError{};
 		return m;
-	};
+	}
 
-	control::Task task;
-	control::RobotState robot_state;
-	for (int k = 0;; ++k)
+	/// Frame k; false when the run ends with it.
+	bool frame()
 	{
 		const auto& m = measure(k);
 		f.qdot.setZero();
@@ -262,7 +283,7 @@ RunSummary Experiment::run(
 			moving_err_sum += f.err.px;
 			++moving_frames;
 		}
-		if (f.status != RunStatus::Running) break;
+		if (f.status != RunStatus::Running) return false;
 
 		const auto step = gantry.step(f.qdot, dt);
 		if (step.halted)
@@ -276,26 +297,66 @@ RunSummary Experiment::run(
 			recorder.write(f, extractor.image());
 			summary.frames = k + 2;
 			summary.min_limit_margin = 0;
-			break;
+			return false;
 		}
 		if (k % 100 == 0)
 			log.logFmt(
 				mrpt::system::LVL_DEBUG, "frame %d: err %.3f px", k, f.err.px);
+		++k;
+		return true;
 	}
 
-	summary.status = f.status;
-	summary.final_err_px = f.err.px;
-	summary.q_final = f.q;
-	for (int i = 0; i < kJoints; ++i)
-		if (f.q[i] <= c.robot.limits.q_min[i] || f.q[i] >= c.robot.limits.q_max[i])
-			summary.joints_at_limit.push_back(i + 1);
-	summary.mean_err_moving_px =
-		moving_frames ? moving_err_sum / moving_frames : std::nan("");
-	summary.wall_time_s =
-		std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start)
-			.count();
-	writeSummary(summary, c, (fs::path(out_dir) / "summary.json").string());
-	return summary;
+	RunSummary finish()
+	{
+		summary.status = f.status;
+		summary.final_err_px = f.err.px;
+		summary.q_final = f.q;
+		summary.joints_at_limit.clear();
+		for (int i = 0; i < kJoints; ++i)
+			if (f.q[i] <= c.robot.limits.q_min[i] ||
+				f.q[i] >= c.robot.limits.q_max[i])
+				summary.joints_at_limit.push_back(i + 1);
+		summary.mean_err_moving_px =
+			moving_frames ? moving_err_sum / moving_frames : std::nan("");
+		summary.wall_time_s = std::chrono::duration<double>(
+								  std::chrono::steady_clock::now() - wall_start)
+								  .count();
+		writeSummary(summary, c, (fs::path(out_dir) / "summary.json").string());
+		return summary;
+	}
+};
+
+ExperimentSession::ExperimentSession(
+	const ExperimentConfig& config, const std::string& out_dir,
+	const std::atomic<bool>* stop, mrpt::system::COutputLogger& log)
+	: impl_(std::make_unique<Impl>(config, out_dir, stop, log))
+{
+}
+
+ExperimentSession::~ExperimentSession() = default;
+
+bool ExperimentSession::step()
+{
+	if (impl_->ended) return false;
+	impl_->ended = !impl_->frame();
+	return !impl_->ended;
+}
+
+RunSummary ExperimentSession::finish() { return impl_->finish(); }
+
+const RunSummary& ExperimentSession::summary() const { return impl_->summary; }
+
+Experiment::Experiment(ExperimentConfig config) : config_(std::move(config)) {}
+
+RunSummary Experiment::run(
+	const std::string& out_dir, const std::atomic<bool>* stop,
+	mrpt::system::COutputLogger& log)
+{
+	ExperimentSession session(config_, out_dir, stop, log);
+	while (session.step())
+	{
+	}
+	return session.finish();
 }
 
 void writeSummary(

@@ -17,6 +17,7 @@
 #include <tfservo/apps/ExperimentConfig.h>
 
 #include <atomic>
+#include <memory>
 #include <string>
 #include <vector>
 
@@ -47,6 +48,35 @@ struct RunSummary
 	/// Mean err_px over the frames where the target moves (NaN if static).
 	double mean_err_moving_px = 0;
 	double wall_time_s = 0;
+};
+
+/// One experiment as a steppable session, for callers that drive the loop
+/// themselves (benchmarks, a GUI): the constructor does everything run()
+/// does before the first frame (out_dir, effective.ini, the gantry, the
+/// feature extractor, the controller, the recorder), step() runs one frame
+/// of the loop above and returns false once the run has ended, finish()
+/// writes summary.json and returns the summary. Experiment::run is exactly
+/// this sequence. `config` and `log` must outlive the session.
+class ExperimentSession
+{
+   public:
+	ExperimentSession(
+		const ExperimentConfig& config, const std::string& out_dir,
+		const std::atomic<bool>* stop, mrpt::system::COutputLogger& log);
+	~ExperimentSession();
+	ExperimentSession(const ExperimentSession&) = delete;
+	ExperimentSession& operator=(const ExperimentSession&) = delete;
+
+	/// One frame; false when the run has ended (then a no-op).
+	bool step();
+	/// Completes the summary (final state, wall time) and writes summary.json.
+	RunSummary finish();
+	/// The summary so far (frames, margins).
+	const RunSummary& summary() const;
+
+   private:
+	struct Impl;
+	std::unique_ptr<Impl> impl_;
 };
 
 class Experiment

@@ -1,0 +1,151 @@
+/// Whole closed-loop frames and whole experiments (modules/apps), through
+/// ExperimentSession, the steppable form of Experiment::run:
+/// - one image-mode frame (render 640x480, detect, control, record, gantry
+///   step) for the point (table1_thresholds.ini) and the line
+///   (line_thresholds.ini), with three kinds of recording: none (no rawlog,
+///   no trace.csv), numbers (rawlog without images + trace.csv), images
+///   (rawlog with the images inline + trace.csv);
+/// - one whole 1000-frame projection-mode experiment (table1_position.ini),
+///   setup and summary.json included, recording on (rawlog + trace.csv) and
+///   off.
+/// Outputs go to a scratch folder under the system temp directory.
+
+#include <mrpt/system/COutputLogger.h>
+#include <tfservo/apps/Experiment.h>
+#include <tfservo/apps/ExperimentConfig.h>
+
+#include <benchmark/benchmark.h>
+
+#include <filesystem>
+#include <memory>
+#include <string>
+#include <vector>
+
+#include "alloc_counter.h"
+
+using namespace tfservo;
+
+namespace
+{
+namespace fs = std::filesystem;
+
+enum class Recording
+{
+	None,
+	Numbers,
+	Images
+};
+
+std::vector<std::string> recordingOverrides(Recording r)
+{
+	switch (r)
+	{
+		case Recording::None:
+			return {"output.rawlog=false", "output.csv=false"};
+		case Recording::Numbers:
+			return {"output.rawlog=true", "output.images=none", "output.csv=true"};
+		case Recording::Images:
+			return {"output.rawlog=true", "output.images=inline", "output.csv=true"};
+	}
+	return {};
+}
+
+apps::ExperimentConfig paperConfig(
+	const std::string& file, std::vector<std::string> overrides)
+{
+	return apps::ExperimentConfig::load(
+		std::string(TFSERVO_SOURCE_DIR) + "/ini/paper/" + file, overrides);
+}
+
+std::string scratch(const std::string& name)
+{
+	const fs::path p = fs::temp_directory_path() / "tfservo-bench" / name;
+	fs::create_directories(p);
+	return p.string();
+}
+
+mrpt::system::COutputLogger& quietLogger()
+{
+	static mrpt::system::COutputLogger log("tfservo-bench");
+	log.setMinLoggingLevel(mrpt::system::LVL_ERROR);
+	return log;
+}
+
+/// One closed-loop frame in image mode. The run never converges (a stop
+/// error of 1e-9 px) and is restarted, outside the timing, when it ends
+/// and every 1000 frames (which bounds the rawlog on disk).
+void BM_ClosedLoopFrame(benchmark::State& st, const char* file, Recording rec)
+{
+	std::vector<std::string> ov = recordingOverrides(rec);
+	ov.push_back("features.source=image");
+	ov.push_back("experiment.stop_error_px=1e-9");
+	ov.push_back("experiment.stop_error_theta_deg=1e-9");
+	ov.push_back("experiment.max_frames=1000");
+	const apps::ExperimentConfig config = paperConfig(file, ov);
+	const std::string out = scratch(std::string("frame_") + config.experiment.name);
+	auto session = std::make_unique<apps::ExperimentSession>(
+		config, out, nullptr, quietLogger());
+	// The first frame searches the whole image; time the tracked ones.
+	session->step();
+	bench::AllocationMeter allocs(st);
+	int restarts = 0;
+	allocs.start();
+	for (auto _ : st)
+	{
+		if (!session->step())
+		{
+			allocs.pause();
+			session.reset();
+			session = std::make_unique<apps::ExperimentSession>(
+				config, out, nullptr, quietLogger());
+			session->step();
+			++restarts;
+			allocs.resume();
+		}
+	}
+	allocs.stop();
+	st.counters["restarts"] = restarts;
+}
+BENCHMARK_CAPTURE(BM_ClosedLoopFrame, point_record_none, "table1_thresholds.ini", Recording::None)
+	->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopFrame, point_record_numbers, "table1_thresholds.ini", Recording::Numbers)
+	->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopFrame, point_record_images, "table1_thresholds.ini", Recording::Images)
+	->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopFrame, line_record_none, "line_thresholds.ini", Recording::None)
+	->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopFrame, line_record_numbers, "line_thresholds.ini", Recording::Numbers)
+	->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopFrame, line_record_images, "line_thresholds.ini", Recording::Images)
+	->Unit(benchmark::kMillisecond);
+
+/// A whole experiment of exactly 1000 frames with exact projection (the
+/// run cannot converge: stop error 1e-12 px), from the configuration to
+/// summary.json. The configuration is parsed once, outside the timing.
+void BM_Experiment1000Projection(benchmark::State& st, Recording rec)
+{
+	std::vector<std::string> ov = recordingOverrides(rec);
+	ov.push_back("features.source=projection");
+	ov.push_back("experiment.stop_error_px=1e-12");
+	ov.push_back("experiment.max_frames=1000");
+	apps::Experiment experiment(paperConfig("table1_position.ini", ov));
+	const std::string out = scratch("experiment_projection");
+	int frames = 0;
+	bench::AllocationMeter allocs(st);
+	allocs.start();
+	for (auto _ : st)
+	{
+		const apps::RunSummary s = experiment.run(out, nullptr, quietLogger());
+		frames = s.frames;
+	}
+	allocs.stop();
+	if (frames != 1000)
+		st.SkipWithError(("ran " + std::to_string(frames) + " frames, not 1000").c_str());
+	st.counters["frames"] = frames;
+}
+BENCHMARK_CAPTURE(BM_Experiment1000Projection, record_off, Recording::None)
+	->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Experiment1000Projection, record_on, Recording::Numbers)
+	->Unit(benchmark::kMillisecond);
+
+}  // namespace
