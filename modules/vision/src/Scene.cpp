@@ -220,7 +220,54 @@ void Scene::renderTag(const Eigen::Isometry3d& cMt, cv::Mat& image)
 				if (l >= 0) row[u] = static_cast<uint8_t>(std::lround(cells[l]));
 				continue;
 			}
-			// Straddles a boundary: average kSuper x kSuper samples.
+			// Straddles a cell boundary. All four corners in front of the
+			// camera: the pixel maps into the convex hull of its mapped
+			// corners, so every sample below falls in a cell of their
+			// bounding box (padded against rounding). If all those cells
+			// (and the background, when the box leaves the tag) have one
+			// grey level, the average of the samples is that level exactly:
+			// the boundary is not an edge of the picture.
+			{
+				const float xs[4] = {top_x[i], top_x[i + 1], bot_x[i], bot_x[i + 1]};
+				const float ys[4] = {top_y[i], top_y[i + 1], bot_y[i], bot_y[i + 1]};
+				float x0 = xs[0], x1 = xs[0], y0 = ys[0], y1 = ys[0];
+				for (int c = 1; c < 4; ++c)
+				{
+					x0 = std::min(x0, xs[c]);
+					x1 = std::max(x1, xs[c]);
+					y0 = std::min(y0, ys[c]);
+					y1 = std::max(y1, ys[c]);
+				}
+				constexpr float kPad = 1e-3f;
+				// NaN (a corner behind the camera) fails this test.
+				if (x1 - x0 < 3 && y1 - y0 < 3)
+				{
+					const int c0 = static_cast<int>(std::floor(x0 - kPad));
+					const int c1 = static_cast<int>(std::floor(x1 + kPad));
+					const int r0 = static_cast<int>(std::floor(y0 - kPad));
+					const int r1 = static_cast<int>(std::floor(y1 + kPad));
+					const double grey0 =
+						c0 >= 0 && r0 >= 0 && c0 < n_cells && r0 < n_cells
+							? cells[r0 * n_cells + c0]
+							: bg[u];
+					bool one_grey = true;
+					for (int r = r0; r <= r1 && one_grey; ++r)
+						for (int c = c0; c <= c1 && one_grey; ++c)
+						{
+							const double grey =
+								c >= 0 && r >= 0 && c < n_cells && r < n_cells
+									? cells[r * n_cells + c]
+									: bg[u];
+							one_grey = grey == grey0;
+						}
+					if (one_grey)
+					{
+						row[u] = static_cast<uint8_t>(std::lround(grey0));
+						continue;
+					}
+				}
+			}
+			// An edge: average kSuper x kSuper samples.
 			double sum = 0;
 			for (int sy = 0; sy < kSuper; ++sy)
 				for (int sx = 0; sx < kSuper; ++sx)
@@ -249,6 +296,8 @@ void Scene::renderLine(const Eigen::Isometry3d& cMt, cv::Mat& image)
 	const double hw = 0.5 * target_.line_width_m;
 	const Edge front(W), side_a(hw * W - Y), side_b(hw * W + Y);
 	const double light = target_.light_grey, dark = target_.dark_grey;
+	const auto light_u8 = static_cast<uint8_t>(std::lround(light));
+	const auto dark_u8 = static_cast<uint8_t>(std::lround(dark));
 
 	for (int v = 0; v < K.height; ++v)
 	{
@@ -258,18 +307,16 @@ void Scene::renderLine(const Eigen::Isometry3d& cMt, cv::Mat& image)
 		for (int u = 0; u < K.width; ++u, df += front.a, da += side_a.a, db += side_b.a)
 		{
 			if (df <= -1) continue;	 // background only
-			double plane, stripe;
 			if (df >= 1 && std::fabs(da) >= 1 && std::fabs(db) >= 1)
 			{
-				plane = 1;
-				stripe = da > 0 && db > 0;
+				// Wholly on the plane, wholly in or out of the stripe: the
+				// general formula below gives exactly dark or light.
+				row[u] = da > 0 && db > 0 ? dark_u8 : light_u8;
+				continue;
 			}
-			else
-			{
-				plane = front.cover(df);
-				stripe = std::max(0.0, side_a.cover(da) + side_b.cover(db) - 1);
-				stripe = std::min(stripe, plane);
-			}
+			const double plane = front.cover(df);
+			const double stripe = std::min(
+				std::max(0.0, side_a.cover(da) + side_b.cover(db) - 1), plane);
 			const double value =
 				row[u] * (1 - plane) + light * (plane - stripe) + dark * stripe;
 			row[u] = static_cast<uint8_t>(std::lround(value));
