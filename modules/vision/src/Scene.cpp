@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -231,16 +232,17 @@ void Scene::renderTag(const Eigen::Isometry3d& cMt, cv::Mat& image)
 				const float xs[4] = {top_x[i], top_x[i + 1], bot_x[i], bot_x[i + 1]};
 				const float ys[4] = {top_y[i], top_y[i + 1], bot_y[i], bot_y[i + 1]};
 				float x0 = xs[0], x1 = xs[0], y0 = ys[0], y1 = ys[0];
-				for (int c = 1; c < 4; ++c)
+				bool in_front = true;  // no corner NaN, i.e. behind the camera
+				for (int c = 0; c < 4; ++c)
 				{
+					in_front = in_front && !std::isnan(xs[c]) && !std::isnan(ys[c]);
 					x0 = std::min(x0, xs[c]);
 					x1 = std::max(x1, xs[c]);
 					y0 = std::min(y0, ys[c]);
 					y1 = std::max(y1, ys[c]);
 				}
 				constexpr float kPad = 1e-3f;
-				// NaN (a corner behind the camera) fails this test.
-				if (x1 - x0 < 3 && y1 - y0 < 3)
+				if (in_front && x1 - x0 < 3 && y1 - y0 < 3)
 				{
 					const int c0 = static_cast<int>(std::floor(x0 - kPad));
 					const int c1 = static_cast<int>(std::floor(x1 + kPad));
@@ -299,20 +301,25 @@ void Scene::renderLine(const Eigen::Isometry3d& cMt, cv::Mat& image)
 	const auto light_u8 = static_cast<uint8_t>(std::lround(light));
 	const auto dark_u8 = static_cast<uint8_t>(std::lround(dark));
 
+	const Edge* edges[3] = {&front, &side_a, &side_b};
+
 	for (int v = 0; v < K.height; ++v)
 	{
 		uint8_t* row = image.ptr<uint8_t>(v);
-		double df = front.distance(0, v), da = side_a.distance(0, v),
-			   db = side_b.distance(0, v);
-		for (int u = 0; u < K.width; ++u, df += front.a, da += side_a.a, db += side_b.a)
-		{
-			if (df <= -1) continue;	 // background only
+		const double df0 = front.distance(0, v), da0 = side_a.distance(0, v),
+					 db0 = side_b.distance(0, v);
+		// Pixel u of this row; false when it is background only.
+		auto pixel = [&](int u) {
+			// Signed distances (px) of the pixel centre to the three edges.
+			const double df = df0 + u * front.a, da = da0 + u * side_a.a,
+						 db = db0 + u * side_b.a;
+			if (df <= -1) return false;	 // background only
 			if (df >= 1 && std::fabs(da) >= 1 && std::fabs(db) >= 1)
 			{
 				// Wholly on the plane, wholly in or out of the stripe: the
 				// general formula below gives exactly dark or light.
 				row[u] = da > 0 && db > 0 ? dark_u8 : light_u8;
-				continue;
+				return true;
 			}
 			const double plane = front.cover(df);
 			const double stripe = std::min(
@@ -320,7 +327,53 @@ void Scene::renderLine(const Eigen::Isometry3d& cMt, cv::Mat& image)
 			const double value =
 				row[u] * (1 - plane) + light * (plane - stripe) + dark * stripe;
 			row[u] = static_cast<uint8_t>(std::lround(value));
+			return true;
+		};
+		// The pixels within 1 px (plus a margin far above rounding) of an
+		// edge, as up to 3 column ranges; between them no edge is near, so
+		// the distances keep their signs and stay beyond +-1 along a run:
+		// every pixel of a run is what its first pixel is.
+		int lo[3], hi[3], n = 0;
+		const double d0[3] = {df0, da0, db0};
+		constexpr double kMargin = 1e-6;
+		for (int e = 0; e < 3; ++e)
+		{
+			const double a = edges[e]->a;
+			if (std::fabs(a) < 1e-9)
+			{
+				// Parallel to the row: near everywhere or nowhere.
+				if (std::fabs(d0[e]) < 1 + kMargin + 1e-9 * K.width)
+				{
+					lo[n] = 0;
+					hi[n++] = K.width - 1;
+				}
+				continue;
+			}
+			double u0 = (-1 - kMargin - d0[e]) / a, u1 = (1 + kMargin - d0[e]) / a;
+			if (u0 > u1) std::swap(u0, u1);
+			if (u1 < 0 || u0 > K.width - 1) continue;
+			lo[n] = static_cast<int>(std::max(0.0, std::floor(u0)));
+			hi[n++] = static_cast<int>(std::min<double>(K.width - 1, std::ceil(u1)));
 		}
+		// Sort the ranges by their start (3 at most).
+		for (int i = 1; i < n; ++i)
+			for (int j = i; j > 0 && lo[j] < lo[j - 1]; --j)
+			{
+				std::swap(lo[j], lo[j - 1]);
+				std::swap(hi[j], hi[j - 1]);
+			}
+		auto run = [&](int first, int last) {
+			if (first > last || !pixel(first)) return;
+			std::memset(row + first + 1, row[first], last - first);
+		};
+		int u = 0;
+		for (int i = 0; i < n; ++i)
+		{
+			run(u, lo[i] - 1);
+			for (int x = std::max(u, lo[i]); x <= hi[i]; ++x) pixel(x);
+			u = std::max(u, hi[i] + 1);
+		}
+		run(u, K.width - 1);
 	}
 }
 
