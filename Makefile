@@ -2,12 +2,14 @@
 #   make run      build, then run the main job: the paper's Table 1 experiment
 #                 with activation thresholds (outputs in out/table1_thresholds/)
 #   make test     build with the ViSP cross-checks required, run ctest
-#   make bench    build and run the Google Benchmark suite
+#   make bench    build and run the Google Benchmark suite, 5 repetitions,
+#                 medians in build/bench.json (docs/performance.md)
+#   make bench-ci a short run of every benchmark (what ctest's "bench" runs)
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all configure build run test test-slow bench clean
+.PHONY: all configure build run test test-slow bench bench-ci clean
 
 all: build
 
@@ -27,8 +29,14 @@ test: build
 test-slow: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -j$(JOBS) -L slow
 
+BENCH_ARGS ?= --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
+
 bench: build
-	$(BUILD_DIR)/tests/bench/tfservo-bench --benchmark_out=$(BUILD_DIR)/bench.json --benchmark_out_format=json
+	$(BUILD_DIR)/tests/bench/tfservo-bench $(BENCH_ARGS) \
+		--benchmark_out=$(BUILD_DIR)/bench.json --benchmark_out_format=json
+
+bench-ci: build
+	cd $(BUILD_DIR) && ctest --output-on-failure -L bench
 
 clean:
 	rm -rf $(BUILD_DIR)

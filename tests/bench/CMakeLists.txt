@@ -4,9 +4,9 @@
 # the figures come from `make bench` (docs/performance.md).
 find_package(benchmark REQUIRED)
 file(GLOB bench_sources CONFIGURE_DEPENDS ${CMAKE_CURRENT_SOURCE_DIR}/bench_*.cpp)
-add_executable(tfservo-bench ${bench_sources} alloc_counter.cpp)
+add_executable(tfservo-bench ${bench_sources} alloc_counter.cpp main.cpp)
 target_link_libraries(tfservo-bench PRIVATE
-  tfservo::robot benchmark::benchmark benchmark::benchmark_main tfservo_warnings)
+  tfservo::robot benchmark::benchmark tfservo_warnings)
 foreach(module IN ITEMS control vision apps)
   if(TARGET tfservo::${module})
     target_link_libraries(tfservo-bench PRIVATE tfservo::${module})
