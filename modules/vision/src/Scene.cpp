@@ -269,16 +269,54 @@ void Scene::renderTag(const Eigen::Isometry3d& cMt, cv::Mat& image)
 					}
 				}
 			}
-			// An edge: average kSuper x kSuper samples.
+			// An edge: average kSuper x kSuper samples, by lines of kSuper
+			// samples across the edge's direction (columns when only a
+			// vertical boundary separates the corners). When both ends of a
+			// line are well inside one cell (a convex square), or well
+			// outside the tag on one side of it (a half-plane), every sample
+			// of the line is too and has that grey level. The grey levels
+			// are floats, so their sum is exact in any order: the result is
+			// the full average's.
+			const bool by_columns = label(top_x[i], top_y[i]) == label(bot_x[i], bot_y[i]) &&
+									label(top_x[i + 1], top_y[i + 1]) ==
+										label(bot_x[i + 1], bot_y[i + 1]);
+			auto sampleAt = [&](int along, int across, float& cx, float& cy) {
+				const int sx = by_columns ? across : along, sy = by_columns ? along : across;
+				cellAt(u - 0.5 + (sx + 0.5) / kSuper, v - 0.5 + (sy + 0.5) / kSuper, cx, cy);
+			};
+			auto greyOf = [&](float cx, float cy) {
+				const int ls = label(cx, cy);
+				return ls >= 0 ? static_cast<double>(cells[ls]) : static_cast<double>(bg[u]);
+			};
 			double sum = 0;
-			for (int sy = 0; sy < kSuper; ++sy)
-				for (int sx = 0; sx < kSuper; ++sx)
+			for (int across = 0; across < kSuper; ++across)
+			{
+				float ax, ay, bx, by;
+				sampleAt(0, across, ax, ay);
+				sampleAt(kSuper - 1, across, bx, by);
+				constexpr float kPad = 1e-3f;
+				const float lo_x = std::min(ax, bx) - kPad, hi_x = std::max(ax, bx) + kPad;
+				const float lo_y = std::min(ay, by) - kPad, hi_y = std::max(ay, by) + kPad;
+				const bool finite = !std::isnan(ax) && !std::isnan(ay) && !std::isnan(bx) &&
+									!std::isnan(by);
+				const bool one_cell = finite && std::floor(lo_x) == std::floor(hi_x) &&
+									  std::floor(lo_y) == std::floor(hi_y) && lo_x >= 0 &&
+									  lo_y >= 0 && hi_x < n_cells && hi_y < n_cells;
+				const bool outside = finite && (hi_x < 0 || hi_y < 0 || lo_x >= n_cells ||
+												lo_y >= n_cells);
+				if (one_cell || outside)
+				{
+					sum += kSuper * greyOf(ax, ay);
+					continue;
+				}
+				sum += greyOf(ax, ay) + greyOf(bx, by);
+				for (int along = 1; along < kSuper - 1; ++along)
 				{
 					float cx, cy;
-					cellAt(u - 0.5 + (sx + 0.5) / kSuper, v - 0.5 + (sy + 0.5) / kSuper, cx, cy);
-					const int ls = label(cx, cy);
-					sum += ls >= 0 ? cells[ls] : bg[u];
+					sampleAt(along, across, cx, cy);
+					sum += greyOf(cx, cy);
 				}
+			}
 			row[u] = static_cast<uint8_t>(std::lround(sum / (kSuper * kSuper)));
 		}
 		std::swap(top_x, bot_x);
