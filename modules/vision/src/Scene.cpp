@@ -101,6 +101,9 @@ Scene::Scene(const CameraOptions& camera, const TargetOptions& target, std::uint
 					bitmap->buf[r * bitmap->stride + c] > 127 ? target_.light_grey
 															  : target_.dark_grey);
 		cell_m_ = target_.size_m / family->width_at_border;
+		cell_u8_.resize(cells_.total());
+		for (std::size_t l = 0; l < cell_u8_.size(); ++l)
+			cell_u8_[l] = static_cast<uint8_t>(std::lround(cells_.ptr<float>()[l]));
 		// image_u8_destroy() is not exported by the Debian library; the image
 		// is two calloc'ed blocks (image_u8_create_stride).
 		free(bitmap->buf);
@@ -218,7 +221,7 @@ void Scene::renderTag(const Eigen::Isometry3d& cMt, cv::Mat& image)
 				l == label(bot_x[i], bot_y[i]) &&
 				l == label(bot_x[i + 1], bot_y[i + 1]))
 			{
-				if (l >= 0) row[u] = static_cast<uint8_t>(std::lround(cells[l]));
+				if (l >= 0) row[u] = cell_u8_[l];
 				continue;
 			}
 			// Straddles a cell boundary. All four corners in front of the

@@ -10,6 +10,7 @@
 #include <Eigen/Geometry>
 #include <cstdint>
 #include <opencv2/core.hpp>
+#include <vector>
 
 namespace tfservo::vision
 {
@@ -38,6 +39,7 @@ class Scene
 	TargetOptions target_;
 	cv::Mat background_;  ///< CV_8UC1, the frame before the target is drawn
 	cv::Mat cells_;	 ///< tag bitmap including its white quiet zone, CV_32F grey levels
+	std::vector<uint8_t> cell_u8_;	///< the same rounded to 8 bits
 	double cell_m_ = 0;	 ///< side of one bitmap cell on the target (m)
 	cv::RNG rng_;
 	cv::Mat noise_;	 ///< CV_16S, reused per frame
