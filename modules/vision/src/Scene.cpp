@@ -270,6 +270,48 @@ void Scene::renderTag(const Eigen::Isometry3d& cMt, cv::Mat& image)
 						row[u] = static_cast<uint8_t>(std::lround(grey0));
 						continue;
 					}
+					// Two cells side by side, A = (c0, r0) and B = (c1, r1): one
+					// grid line k between them, cx = k (vertical) or cy = k. A
+					// sample is in B iff G = g . (u, v, 1) > 0, G = (c - k) W
+					// with c its cell coordinate and W > 0 its depth term: a
+					// side test without a division. Within 1e-4 cells of the
+					// line (far above the rounding of cellAt) the sample is
+					// computed as below. The sum is exact in any order.
+					const bool vertical = c1 == c0 + 1 && r1 == r0;
+					if (vertical || (r1 == r0 + 1 && c1 == c0))
+					{
+						const double grey1 =
+							c1 >= 0 && r1 >= 0 && c1 < n_cells && r1 < n_cells
+								? cells[r1 * n_cells + c1]
+								: bg[u];
+						const double k = vertical ? c1 : r1;
+						const Eigen::Vector3d w = Hinv.row(2).transpose();
+						const Eigen::Vector3d g =
+							inv_cell * Hinv.row(vertical ? 0 : 1).transpose() + (shift - k) * w;
+						constexpr double kBand = 1e-4;
+						double sum = 0;
+						for (int sy = 0; sy < kSuper; ++sy)
+							for (int sx = 0; sx < kSuper; ++sx)
+							{
+								const double us = u - 0.5 + (sx + 0.5) / kSuper;
+								const double vs = v - 0.5 + (sy + 0.5) / kSuper;
+								const double G = g[0] * us + g[1] * vs + g[2];
+								const double Ws = w[0] * us + w[1] * vs + w[2];
+								if (G > kBand * Ws)
+									sum += grey1;
+								else if (G < -kBand * Ws)
+									sum += grey0;
+								else
+								{
+									float cx, cy;
+									cellAt(us, vs, cx, cy);
+									const int ls = label(cx, cy);
+									sum += ls >= 0 ? cells[ls] : bg[u];
+								}
+							}
+						row[u] = static_cast<uint8_t>(std::lround(sum / (kSuper * kSuper)));
+						continue;
+					}
 				}
 			}
 			// An edge: average kSuper x kSuper samples, by lines of kSuper
