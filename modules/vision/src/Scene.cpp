@@ -4,6 +4,7 @@
 
 #include <algorithm>
 #include <cmath>
+#include <cstring>
 #include <cstdlib>
 #include <limits>
 #include <opencv2/imgproc.hpp>
@@ -100,6 +101,9 @@ Scene::Scene(const CameraOptions& camera, const TargetOptions& target, std::uint
 					bitmap->buf[r * bitmap->stride + c] > 127 ? target_.light_grey
 															  : target_.dark_grey);
 		cell_m_ = target_.size_m / family->width_at_border;
+		cell_u8_.resize(cells_.total());
+		for (std::size_t l = 0; l < cell_u8_.size(); ++l)
+			cell_u8_[l] = static_cast<uint8_t>(std::lround(cells_.ptr<float>()[l]));
 		// image_u8_destroy() is not exported by the Debian library; the image
 		// is two calloc'ed blocks (image_u8_create_stride).
 		free(bitmap->buf);
@@ -217,19 +221,147 @@ void Scene::renderTag(const Eigen::Isometry3d& cMt, cv::Mat& image)
 				l == label(bot_x[i], bot_y[i]) &&
 				l == label(bot_x[i + 1], bot_y[i + 1]))
 			{
-				if (l >= 0) row[u] = static_cast<uint8_t>(std::lround(cells[l]));
+				if (l >= 0) row[u] = cell_u8_[l];
 				continue;
 			}
-			// Straddles a boundary: average kSuper x kSuper samples.
+			// Straddles a cell boundary. All four corners in front of the
+			// camera: the pixel maps into the convex hull of its mapped
+			// corners, so every sample below falls in a cell of their
+			// bounding box (padded against rounding). If all those cells
+			// (and the background, when the box leaves the tag) have one
+			// grey level, the average of the samples is that level exactly:
+			// the boundary is not an edge of the picture.
+			{
+				const float xs[4] = {top_x[i], top_x[i + 1], bot_x[i], bot_x[i + 1]};
+				const float ys[4] = {top_y[i], top_y[i + 1], bot_y[i], bot_y[i + 1]};
+				float x0 = xs[0], x1 = xs[0], y0 = ys[0], y1 = ys[0];
+				bool in_front = true;  // no corner NaN, i.e. behind the camera
+				for (int c = 0; c < 4; ++c)
+				{
+					in_front = in_front && !std::isnan(xs[c]) && !std::isnan(ys[c]);
+					x0 = std::min(x0, xs[c]);
+					x1 = std::max(x1, xs[c]);
+					y0 = std::min(y0, ys[c]);
+					y1 = std::max(y1, ys[c]);
+				}
+				constexpr float kPad = 1e-3f;
+				if (in_front && x1 - x0 < 3 && y1 - y0 < 3)
+				{
+					const int c0 = static_cast<int>(std::floor(x0 - kPad));
+					const int c1 = static_cast<int>(std::floor(x1 + kPad));
+					const int r0 = static_cast<int>(std::floor(y0 - kPad));
+					const int r1 = static_cast<int>(std::floor(y1 + kPad));
+					const double grey0 =
+						c0 >= 0 && r0 >= 0 && c0 < n_cells && r0 < n_cells
+							? cells[r0 * n_cells + c0]
+							: bg[u];
+					bool one_grey = true;
+					for (int r = r0; r <= r1 && one_grey; ++r)
+						for (int c = c0; c <= c1 && one_grey; ++c)
+						{
+							const double grey =
+								c >= 0 && r >= 0 && c < n_cells && r < n_cells
+									? cells[r * n_cells + c]
+									: bg[u];
+							one_grey = grey == grey0;
+						}
+					if (one_grey)
+					{
+						row[u] = static_cast<uint8_t>(std::lround(grey0));
+						continue;
+					}
+					// Two cells side by side, A = (c0, r0) and B = (c1, r1): one
+					// grid line k between them, cx = k (vertical) or cy = k. A
+					// sample is in B iff G = g . (u, v, 1) > 0, G = (c - k) W
+					// with c its cell coordinate and W > 0 its depth term: a
+					// side test without a division. Within 1e-4 cells of the
+					// line (far above the rounding of cellAt) the sample is
+					// computed as below. The sum is exact in any order.
+					const bool vertical = c1 == c0 + 1 && r1 == r0;
+					if (vertical || (r1 == r0 + 1 && c1 == c0))
+					{
+						const double grey1 =
+							c1 >= 0 && r1 >= 0 && c1 < n_cells && r1 < n_cells
+								? cells[r1 * n_cells + c1]
+								: bg[u];
+						const double k = vertical ? c1 : r1;
+						const Eigen::Vector3d w = Hinv.row(2).transpose();
+						const Eigen::Vector3d g =
+							inv_cell * Hinv.row(vertical ? 0 : 1).transpose() + (shift - k) * w;
+						constexpr double kBand = 1e-4;
+						double sum = 0;
+						for (int sy = 0; sy < kSuper; ++sy)
+							for (int sx = 0; sx < kSuper; ++sx)
+							{
+								const double us = u - 0.5 + (sx + 0.5) / kSuper;
+								const double vs = v - 0.5 + (sy + 0.5) / kSuper;
+								const double G = g[0] * us + g[1] * vs + g[2];
+								const double Ws = w[0] * us + w[1] * vs + w[2];
+								if (G > kBand * Ws)
+									sum += grey1;
+								else if (G < -kBand * Ws)
+									sum += grey0;
+								else
+								{
+									float cx, cy;
+									cellAt(us, vs, cx, cy);
+									const int ls = label(cx, cy);
+									sum += ls >= 0 ? cells[ls] : bg[u];
+								}
+							}
+						row[u] = static_cast<uint8_t>(std::lround(sum / (kSuper * kSuper)));
+						continue;
+					}
+				}
+			}
+			// An edge: average kSuper x kSuper samples, by lines of kSuper
+			// samples across the edge's direction (columns when only a
+			// vertical boundary separates the corners). When both ends of a
+			// line are well inside one cell (a convex square), or well
+			// outside the tag on one side of it (a half-plane), every sample
+			// of the line is too and has that grey level. The grey levels
+			// are floats, so their sum is exact in any order: the result is
+			// the full average's.
+			const bool by_columns = label(top_x[i], top_y[i]) == label(bot_x[i], bot_y[i]) &&
+									label(top_x[i + 1], top_y[i + 1]) ==
+										label(bot_x[i + 1], bot_y[i + 1]);
+			auto sampleAt = [&](int along, int across, float& cx, float& cy) {
+				const int sx = by_columns ? across : along, sy = by_columns ? along : across;
+				cellAt(u - 0.5 + (sx + 0.5) / kSuper, v - 0.5 + (sy + 0.5) / kSuper, cx, cy);
+			};
+			auto greyOf = [&](float cx, float cy) {
+				const int ls = label(cx, cy);
+				return ls >= 0 ? static_cast<double>(cells[ls]) : static_cast<double>(bg[u]);
+			};
 			double sum = 0;
-			for (int sy = 0; sy < kSuper; ++sy)
-				for (int sx = 0; sx < kSuper; ++sx)
+			for (int across = 0; across < kSuper; ++across)
+			{
+				float ax, ay, bx, by;
+				sampleAt(0, across, ax, ay);
+				sampleAt(kSuper - 1, across, bx, by);
+				constexpr float kPad = 1e-3f;
+				const float lo_x = std::min(ax, bx) - kPad, hi_x = std::max(ax, bx) + kPad;
+				const float lo_y = std::min(ay, by) - kPad, hi_y = std::max(ay, by) + kPad;
+				const bool finite = !std::isnan(ax) && !std::isnan(ay) && !std::isnan(bx) &&
+									!std::isnan(by);
+				const bool one_cell = finite && std::floor(lo_x) == std::floor(hi_x) &&
+									  std::floor(lo_y) == std::floor(hi_y) && lo_x >= 0 &&
+									  lo_y >= 0 && hi_x < n_cells && hi_y < n_cells;
+				const bool outside = finite && (hi_x < 0 || hi_y < 0 || lo_x >= n_cells ||
+												lo_y >= n_cells);
+				if (one_cell || outside)
+				{
+					sum += kSuper * greyOf(ax, ay);
+					continue;
+				}
+				sum += greyOf(ax, ay) + greyOf(bx, by);
+				for (int along = 1; along < kSuper - 1; ++along)
 				{
 					float cx, cy;
-					cellAt(u - 0.5 + (sx + 0.5) / kSuper, v - 0.5 + (sy + 0.5) / kSuper, cx, cy);
-					const int ls = label(cx, cy);
-					sum += ls >= 0 ? cells[ls] : bg[u];
+					sampleAt(along, across, cx, cy);
+					sum += greyOf(cx, cy);
 				}
+			}
 			row[u] = static_cast<uint8_t>(std::lround(sum / (kSuper * kSuper)));
 		}
 		std::swap(top_x, bot_x);
@@ -249,31 +381,82 @@ void Scene::renderLine(const Eigen::Isometry3d& cMt, cv::Mat& image)
 	const double hw = 0.5 * target_.line_width_m;
 	const Edge front(W), side_a(hw * W - Y), side_b(hw * W + Y);
 	const double light = target_.light_grey, dark = target_.dark_grey;
+	const auto light_u8 = static_cast<uint8_t>(std::lround(light));
+	const auto dark_u8 = static_cast<uint8_t>(std::lround(dark));
+
+	const Edge* edges[3] = {&front, &side_a, &side_b};
 
 	for (int v = 0; v < K.height; ++v)
 	{
 		uint8_t* row = image.ptr<uint8_t>(v);
-		double df = front.distance(0, v), da = side_a.distance(0, v),
-			   db = side_b.distance(0, v);
-		for (int u = 0; u < K.width; ++u, df += front.a, da += side_a.a, db += side_b.a)
-		{
-			if (df <= -1) continue;	 // background only
-			double plane, stripe;
+		const double df0 = front.distance(0, v), da0 = side_a.distance(0, v),
+					 db0 = side_b.distance(0, v);
+		// Pixel u of this row; false when it is background only.
+		auto pixel = [&](int u) {
+			// Signed distances (px) of the pixel centre to the three edges.
+			const double df = df0 + u * front.a, da = da0 + u * side_a.a,
+						 db = db0 + u * side_b.a;
+			if (df <= -1) return false;	 // background only
 			if (df >= 1 && std::fabs(da) >= 1 && std::fabs(db) >= 1)
 			{
-				plane = 1;
-				stripe = da > 0 && db > 0;
+				// Wholly on the plane, wholly in or out of the stripe: the
+				// general formula below gives exactly dark or light.
+				row[u] = da > 0 && db > 0 ? dark_u8 : light_u8;
+				return true;
 			}
-			else
-			{
-				plane = front.cover(df);
-				stripe = std::max(0.0, side_a.cover(da) + side_b.cover(db) - 1);
-				stripe = std::min(stripe, plane);
-			}
+			const double plane = front.cover(df);
+			const double stripe = std::min(
+				std::max(0.0, side_a.cover(da) + side_b.cover(db) - 1), plane);
 			const double value =
 				row[u] * (1 - plane) + light * (plane - stripe) + dark * stripe;
 			row[u] = static_cast<uint8_t>(std::lround(value));
+			return true;
+		};
+		// The pixels within 1 px (plus a margin far above rounding) of an
+		// edge, as up to 3 column ranges; between them no edge is near, so
+		// the distances keep their signs and stay beyond +-1 along a run:
+		// every pixel of a run is what its first pixel is.
+		int lo[3], hi[3], n = 0;
+		const double d0[3] = {df0, da0, db0};
+		constexpr double kMargin = 1e-6;
+		for (int e = 0; e < 3; ++e)
+		{
+			const double a = edges[e]->a;
+			if (std::fabs(a) < 1e-9)
+			{
+				// Parallel to the row: near everywhere or nowhere.
+				if (std::fabs(d0[e]) < 1 + kMargin + 1e-9 * K.width)
+				{
+					lo[n] = 0;
+					hi[n++] = K.width - 1;
+				}
+				continue;
+			}
+			double u0 = (-1 - kMargin - d0[e]) / a, u1 = (1 + kMargin - d0[e]) / a;
+			if (u0 > u1) std::swap(u0, u1);
+			if (u1 < 0 || u0 > K.width - 1) continue;
+			lo[n] = static_cast<int>(std::max(0.0, std::floor(u0)));
+			hi[n++] = static_cast<int>(std::min<double>(K.width - 1, std::ceil(u1)));
 		}
+		// Sort the ranges by their start (3 at most).
+		for (int i = 1; i < n; ++i)
+			for (int j = i; j > 0 && lo[j] < lo[j - 1]; --j)
+			{
+				std::swap(lo[j], lo[j - 1]);
+				std::swap(hi[j], hi[j - 1]);
+			}
+		auto run = [&](int first, int last) {
+			if (first > last || !pixel(first)) return;
+			std::memset(row + first + 1, row[first], last - first);
+		};
+		int u = 0;
+		for (int i = 0; i < n; ++i)
+		{
+			run(u, lo[i] - 1);
+			for (int x = std::max(u, lo[i]); x <= hi[i]; ++x) pixel(x);
+			u = std::max(u, hi[i] + 1);
+		}
+		run(u, K.width - 1);
 	}
 }
 
