@@ -5,4 +5,5 @@ add_test(NAME viewer_rawlogviewer
           $<TARGET_FILE:tfservo-run> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
 set_tests_properties(viewer_rawlogviewer PROPERTIES
   LABELS viewer
+  RUN_SERIAL TRUE  # GUI timing: not beside other tests on a 2-core machine
   TIMEOUT 300)

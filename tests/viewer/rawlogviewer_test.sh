@@ -35,11 +35,18 @@ rawlog=$1 work=$2 out=$3
 RawLogViewer "$rawlog" > "$work/viewer.log" 2>&1 &
 pid=$!
 alive() { kill -0 "$pid" 2>/dev/null || { echo "FAIL: RawLogViewer exited"; exit 1; }; }
-# The text of the viewer's text control under (x, y), through the clipboard.
+# The text of the viewer's text control under (x, y), through the clipboard,
+# into $3; retried with longer waits until it holds the pattern $4 (a loaded
+# or busy machine makes the viewer and the clipboard slow to answer).
 copy_text() {
-  xdotool mousemove "$1" "$2" click 1; sleep 0.5
-  xdotool key ctrl+a; xdotool key ctrl+c; sleep 0.5
-  xclip -selection clipboard -o > "$3" 2>&1 || true
+  for attempt in 1 2 3 4 5 6 7 8 9 10; do
+    xdotool mousemove "$1" "$2" click 1; sleep 0.5
+    xdotool key ctrl+a; xdotool key ctrl+c; sleep "0.$attempt"
+    xclip -selection clipboard -o > "$3" 2>&1 || true
+    grep -q -E "$4" "$3" && return 0
+    sleep "$attempt"
+  done
+  return 0  # the checks below say what is missing
 }
 # No window manager under Xvfb: place and size the main window ourselves;
 # the coordinates below are those of this 1280x1024 layout.
@@ -52,9 +59,9 @@ xdotool getwindowname "$win" > "$work/window-title.txt"
 import -window root "$out/rawlogviewer.png"
 # The viewer's own account of the load: "Dataset statistics & info", then
 # the "End of load message" tab.
-copy_text 627 680 "$out/viewer-statistics.txt"
+copy_text 627 680 "$out/viewer-statistics.txt" "^Rawlog entries"
 xdotool mousemove 682 554 click 1; sleep 1
-copy_text 627 680 "$out/viewer-load-message.txt"
+copy_text 627 680 "$out/viewer-load-message.txt" "[Ll]oad|EOF|Message"
 # Select the first observation of the tree, the camera image of frame 0.
 xdotool mousemove 120 122 click 1
 sleep 2
