@@ -5,7 +5,7 @@
 #include <mrpt/config/CConfigFile.h>
 #include <mrpt/config/CConfigFileMemory.h>
 #include <mrpt/poses/CPose3D.h>
-#include <tfservo/apps/RunApp.h>
+#include <tfservo/apps/cli.h>
 #include <tfservo/config/readers.h>
 #include <tfservo/robot/Gantry.h>
 #include <tfservo/robot/afma6_closed_form.h>
@@ -18,11 +18,10 @@ using namespace tfservo;
 
 int main(int argc, char** argv)
 {
-	try
-	{
+	return apps::guardedMain("tfservo-gantry", [&] {
 		TCLAP::CmdLine cmd(
 			"Print the Afma6 gantry camera pose and Jacobian at a joint position",
-			' ', "0.1.0");
+			' ', apps::version());
 		TCLAP::UnlabeledValueArg<std::string> ini(
 			"ini", "INI file with a [robot] section (defaults: the paper's Table 1)",
 			false, "", "FILE.ini", cmd);
@@ -77,19 +76,5 @@ int main(int argc, char** argv)
 			"det J = %.12f (closed form cos q5 = %.12f)\n", J.determinant(),
 			robot::afma6::jacobianDeterminant(q));
 		return 0;
-	}
-	catch (const apps::ExitRequest& e)
-	{
-		return e.code;
-	}
-	catch (const config::ConfigError& e)
-	{
-		std::cerr << "tfservo-gantry: " << e.what() << "\n";
-		return 2;
-	}
-	catch (const std::exception& e)
-	{
-		std::cerr << "tfservo-gantry: " << e.what() << "\n";
-		return 1;
-	}
+	});
 }

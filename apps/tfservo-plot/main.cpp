@@ -1,20 +1,18 @@
 /// tfservo-plot: the figures of a run folder, drawn with gnuplot.
 
 #include <tfservo/apps/Plots.h>
-#include <tfservo/apps/RunApp.h>
-#include <tfservo/config/ConfigError.h>
+#include <tfservo/apps/cli.h>
 
 #include <iostream>
 
 int main(int argc, char** argv)
 {
-	try
-	{
+	return tfservo::apps::guardedMain("tfservo-plot", [&] {
 		TCLAP::CmdLine cmd(
 			"Draw the figures of a tfservo run (error, h_s, normalized joint "
 			"positions, q5, joint velocities, image path) as PNG and SVG in "
 			"RUN_DIR/plots/, with gnuplot",
-			' ', "0.1.0");
+			' ', tfservo::apps::version());
 		TCLAP::UnlabeledValueArg<std::string> run_dir(
 			"run", "a tfservo-run output folder", true, "", "RUN_DIR", cmd);
 		TCLAP::ValueArg<std::string> gnuplot(
@@ -24,19 +22,5 @@ int main(int argc, char** argv)
 		for (const auto& f : tfservo::apps::plotRun(run_dir.getValue(), gnuplot.getValue()))
 			std::cout << f << "\n";
 		return 0;
-	}
-	catch (const tfservo::apps::ExitRequest& e)
-	{
-		return e.code;
-	}
-	catch (const tfservo::config::ConfigError& e)
-	{
-		std::cerr << "tfservo-plot: " << e.what() << "\n";
-		return 2;
-	}
-	catch (const std::exception& e)
-	{
-		std::cerr << "tfservo-plot: " << e.what() << "\n";
-		return 1;
-	}
+	});
 }

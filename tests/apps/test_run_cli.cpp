@@ -13,6 +13,7 @@
 #include <signal.h>
 #include <sys/wait.h>
 #include <tfservo/core/joints.h>
+#include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceReader.h>
 
 #include <chrono>
@@ -32,20 +33,6 @@ using Result = test::CommandResult;
 
 Result tfservoRun(const std::string& args) { return shell(std::string(TFSERVO_RUN_EXE) + " " + args); }
 
-std::vector<mrpt::serialization::CSerializable::Ptr> readRawlog(const path& p)
-{
-	std::vector<mrpt::serialization::CSerializable::Ptr> objs;
-	mrpt::io::CFileGZInputStream in(p.string());
-	auto arch = mrpt::serialization::archiveFrom(in);
-	try
-	{
-		for (;;) objs.push_back(arch.ReadObject());
-	}
-	catch (const std::exception&)
-	{
-	}
-	return objs;
-}
 
 void expectBadInput(const std::string& args, const std::string& expected, const path& out)
 {
@@ -127,7 +114,7 @@ TEST(RunCli, RawlogOpensInMrptToolsAndMatchesTheTrace)
 	const record::TraceReader trace((out / "trace.csv").string());
 	ASSERT_EQ(trace.rows(), 25u);
 
-	const auto objs = readRawlog(rawlog);
+	const auto objs = record::readRawlog(rawlog.string());
 	ASSERT_EQ(objs.size(), 1 + 7 * trace.rows());	 // comment + 7 per frame
 	auto comment = std::dynamic_pointer_cast<mrpt::obs::CObservationComment>(objs[0]);
 	ASSERT_TRUE(comment);
@@ -179,7 +166,7 @@ TEST(RunCli, KilledRunLeavesEveryCompleteFrameReadable)
 	ASSERT_TRUE(WIFSIGNALED(status)) << "the run ended before it was killed";
 
 	const record::TraceReader trace((out / "trace.csv").string());
-	const auto objs = readRawlog(out / "table1_position.rawlog");
+	const auto objs = record::readRawlog((out / "table1_position.rawlog").string());
 	const std::size_t frames = (objs.size() - 1) / 7;
 	EXPECT_GT(frames, 30u);
 	EXPECT_LE(frames, trace.rows() + 1);

@@ -73,21 +73,6 @@ RawlogFrame frame(int k, const mrpt::img::CImage* image)
 	return f;
 }
 
-/// Reads every complete observation; stops quietly at a truncated tail.
-std::vector<mrpt::serialization::CSerializable::Ptr> readAll(const fs::path& p)
-{
-	std::vector<mrpt::serialization::CSerializable::Ptr> objs;
-	mrpt::io::CFileGZInputStream in(p.string());
-	auto arch = mrpt::serialization::archiveFrom(in);
-	try
-	{
-		for (;;) objs.push_back(arch.ReadObject());
-	}
-	catch (const std::exception&)
-	{
-	}
-	return objs;
-}
 }  // namespace
 
 TEST(Rawlog, ReadsBackWithMrpt)
@@ -101,7 +86,7 @@ TEST(Rawlog, ReadsBackWithMrpt)
 		for (int k = 0; k < 3; ++k) w.writeFrame(k, frame(k, &image));
 		EXPECT_EQ(w.observationsWritten(), 1u + 3 * 7);
 	}
-	const auto objs = readAll(path);
+	const auto objs = readRawlog(path.string());
 	ASSERT_EQ(objs.size(), 1u + 3 * 7);
 	auto comment = std::dynamic_pointer_cast<mrpt::obs::CObservationComment>(objs[0]);
 	ASSERT_TRUE(comment);
@@ -143,7 +128,7 @@ TEST(Rawlog, ExternalImagesGoBesideTheRawlog)
 		w.writeFrame(7, frame(7, &image));
 	}
 	EXPECT_TRUE(fs::exists(path.parent_path() / "ext_Images" / "img_CAMERA_000007.png"));
-	const auto objs = readAll(path);
+	const auto objs = readRawlog(path.string());
 	auto img = std::dynamic_pointer_cast<mrpt::obs::CObservationImage>(objs.at(0));
 	ASSERT_TRUE(img);
 	EXPECT_TRUE(img->image.isExternallyStored());
@@ -168,7 +153,7 @@ TEST(Rawlog, KilledWriterLeavesEveryCompleteFrameReadable)
 	kill(child, SIGKILL);
 	waitpid(child, nullptr, 0);
 
-	const auto objs = readAll(path);
+	const auto objs = readRawlog(path.string());
 	const std::size_t frames = objs.size() / 6;	 // 6 observations per frame
 	EXPECT_GT(frames, 10u);
 	for (std::size_t k = 0; k < frames; ++k)

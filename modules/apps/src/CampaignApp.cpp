@@ -1,5 +1,5 @@
 #include <tfservo/apps/CampaignApp.h>
-#include <tfservo/apps/RunApp.h>
+#include <tfservo/apps/cli.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/paths.h>
 
@@ -17,7 +17,7 @@ void CampaignApp::initialize(int argc, const char** argv)
 		"Run a campaign of tfservo experiments (listed files, sweeps, random "
 		"starts) in parallel; writes one folder per run, campaign.csv and "
 		"report.md with the paper's tables.",
-		' ', TFSERVO_VERSION);
+		' ', version());
 	TCLAP::UnlabeledValueArg<std::string> ini(
 		"campaign", "campaign INI file (a relative path not found here is looked up in the shipped ini/ folder, e.g. campaigns/paper.ini)", true, "", "CAMPAIGN.ini", cmd);
 	TCLAP::ValueArg<std::string> out(

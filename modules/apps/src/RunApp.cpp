@@ -16,19 +16,6 @@ std::atomic<bool> g_stop_requested{false};
 void requestStop(int) { g_stop_requested = true; }
 }  // namespace
 
-void parseCommandLine(TCLAP::CmdLine& cmd, int argc, const char** argv)
-{
-	// MRPT's TCLAP prints the problem and returns false both for a bad
-	// command line and for --help / --version.
-	if (cmd.parse(argc, argv)) return;
-	for (int i = 1; i < argc; ++i)
-	{
-		const std::string a = argv[i];
-		if (a == "-h" || a == "--help" || a == "--version") throw ExitRequest{0};
-	}
-	throw ExitRequest{2};
-}
-
 RunApp::RunApp() : mrpt::system::COutputLogger("tfservo-run") {}
 
 void RunApp::initialize(int argc, const char** argv)
@@ -37,7 +24,7 @@ void RunApp::initialize(int argc, const char** argv)
 		"Run one tfservo visual-servoing experiment described by an MRPT INI "
 		"file; records trace.csv, summary.json, effective.ini and an MRPT "
 		"rawlog.",
-		' ', TFSERVO_VERSION);
+		' ', version());
 	TCLAP::UnlabeledValueArg<std::string> ini(
 		"experiment", "experiment INI file (a relative path not found here is looked up in the shipped ini/ folder, e.g. paper/table1_thresholds.ini)", true, "", "EXPERIMENT.ini", cmd);
 	TCLAP::ValueArg<std::string> out(

@@ -1,3 +1,4 @@
+#include <mrpt/io/CFileGZInputStream.h>
 #include <mrpt/obs/CObservationComment.h>
 #include <mrpt/obs/CObservationImage.h>
 #include <mrpt/obs/CObservationRawDAQ.h>
@@ -121,5 +122,21 @@ void RawlogWriter::writeFrame(int frame_index, const RawlogFrame& f)
 }
 
 void RawlogWriter::close() { stream_.close(); }
+
+std::vector<mrpt::serialization::CSerializable::Ptr> readRawlog(const std::string& path)
+{
+	std::vector<mrpt::serialization::CSerializable::Ptr> objects;
+	mrpt::io::CFileGZInputStream in(path);
+	auto archive = mrpt::serialization::archiveFrom(in);
+	try
+	{
+		for (;;) objects.push_back(archive.ReadObject());
+	}
+	catch (const std::exception&)
+	{
+		// End of file, or the incomplete object a killed writer left.
+	}
+	return objects;
+}
 
 }  // namespace tfservo::record

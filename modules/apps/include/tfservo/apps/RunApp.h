@@ -6,8 +6,8 @@
 ///   tfservo-run EXPERIMENT.ini [--out DIR] [--set section.key=value]...
 ///               [--no-images] [--quiet] [--verbosity LEVEL] [--print-config]
 
-#include <mrpt/3rdparty/tclap/CmdLine.h>
 #include <mrpt/system/COutputLogger.h>
+#include <tfservo/apps/cli.h>
 #include <tfservo/apps/Experiment.h>
 
 #include <optional>
@@ -15,17 +15,6 @@
 
 namespace tfservo::apps
 {
-/// Thrown by initialize() when the program must end before running: --help
-/// or --version (code 0) or a bad command line, already explained on the
-/// console by TCLAP (code 2).
-struct ExitRequest
-{
-	int code;
-};
-
-/// TCLAP's parse, mapped to ExitRequest.
-void parseCommandLine(TCLAP::CmdLine& cmd, int argc, const char** argv);
-
 class RunApp : public mrpt::system::COutputLogger
 {
    public:

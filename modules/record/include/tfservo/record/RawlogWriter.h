@@ -22,6 +22,7 @@
 
 #include <Eigen/Geometry>
 #include <string>
+#include <vector>
 
 namespace tfservo::record
 {
@@ -77,6 +78,10 @@ class RawlogWriter
 	std::string images_dir_;
 	std::size_t observations_ = 0;
 };
+
+/// Every complete object of a rawlog, in order; stops quietly at a truncated
+/// tail (the prefix a killed run leaves is what a reader gets).
+std::vector<mrpt::serialization::CSerializable::Ptr> readRawlog(const std::string& path);
 
 /// mrpt::poses::CPose3D of an isometry.
 mrpt::poses::CPose3D toCPose3D(const Eigen::Isometry3d& pose);
