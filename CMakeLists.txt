@@ -31,6 +31,9 @@ find_package(Simbody REQUIRED)
 find_package(mrpt-img REQUIRED)
 find_package(mrpt-obs REQUIRED)
 find_package(mrpt-io REQUIRED)
+# The 3D scene of a run and the live window (modules/viz).
+find_package(mrpt-opengl REQUIRED)
+find_package(mrpt-gui REQUIRED)
 find_package(ZLIB REQUIRED)
 # Found here, at the top, so that their imported targets are visible to every
 # module and to the tests.

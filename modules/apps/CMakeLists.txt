@@ -6,7 +6,7 @@ tfservo_add_module(apps
     src/RunRecord.cpp src/SignalStop.cpp src/LocalExecutor.cpp
     src/CampaignReport.cpp src/Campaign.cpp src/CampaignApp.cpp src/cli.cpp
   PUBLIC tfservo::robot_config tfservo::control_config tfservo::vision_config
-    tfservo::record tfservo::config mrpt::system
+    tfservo::record tfservo::viz tfservo::config mrpt::system
   PRIVATE nlohmann_json::nlohmann_json)
 target_include_directories(tfservo_apps SYSTEM PUBLIC ${TCLAP_INCLUDE_DIR})
 target_compile_definitions(tfservo_apps PRIVATE

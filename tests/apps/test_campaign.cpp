@@ -251,7 +251,7 @@ TEST(Plots, EveryFigureIsAPngOfTheExpectedSize)
 			EXPECT_EQ(pngSize(out / "plots" / (figure + ".png")), std::make_pair(900, 600)) << figure;
 			EXPECT_NE(test::readFile(out / "plots" / (figure + ".svg")).find("<svg"), std::string::npos);
 		}
-		EXPECT_EQ(apps::figureNames(line).size(), line ? 5u : 6u);
+		EXPECT_EQ(apps::figureNames(line).size(), line ? 6u : 7u);
 		// tfservo-plot redraws them from the folder.
 		const auto plot = test::shell(std::string(TFSERVO_PLOT_EXE) + " " + quote(out.string()));
 		EXPECT_EQ(plot.exit_code, 0) << plot.err;

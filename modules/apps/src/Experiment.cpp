@@ -7,6 +7,8 @@
 #include <tfservo/record/TraceWriter.h>
 #include <tfservo/robot/Gantry.h>
 #include <tfservo/vision/FeatureExtractor.h>
+#include <tfservo/viz/Overlay.h>
+#include <tfservo/viz/RunScene.h>
 
 #include <chrono>
 #include <filesystem>
@@ -108,11 +110,20 @@ class Recorder
 				(fs::path(out_dir) / (c.experiment.name + ".rawlog")).string(),
 				c.output.images, c.camera.toTCamera());
 			rawlog_->writeComment(c.effectiveIni(), start);
+			if (c.output.overlay && c.output.images != record::ImageStorage::None)
+				overlay_ = std::make_unique<viz::OverlayPainter>(runSetup(c));
+		}
+		if (c.output.scene3d)
+		{
+			scene_ = std::make_unique<viz::RunScene>(runSetup(c));
+			scene_path_ = (fs::path(out_dir) / (c.experiment.name + ".3Dscene")).string();
 		}
 	}
 
-	void write(const FrameState& f, const cv::Mat& image)
+	void write(const FrameState& f, const viz::FrameSnapshot& snap)
 	{
+		const cv::Mat& image = *snap.image;
+		if (scene_) scene_->addFrame(snap);
 		if (trace_)
 		{
 			record::TraceRow row;
@@ -136,7 +147,8 @@ class Recorder
 			mrpt::img::CImage cimage;
 			if (!image.empty() && f.k % config_.output.images_every == 0)
 			{
-				cimage = mrpt::img::CImage(image, mrpt::img::SHALLOW_COPY);
+				// The overlay goes on a copy: the detectors saw `image` clean.
+				cimage = mrpt::img::CImage(overlay_ ? overlay_->draw(snap) : image, mrpt::img::SHALLOW_COPY);
 				r.image = &cimage;
 			}
 			r.fMc = f.fMc;
@@ -151,11 +163,20 @@ class Recorder
 		}
 	}
 
+	/// What is written once, at the run's end: the 3D scene.
+	void finish()
+	{
+		if (scene_ && scene_->frames() > 0) scene_->save(scene_path_);
+	}
+
    private:
 	const ExperimentConfig& config_;
 	mrpt::Clock::time_point start_;
 	std::unique_ptr<record::TraceWriter> trace_;
 	std::unique_ptr<record::RawlogWriter> rawlog_;
+	std::unique_ptr<viz::OverlayPainter> overlay_;
+	std::unique_ptr<viz::RunScene> scene_;
+	std::string scene_path_;
 };
 }  // namespace
 
@@ -185,6 +206,7 @@ struct ExperimentSession::Impl
 	double moving_err_sum = 0;
 	int moving_frames = 0, lost_frames = 0;
 	FrameState f;
+	viz::FrameSnapshot snap;
 	control::Task task;
 	control::RobotState robot_state;
 	int k = 0;	///< the next frame
@@ -227,8 +249,8 @@ struct ExperimentSession::Impl
 		const robot::KinematicSnapshot kin = gantry.kinematics();
 		f.fMc = kin.fMc;
 		f.det_j = kin.det_J;
-		const Eigen::Isometry3d fMt = c.target.poseInBase(fMc_init, f.t);
-		const auto& m = extractor.measure(f.fMc.inverse() * fMt);
+		snap.fMt = c.target.poseInBase(fMc_init, f.t);
+		const auto& m = extractor.measure(f.fMc.inverse() * snap.fMt);
 		f.s = m.s;
 		f.qdot.setZero();
 		f.h_s = std::nan("");
@@ -272,7 +294,15 @@ struct ExperimentSession::Impl
 			f.h_s = std::nan("");
 		}
 
-		recorder.write(f, extractor.image());
+		snap.k = f.k;
+		snap.t = f.t;
+		snap.fMc = f.fMc;
+		snap.m = &m;
+		snap.s_star = s_star;
+		snap.err_px = f.err.px;
+		snap.status = toString(f.status);
+		snap.image = &extractor.image();
+		recorder.write(f, snap);
 		summary.frames = k + 1;
 		// 0 on the halted frame: the axes that hit sit exactly on their stop.
 		summary.min_limit_margin = std::min(
@@ -307,6 +337,7 @@ struct ExperimentSession::Impl
 		summary.wall_time_s = std::chrono::duration<double>(
 								  std::chrono::steady_clock::now() - wall_start)
 								  .count();
+		recorder.finish();
 		writeSummary(summary, c, (fs::path(out_dir) / "summary.json").string());
 		return summary;
 	}
@@ -331,6 +362,22 @@ bool ExperimentSession::step()
 RunSummary ExperimentSession::finish() { return impl_->finish(); }
 
 const RunSummary& ExperimentSession::summary() const { return impl_->summary; }
+
+const viz::FrameSnapshot& ExperimentSession::lastFrame() const { return impl_->snap; }
+
+viz::RunSetup runSetup(const ExperimentConfig& c)
+{
+	viz::RunSetup s;
+	s.name = c.experiment.name;
+	s.camera = c.camera;
+	s.target = c.target;
+	s.limits = c.robot.limits;
+	s.rho = c.controller.secondary.rho;
+	s.secondary = control::toString(c.controller.secondary.joint);
+	s.frame_period_s = c.experiment.frame_period_s;
+	s.max_frames = c.experiment.max_frames;
+	return s;
+}
 
 Experiment::Experiment(ExperimentConfig config) : config_(std::move(config)) {}
 

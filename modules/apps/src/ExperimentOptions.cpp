@@ -55,8 +55,12 @@ const config::Schema<OutputOptions>& outputSchema()
 		s.flag("rawlog", field(&O::rawlog), "<name>.rawlog, MRPT observations-only, gzip");
 		s.choice("images", field(&O::images), "camera images in the rawlog, as PNG files in <name>_Images/, or none");
 		s.integer("images_every", field(&O::images_every), "record the image of one frame in N", Range{1.0, std::nullopt});
+		s.flag(
+			"overlay", field(&O::overlay),
+			"recorded images in colour with the current (green) and desired (red) features, the error and a legend; the detectors see the clean image");
 		s.flag("csv", field(&O::csv), "trace.csv, one row per frame");
 		s.flag("plots", field(&O::plots), "the run's figures in plots/ at its end (gnuplot)");
+		s.flag("scene3d", field(&O::scene3d), "<name>.3Dscene: workspace, camera path and frames, target (SceneViewer3D)");
 		s.check("plots", [](const O& o) -> std::optional<std::string> {
 			if (!o.plots || o.csv) return std::nullopt;
 			return "plots = false when csv = false (the figures are drawn from trace.csv)";

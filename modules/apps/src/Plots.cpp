@@ -3,6 +3,7 @@
 #include <tfservo/apps/Plots.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/record/TraceReader.h>
+#include <tfservo/robot/Gantry.h>
 #include <unistd.h>
 
 #include <cmath>
@@ -77,8 +78,8 @@ std::string script(const std::vector<Figure>& figures, const std::string& data)
 
 const std::vector<std::string>& figureNames(bool line_target)
 {
-	static const std::vector<std::string> point = {"error", "cost", "joints", "q5", "velocities", "image"};
-	static const std::vector<std::string> line = {"error", "cost", "joints", "q5", "velocities"};
+	static const std::vector<std::string> point = {"error", "cost", "joints", "q5", "velocities", "image", "camera_path"};
+	static const std::vector<std::string> line = {"error", "cost", "joints", "q5", "velocities", "camera_path"};
 	return line_target ? line : point;
 }
 
@@ -101,7 +102,8 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 			"' on PATH): install it with `apt-get install gnuplot-nox`");
 
 	// Columns: 1 frame, 2-3 error, 4 h_s, 5-10 jl, 11 q5 (deg), 12-17 dq,
-	// 18-19 image point (px).
+	// 18-19 image point (px), 20-22 camera centre in the base frame (mm,
+	// from the gantry model at the row's q).
 	const auto frame = trace.column("frame");
 	const auto s1 = trace.column("s1"), s2 = trace.column("s2");
 	const auto sd1 = trace.column("sd1"), sd2 = trace.column("sd2");
@@ -113,6 +115,9 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		jl.push_back(trace.column("jl" + std::to_string(i)));
 		dq.push_back(trace.column("dq" + std::to_string(i)));
 	}
+	std::vector<std::vector<double>> q;
+	for (int i = 1; i <= 6; ++i) q.push_back(trace.column("q" + std::to_string(i)));
+	robot::Gantry gantry(c.robot);
 	std::string data;
 	for (std::size_t k = 0; k < trace.rows(); ++k)
 	{
@@ -124,6 +129,11 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		row += " " + number(q5[k] * 180 / M_PI);
 		for (int i = 0; i < 6; ++i) row += " " + number(dq[i][k]);
 		row += " " + number(K.cx + K.fx * s1[k]) + " " + number(K.cy + K.fy * s2[k]);
+		Vector6d qk;
+		for (int i = 0; i < 6; ++i) qk[i] = q[i][k];
+		gantry.setJointPositions(qk);
+		const Eigen::Vector3d camera = 1000 * gantry.cameraPose().translation();
+		for (int i = 0; i < 3; ++i) row += " " + number(camera[i]);
 		data += row + "\n";
 	}
 
@@ -188,6 +198,18 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 				 ") every ::0::0 with points pt 7 ps 2 title 'initial', '+' using (" + ud + "):(" +
 				 vd + ") every ::0::0 with points pt 6 ps 3 lw 2 title 'desired'"});
 	}
+
+	figures.push_back(
+		{"camera_path",
+		 "set title '" + title + ": camera path in the robot base frame' noenhanced\n"
+								 "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset zlabel 'z (mm, down)'\n"
+								 "set view equal xyz\nset view 60, 30\nset xyplane 0\nset zrange [*:*] reverse\n"
+								 "set cblabel 'frame'",
+		 "splot $trace using 20:21:22:1 with lines lw 2 lc palette title 'camera centre', "
+		 "$trace using 20:21:22 every ::0::0 with points pt 7 ps 1.5 lc 'blue' title 'start', "
+		 "$trace using 20:21:22 every ::" +
+			 std::to_string(trace.rows() - 1) + "::" + std::to_string(trace.rows() - 1) +
+			 " with points pt 7 ps 1.5 lc 'red' title 'end'"});
 
 	const fs::path plots = dir / "plots";
 	fs::create_directories(plots);

@@ -2,8 +2,11 @@
 #include <tfservo/apps/RunApp.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/paths.h>
+#include <tfservo/viz/LiveView.h>
 
+#include <cmath>
 #include <csignal>
+#include <cstdlib>
 #include <iostream>
 #include <filesystem>
 
@@ -35,6 +38,12 @@ void RunApp::initialize(int argc, const char** argv)
 		"section.key=value", cmd);
 	TCLAP::SwitchArg no_images(
 		"", "no-images", "record no camera images (output.images = none)", cmd);
+	TCLAP::SwitchArg gui(
+		"", "gui",
+		"watch the run live: a 3D window with the gantry's workspace, the camera and its path, the target, and the camera image with its overlay; closing it or ESC stops the run (status interrupted)",
+		cmd);
+	TCLAP::ValueArg<double> gui_speed(
+		"", "gui-speed", "with --gui: X times real time (default 1; 0 = as fast as it draws)", false, 1.0, "X", cmd);
 	TCLAP::SwitchArg quiet("q", "quiet", "print errors only", cmd);
 	TCLAP::SwitchArg print_config(
 		"", "print-config",
@@ -76,6 +85,16 @@ void RunApp::initialize(int argc, const char** argv)
 			"--verbosity", "", "", verbosity.getValue(), "DEBUG | INFO | WARN | ERROR");
 	if (quiet.getValue()) setMinLoggingLevel(mrpt::system::LVL_ERROR);
 
+	if (gui_speed.getValue() < 0 || !std::isfinite(gui_speed.getValue()))
+		throw config::ConfigError(
+			"--gui-speed", "", "", std::to_string(gui_speed.getValue()), "a speed >= 0 (0 = as fast as possible)");
+	gui_ = gui.getValue();
+	const char* display = std::getenv("DISPLAY");
+	if (gui_ && (!display || !*display))
+		throw config::ConfigError(
+			"--gui", "", "", "", "a display (DISPLAY is not set: log in with ssh -X, or run headless under xvfb-run)");
+	gui_speed_ = gui_speed.getValue();
+
 	std::vector<std::string> overrides = set.getValue();
 	if (no_images.getValue()) overrides.push_back("output.images=none");
 	config_ = ExperimentConfig::load(config::resolveIniFile(ini.getValue()).string(), overrides);
@@ -102,8 +121,9 @@ int RunApp::run()
 		vision::toString(c.features.source),
 		control::toString(c.controller.secondary.joint));
 
-	Experiment experiment(c);
-	const RunSummary s = experiment.run(out_dir_, &g_stop_requested, *this);
+	std::unique_ptr<viz::LiveView> view;
+	if (gui_) view = std::make_unique<viz::LiveView>(runSetup(c), gui_speed_);
+	const RunSummary s = view ? runWatched(*view) : Experiment(c).run(out_dir_, &g_stop_requested, *this);
 
 	const Vector6d q = toDisplayUnits(s.q_final);
 	logFmt(
@@ -116,9 +136,10 @@ int RunApp::run()
 		"final q = [%.0f %.0f %.0f mm, %.0f %.0f %.0f deg]", q[0], q[1], q[2],
 		q[3], q[4], q[5]);
 	logFmt(
-		mrpt::system::LVL_INFO, "outputs in %s/: effective.ini%s%s summary.json",
+		mrpt::system::LVL_INFO, "outputs in %s/: effective.ini%s%s%s summary.json",
 		out_dir_.c_str(), c.output.csv ? " trace.csv" : "",
-		c.output.rawlog ? (" " + c.experiment.name + ".rawlog").c_str() : "");
+		c.output.rawlog ? (" " + c.experiment.name + ".rawlog").c_str() : "",
+		c.output.scene3d ? (" " + c.experiment.name + ".3Dscene").c_str() : "");
 	if (c.output.plots)
 	{
 		// The run is recorded whatever happens here: a missing gnuplot only
@@ -135,7 +156,25 @@ int RunApp::run()
 			logFmt(mrpt::system::LVL_WARN, "no figures: %s", e.what());
 		}
 	}
+	if (view)
+	{
+		logFmt(mrpt::system::LVL_INFO, "close the window or press ESC in it to quit");
+		view->waitUntilClosed();
+	}
 	return 0;
+}
+
+RunSummary RunApp::runWatched(viz::LiveView& view)
+{
+	// Experiment::run's loop, each frame shown: the window's close or ESC
+	// is one more stop request, so the next frame ends the run as SIGINT does.
+	ExperimentSession session(*config_, out_dir_, &g_stop_requested, *this);
+	for (bool more = true; more;)
+	{
+		more = session.step();
+		if (!view.show(session.lastFrame())) g_stop_requested = true;
+	}
+	return session.finish();
 }
 
 }  // namespace tfservo::apps

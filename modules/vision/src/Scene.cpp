@@ -112,6 +112,27 @@ Scene::Scene(const CameraOptions& camera, const TargetOptions& target, std::uint
 	if (camera_.noise_std > 0) noise_.create(K.height, K.width, CV_16S);
 }
 
+TargetSheet Scene::targetSheet(double px_per_m) const
+{
+	TargetSheet sheet;
+	if (target_.type == TargetType::Point)
+	{
+		cv::Mat(cells_.rows, cells_.cols, CV_8U, const_cast<uint8_t*>(cell_u8_.data())).copyTo(sheet.grey);
+		sheet.width_m = sheet.height_m = cells_.cols * cell_m_;
+		return sheet;
+	}
+	const double side_m = std::max(0.3, 30 * target_.line_width_m);
+	const int n = std::max(2, static_cast<int>(std::lround(side_m * px_per_m)));
+	sheet.grey.create(n, n, CV_8U);
+	for (int r = 0; r < n; ++r)
+	{
+		const double y = ((r + 0.5) / n - 0.5) * side_m;
+		sheet.grey.row(r).setTo(std::fabs(y) < 0.5 * target_.line_width_m ? target_.dark_grey : target_.light_grey);
+	}
+	sheet.width_m = sheet.height_m = side_m;
+	return sheet;
+}
+
 Eigen::Matrix3d Scene::planeToImage(const Eigen::Isometry3d& cMt) const
 {
 	const Intrinsics& K = camera_.intrinsics;

@@ -21,6 +21,7 @@
 #include <tfservo/apps/ExperimentConfig.h>
 #include <tfservo/apps/RunStatus.h>
 #include <tfservo/apps/StopRule.h>
+#include <tfservo/viz/FrameSnapshot.h>
 
 #include <atomic>
 #include <memory>
@@ -68,6 +69,9 @@ class ExperimentSession
 	RunSummary finish();
 	/// The summary so far (frames, margins).
 	const RunSummary& summary() const;
+	/// The frame the last step() ran, as the views draw it (the live window);
+	/// its pointers are valid until the next step().
+	const viz::FrameSnapshot& lastFrame() const;
 
    private:
 	struct Impl;
@@ -91,6 +95,9 @@ class Experiment
    private:
 	ExperimentConfig config_;
 };
+
+/// What the views (overlay, 3D scene, live window) need of a configuration.
+viz::RunSetup runSetup(const ExperimentConfig& config);
 
 /// summary.json of a run.
 void writeSummary(

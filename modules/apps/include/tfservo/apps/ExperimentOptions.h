@@ -32,9 +32,14 @@ struct OutputOptions
 	bool rawlog = true;
 	record::ImageStorage images = record::ImageStorage::Inline;
 	int images_every = 1;  ///< record the image of one frame in this many
+	/// Recorded images in colour with the features drawn on them (viz/Overlay.h);
+	/// the detectors see the clean image either way.
+	bool overlay = true;
 	bool csv = true;
 	/// Draw the run's figures (tfservo-plot) at its end; needs gnuplot.
 	bool plots = false;
+	/// <name>.3Dscene at the run's end (viz/RunScene.h).
+	bool scene3d = true;
 };
 
 const config::Schema<ExperimentOptions>& experimentSchema();

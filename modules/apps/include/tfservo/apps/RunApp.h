@@ -4,14 +4,21 @@
 /// before it succeeds); run() runs the experiment.
 ///
 ///   tfservo-run EXPERIMENT.ini [--out DIR] [--set section.key=value]...
-///               [--no-images] [--quiet] [--verbosity LEVEL] [--print-config]
+///               [--no-images] [--gui [--gui-speed X]] [--quiet]
+///               [--verbosity LEVEL] [--print-config]
 
 #include <mrpt/system/COutputLogger.h>
 #include <tfservo/apps/cli.h>
 #include <tfservo/apps/Experiment.h>
 
+#include <memory>
 #include <optional>
 #include <string>
+
+namespace tfservo::viz
+{
+class LiveView;
+}
 
 namespace tfservo::apps
 {
@@ -31,8 +38,13 @@ class RunApp : public mrpt::system::COutputLogger
 	const std::string& outputDirectory() const { return out_dir_; }
 
    private:
+	/// The run with every frame shown in `view` (--gui).
+	RunSummary runWatched(viz::LiveView& view);
+
 	std::optional<ExperimentConfig> config_;
 	std::string out_dir_;
+	bool gui_ = false;
+	double gui_speed_ = 1;
 };
 
 }  // namespace tfservo::apps

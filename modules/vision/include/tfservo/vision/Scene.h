@@ -14,6 +14,14 @@
 
 namespace tfservo::vision
 {
+/// The target's printed face as it is on the target plane: 8-bit grey,
+/// columns along the target's +x, rows along +y, centred on its origin.
+struct TargetSheet
+{
+	cv::Mat grey;
+	double width_m = 0, height_m = 0;
+};
+
 class Scene
 {
    public:
@@ -29,6 +37,10 @@ class Scene
 
 	const Intrinsics& intrinsics() const { return camera_.intrinsics; }
 	const TargetOptions& target() const { return target_; }
+	/// The face the renderer draws: the tag bitmap with its quiet zone, or a
+	/// square of the light plane (30 stripe widths, 0.3 m at least) across
+	/// the stripe; `px_per_m` sets the resolution of the stripe's sheet.
+	TargetSheet targetSheet(double px_per_m = 1000) const;
 
    private:
 	void renderTag(const Eigen::Isometry3d& cMt, cv::Mat& image);

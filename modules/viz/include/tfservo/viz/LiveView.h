@@ -1,0 +1,38 @@
+#pragma once
+/// The live window of tfservo-run --gui: an mrpt::gui::CDisplayWindow3D
+/// with the run's 3D scene (RunScene), updated every frame, and the camera
+/// image with its overlay in a corner viewport, paced at the frame period
+/// times 1 / speed (speed 0: as fast as it draws). Closing the window or
+/// pressing ESC asks the run to stop.
+
+#include <tfservo/viz/FrameSnapshot.h>
+
+#include <chrono>
+#include <memory>
+
+namespace tfservo::viz
+{
+class LiveView
+{
+   public:
+	/// Opens the window; throws std::runtime_error without a display.
+	LiveView(const RunSetup& setup, double speed);
+	~LiveView();
+	LiveView(const LiveView&) = delete;
+	LiveView& operator=(const LiveView&) = delete;
+
+	/// Shows frame f once its time has come; false once the user closed the
+	/// window or pressed ESC (then the run should stop).
+	bool show(const FrameSnapshot& f);
+	/// After the run: keeps the window until the user closes it or presses
+	/// ESC (at once if that already happened).
+	void waitUntilClosed();
+
+   private:
+	bool closeRequested();
+
+	struct Impl;
+	std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tfservo::viz

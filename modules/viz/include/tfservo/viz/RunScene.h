@@ -1,0 +1,67 @@
+#pragma once
+/// The 3D scene of a run (mrpt::opengl::COpenGLScene, saved as
+/// <name>.3Dscene, the format SceneViewer3D opens; the live window shows the
+/// same scene). One CSetOfObjects "base" holds everything in the robot base
+/// frame; its own pose turns the base (z down, docs/paper-corrections.md)
+/// into the viewers' z-up display. Inside it, by name (kObjectNames):
+///   world_frame     CSetOfObjects  the base frame's axes (x red, y green, z blue)
+///   workspace       CBox           the q1..q3 limit box (wireframe, grey)
+///   activation_box  CBox           the q1..q3 activation thresholds, eq. (15) (orange)
+///   camera_start    CSetOfObjects  at fMc of the first frame: axes, CFrustum, label
+///   camera_end      CSetOfObjects  at fMc of the last frame (the current one live)
+///   camera_path     CSetOfObjects  the camera centre's polyline, CSetOfLines
+///                                  pieces coloured by time (jet: blue first, red last)
+///   target          CTexturedPlane the target's face (tag or stripe) at its last pose
+///   target_path     CSetOfLines    the target origin's path (a moving target only)
+/// and, beside "base", the CCamera SceneViewer3D starts from.
+
+#include <mrpt/opengl/COpenGLScene.h>
+#include <tfservo/vision/Scene.h>
+#include <tfservo/viz/FrameSnapshot.h>
+
+#include <array>
+#include <string>
+#include <vector>
+
+namespace tfservo::viz
+{
+class RunScene
+{
+   public:
+	static constexpr std::array<const char*, 9> kObjectNames{
+		{"base", "world_frame", "workspace", "activation_box", "camera_start", "camera_end", "camera_path",
+		 "target", "target_path"}};
+	/// At most this many pieces of one colour in camera_path.
+	static constexpr int kPathColours = 32;
+	/// The initial view (the scene's CCamera, and the live window's).
+	static constexpr float kViewDistance = 3.0f, kViewAzimuthDeg = -60, kViewElevationDeg = 25;
+
+	explicit RunScene(const RunSetup& setup);
+
+	/// Keeps what the scene needs of frame f (poses and positions): no
+	/// allocation up to setup.max_frames frames.
+	void addFrame(const FrameSnapshot& f);
+	int frames() const { return static_cast<int>(camera_path_.size()); }
+
+	/// The scene of the frames added so far (at least one).
+	mrpt::opengl::COpenGLScene::Ptr build() const;
+	/// Brings a scene made by build() to the frames added since: the end
+	/// camera, the paths and the target.
+	void update(mrpt::opengl::COpenGLScene& scene) const;
+	/// build() into `path`, gzip-compressed like COpenGLScene::saveToFile,
+	/// through a temporary file: checked, never half written.
+	void save(const std::string& path) const;
+
+	/// The point the views look at (display frame): midway between the first
+	/// camera and the target; at least one frame added.
+	mrpt::math::TPoint3D lookAt() const;
+
+   private:
+	RunSetup setup_;
+	bool target_moves_ = false;
+	vision::TargetSheet sheet_;
+	Eigen::Isometry3d fMc_first_, fMc_last_, fMt_last_;
+	std::vector<Eigen::Vector3d> camera_path_, target_path_;
+};
+
+}  // namespace tfservo::viz

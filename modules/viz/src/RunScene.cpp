@@ -1,0 +1,189 @@
+#include <mrpt/img/color_maps.h>
+#include <mrpt/io/CMemoryStream.h>
+#include <mrpt/io/zip.h>
+#include <mrpt/opengl/CBox.h>
+#include <mrpt/opengl/CCamera.h>
+#include <mrpt/opengl/CFrustum.h>
+#include <mrpt/opengl/CSetOfLines.h>
+#include <mrpt/opengl/CSetOfObjects.h>
+#include <mrpt/opengl/CText.h>
+#include <mrpt/opengl/CTexturedPlane.h>
+#include <mrpt/opengl/stock_objects.h>
+#include <mrpt/serialization/CArchive.h>
+#include <tfservo/record/RawlogWriter.h>
+#include <tfservo/record/atomic_file.h>
+#include <tfservo/viz/RunScene.h>
+
+#include <algorithm>
+#include <stdexcept>
+
+namespace tfservo::viz
+{
+namespace
+{
+using namespace mrpt::opengl;
+
+mrpt::math::TPoint3D point(const Eigen::Vector3d& p) { return {p.x(), p.y(), p.z()}; }
+
+CBox::Ptr box(const char* name, const Eigen::Vector3d& lo, const Eigen::Vector3d& hi, const mrpt::img::TColor& c)
+{
+	auto b = CBox::Create(point(lo), point(hi), true, 1.5f);
+	b->setName(name);
+	b->setColor_u8(c);
+	b->setBoxBorderColor(c);  // what the wireframe is drawn with
+	return b;
+}
+
+/// A camera: its axes, its frustum (far plane 0.15 m ahead) and a label.
+CSetOfObjects::Ptr cameraObject(
+	const char* name, const char* label, const mrpt::img::TCamera& K, const mrpt::img::TColor& c)
+{
+	auto cam = CSetOfObjects::Create();
+	cam->setName(name);
+	cam->insert(stock_objects::CornerXYZSimple(0.08f, 2.0f));
+	auto frustum = CFrustum::Create(K, 0.15 / K.fx());
+	frustum->setColor_u8(c);
+	frustum->setLineWidth(2);
+	cam->insert(frustum);
+	auto text = CText::Create(label);
+	text->setColor_u8(c);
+	text->setLocation(0.02, 0.02, -0.02);
+	cam->insert(text);
+	return cam;
+}
+
+void setPose(CRenderizable& o, const Eigen::Isometry3d& pose) { o.setPose(record::toCPose3D(pose)); }
+
+template <class T>
+T& named(COpenGLScene& scene, const char* name)
+{
+	auto o = std::dynamic_pointer_cast<T>(scene.getByName(name));
+	if (!o) throw std::logic_error(std::string("RunScene: no object ") + name + " of the expected class");
+	return *o;
+}
+
+void fillPath(CSetOfObjects& path, const std::vector<Eigen::Vector3d>& p)
+{
+	path.clear();
+	const int segments = static_cast<int>(p.size()) - 1;
+	const int pieces = std::min(segments, RunScene::kPathColours);
+	for (int i = 0; i < pieces; ++i)
+	{
+		// Equal shares of the frames, hence of the time (one frame period each).
+		const int from = segments * i / pieces, to = segments * (i + 1) / pieces;
+		auto lines = CSetOfLines::Create();
+		for (int k = from; k < to; ++k) lines->appendLine(point(p[k]), point(p[k + 1]));
+		float r, g, b;
+		mrpt::img::colormap(mrpt::img::cmJET, (i + 0.5f) / pieces, r, g, b);
+		lines->setColor(r, g, b);
+		lines->setLineWidth(3);
+		path.insert(lines);
+	}
+}
+}  // namespace
+
+RunScene::RunScene(const RunSetup& setup)
+	: setup_(setup), sheet_(vision::Scene(setup.camera, setup.target, 0).targetSheet())
+{
+	for (const auto& seg : setup_.target.motion_schedule)
+		if (seg.v_mps.norm() > 0) target_moves_ = true;
+	camera_path_.reserve(std::max(setup_.max_frames, 1));
+	if (target_moves_) target_path_.reserve(std::max(setup_.max_frames, 1));
+}
+
+void RunScene::addFrame(const FrameSnapshot& f)
+{
+	if (camera_path_.empty()) fMc_first_ = f.fMc;
+	fMc_last_ = f.fMc;
+	fMt_last_ = f.fMt;
+	camera_path_.push_back(f.fMc.translation());
+	if (target_moves_) target_path_.push_back(f.fMt.translation());
+}
+
+mrpt::math::TPoint3D RunScene::lookAt() const
+{
+	// Between the first camera and the target, where the servo happens; in
+	// the display frame (base y and z flipped).
+	const Eigen::Vector3d p = 0.5 * (fMc_first_.translation() + fMt_last_.translation());
+	return {p.x(), -p.y(), -p.z()};
+}
+
+COpenGLScene::Ptr RunScene::build() const
+{
+	if (camera_path_.empty()) throw std::logic_error("RunScene::build: no frame");
+	auto scene = COpenGLScene::Create();
+	auto base = CSetOfObjects::Create();
+	base->setName("base");
+	base->setPose(mrpt::poses::CPose3D(0, 0, 0, 0, 0, M_PI));
+	auto world = stock_objects::CornerXYZSimple(0.25f, 3.0f);
+	world->setName("world_frame");
+	base->insert(world);
+
+	const JointLimits& L = setup_.limits;
+	base->insert(box("workspace", L.q_min.head<3>(), L.q_max.head<3>(), {150, 150, 150}));
+	base->insert(box(
+		"activation_box", L.activationMin(setup_.rho).head<3>(), L.activationMax(setup_.rho).head<3>(),
+		{255, 150, 0}));
+
+	const mrpt::img::TCamera K = setup_.camera.toTCamera();
+	base->insert(cameraObject("camera_start", "start", K, {0, 120, 255}));
+	base->insert(cameraObject("camera_end", "end", K, {255, 40, 40}));
+	auto path = CSetOfObjects::Create();
+	path->setName("camera_path");
+	base->insert(path);
+
+	auto target = CTexturedPlane::Create(
+		-0.5 * sheet_.width_m, 0.5 * sheet_.width_m, -0.5 * sheet_.height_m, 0.5 * sheet_.height_m);
+	target->setName("target");
+	target->assignImage(mrpt::img::CImage(sheet_.grey, mrpt::img::DEEP_COPY));
+	base->insert(target);
+	if (target_moves_)
+	{
+		auto tpath = CSetOfLines::Create();
+		tpath->setName("target_path");
+		tpath->setColor_u8(mrpt::img::TColor(200, 0, 200));
+		tpath->setLineWidth(2);
+		base->insert(tpath);
+	}
+	scene->insert(base);
+	// SceneViewer3D starts from the scene's CCamera: the whole workspace in view.
+	auto view = CCamera::Create();
+	view->setPointingAt(lookAt());
+	view->setZoomDistance(kViewDistance);
+	view->setAzimuthDegrees(kViewAzimuthDeg);
+	view->setElevationDegrees(kViewElevationDeg);
+	scene->insert(view);
+	update(*scene);
+	return scene;
+}
+
+void RunScene::update(COpenGLScene& scene) const
+{
+	setPose(named<CSetOfObjects>(scene, "camera_start"), fMc_first_);
+	setPose(named<CSetOfObjects>(scene, "camera_end"), fMc_last_);
+	fillPath(named<CSetOfObjects>(scene, "camera_path"), camera_path_);
+	setPose(named<CTexturedPlane>(scene, "target"), fMt_last_);
+	if (target_moves_)
+	{
+		auto& tpath = named<CSetOfLines>(scene, "target_path");
+		tpath.clear();
+		for (std::size_t k = 1; k < target_path_.size(); ++k)
+			tpath.appendLine(point(target_path_[k - 1]), point(target_path_[k]));
+	}
+}
+
+void RunScene::save(const std::string& path) const
+{
+	const auto scene = build();
+	mrpt::io::CMemoryStream buffer;
+	auto archive = mrpt::serialization::archiveFrom(buffer);
+	archive << *scene;
+	const auto* bytes = static_cast<const uint8_t*>(buffer.getRawBufferData());
+	const std::vector<uint8_t> raw(bytes, bytes + buffer.getTotalBytesCount());
+	std::vector<uint8_t> gz;
+	if (!mrpt::io::zip::compress_gz_data_block(raw, gz, 1))
+		throw std::runtime_error(path + ": cannot compress the 3D scene");
+	record::writeFileAtomically(path, std::string(gz.begin(), gz.end()));
+}
+
+}  // namespace tfservo::viz

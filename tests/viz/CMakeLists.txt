@@ -1,0 +1,10 @@
+# The views (modules/viz): the overlay against pixels computed by hand, and,
+# through whole runs (modules/apps), the recorded overlay (trace.csv
+# unchanged) and the .3Dscene read back with mrpt::opengl against the
+# closed-form camera poses of the trace's joint positions.
+tfservo_add_test(test_overlay
+  SOURCES test_overlay.cpp
+  LIBS tfservo::viz)
+tfservo_add_test(test_run_views
+  SOURCES test_run_views.cpp
+  LIBS tfservo::apps tfservo::viz)
