@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian (bookworm) package tfservo needs to build, test and run,
-# package it (debhelper, help2man, lintian) and test the rawlogs in RawLogViewer
-# under Xvfb (xvfb, xauth, xdotool, xclip, imagemagick).
+# package it (debhelper, help2man, lintian) and test the rawlogs in RawLogViewer,
+# the 3D scenes in SceneViewer3D and tfservo-run --gui under Xvfb (xvfb, xauth,
+# xdotool, xclip, imagemagick; libgl1-mesa-dri: the OpenGL software renderer).
 # Idempotent: when everything is present it installs nothing.
 set -euo pipefail
 
@@ -19,7 +20,7 @@ packages=(
   gnuplot-nox
   libvisp-dev
   debhelper dpkg-dev fakeroot help2man lintian
-  xvfb xauth xdotool xclip imagemagick
+  xvfb xauth xdotool xclip imagemagick libgl1-mesa-dri
 )
 
 missing=()

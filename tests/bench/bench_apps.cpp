@@ -2,12 +2,14 @@
 /// ExperimentSession, the steppable form of Experiment::run:
 /// - one image-mode frame (render 640x480, detect, control, record, gantry
 ///   step) for the point (table1_thresholds.ini) and the line
-///   (line_thresholds.ini), with three kinds of recording: none (no rawlog,
+///   (line_thresholds.ini), with these kinds of recording: none (no rawlog,
 ///   no trace.csv), numbers (rawlog without images + trace.csv), images
-///   (rawlog with the images inline + trace.csv);
+///   (rawlog with the grey images inline + trace.csv), images_overlay (the
+///   same images in colour with the feature overlay, viz/Overlay.h), and
+///   numbers_scene (numbers + the 3D scene's per-frame bookkeeping);
 /// - one whole 1000-frame projection-mode experiment (table1_position.ini),
 ///   setup and summary.json included, recording on (rawlog + trace.csv) and
-///   off.
+///   off, and on with the .3Dscene written at its end.
 /// Outputs go to a scratch folder under the system temp directory.
 
 #include <mrpt/system/COutputLogger.h>
@@ -33,19 +35,27 @@ enum class Recording
 {
 	None,
 	Numbers,
-	Images
+	Images,
+	ImagesOverlay,
+	NumbersScene
 };
 
+/// The views are off unless named: the figures of the other kinds stay
+/// comparable with those before the views existed.
 std::vector<std::string> recordingOverrides(Recording r)
 {
 	switch (r)
 	{
 		case Recording::None:
-			return {"output.rawlog=false", "output.csv=false"};
+			return {"output.rawlog=false", "output.csv=false", "output.scene3d=false"};
 		case Recording::Numbers:
-			return {"output.rawlog=true", "output.images=none", "output.csv=true"};
+			return {"output.rawlog=true", "output.images=none", "output.csv=true", "output.scene3d=false"};
 		case Recording::Images:
-			return {"output.rawlog=true", "output.images=inline", "output.csv=true"};
+			return {"output.rawlog=true", "output.images=inline", "output.overlay=false", "output.csv=true", "output.scene3d=false"};
+		case Recording::ImagesOverlay:
+			return {"output.rawlog=true", "output.images=inline", "output.overlay=true", "output.csv=true", "output.scene3d=false"};
+		case Recording::NumbersScene:
+			return {"output.rawlog=true", "output.images=none", "output.csv=true", "output.scene3d=true"};
 	}
 	return {};
 }
@@ -112,11 +122,17 @@ BENCHMARK_CAPTURE(BM_ClosedLoopFrame, point_record_numbers, "table1_thresholds.i
 	->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClosedLoopFrame, point_record_images, "table1_thresholds.ini", Recording::Images)
 	->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopFrame, point_record_images_overlay, "table1_thresholds.ini", Recording::ImagesOverlay)
+	->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopFrame, point_record_numbers_scene, "table1_thresholds.ini", Recording::NumbersScene)
+	->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClosedLoopFrame, line_record_none, "line_thresholds.ini", Recording::None)
 	->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClosedLoopFrame, line_record_numbers, "line_thresholds.ini", Recording::Numbers)
 	->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ClosedLoopFrame, line_record_images, "line_thresholds.ini", Recording::Images)
+	->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ClosedLoopFrame, line_record_images_overlay, "line_thresholds.ini", Recording::ImagesOverlay)
 	->Unit(benchmark::kMillisecond);
 
 /// A whole experiment of exactly 1000 frames with exact projection (the
@@ -146,6 +162,8 @@ void BM_Experiment1000Projection(benchmark::State& st, Recording rec)
 BENCHMARK_CAPTURE(BM_Experiment1000Projection, record_off, Recording::None)
 	->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Experiment1000Projection, record_on, Recording::Numbers)
+	->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_Experiment1000Projection, record_on_scene, Recording::NumbersScene)
 	->Unit(benchmark::kMillisecond);
 
 }  // namespace

@@ -156,7 +156,7 @@ int RunApp::run()
 			logFmt(mrpt::system::LVL_WARN, "no figures: %s", e.what());
 		}
 	}
-	if (view)
+	if (view && !view->closed())
 	{
 		logFmt(mrpt::system::LVL_INFO, "close the window or press ESC in it to quit");
 		view->waitUntilClosed();

@@ -45,7 +45,7 @@ LiveView::LiveView(const RunSetup& setup, double speed) : impl_(std::make_unique
 
 LiveView::~LiveView() = default;
 
-bool LiveView::closeRequested()
+bool LiveView::closed()
 {
 	auto& w = *impl_->window;
 	if (!w.isOpen())
@@ -58,7 +58,7 @@ bool LiveView::closeRequested()
 bool LiveView::show(const FrameSnapshot& f)
 {
 	Impl& d = *impl_;
-	if (closeRequested()) return false;
+	if (closed()) return false;
 	d.run_scene.addFrame(f);
 	if (!d.built)
 	{
@@ -91,12 +91,12 @@ bool LiveView::show(const FrameSnapshot& f)
 		d.window->unlockAccess3DScene();
 	}
 	d.window->forceRepaint();
-	return !closeRequested();
+	return !closed();
 }
 
 void LiveView::waitUntilClosed()
 {
-	while (!closeRequested()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+	while (!closed()) std::this_thread::sleep_for(std::chrono::milliseconds(50));
 }
 
 }  // namespace tfservo::viz

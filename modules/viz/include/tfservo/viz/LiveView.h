@@ -24,13 +24,13 @@ class LiveView
 	/// Shows frame f once its time has come; false once the user closed the
 	/// window or pressed ESC (then the run should stop).
 	bool show(const FrameSnapshot& f);
+	/// Whether the user closed the window or pressed ESC in it.
+	bool closed();
 	/// After the run: keeps the window until the user closes it or presses
 	/// ESC (at once if that already happened).
 	void waitUntilClosed();
 
    private:
-	bool closeRequested();
-
 	struct Impl;
 	std::unique_ptr<Impl> impl_;
 };

@@ -1,0 +1,72 @@
+#!/usr/bin/env bash
+# sceneviewer_test.sh TFSERVO_RUN SOURCE_DIR OUT_DIR
+# Records the paper's Table 1 run (thresholds, exact projection), opens its
+# <name>.3Dscene in MRPT's SceneViewer3D under Xvfb and takes a screenshot
+# (OUT_DIR/sceneviewer.png). Fails if the viewer died or printed an error,
+# if the screenshot is blank, or if the scene's colours are missing from it:
+# the activation box (orange), the start and end frustums (blue, red).
+set -euo pipefail
+run_exe=$1 src=$2 out=$3
+
+for tool in SceneViewer3D xvfb-run xdotool import identify convert; do
+  command -v "$tool" >/dev/null || {
+    echo "FAIL: $tool not found (bash packaging/install-deps.sh installs it)"; exit 1; }
+done
+
+work=$out/sceneviewer-work
+rm -rf "$work" && mkdir -p "$work/home"
+rm -f "$out/sceneviewer.png"
+
+"$run_exe" "$src/ini/paper/table1_thresholds.ini" --out "$work/run" --quiet \
+  --set features.source=projection
+scene=$work/run/table1_thresholds.3Dscene
+test -s "$scene" || { echo "FAIL: no scene $scene"; exit 1; }
+
+cat > "$work/drive.sh" <<'DRIVE'
+set -u
+scene=$1 work=$2 out=$3
+SceneViewer3D "$scene" > "$work/viewer.log" 2>&1 &
+pid=$!
+win=$(timeout 60 xdotool search --sync --onlyvisible --pid "$pid" | head -1)
+[ -n "$win" ] || { echo "FAIL: no SceneViewer3D window"; kill "$pid"; exit 1; }
+# No window manager under Xvfb: place and size the window ourselves.
+xdotool windowmove "$win" 0 0 windowsize "$win" 1280 1024
+sleep 6
+kill -0 "$pid" 2>/dev/null || { echo "FAIL: SceneViewer3D exited"; exit 1; }
+import -window root "$out/sceneviewer.png"
+kill "$pid"
+wait "$pid" 2>/dev/null
+exit 0
+DRIVE
+
+HOME=$work/home xvfb-run -a -s "-screen 0 1280x1024x24" \
+  bash "$work/drive.sh" "$scene" "$work" "$out"
+
+echo "--- SceneViewer3D output"
+cat "$work/viewer.log"
+echo "---"
+if grep -v -e 'Gtk-CRITICAL' -e 'Gtk-WARNING' "$work/viewer.log" |
+     grep -i -E 'not registered|exception|error|unknown class|cannot|failed'; then
+  echo "FAIL: SceneViewer3D reported a problem loading $scene"
+  exit 1
+fi
+
+png=$out/sceneviewer.png
+read -r w h colours stddev < <(identify -format '%w %h %k %[fx:standard_deviation]\n' "$png")
+echo "$png: ${w}x${h}, $colours colours, std-dev $stddev"
+if [ "$colours" -lt 64 ] || awk "BEGIN{exit !($stddev < 0.02)}"; then
+  echo "FAIL: $png looks blank"
+  exit 1
+fi
+# The fraction of the screenshot in a colour of the scene (RunScene.cpp).
+fraction() {
+  convert "$png" -fuzz 12% -fill black +opaque "$1" -fill white -opaque "$1" \
+    -colorspace gray -format '%[fx:mean]' info:
+}
+for colour in "rgb(255,150,0) activation_box" "rgb(0,120,255) camera_start" "rgb(255,40,40) camera_end"; do
+  set -- $colour
+  f=$(fraction "$1")
+  echo "$2 ($1): $f of the screenshot"
+  awk "BEGIN{exit !($f > 0.0001)}" || { echo "FAIL: $2 not drawn"; exit 1; }
+done
+echo "PASS: screenshot in $png"
