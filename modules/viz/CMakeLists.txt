@@ -4,4 +4,20 @@
 tfservo_add_module(viz
   SOURCES src/Overlay.cpp src/RunScene.cpp src/LiveView.cpp
   PUBLIC tfservo::vision mrpt::opengl mrpt::img opencv_core
-  PRIVATE mrpt::gui mrpt::io opencv_imgproc tfservo::record)
+  PRIVATE mrpt::io opencv_imgproc tfservo::record ${CMAKE_DL_LIBS})
+
+# The window itself (mrpt::gui, hence wxWidgets, GTK, Qt) is a module that
+# LiveView loads with dlopen on --gui only (LiveWindow.h): the commands
+# never load those libraries otherwise.
+add_library(tfservo_gui MODULE src/gui_module.cpp)
+target_include_directories(tfservo_gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
+target_link_libraries(tfservo_gui PRIVATE mrpt::gui mrpt::opengl tfservo_warnings)
+set_target_properties(tfservo_gui PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
+add_dependencies(tfservo_viz tfservo_gui)
+install(TARGETS tfservo_gui LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tfservo)
+target_compile_definitions(tfservo_viz PRIVATE
+  TFSERVO_GUI_MODULE_INSTALL="${CMAKE_INSTALL_FULL_LIBDIR}/tfservo/$<TARGET_FILE_NAME:tfservo_gui>")
+if(TFSERVO_SOURCE_TREE_FALLBACK)
+  target_compile_definitions(tfservo_viz PRIVATE
+    TFSERVO_GUI_MODULE_BUILD="$<TARGET_FILE:tfservo_gui>")
+endif()

@@ -87,6 +87,14 @@ TEST(RunCli, MissingUnreadableAndBadOverridesAreRejected)
 	expectBadInput(good + " --set controller.lamda=0.3", "(--set controller.lamda=0.3): [controller] lamda", test::scratch("bad_set2"));
 	expectBadInput(good + " --set robot.servo=fast", "(--set robot.servo=fast): [robot] servo = 'fast': expected one of ideal | dynamic", test::scratch("bad_set3"));
 	expectBadInput(good + " --verbosity LOUD", "--verbosity: 'LOUD': expected DEBUG | INFO | WARN | ERROR", test::scratch("bad_verbosity"));
+	expectBadInput(good + " --gui --gui-speed -1", "--gui-speed: '-1': expected a speed >= 0", test::scratch("bad_gui_speed"));
+	// --gui without a display: refused before anything is created.
+	const path no_display = test::scratch("bad_gui_display");
+	const Result gui = shell(
+		"env -u DISPLAY " + std::string(TFSERVO_RUN_EXE) + " " + good + " --gui --out " + quote(no_display.string()));
+	EXPECT_EQ(gui.exit_code, 2) << gui.err;
+	EXPECT_NE(gui.err.find("--gui: expected a display (DISPLAY is not set"), std::string::npos) << gui.err;
+	EXPECT_FALSE(test::fs::exists(no_display));
 	const Result unknown = tfservoRun(good + " --frobnicate");
 	EXPECT_EQ(unknown.exit_code, 2);
 	EXPECT_EQ(tfservoRun("--help").exit_code, 0);

@@ -201,13 +201,14 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 
 	figures.push_back(
 		{"camera_path",
+		 // The base's z axis points down: height -z up the plot's vertical.
 		 "set title '" + title + ": camera path in the robot base frame' noenhanced\n"
-								 "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset zlabel 'z (mm, down)'\n"
-								 "set view equal xyz\nset view 60, 30\nset xyplane 0\nset zrange [*:*] reverse\n"
-								 "set cblabel 'frame'",
-		 "splot $trace using 20:21:22:1 with lines lw 2 lc palette title 'camera centre', "
-		 "$trace using 20:21:22 every ::0::0 with points pt 7 ps 1.5 lc 'blue' title 'start', "
-		 "$trace using 20:21:22 every ::" +
+								 "set xlabel 'x (mm)'\nset ylabel 'y (mm)'\nset zlabel 'height -z (mm)' rotate\n"
+								 "set view 60, 30\nset view equal xy\nset xyplane relative 0\n"
+								 "set cblabel 'frame'\nset cbrange [0:*]",
+		 "splot $trace using 20:21:(-$22):1 with lines lw 2 lc palette title 'camera centre', "
+		 "$trace using 20:21:(-$22) every ::0::0 with points pt 7 ps 1.5 lc 'blue' title 'start', "
+		 "$trace using 20:21:(-$22) every ::" +
 			 std::to_string(trace.rows() - 1) + "::" + std::to_string(trace.rows() - 1) +
 			 " with points pt 7 ps 1.5 lc 'red' title 'end'"});
 

@@ -2,6 +2,7 @@
 #include <tfservo/apps/RunApp.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/paths.h>
+#include <tfservo/core/units.h>
 #include <tfservo/viz/LiveView.h>
 
 #include <cmath>
@@ -87,7 +88,7 @@ void RunApp::initialize(int argc, const char** argv)
 
 	if (gui_speed.getValue() < 0 || !std::isfinite(gui_speed.getValue()))
 		throw config::ConfigError(
-			"--gui-speed", "", "", std::to_string(gui_speed.getValue()), "a speed >= 0 (0 = as fast as possible)");
+			"--gui-speed", "", "", formatDouble(gui_speed.getValue()), "a speed >= 0 (0 = as fast as possible)");
 	gui_ = gui.getValue();
 	const char* display = std::getenv("DISPLAY");
 	if (gui_ && (!display || !*display))

@@ -1,10 +1,12 @@
-#include <mrpt/gui/CDisplayWindow3D.h>
+#include <dlfcn.h>
 #include <mrpt/opengl/COpenGLViewport.h>
 #include <tfservo/viz/LiveView.h>
+#include <tfservo/viz/LiveWindow.h>
 #include <tfservo/viz/Overlay.h>
 #include <tfservo/viz/RunScene.h>
 
 #include <cstdlib>
+#include <filesystem>
 #include <stdexcept>
 #include <thread>
 
@@ -13,7 +15,32 @@ namespace tfservo::viz
 namespace
 {
 constexpr unsigned kWidth = 1200, kHeight = 800;  ///< the window's first size (px)
+
+/// libtfservo_gui.so: the build tree's (binaries run from the build tree),
+/// else the installed one.
+std::string guiModulePath()
+{
+#ifdef TFSERVO_GUI_MODULE_BUILD
+	if (std::filesystem::exists(TFSERVO_GUI_MODULE_BUILD)) return TFSERVO_GUI_MODULE_BUILD;
+#endif
+	return TFSERVO_GUI_MODULE_INSTALL;
 }
+
+/// Loaded once per process and never unloaded (wxWidgets does not survive
+/// being unloaded).
+OpenLiveWindow openLiveWindow()
+{
+	static const OpenLiveWindow open = [] {
+		const std::string path = guiModulePath();
+		void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
+		if (!module) throw std::runtime_error("--gui: cannot load " + path + ": " + dlerror());
+		auto* entry = reinterpret_cast<OpenLiveWindow>(dlsym(module, "tfservo_open_live_window"));
+		if (!entry) throw std::runtime_error("--gui: " + path + " has no tfservo_open_live_window");
+		return entry;
+	}();
+	return open;
+}
+}  // namespace
 
 struct LiveView::Impl
 {
@@ -23,8 +50,8 @@ struct LiveView::Impl
 	double speed;
 	RunScene run_scene{setup};
 	OverlayPainter painter{setup};
-	mrpt::gui::CDisplayWindow3D::Ptr window;
-	bool built = false, closed = false;
+	std::unique_ptr<LiveWindow> window;
+	bool built = false;
 	/// Wall time and run time of the first frame shown: frame t is due at
 	/// start + (t - t0) / speed.
 	std::chrono::steady_clock::time_point start;
@@ -37,23 +64,12 @@ LiveView::LiveView(const RunSetup& setup, double speed) : impl_(std::make_unique
 	const char* display = std::getenv("DISPLAY");
 	if (!display || !*display)
 		throw std::runtime_error("--gui needs a display (DISPLAY is not set; under ssh use -X, headless use xvfb-run)");
-	impl_->window = mrpt::gui::CDisplayWindow3D::Create("tfservo-run: " + setup.name, kWidth, kHeight);
-	impl_->window->setCameraAzimuthDeg(RunScene::kViewAzimuthDeg);
-	impl_->window->setCameraElevationDeg(RunScene::kViewElevationDeg);
-	impl_->window->setCameraZoom(RunScene::kViewDistance);
+	impl_->window.reset(openLiveWindow()(("tfservo-run: " + setup.name).c_str(), kWidth, kHeight));
 }
 
 LiveView::~LiveView() = default;
 
-bool LiveView::closed()
-{
-	auto& w = *impl_->window;
-	if (!w.isOpen())
-		impl_->closed = true;
-	else if (w.keyHit() && w.getPushedKey() == mrpt::gui::MRPTK_ESCAPE)
-		impl_->closed = true;
-	return impl_->closed;
-}
+bool LiveView::closed() { return impl_->window->closed(); }
 
 bool LiveView::show(const FrameSnapshot& f)
 {
@@ -71,12 +87,12 @@ bool LiveView::show(const FrameSnapshot& f)
 						  std::chrono::duration<double>((f.t - d.t0) / d.speed)));
 	const cv::Mat& image = d.painter.draw(f);
 	{
-		auto& scene = d.window->get3DSceneAndLock();
+		auto& scene = d.window->lockScene();
 		if (!d.built)
 		{
 			scene = d.run_scene.build();
-			const auto p = d.run_scene.lookAt();
-			d.window->setCameraPointingToPoint(p.x, p.y, p.z);
+			d.window->setView(
+				d.run_scene.lookAt(), RunScene::kViewDistance, RunScene::kViewAzimuthDeg, RunScene::kViewElevationDeg);
 			auto view = scene->createViewport("camera_image");
 			// Bottom right, keeping the image's aspect ratio: 40 % of the
 			// window's height.
@@ -88,9 +104,9 @@ bool LiveView::show(const FrameSnapshot& f)
 		else
 			d.run_scene.update(*scene);
 		scene->getViewport("camera_image")->setImageView(mrpt::img::CImage(image, mrpt::img::DEEP_COPY));
-		d.window->unlockAccess3DScene();
+		d.window->unlockScene();
 	}
-	d.window->forceRepaint();
+	d.window->repaint();
 	return !closed();
 }
 

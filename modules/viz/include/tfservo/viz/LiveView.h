@@ -3,7 +3,8 @@
 /// with the run's 3D scene (RunScene), updated every frame, and the camera
 /// image with its overlay in a corner viewport, paced at the frame period
 /// times 1 / speed (speed 0: as fast as it draws). Closing the window or
-/// pressing ESC asks the run to stop.
+/// pressing ESC asks the run to stop. The window is the module
+/// libtfservo_gui.so (LiveWindow.h), loaded by the first LiveView.
 
 #include <tfservo/viz/FrameSnapshot.h>
 
@@ -15,7 +16,8 @@ namespace tfservo::viz
 class LiveView
 {
    public:
-	/// Opens the window; throws std::runtime_error without a display.
+	/// Opens the window; throws std::runtime_error without a display or
+	/// without the module.
 	LiveView(const RunSetup& setup, double speed);
 	~LiveView();
 	LiveView(const LiveView&) = delete;
