@@ -84,6 +84,12 @@ for exe in $(grep '^/usr/bin/' "$out/deb/installed.txt"); do
   fi
 done
 if ldd /usr/bin/tfservo-run | grep -i visp; then fail "tfservo-run links ViSP"; fi
+# The window module of --gui, where tfservo-run looks for it, every library
+# it needs installed through the package's dependencies.
+gui_module=$(grep '/tfservo/libtfservo_gui\.so$' "$out/deb/installed.txt") ||
+  fail "libtfservo_gui.so is not in the package"
+grep -q -a -F "$gui_module" /usr/bin/tfservo-run || fail "tfservo-run does not look for $gui_module"
+if ldd "$gui_module" | grep 'not found'; then fail "$gui_module misses libraries"; fi
 
 # From /usr/bin, through PATH, away from the source tree.
 cd "$out/run"
@@ -94,7 +100,7 @@ tfservo-gantry /usr/share/tfservo/ini/robot/afma6.ini > gantry.txt
 grep -q "det J" gantry.txt || fail "tfservo-gantry printed no det J"
 echo "--- tfservo-run /usr/share/tfservo/ini/paper/table1_thresholds.ini --out $out/run/t1"
 tfservo-run /usr/share/tfservo/ini/paper/table1_thresholds.ini --out "$out/run/t1"
-for f in effective.ini trace.csv summary.json table1_thresholds.rawlog; do
+for f in effective.ini trace.csv summary.json table1_thresholds.rawlog table1_thresholds.3Dscene; do
   test -s "$out/run/t1/$f" || fail "no $f in $out/run/t1"
 done
 grep -q '"status": *"converged"' "$out/run/t1/summary.json" ||

@@ -12,6 +12,7 @@
 #    and no faster than half real time (frames <= wall time * 0.5 / 40 ms + 2).
 set -euo pipefail
 run_exe=$1 src=$2 out=$3
+. "$(dirname "$0")/screenshot_checks.sh"
 
 for tool in xvfb-run xdotool import identify convert; do
   command -v "$tool" >/dev/null || {
@@ -91,20 +92,9 @@ awk "BEGIN{exit !($frames < 1000 && $frames <= $wall * 0.5 / 0.04 + 2)}" ||
   { echo "FAIL: $frames frames in $wall s is faster than half real time"; exit 1; }
 
 png=$out/liveview.png
-read -r w h colours stddev < <(identify -format '%w %h %k %[fx:standard_deviation]\n' "$png")
-echo "$png: ${w}x${h}, $colours colours, std-dev $stddev"
-if [ "$colours" -lt 64 ] || awk "BEGIN{exit !($stddev < 0.02)}"; then
-  echo "FAIL: $png looks blank"
-  exit 1
-fi
-fraction() {
-  convert "$png" -fuzz 12% -fill black +opaque "$1" -fill white -opaque "$1" \
-    -colorspace gray -format '%[fx:mean]' info:
-}
-for colour in "rgb(255,150,0) activation_box" "rgb(0,255,0) overlay_current" "rgb(255,0,0) overlay_desired"; do
-  set -- $colour
-  f=$(fraction "$1")
-  echo "$2 ($1): $f of the screenshot"
-  awk "BEGIN{exit !($f > 0.00002)}" || { echo "FAIL: $2 not drawn"; exit 1; }
-done
+expect_not_blank "$png" 64 0.02
+# The scene (RunScene.cpp) and the overlay of the camera image (Overlay.h).
+expect_colour "$png" "rgb(255,150,0)" activation_box 0.0001
+expect_colour "$png" "rgb(0,255,0)" overlay_current 0.00002
+expect_colour "$png" "rgb(255,0,0)" overlay_desired 0.00002
 echo "PASS: screenshot in $png"

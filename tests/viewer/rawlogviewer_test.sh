@@ -10,6 +10,7 @@
 # screenshot is blank.
 set -euo pipefail
 run_exe=$1 src=$2 out=$3
+. "$(dirname "$0")/screenshot_checks.sh"
 
 for tool in RawLogViewer xvfb-run xdotool xclip import identify; do
   command -v "$tool" >/dev/null || {
@@ -75,16 +76,7 @@ DRIVE
 HOME=$work/home xvfb-run -a -s "-screen 0 1280x1024x24" \
   bash "$work/drive.sh" "$rawlog" "$work" "$out"
 
-echo "--- RawLogViewer output"
-cat "$work/viewer.log"
-echo "---"
-# GTK's own assertions under Xvfb (Gtk-CRITICAL about scrollbars) are not
-# load errors; anything about classes, exceptions or errors is.
-if grep -v -e 'Gtk-CRITICAL' -e 'Gtk-WARNING' "$work/viewer.log" |
-     grep -i -E 'not registered|exception|error|unknown class|cannot|failed'; then
-  echo "FAIL: RawLogViewer reported a problem loading $rawlog"
-  exit 1
-fi
+expect_clean_log "$work/viewer.log" "RawLogViewer loading $rawlog"
 # The viewer reads a rawlog until its stream ends: the one exception its
 # load message may hold is that end of file.
 echo "--- RawLogViewer load message"
@@ -113,11 +105,6 @@ grep -q "RawlogViewer" "$work/window-title.txt" ||
   { echo "FAIL: window title $(cat "$work/window-title.txt")"; exit 1; }
 
 for png in "$out/rawlogviewer.png" "$out/rawlogviewer-image.png"; do
-  read -r w h colours stddev < <(identify -format '%w %h %k %[fx:standard_deviation]\n' "$png")
-  echo "$png: ${w}x${h}, $colours colours, std-dev $stddev"
-  if [ "$colours" -lt 256 ] || awk "BEGIN{exit !($stddev < 0.05)}"; then
-    echo "FAIL: $png looks blank"
-    exit 1
-  fi
+  expect_not_blank "$png" 256 0.05
 done
 echo "PASS: screenshots in $out"

@@ -7,6 +7,7 @@
 # the activation box (orange), the start and end frustums (blue, red).
 set -euo pipefail
 run_exe=$1 src=$2 out=$3
+. "$(dirname "$0")/screenshot_checks.sh"
 
 for tool in SceneViewer3D xvfb-run xdotool import identify convert; do
   command -v "$tool" >/dev/null || {
@@ -42,31 +43,11 @@ DRIVE
 HOME=$work/home xvfb-run -a -s "-screen 0 1280x1024x24" \
   bash "$work/drive.sh" "$scene" "$work" "$out"
 
-echo "--- SceneViewer3D output"
-cat "$work/viewer.log"
-echo "---"
-if grep -v -e 'Gtk-CRITICAL' -e 'Gtk-WARNING' "$work/viewer.log" |
-     grep -i -E 'not registered|exception|error|unknown class|cannot|failed'; then
-  echo "FAIL: SceneViewer3D reported a problem loading $scene"
-  exit 1
-fi
-
+expect_clean_log "$work/viewer.log" "SceneViewer3D loading $scene"
 png=$out/sceneviewer.png
-read -r w h colours stddev < <(identify -format '%w %h %k %[fx:standard_deviation]\n' "$png")
-echo "$png: ${w}x${h}, $colours colours, std-dev $stddev"
-if [ "$colours" -lt 64 ] || awk "BEGIN{exit !($stddev < 0.02)}"; then
-  echo "FAIL: $png looks blank"
-  exit 1
-fi
-# The fraction of the screenshot in a colour of the scene (RunScene.cpp).
-fraction() {
-  convert "$png" -fuzz 12% -fill black +opaque "$1" -fill white -opaque "$1" \
-    -colorspace gray -format '%[fx:mean]' info:
-}
-for colour in "rgb(255,150,0) activation_box" "rgb(0,120,255) camera_start" "rgb(255,40,40) camera_end"; do
-  set -- $colour
-  f=$(fraction "$1")
-  echo "$2 ($1): $f of the screenshot"
-  awk "BEGIN{exit !($f > 0.0001)}" || { echo "FAIL: $2 not drawn"; exit 1; }
-done
+expect_not_blank "$png" 64 0.02
+# The colours of the scene (RunScene.cpp).
+expect_colour "$png" "rgb(255,150,0)" activation_box 0.0001
+expect_colour "$png" "rgb(0,120,255)" camera_start 0.0001
+expect_colour "$png" "rgb(255,40,40)" camera_end 0.0001
 echo "PASS: screenshot in $png"
