@@ -14,10 +14,7 @@ set -euo pipefail
 run_exe=$1 src=$2 out=$3
 . "$(dirname "$0")/screenshot_checks.sh"
 
-for tool in xvfb-run xdotool import identify convert; do
-  command -v "$tool" >/dev/null || {
-    echo "FAIL: $tool not found (bash packaging/install-deps.sh installs it)"; exit 1; }
-done
+require_tools xvfb-run xdotool import identify convert
 
 work=$out/liveview-work
 rm -rf "$work" && mkdir -p "$work/home"

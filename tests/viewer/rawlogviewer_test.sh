@@ -12,10 +12,7 @@ set -euo pipefail
 run_exe=$1 src=$2 out=$3
 . "$(dirname "$0")/screenshot_checks.sh"
 
-for tool in RawLogViewer xvfb-run xdotool xclip import identify; do
-  command -v "$tool" >/dev/null || {
-    echo "FAIL: $tool not found (bash packaging/install-deps.sh installs it)"; exit 1; }
-done
+require_tools RawLogViewer xvfb-run xdotool xclip import identify
 
 work=$out/work
 rm -rf "$work" && mkdir -p "$work/home/.RawLogViewer"

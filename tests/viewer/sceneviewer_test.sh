@@ -9,10 +9,7 @@ set -euo pipefail
 run_exe=$1 src=$2 out=$3
 . "$(dirname "$0")/screenshot_checks.sh"
 
-for tool in SceneViewer3D xvfb-run xdotool import identify convert; do
-  command -v "$tool" >/dev/null || {
-    echo "FAIL: $tool not found (bash packaging/install-deps.sh installs it)"; exit 1; }
-done
+require_tools SceneViewer3D xvfb-run xdotool import identify convert
 
 work=$out/sceneviewer-work
 rm -rf "$work" && mkdir -p "$work/home"

@@ -35,3 +35,12 @@ expect_colour() {
   echo "$3 ($2): $f of the screenshot"
   awk "BEGIN{exit !($f > $4)}" || { echo "FAIL: $3 not drawn in $1"; exit 1; }
 }
+
+# require_tools TOOL...: every tool on PATH.
+require_tools() {
+  local tool
+  for tool in "$@"; do
+    command -v "$tool" >/dev/null || {
+      echo "FAIL: $tool not found (bash packaging/install-deps.sh installs it)"; exit 1; }
+  done
+}

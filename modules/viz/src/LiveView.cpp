@@ -17,8 +17,9 @@ namespace
 constexpr unsigned kWidth = 1200, kHeight = 800;  ///< the window's first size (px)
 
 /// libtfservo_gui.so: the build tree's (binaries run from the build tree),
-/// else the installed one.
-std::string guiModulePath()
+/// else the installed one; a plain string in the binary, which the
+/// packaging test finds there.
+const char* guiModulePath()
 {
 #ifdef TFSERVO_GUI_MODULE_BUILD
 	if (std::filesystem::exists(TFSERVO_GUI_MODULE_BUILD)) return TFSERVO_GUI_MODULE_BUILD;
@@ -31,11 +32,11 @@ std::string guiModulePath()
 OpenLiveWindow openLiveWindow()
 {
 	static const OpenLiveWindow open = [] {
-		const std::string path = guiModulePath();
-		void* module = dlopen(path.c_str(), RTLD_NOW | RTLD_LOCAL);
-		if (!module) throw std::runtime_error("--gui: cannot load " + path + ": " + dlerror());
+		const char* path = guiModulePath();
+		void* module = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+		if (!module) throw std::runtime_error(std::string("--gui: cannot load ") + path + ": " + dlerror());
 		auto* entry = reinterpret_cast<OpenLiveWindow>(dlsym(module, "tfservo_open_live_window"));
-		if (!entry) throw std::runtime_error("--gui: " + path + " has no tfservo_open_live_window");
+		if (!entry) throw std::runtime_error(std::string("--gui: ") + path + " has no tfservo_open_live_window");
 		return entry;
 	}();
 	return open;
