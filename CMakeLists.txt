@@ -14,7 +14,7 @@ option(TFSERVO_BUILD_TESTS "Build the test suite" ON)
 option(TFSERVO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
 option(TFSERVO_REQUIRE_VISP "Fail configuration when ViSP (cross-check peer) is missing" OFF)
 option(TFSERVO_SOURCE_TREE_FALLBACK
-  "Binaries run from the build tree find the shared files (ini/) in the source tree" ON)
+  "Binaries run from the build tree find the shared files (ini/, share/tfservo/) in the source tree" ON)
 
 include(GNUInstallDirs)
 
@@ -54,11 +54,22 @@ else()
   message(STATUS "tfservo: ViSP not found, cross-check tests not built")
 endif()
 
-# Shared data (INI files) are found by install prefix at run time
-# (tfservo/config/paths.h); the build tree points at the source tree so that
-# uninstalled binaries work too.
-set(TFSERVO_SOURCE_SHARE_DIR "${PROJECT_SOURCE_DIR}")
+# The shared files, <prefix>/share/tfservo/ once installed: ini/ and the
+# contents of share/tfservo/ (gnuplot/ templates). The commands find them by
+# install prefix at run time (tfservo/config/paths.h). The build tree mirrors
+# that folder in build/share/tfservo/, with links to the source tree, so that
+# uninstalled binaries find them by the same relative paths and see edits
+# without a rebuild.
 set(TFSERVO_INSTALL_SHARE_DIR "${CMAKE_INSTALL_FULL_DATADIR}/tfservo")
+set(TFSERVO_BUILD_SHARE_DIR "${PROJECT_BINARY_DIR}/share/tfservo")
+if(TFSERVO_SOURCE_TREE_FALLBACK)
+  file(MAKE_DIRECTORY ${TFSERVO_BUILD_SHARE_DIR})
+  file(GLOB share_entries LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/share/tfservo/*)
+  foreach(entry IN LISTS share_entries ITEMS ${PROJECT_SOURCE_DIR}/ini)
+    get_filename_component(entry_name ${entry} NAME)
+    file(CREATE_LINK ${entry} ${TFSERVO_BUILD_SHARE_DIR}/${entry_name} SYMBOLIC)
+  endforeach()
+endif()
 
 add_subdirectory(modules)
 add_subdirectory(apps)
@@ -69,3 +80,4 @@ if(TFSERVO_BUILD_TESTS OR TFSERVO_BUILD_BENCHMARKS)
 endif()
 
 install(DIRECTORY ini/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tfservo/ini)
+install(DIRECTORY share/tfservo/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tfservo)

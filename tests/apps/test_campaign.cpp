@@ -272,6 +272,38 @@ TEST(Plots, MissingGnuplotIsAClearMessage)
 	EXPECT_NE(not_a_run.err.find("expected a tfservo run folder"), std::string::npos);
 }
 
+TEST(Plots, TemplatesComeFromTheSharedFolder)
+{
+	// A copy of the shipped templates, one of them edited, found through
+	// TFSERVO_SHARE_DIR as the shipped ones are.
+	const path out = test::scratch("plot_templates");
+	ASSERT_EQ(test::shell(std::string(TFSERVO_RUN_EXE) + " " + quote(base("table1_none")) + " --quiet --no-images --out " + quote(out.string())).exit_code, 0);
+	const path share = test::scratch("share_copy");
+	test::fs::create_directories(share);
+	test::fs::copy(path(TFSERVO_SOURCE_DIR) / "share" / "tfservo" / "gnuplot", share / "gnuplot");
+	const auto plot = [&] {
+		return test::shell("TFSERVO_SHARE_DIR=" + quote(share.string()) + " " + TFSERVO_PLOT_EXE + " " + quote(out.string()));
+	};
+	auto cost = test::readFile(share / "gnuplot" / "cost.gp");
+	const std::string title = "@TITLE@: secondary cost function h_s";
+	ASSERT_NE(cost.find(title), std::string::npos);
+	std::ofstream(share / "gnuplot" / "cost.gp") << cost.replace(cost.find(title), title.size(), "@TITLE@: edited title");
+	ASSERT_EQ(plot().exit_code, 0);
+	const std::string script = test::readFile(out / "plots" / "figures.gp");
+	EXPECT_NE(script.find("set title 'table1_none: edited title' noenhanced"), std::string::npos);
+	// The "##" comments of the templates stay out of the script.
+	EXPECT_EQ(script.find("##"), std::string::npos);
+
+	std::ofstream(share / "gnuplot" / "cost.gp", std::ios::app) << "set label '@NO_SUCH_FIELD@'\n";
+	auto r = plot();
+	EXPECT_EQ(r.exit_code, 1);
+	EXPECT_NE(r.err.find("gnuplot template cost.gp: unknown field @NO_SUCH_FIELD@"), std::string::npos) << r.err;
+	test::fs::remove(share / "gnuplot" / "page.gp");
+	r = plot();
+	EXPECT_EQ(r.exit_code, 1);
+	EXPECT_NE(r.err.find("gnuplot template " + (share / "gnuplot" / "page.gp").string() + " not found"), std::string::npos) << r.err;
+}
+
 TEST(Campaign, PaperCampaignReproducesTheTablesAndFigures)
 {
 	const path out = test::scratch("out_paper");

@@ -61,10 +61,15 @@ TEST(Paths, EnvironmentOverrideComesFirst)
 
 TEST(Paths, BuildTreeBinaryFindsTheSourceTree)
 {
-	// This test binary lives in the build tree; the source tree holds ini/.
+	// This test binary lives in the build tree, whose share/tfservo/ is laid
+	// out as an installed one, its entries the source tree's folders.
 	const fs::path dir = findSharedDataDir(executablePath(), nullptr);
-	EXPECT_EQ(fs::canonical(dir), fs::canonical(TFSERVO_SOURCE_DIR));
+	const fs::path source(TFSERVO_SOURCE_DIR);
+	EXPECT_EQ(dir, fs::path(TFSERVO_TEST_BUILD_DIR) / "share" / "tfservo");
+	EXPECT_EQ(fs::canonical(dir / "ini"), fs::canonical(source / "ini"));
+	EXPECT_EQ(fs::canonical(dir / "gnuplot"), fs::canonical(source / "share" / "tfservo" / "gnuplot"));
 	EXPECT_TRUE(fs::is_regular_file(dir / "ini" / "paper" / "table1_thresholds.ini"));
+	EXPECT_TRUE(fs::is_regular_file(dir / "gnuplot" / "page.gp"));
 }
 
 TEST(Paths, InstalledLayoutIsFoundRelativeToTheExecutable)

@@ -2,6 +2,8 @@
 #include <tfservo/apps/ExperimentConfig.h>
 #include <tfservo/apps/Plots.h>
 #include <tfservo/config/ConfigError.h>
+#include <tfservo/config/paths.h>
+#include <tfservo/record/atomic_file.h>
 #include <tfservo/record/TraceReader.h>
 #include <unistd.h>
 
@@ -10,6 +12,8 @@
 #include <cstdlib>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <regex>
 #include <sstream>
 
 namespace tfservo::apps
@@ -48,37 +52,83 @@ std::string number(double v)
 	return buf;
 }
 
-/// One figure: its settings and plot command, drawn on both terminals.
+/// A figure: its file name and template (share/tfservo/gnuplot/), for the
+/// point target, the line target or both.
 struct Figure
 {
-	std::string name, settings, plot;
+	const char* name;
+	const char* script;
+	bool point, line;
 };
 
-std::string script(const std::vector<Figure>& figures, const std::string& data)
+/// In the paper's order; a new figure is one more row and its template.
+constexpr Figure kFigures[] = {
+	{"error", "error-point.gp", true, false},
+	{"error", "error-line.gp", false, true},
+	{"cost", "cost.gp", true, true},
+	{"joints", "joints.gp", true, true},
+	{"q5", "q5.gp", true, true},
+	{"velocities", "velocities.gp", true, true},
+	{"image", "image.gp", true, false},
+};
+
+/// The output formats and their gnuplot terminals.
+constexpr std::pair<const char*, const char*> kFormats[] = {{"png", "pngcairo"}, {"svg", "svg"}};
+
+using Fields = std::map<std::string, std::string>;
+
+/// The template `name` of the shared gnuplot folder, without its "##"
+/// comment lines.
+std::string loadTemplate(const std::string& name)
 {
-	std::string s =
-		"# tfservo figures: `gnuplot figures.gp` in this folder redraws them.\n"
-		"$trace << EOD\n" +
-		data + "EOD\n";
-	for (const auto& f : figures)
-		for (const char* ext : {"png", "svg"})
-		{
-			s += std::string("reset\nset terminal ") +
-				 (std::string(ext) == "png"
-					  ? "pngcairo size 900,600 enhanced font 'Sans,11'"
-					  : "svg size 900,600 enhanced font 'Sans,11'") +
-				 "\nset output '" + f.name + "." + ext + "'\n" +
-				 "set grid\nset key outside right top\n" + f.settings + "\n" +
-				 f.plot + "\nunset output\n";
-		}
-	return s;
+	const fs::path path = config::sharedDataDir() / "gnuplot" / name;
+	std::ifstream in(path);
+	if (!in)
+		throw PlotError(
+			"gnuplot template " + path.string() +
+			" not found: point TFSERVO_SHARE_DIR at the folder that holds gnuplot/ and ini/");
+	std::string text;
+	for (std::string line; std::getline(in, line);)
+		if (line.rfind("##", 0) != 0) text += line + "\n";
+	return text;
+}
+
+/// `text` with every @NAME@ replaced by fields[NAME]; an unknown @NAME@ is
+/// the template's error.
+std::string fill(const std::string& text, const Fields& fields, const std::string& name)
+{
+	static const std::regex field("@([A-Z0-9_]+)@");
+	std::string out;
+	auto last = text.cbegin();
+	for (std::sregex_iterator m(text.begin(), text.end(), field), end; m != end; ++m)
+	{
+		const auto found = fields.find((*m)[1].str());
+		if (found == fields.end())
+			throw PlotError("gnuplot template " + name + ": unknown field " + m->str());
+		out.append(last, (*m)[0].first).append(found->second);
+		last = (*m)[0].second;
+	}
+	return out.append(last, text.cend());
+}
+
+/// The template `name` filled in, without its final newline.
+std::string figureText(const std::string& name, const Fields& fields)
+{
+	std::string text = fill(loadTemplate(name), fields, name);
+	if (!text.empty() && text.back() == '\n') text.pop_back();
+	return text;
 }
 }  // namespace
 
 const std::vector<std::string>& figureNames(bool line_target)
 {
-	static const std::vector<std::string> point = {"error", "cost", "joints", "q5", "velocities", "image"};
-	static const std::vector<std::string> line = {"error", "cost", "joints", "q5", "velocities"};
+	static const auto names = [](bool line) {
+		std::vector<std::string> v;
+		for (const auto& f : kFigures)
+			if (line ? f.line : f.point) v.push_back(f.name);
+		return v;
+	};
+	static const std::vector<std::string> point = names(false), line = names(true);
 	return line_target ? line : point;
 }
 
@@ -100,8 +150,8 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 			"gnuplot not found (looked for '" + gnuplot +
 			"' on PATH): install it with `apt-get install gnuplot-nox`");
 
-	// Columns: 1 frame, 2-3 error, 4 h_s, 5-10 jl, 11 q5 (deg), 12-17 dq,
-	// 18-19 image point (px).
+	// The columns of share/tfservo/gnuplot/figures.gp: 1 frame, 2-3 error,
+	// 4 h_s, 5-10 jl, 11 q5 (deg), 12-17 dq, 18-19 image point (px).
 	const auto frame = trace.column("frame");
 	const auto s1 = trace.column("s1"), s2 = trace.column("s2");
 	const auto sd1 = trace.column("sd1"), sd2 = trace.column("sd2");
@@ -127,74 +177,39 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		data += row + "\n";
 	}
 
-	const std::string title = c.experiment.name;
-	const std::string frames = "set xlabel 'frame'\n";
-	std::vector<Figure> figures;
-	if (line)
-		figures.push_back(
-			{"error",
-			 frames + "set title '" + title + ": errors rho - rho* and theta - theta*' noenhanced\n" +
-				 "set ylabel 'rho - rho* (pixels)'\nset y2label 'theta - theta* (deg)'\n"
-				 "set ytics nomirror\nset y2tics",
-			 "plot $trace using 1:2 with lines lw 2 title 'rho - rho* (px)', "
-			 "$trace using 1:3 axes x1y2 with lines lw 2 title 'theta - theta* (deg)'"});
-	else
-		figures.push_back(
-			{"error",
-			 frames + "set title '" + title + ": error (P - Pd)' noenhanced\nset ylabel 'pixels'",
-			 "plot $trace using 1:2 with lines lw 2 title 'x', "
-			 "$trace using 1:3 with lines lw 2 title 'y'"});
-	figures.push_back(
-		{"cost", frames + "set title '" + title + ": secondary cost function h_s' noenhanced\nset ylabel 'h_s'",
-		 "plot $trace using 1:4 with lines lw 2 title 'h_s'"});
-	std::string joints = "plot ";
-	for (int i = 0; i < 6; ++i)
-		joints += "$trace using 1:" + std::to_string(5 + i) + " with lines lw 2 title 'q" +
-				  std::to_string(i + 1) + "', ";
-	const std::string threshold = number(1 - 2 * rho);
-	joints += threshold + " with lines dt 2 lc 'black' title 'activation thresholds', -" +
-			  threshold + " with lines dt 2 lc 'black' notitle";
-	figures.push_back(
-		{"joints",
-		 frames + "set title '" + title + ": distance from the joint limits' noenhanced\n" +
-			 "set ylabel '(q - q_{end}) / (q_{max} - q_{end})'\nset yrange [-1.05:1.05]",
-		 joints});
-	figures.push_back(
-		{"q5", frames + "set title '" + title + ": position of q5' noenhanced\nset ylabel 'q5 (deg)'\n"
-												"set offsets 0, 0, 2, 2  # keep the 90 deg line off the border",
-		 "plot $trace using 1:11 with lines lw 2 title 'q5', 90 with lines dt 2 lc 'red' "
-		 "title 'singularity (90 deg)'"});
-	std::string velocities = "plot ";
-	for (int i = 0; i < 6; ++i)
-		velocities += std::string(i ? ", " : "") + "$trace using 1:" + std::to_string(12 + i) +
-					  " with lines lw 2 title 'dq" + std::to_string(i + 1) +
-					  (i < 3 ? " (m/s)'" : " (rad/s)'");
-	figures.push_back(
-		{"velocities",
-		 frames + "set title '" + title + ": joint velocities' noenhanced\nset ylabel 'm/s, rad/s'",
-		 velocities});
-	if (!line)
+	// The pixel coordinate c + f s of a column's first row.
+	auto first = [](double c, double f, const std::vector<double>& s) {
+		return number(s.empty() ? NAN : c + f * s.front());
+	};
+	const Fields fields = {
+		{"DATA", "$trace"},
+		{"ROWS", data},
+		{"TITLE", c.experiment.name},
+		{"THRESHOLD", number(1 - 2 * rho)},
+		{"WIDTH", std::to_string(K.width)},
+		{"HEIGHT", std::to_string(K.height)},
+		{"U0", first(K.cx, K.fx, s1)},
+		{"V0", first(K.cy, K.fy, s2)},
+		{"UD", first(K.cx, K.fx, sd1)},
+		{"VD", first(K.cy, K.fy, sd2)},
+	};
+	std::string script = fill(loadTemplate("figures.gp"), fields, "figures.gp");
+	std::vector<const Figure*> figures;
+	for (const auto& f : kFigures)
+		if (line ? f.line : f.point) figures.push_back(&f);
+	const std::string page = loadTemplate("page.gp");
+	for (const Figure* f : figures)
 	{
-		const std::string u0 = number(K.cx + K.fx * s1.front()), v0 = number(K.cy + K.fy * s2.front());
-		const std::string ud = number(K.cx + K.fx * sd1.front()), vd = number(K.cy + K.fy * sd2.front());
-		figures.push_back(
-			{"image",
-			 "set title '" + title + ": the point in the image' noenhanced\nset xlabel 'u (pixels)'\n"
-									 "set ylabel 'v (pixels)'\nset xrange [0:" +
-				 std::to_string(K.width) + "]\n"
-										   "set yrange [" +
-				 std::to_string(K.height) + ":0]\nset size ratio -1",
-			 "plot $trace using 18:19 with lines lw 2 title 'path', '+' using (" + u0 + "):(" + v0 +
-				 ") every ::0::0 with points pt 7 ps 2 title 'initial', '+' using (" + ud + "):(" +
-				 vd + ") every ::0::0 with points pt 6 ps 3 lw 2 title 'desired'"});
+		const std::string figure = figureText(f->script, fields);
+		for (const auto& [ext, terminal] : kFormats)
+			script += fill(
+				page, {{"FIGURE", figure}, {"TERMINAL", terminal}, {"OUTPUT", std::string(f->name) + "." + ext}},
+				"page.gp");
 	}
 
 	const fs::path plots = dir / "plots";
 	fs::create_directories(plots);
-	{
-		std::ofstream f(plots / "figures.gp");
-		f << script(figures, data);
-	}
+	record::writeFileAtomically((plots / "figures.gp").string(), script);
 	const std::string log = (plots / "gnuplot.log").string();
 	const std::string command = "cd " + shellQuote(plots.string()) + " && " +
 								shellQuote(gnuplot_path) + " figures.gp > " +
@@ -204,8 +219,9 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		throw PlotError("gnuplot failed on " + (plots / "figures.gp").string() + ", see " + log);
 
 	std::vector<std::string> files;
-	for (const auto& f : figures)
-		for (const char* ext : {".png", ".svg"}) files.push_back((plots / (f.name + ext)).string());
+	for (const Figure* f : figures)
+		for (const auto& format : kFormats)
+			files.push_back((plots / (std::string(f->name) + "." + format.first)).string());
 	return files;
 }
 

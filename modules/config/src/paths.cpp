@@ -51,10 +51,10 @@ fs::path findSharedDataDir(const fs::path& exe, const char* env_override)
 		std::error_code ec;
 		fs::path abs = fs::weakly_canonical(fs::absolute(exe, ec), ec);
 		if (ec) abs = exe.lexically_normal();
-#if defined(TFSERVO_BUILD_TREE_DIR) && defined(TFSERVO_SOURCE_TREE_DIR)
+#if defined(TFSERVO_BUILD_TREE_DIR) && defined(TFSERVO_BUILD_SHARE_DIR)
 		if (isWithin(abs, fs::path(TFSERVO_BUILD_TREE_DIR).lexically_normal()) &&
-			isDir(TFSERVO_SOURCE_TREE_DIR))
-			return fs::path(TFSERVO_SOURCE_TREE_DIR);
+			isDir(TFSERVO_BUILD_SHARE_DIR))
+			return fs::path(TFSERVO_BUILD_SHARE_DIR);
 #endif
 		const fs::path relative = abs.parent_path().parent_path() / "share" / "tfservo";
 		if (isDir(relative)) return relative;

@@ -1,7 +1,7 @@
 #pragma once
-/// Where the commands find tfservo's shared files (the INI files of
-/// share/tfservo/ini/): by install prefix, never by the source tree of an
-/// installed binary.
+/// Where the commands find tfservo's shared files (<prefix>/share/tfservo/:
+/// the INI files in ini/, the gnuplot templates in gnuplot/): by install
+/// prefix, never by the source tree of an installed binary.
 
 #include <filesystem>
 
@@ -15,9 +15,10 @@ std::filesystem::path installedSharedDataDir();
 
 /// The shared data folder for the executable `exe`, the first of:
 ///  1. `env_override` (the value of TFSERVO_SHARE_DIR) when not null/empty;
-///  2. the source tree, when `exe` lies in the build tree it was compiled in
-///     (only for builds with TFSERVO_SOURCE_TREE_FALLBACK=ON, the default;
-///     the Debian package is built without it);
+///  2. the build tree's share/tfservo/ (links to the source tree's ini/ and
+///     share/tfservo/ entries), when `exe` lies in the build tree it was
+///     compiled in (only for builds with TFSERVO_SOURCE_TREE_FALLBACK=ON,
+///     the default; the Debian package is built without it);
 ///  3. <dir of exe>/../share/tfservo, when it is a folder (an installed,
 ///     possibly relocated, prefix);
 ///  4. installedSharedDataDir().

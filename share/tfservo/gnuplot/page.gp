@@ -1,0 +1,10 @@
+## One figure drawn into one file: @TERMINAL@ is pngcairo or svg, @OUTPUT@
+## the file name (NAME.png, NAME.svg), @FIGURE@ the figure's own template
+## (error-point.gp, cost.gp, ...) filled in.
+reset
+set terminal @TERMINAL@ size 900,600 enhanced font 'Sans,11'
+set output '@OUTPUT@'
+set grid
+set key outside right top
+@FIGURE@
+unset output
