@@ -4,6 +4,7 @@ tfservo_add_module(vision
   SOURCES src/CameraOptions.cpp src/TargetOptions.cpp src/FeatureOptions.cpp
     src/line_convention.cpp src/projection.cpp src/Scene.cpp
     src/TagDetector.cpp src/LineDetector.cpp src/FeatureExtractor.cpp
+    src/PrintableTarget.cpp
   PUBLIC tfservo::core mrpt::img opencv_core opencv_imgproc Eigen3::Eigen
   PRIVATE apriltag::apriltag)
 

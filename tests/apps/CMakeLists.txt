@@ -30,3 +30,11 @@ tfservo_add_test(test_experiment_docs
 tfservo_add_test(test_stop_rule
   SOURCES test_stop_rule.cpp
   LIBS tfservo::apps)
+# tfservo-target: the printed targets decode back (libapriltag) at their
+# physical size, rasterized by rsvg-convert and pdftoppm.
+tfservo_add_test(test_target
+  SOURCES test_target.cpp
+  LIBS apriltag::apriltag opencv_core opencv_imgcodecs)
+target_compile_definitions(test_target PRIVATE
+  TFSERVO_TARGET_EXE="$<TARGET_FILE:tfservo-target>")
+add_dependencies(test_target tfservo-target)

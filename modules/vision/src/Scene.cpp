@@ -1,11 +1,8 @@
-#include <apriltag/apriltag.h>
-#include <apriltag/tag36h11.h>
 #include <tfservo/vision/Scene.h>
 
 #include <algorithm>
 #include <cmath>
 #include <cstring>
-#include <cstdlib>
 #include <limits>
 #include <opencv2/imgproc.hpp>
 #include <stdexcept>
@@ -82,32 +79,16 @@ Scene::Scene(const CameraOptions& camera, const TargetOptions& target, std::uint
 
 	if (target_.type == TargetType::Point)
 	{
-		if (target_.tag_family != "tag36h11")
-			throw std::invalid_argument("Scene: unsupported tag family " + target_.tag_family);
-		apriltag_family_t* family = tag36h11_create();
-		if (target_.tag_id < 0 || target_.tag_id >= static_cast<int>(family->ncodes))
-		{
-			tag36h11_destroy(family);
-			throw std::invalid_argument("Scene: tag id out of the family's range");
-		}
-		// The library's own rendering of the code: total_width cells with the
-		// black border width_at_border cells wide, white ring outside it.
-		image_u8_t* bitmap = apriltag_to_image(family, target_.tag_id);
-		cells_.create(bitmap->height, bitmap->width, CV_32F);
-		for (int r = 0; r < bitmap->height; ++r)
-			for (int c = 0; c < bitmap->width; ++c)
-				cells_.at<float>(r, c) = static_cast<float>(
-					bitmap->buf[r * bitmap->stride + c] > 127 ? target_.light_grey
-															  : target_.dark_grey);
-		cell_m_ = target_.size_m / family->width_at_border;
+		const TagBitmap bitmap = tagBitmap(target_.tag_family, target_.tag_id);
+		// The library's own rendering of the code: its cells with the black
+		// border border_cells wide, white ring outside it.
+		cells_.create(bitmap.cells, bitmap.cells, CV_32F);
+		for (int l = 0; l < bitmap.cells * bitmap.cells; ++l)
+			cells_.ptr<float>()[l] = static_cast<float>(bitmap.black[l] ? target_.dark_grey : target_.light_grey);
+		cell_m_ = target_.size_m / bitmap.border_cells;
 		cell_u8_.resize(cells_.total());
 		for (std::size_t l = 0; l < cell_u8_.size(); ++l)
 			cell_u8_[l] = static_cast<uint8_t>(std::lround(cells_.ptr<float>()[l]));
-		// image_u8_destroy() is not exported by the Debian library; the image
-		// is two calloc'ed blocks (image_u8_create_stride).
-		free(bitmap->buf);
-		free(bitmap);
-		tag36h11_destroy(family);
 	}
 	if (camera_.noise_std > 0) noise_.create(K.height, K.width, CV_16S);
 }

@@ -1,6 +1,10 @@
+#include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
-#include <algorithm>
 #include <tfservo/vision/TargetOptions.h>
+
+#include <algorithm>
+#include <cstdlib>
+#include <stdexcept>
 
 namespace tfservo::vision
 {
@@ -11,6 +15,30 @@ int tagFamilySize(const std::string& family)
 	const int n = static_cast<int>(f->ncodes);
 	tag36h11_destroy(f);
 	return n;
+}
+
+TagBitmap tagBitmap(const std::string& family_name, int id)
+{
+	if (tagFamilySize(family_name) == 0)
+		throw std::invalid_argument("unsupported tag family " + family_name);
+	apriltag_family_t* family = tag36h11_create();
+	if (id < 0 || id >= static_cast<int>(family->ncodes))
+	{
+		tag36h11_destroy(family);
+		throw std::invalid_argument("tag id " + std::to_string(id) + " outside the family " + family_name);
+	}
+	image_u8_t* image = apriltag_to_image(family, id);
+	TagBitmap bitmap;
+	bitmap.cells = image->width;
+	bitmap.border_cells = family->width_at_border;
+	for (int r = 0; r < image->height; ++r)
+		for (int c = 0; c < image->width; ++c) bitmap.black.push_back(image->buf[r * image->stride + c] <= 127);
+	// image_u8_destroy() is not exported by the Debian library; the image
+	// is two calloc'ed blocks (image_u8_create_stride).
+	free(image->buf);
+	free(image);
+	tag36h11_destroy(family);
+	return bitmap;
 }
 
 Eigen::Isometry3d poseFromXyzYpr(const Vector6d& p)

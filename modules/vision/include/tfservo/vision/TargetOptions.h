@@ -83,6 +83,18 @@ struct TargetOptions
 /// ships; 0 for an unknown family.
 int tagFamilySize(const std::string& family);
 
+/// A tag's code as libapriltag renders it (apriltag_to_image): cells x cells,
+/// row-major (rows along the target's +y, columns along +x), its white quiet
+/// ring included; the black border's outer edge is border_cells wide.
+struct TagBitmap
+{
+	int cells = 0;
+	int border_cells = 0;
+	std::vector<bool> black;
+};
+/// Throws std::invalid_argument for an unknown family or an id outside it.
+TagBitmap tagBitmap(const std::string& family, int id);
+
 /// R = Rz(yaw) Ry(pitch) Rx(roll), the MRPT CPose3D convention.
 Eigen::Isometry3d poseFromXyzYpr(const Vector6d& xyz_ypr_rad);
 
