@@ -38,3 +38,13 @@ tfservo_add_test(test_target
 target_compile_definitions(test_target PRIVATE
   TFSERVO_TARGET_EXE="$<TARGET_FILE:tfservo-target>")
 add_dependencies(test_target tfservo-target)
+# The bash completion of every command.
+get_property(commands GLOBAL PROPERTY TFSERVO_COMMANDS)
+set(command_files "")
+foreach(command IN LISTS commands)
+  list(APPEND command_files $<TARGET_FILE:${command}>)
+endforeach()
+add_test(NAME bash_completion
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh
+          ${PROJECT_SOURCE_DIR}/share/bash-completion/completions/tfservo ${command_files})
+set_tests_properties(bash_completion PROPERTIES LABELS unit)
