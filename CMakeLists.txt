@@ -71,6 +71,12 @@ if(TFSERVO_SOURCE_TREE_FALLBACK)
   endforeach()
 endif()
 
+# The CMake package of the libraries (find_package(tfservo CONFIG)), written
+# by modules/CMakeLists.txt: in <libdir>/cmake/tfservo once installed, in
+# build/cmake for the build tree (the examples' tests use it).
+set(TFSERVO_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tfservo)
+set(TFSERVO_CMAKE_BUILD_DIR ${PROJECT_BINARY_DIR}/cmake)
+
 add_subdirectory(modules)
 add_subdirectory(apps)
 

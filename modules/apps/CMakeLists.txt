@@ -7,7 +7,10 @@ tfservo_add_module(apps
     src/CampaignReport.cpp src/Campaign.cpp src/CampaignApp.cpp src/cli.cpp
   PUBLIC tfservo::robot_config tfservo::control_config tfservo::vision_config
     tfservo::record tfservo::config mrpt::system
-  PRIVATE nlohmann_json::nlohmann_json)
+  PRIVATE nlohmann_json::nlohmann_json
+  FIND mrpt-system "nlohmann_json 3")
+# TCLAP (cli.h) has no CMake target: its Debian path (libmrpt-tclap-dev) is
+# exported as it is.
 target_include_directories(tfservo_apps SYSTEM PUBLIC ${TCLAP_INCLUDE_DIR})
 target_compile_definitions(tfservo_apps PRIVATE
   TFSERVO_VERSION="${PROJECT_VERSION}")

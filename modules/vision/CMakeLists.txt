@@ -6,7 +6,8 @@ tfservo_add_module(vision
     src/TagDetector.cpp src/LineDetector.cpp src/FeatureExtractor.cpp
     src/PrintableTarget.cpp
   PUBLIC tfservo::core mrpt::img opencv_core opencv_imgproc Eigen3::Eigen
-  PRIVATE apriltag::apriltag)
+  PRIVATE apriltag::apriltag
+  FIND mrpt-img "OpenCV 4 COMPONENTS core imgproc" apriltag)
 
 # The [camera], [target] and [features] INI sections, kept apart so that the
 # vision core never depends on MRPT's config classes.
