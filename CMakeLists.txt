@@ -10,8 +10,11 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(TFSERVO_BUILD_TESTS "Build the test suite" ON)
-option(TFSERVO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+# As CTest's BUILD_TESTING: on for a developer's build of this project, off
+# when it is a subproject of another; GoogleTest and Google Benchmark are
+# needed only when they are on (`make run` turns them off).
+option(TFSERVO_BUILD_TESTS "Build the test suite (needs GoogleTest)" ${PROJECT_IS_TOP_LEVEL})
+option(TFSERVO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(TFSERVO_REQUIRE_VISP "Fail configuration when ViSP (cross-check peer) is missing" OFF)
 option(TFSERVO_SOURCE_TREE_FALLBACK
   "Binaries run from the build tree find the shared files (ini/, share/tfservo/) in the source tree" ON)
@@ -43,14 +46,17 @@ find_package(nlohmann_json 3 REQUIRED)
 find_path(TCLAP_INCLUDE_DIR mrpt/3rdparty/tclap/CmdLine.h
   PATHS /usr/include/mrpt/tclap/include REQUIRED)
 
-if(TFSERVO_REQUIRE_VISP)
+# ViSP: a peer of the tests and benchmarks only.
+if(NOT TFSERVO_BUILD_TESTS AND NOT TFSERVO_BUILD_BENCHMARKS)
+  message(STATUS "tfservo: tests and benchmarks off, ViSP not looked for")
+elseif(TFSERVO_REQUIRE_VISP)
   find_package(VISP REQUIRED COMPONENTS core robot visual_features vs)
 else()
   find_package(VISP QUIET COMPONENTS core robot visual_features vs)
 endif()
 if(VISP_FOUND)
   message(STATUS "tfservo: ViSP ${VISP_VERSION} found, cross-check tests enabled")
-else()
+elseif(TFSERVO_BUILD_TESTS OR TFSERVO_BUILD_BENCHMARKS)
   message(STATUS "tfservo: ViSP not found, cross-check tests not built")
 endif()
 

@@ -1,5 +1,8 @@
-find_package(GTest REQUIRED)
-include(GoogleTest)
+# GoogleTest only for the test suite (benchmarks alone do not need it).
+if(TFSERVO_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
 
 # tfservo_add_test(<name> SOURCES ... LIBS ... [LABELS <label>])
 # One GoogleTest executable; each TEST is its own ctest entry with one label:
