@@ -1,9 +1,11 @@
 #!/usr/bin/env bash
 # Builds the Debian package of this source tree:
 #   packaging/build-deb.sh [OUTDIR]     (default OUTDIR: build-deb/)
-# OUTDIR receives tfservo_<version>_<arch>.deb (plus its -dbgsym package,
-# .buildinfo and .changes) and lintian.txt, lintian's report on it. Fails if
-# lintian reports an error.
+# OUTDIR receives tfservo_<version>_<arch>.deb (the commands and their
+# shared files) and libtfservo-dev_<version>_<arch>.deb (static libraries,
+# headers, CMake package, examples), plus the -dbgsym package, .buildinfo and
+# .changes, and lintian.txt, lintian's report on them. Fails if lintian
+# reports an error.
 #
 # The build runs in a temporary copy of the source (the files git knows, or,
 # outside git, everything but the build folders), with packaging/debian/
@@ -44,9 +46,8 @@ echo "build-deb: building tfservo $version ($arch) in $tree"
 (cd "$tree" && DEB_BUILD_OPTIONS="parallel=$jobs ${DEB_BUILD_OPTIONS:-}" \
    dpkg-buildpackage -b -us -uc)
 
-deb=tfservo_${version}_${arch}.deb
 changes=tfservo_${version}_${arch}.changes
-for f in "$work"/tfservo*_"${version}"_*; do cp "$f" "$out/"; done
+for f in "$work"/*_"${version}"_*; do cp "$f" "$out/"; done
 
 echo "build-deb: lintian $changes"
 status=0
@@ -56,4 +57,7 @@ if grep -q '^E: ' "$out/lintian.txt" || [ "$status" -ne 0 ]; then
   echo "build-deb: lintian reports errors (exit status $status)" >&2
   exit 1
 fi
-echo "build-deb: $out/$deb ($(du -k "$out/$deb" | cut -f1) KiB)"
+for deb in tfservo libtfservo-dev; do
+  deb=${deb}_${version}_${arch}.deb
+  echo "build-deb: $out/$deb ($(du -k "$out/$deb" | cut -f1) KiB)"
+done

@@ -1,7 +1,9 @@
 #!/usr/bin/env bash
 # Installs every Debian (bookworm) package tfservo needs to build, test and run,
 # package it (debhelper, help2man, lintian) and test the rawlogs in RawLogViewer
-# under Xvfb (xvfb, xauth, xdotool, xclip, imagemagick).
+# under Xvfb (xvfb, xauth, xdotool, xclip, imagemagick); the printable
+# targets' test rasterizes and parses them (librsvg2-bin, poppler-utils,
+# libxml2-utils).
 # Idempotent: when everything is present it installs nothing.
 set -euo pipefail
 
@@ -20,6 +22,7 @@ packages=(
   libvisp-dev
   debhelper dpkg-dev fakeroot help2man lintian
   xvfb xauth xdotool xclip imagemagick
+  librsvg2-bin poppler-utils libxml2-utils
 )
 
 missing=()

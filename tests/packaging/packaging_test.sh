@@ -1,11 +1,14 @@
 #!/usr/bin/env bash
 # packaging_test.sh SOURCE_DIR OUT_DIR
-# Builds the Debian package (packaging/build-deb.sh, lintian included) into
-# OUT_DIR/deb, installs it with apt-get, runs the installed tfservo-run on
-# the installed Table 1 experiment, checks the result and the installed
-# files, then purges the package, on failure too. Any tfservo package
-# installed before is replaced, then purged. Exit 77 (skipped) when not root
-# or without apt-get / dpkg-buildpackage.
+# Builds the Debian packages (packaging/build-deb.sh, lintian included) into
+# OUT_DIR/deb, installs tfservo and libtfservo-dev with apt-get, runs the
+# installed commands on the installed experiments (tfservo-run, -gantry,
+# -plot with the installed gnuplot templates, -target, the bash completion),
+# builds and runs the installed examples from a copy outside the source tree
+# against the installed CMake package, checks the installed files, then
+# purges both packages, on failure too. Any tfservo package installed before
+# is replaced, then purged. Exit 77 (skipped) when not root or without
+# apt-get / dpkg-buildpackage.
 set -euo pipefail
 src=$1 out=$2
 
@@ -19,46 +22,81 @@ done
 
 fail() { echo "FAIL: $*"; exit 1; }
 
-rm -rf "$out/deb" "$out/run"
+rm -rf "$out/deb" "$out/run" "$out/examples"
 mkdir -p "$out/deb" "$out/run"
 bash "$src/packaging/build-deb.sh" "$out/deb"
 
 version=$(dpkg-parsechangelog -l "$src/packaging/debian/changelog" -S Version)
 arch=$(dpkg-architecture -qDEB_HOST_ARCH)
+multiarch=$(dpkg-architecture -qDEB_HOST_MULTIARCH)
 deb=tfservo_${version}_${arch}.deb
-test -f "$out/deb/$deb" || fail "no $deb in $out/deb"
-
-echo "--- dpkg-deb --info"
-dpkg-deb --info "$out/deb/$deb"
+dev=libtfservo-dev_${version}_${arch}.deb
+for f in "$deb" "$dev"; do
+  test -f "$out/deb/$f" || fail "no $f in $out/deb"
+  echo "--- dpkg-deb --info $f"
+  dpkg-deb --info "$out/deb/$f"
+done
 dpkg-deb --contents "$out/deb/$deb" > "$out/deb/contents.txt"
+dpkg-deb --contents "$out/deb/$dev" > "$out/deb/contents-dev.txt"
 depends=$(dpkg-deb -f "$out/deb/$deb" Depends)
 recommends=$(dpkg-deb -f "$out/deb/$deb" Recommends)
-if grep -qi visp <<< "$depends"; then fail "ViSP in Depends: $depends"; fi
+dev_depends=$(dpkg-deb -f "$out/deb/$dev" Depends)
+if grep -qi visp <<< "$depends $dev_depends"; then fail "ViSP in Depends: $depends / $dev_depends"; fi
 for p in gnuplot-nox mrpt-apps; do
   grep -q "$p" <<< "$recommends" || fail "$p not in Recommends: $recommends"
 done
+# The -dev package brings what its CMake package finds.
+for p in libeigen3-dev libmrpt-config-dev libsimbody-dev libopencv-dev libapriltag-dev; do
+  grep -q "$p" <<< "$dev_depends" || fail "$p not in libtfservo-dev's Depends: $dev_depends"
+done
 
-if dpkg-query -W -f='${Status}' tfservo 2>/dev/null | grep -q "ok installed"; then
-  echo "NOTE: tfservo $(dpkg-query -W -f='${Version}' tfservo) was installed: replaced, then purged"
-fi
+for p in tfservo libtfservo-dev; do
+  if dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed"; then
+    echo "NOTE: $p $(dpkg-query -W -f='${Version}' "$p") was installed: replaced, then purged"
+  fi
+done
 purge() {
-  echo "--- apt-get purge -y tfservo"
-  DEBIAN_FRONTEND=noninteractive apt-get purge -y tfservo || true
+  echo "--- apt-get purge -y tfservo libtfservo-dev"
+  DEBIAN_FRONTEND=noninteractive apt-get purge -y tfservo libtfservo-dev || true
 }
 trap purge EXIT
 
-echo "--- apt-get install -y ./$deb"
-(cd "$out/deb" && DEBIAN_FRONTEND=noninteractive apt-get install -y "./$deb")
+echo "--- apt-get install -y ./$deb ./$dev"
+(cd "$out/deb" && DEBIAN_FRONTEND=noninteractive apt-get install -y "./$deb" "./$dev")
 
 dpkg -L tfservo > "$out/deb/installed.txt"
-for f in /usr/bin/tfservo-run /usr/bin/tfservo-gantry \
+dpkg -L libtfservo-dev > "$out/deb/installed-dev.txt"
+for f in /usr/bin/tfservo-run /usr/bin/tfservo-gantry /usr/bin/tfservo-target \
          /usr/share/tfservo/ini/paper/table1_thresholds.ini \
          /usr/share/tfservo/ini/robot/afma6.ini \
+         /usr/share/tfservo/gnuplot/page.gp /usr/share/tfservo/gnuplot/joints.gp \
+         /usr/share/bash-completion/completions/tfservo \
+         /usr/share/bash-completion/completions/tfservo-run \
          /usr/share/man/man1/tfservo-run.1.gz /usr/share/man/man1/tfservo-gantry.1.gz \
+         /usr/share/man/man1/tfservo-target.1.gz \
          /usr/share/doc/tfservo/copyright /usr/share/doc/tfservo/changelog.Debian.gz \
          /usr/share/doc/tfservo/docs/images/rawlogviewer.png; do
   grep -qx "$f" "$out/deb/installed.txt" || fail "$f is not in the package"
   test -e "$f" || fail "$f is not installed"
+done
+for f in /usr/include/tfservo/control/TaskFunctionController.h \
+         /usr/include/tfservo/apps/Experiment.h \
+         "/usr/lib/$multiarch/libtfservo_control.a" "/usr/lib/$multiarch/libtfservo_apps.a" \
+         "/usr/lib/$multiarch/cmake/tfservo/tfservoConfig.cmake" \
+         "/usr/lib/$multiarch/cmake/tfservo/tfservoConfigVersion.cmake" \
+         /usr/share/doc/libtfservo-dev/examples/own-robot/main.cpp \
+         /usr/share/doc/libtfservo-dev/examples/run-experiment/CMakeLists.txt \
+         /usr/share/doc/libtfservo-dev/copyright; do
+  grep -qx "$f" "$out/deb/installed-dev.txt" || fail "$f is not in libtfservo-dev"
+  test -e "$f" || fail "$f is not installed"
+done
+# Every command completes in bash, from its own installed completion file.
+for exe in $(grep '^/usr/bin/' "$out/deb/installed.txt"); do
+  name=$(basename "$exe")
+  test -e "/usr/share/bash-completion/completions/$name" || fail "no bash completion for $name"
+  got=$(bash -c 'source "$1"; COMP_WORDS=("$2" --he); COMP_CWORD=1; _tfservo; echo "${COMPREPLY[*]}"' \
+    _ "/usr/share/bash-completion/completions/$name" "$name")
+  [ "$got" = --help ] || fail "bash completion of '$name --he' gives '$got'"
 done
 # The docs, compressed by dh_compress when larger than 4 KiB.
 for f in README.md docs/experiments.md docs/architecture.md docs/inspecting-rawlogs.md; do
@@ -99,13 +137,42 @@ for f in effective.ini trace.csv summary.json table1_thresholds.rawlog; do
 done
 grep -q '"status": *"converged"' "$out/run/t1/summary.json" ||
   fail "status is not converged: $(cat "$out/run/t1/summary.json")"
+# The figures, from the installed gnuplot templates.
+if command -v gnuplot >/dev/null; then
+  tfservo-plot "$out/run/t1" > plot.txt
+  test -s "$out/run/t1/plots/joints.png" || fail "tfservo-plot drew no joints.png"
+fi
+# The printable target of the installed experiment, by its path under ini/.
+tfservo-target --from paper/table1_thresholds.ini -o "$out/run/target" > target.txt
+for f in target.svg target.pdf; do
+  test -s "$out/run/$f" || fail "tfservo-target wrote no $f"
+done
+
+# The installed examples, copied away from the source tree, built against
+# the installed CMake package (found in /usr, no tfservo_DIR) and run.
+cp -r /usr/share/doc/libtfservo-dev/examples "$out/examples"
+for example in own-robot run-experiment; do
+  echo "--- example $example against the installed libtfservo-dev"
+  cmake -S "$out/examples/$example" -B "$out/examples/$example/build" -DCMAKE_BUILD_TYPE=Release
+  cmake --build "$out/examples/$example/build" -j2
+done
+(cd "$out/run" && "$out/examples/own-robot/build/own-robot") > own-robot.txt ||
+  fail "own-robot did not centre the point within the limits: $(cat own-robot.txt)"
+tail -n 2 own-robot.txt
+(cd "$out/run" && "$out/examples/run-experiment/build/run-experiment") > run-experiment.txt ||
+  fail "run-experiment failed: $(cat run-experiment.txt)"
+cat run-experiment.txt
+grep -q "table1_thresholds: converged" run-experiment.txt || fail "run-experiment did not converge"
 
 trap - EXIT
 purge
-if dpkg-query -W -f='${Status}' tfservo 2>/dev/null | grep -q "ok installed"; then
-  fail "tfservo still installed after purge"
-fi
-for f in /usr/bin/tfservo-run /usr/share/tfservo /usr/share/doc/tfservo; do
+for p in tfservo libtfservo-dev; do
+  if dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed"; then
+    fail "$p still installed after purge"
+  fi
+done
+for f in /usr/bin/tfservo-run /usr/share/tfservo /usr/share/doc/tfservo /usr/include/tfservo \
+         "/usr/lib/$multiarch/cmake/tfservo" /usr/share/bash-completion/completions/tfservo; do
   test ! -e "$f" || fail "$f left after purge"
 done
-echo "PASS: $deb ($(du -k "$out/deb/$deb" | cut -f1) KiB) built, installed, run (converged) and purged"
+echo "PASS: $deb ($(du -k "$out/deb/$deb" | cut -f1) KiB) and $dev ($(du -k "$out/deb/$dev" | cut -f1) KiB) built, installed, run (converged), examples built against them, purged"
