@@ -20,6 +20,7 @@ bool isDir(const fs::path& p)
 	return fs::is_directory(p, ec);
 }
 
+#if defined(TFSERVO_BUILD_TREE_DIR)
 /// `p` is `dir` or below it (both absolute, normalized).
 bool isWithin(const fs::path& p, const fs::path& dir)
 {
@@ -32,6 +33,7 @@ bool isWithin(const fs::path& p, const fs::path& dir)
 	}
 	return true;
 }
+#endif
 }  // namespace
 
 fs::path executablePath()
