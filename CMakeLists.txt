@@ -10,11 +10,14 @@ if(NOT CMAKE_BUILD_TYPE AND NOT CMAKE_CONFIGURATION_TYPES)
 endif()
 set(CMAKE_EXPORT_COMPILE_COMMANDS ON)
 
-option(TFSERVO_BUILD_TESTS "Build the test suite" ON)
-option(TFSERVO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ON)
+# As CTest's BUILD_TESTING: on for a developer's build of this project, off
+# when it is a subproject of another; GoogleTest and Google Benchmark are
+# needed only when they are on (`make run` turns them off).
+option(TFSERVO_BUILD_TESTS "Build the test suite (needs GoogleTest)" ${PROJECT_IS_TOP_LEVEL})
+option(TFSERVO_BUILD_BENCHMARKS "Build the Google Benchmark suite" ${PROJECT_IS_TOP_LEVEL})
 option(TFSERVO_REQUIRE_VISP "Fail configuration when ViSP (cross-check peer) is missing" OFF)
 option(TFSERVO_SOURCE_TREE_FALLBACK
-  "Binaries run from the build tree find the shared files (ini/) in the source tree" ON)
+  "Binaries run from the build tree find the shared files (ini/, share/tfservo/) in the source tree" ON)
 
 include(GNUInstallDirs)
 
@@ -46,22 +49,42 @@ find_package(nlohmann_json 3 REQUIRED)
 find_path(TCLAP_INCLUDE_DIR mrpt/3rdparty/tclap/CmdLine.h
   PATHS /usr/include/mrpt/tclap/include REQUIRED)
 
-if(TFSERVO_REQUIRE_VISP)
+# ViSP: a peer of the tests and benchmarks only.
+if(NOT TFSERVO_BUILD_TESTS AND NOT TFSERVO_BUILD_BENCHMARKS)
+  message(STATUS "tfservo: tests and benchmarks off, ViSP not looked for")
+elseif(TFSERVO_REQUIRE_VISP)
   find_package(VISP REQUIRED COMPONENTS core robot visual_features vs)
 else()
   find_package(VISP QUIET COMPONENTS core robot visual_features vs)
 endif()
 if(VISP_FOUND)
   message(STATUS "tfservo: ViSP ${VISP_VERSION} found, cross-check tests enabled")
-else()
+elseif(TFSERVO_BUILD_TESTS OR TFSERVO_BUILD_BENCHMARKS)
   message(STATUS "tfservo: ViSP not found, cross-check tests not built")
 endif()
 
-# Shared data (INI files) are found by install prefix at run time
-# (tfservo/config/paths.h); the build tree points at the source tree so that
-# uninstalled binaries work too.
-set(TFSERVO_SOURCE_SHARE_DIR "${PROJECT_SOURCE_DIR}")
+# The shared files, <prefix>/share/tfservo/ once installed: ini/ and the
+# contents of share/tfservo/ (gnuplot/ templates). The commands find them by
+# install prefix at run time (tfservo/config/paths.h). The build tree mirrors
+# that folder in build/share/tfservo/, with links to the source tree, so that
+# uninstalled binaries find them by the same relative paths and see edits
+# without a rebuild.
 set(TFSERVO_INSTALL_SHARE_DIR "${CMAKE_INSTALL_FULL_DATADIR}/tfservo")
+set(TFSERVO_BUILD_SHARE_DIR "${PROJECT_BINARY_DIR}/share/tfservo")
+if(TFSERVO_SOURCE_TREE_FALLBACK)
+  file(MAKE_DIRECTORY ${TFSERVO_BUILD_SHARE_DIR})
+  file(GLOB share_entries LIST_DIRECTORIES true ${PROJECT_SOURCE_DIR}/share/tfservo/*)
+  foreach(entry IN LISTS share_entries ITEMS ${PROJECT_SOURCE_DIR}/ini)
+    get_filename_component(entry_name ${entry} NAME)
+    file(CREATE_LINK ${entry} ${TFSERVO_BUILD_SHARE_DIR}/${entry_name} SYMBOLIC)
+  endforeach()
+endif()
+
+# The CMake package of the libraries (find_package(tfservo CONFIG)), written
+# by modules/CMakeLists.txt: in <libdir>/cmake/tfservo once installed, in
+# build/cmake for the build tree (the examples' tests use it).
+set(TFSERVO_CMAKE_INSTALL_DIR ${CMAKE_INSTALL_LIBDIR}/cmake/tfservo)
+set(TFSERVO_CMAKE_BUILD_DIR ${PROJECT_BINARY_DIR}/cmake)
 
 add_subdirectory(modules)
 add_subdirectory(apps)
@@ -72,3 +95,4 @@ if(TFSERVO_BUILD_TESTS OR TFSERVO_BUILD_BENCHMARKS)
 endif()
 
 install(DIRECTORY ini/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tfservo/ini)
+install(DIRECTORY share/tfservo/ DESTINATION ${CMAKE_INSTALL_DATADIR}/tfservo)

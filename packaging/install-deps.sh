@@ -2,7 +2,9 @@
 # Installs every Debian (bookworm) package tfservo needs to build, test and run,
 # package it (debhelper, help2man, lintian) and test the rawlogs in RawLogViewer,
 # the 3D scenes in SceneViewer3D and tfservo-run --gui under Xvfb (xvfb, xauth,
-# xdotool, xclip, imagemagick; libgl1-mesa-dri: the OpenGL software renderer).
+# xdotool, xclip, imagemagick; libgl1-mesa-dri: the OpenGL software renderer);
+# the printable targets' test rasterizes and parses them (librsvg2-bin,
+# poppler-utils, libxml2-utils).
 # Idempotent: when everything is present it installs nothing.
 set -euo pipefail
 
@@ -21,6 +23,7 @@ packages=(
   libvisp-dev
   debhelper dpkg-dev fakeroot help2man lintian
   xvfb xauth xdotool xclip imagemagick libgl1-mesa-dri
+  librsvg2-bin poppler-utils libxml2-utils
 )
 
 missing=()
