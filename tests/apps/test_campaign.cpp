@@ -223,7 +223,15 @@ TEST(Campaign, BadCampaignFileRunsNothing)
 			 {"experimnts = [a.ini]\n", "did you mean 'experiments'"},
 			 {"[sweep.x]\ncontroller.rho = 0.1\n", "[sweep.x] base: missing"},
 			 {"[sweep.x]\nbase = " + base("table1_thresholds") + "\nrho = 0.1\n", "[sweep.x] rho = '0.1': expected base, set, or a swept section.key"},
-			 {"[swept]\nbase = a.ini\n", "[swept]: expected [campaign], [sweep.NAME] or [random.NAME]"},
+			 {"[swept]\nbase = a.ini\n", "[swept]: expected [campaign], [sweep.NAME], [random.NAME] or [reference.RUN]"},
+			 {"experiments = [" + base("table1_none") + "]\n[reference.nope]\nsource = T\nfinal = [0 0 0 0 0 0]\n",
+			  "[reference.nope]: expected the name of a run of this campaign"},
+			 {"experiments = [" + base("table1_none") + "]\n[reference.table1_none]\nfinal = [0 0 0 0 0 0]\n",
+			  "[reference.table1_none] source: missing"},
+			 {"experiments = [" + base("table1_none") + "]\n[reference.table1_none]\nsource = T\nfinal = [0 0 0 0 0 0]\nexcluded = [7]\n",
+			  "[reference.table1_none] excluded = '[7]': expected joint numbers 1 to 6"},
+			 {"experiments = [" + base("table1_none") + "]\n[reference.table1_none]\nsource = T\nfinal = [0 0 0 0 0 0]\nfitted = [controller.nosuch]\n",
+			  "[reference.table1_none] fitted = 'controller.nosuch': expected keys of the run's experiment"},
 			 {"", "expected at least one run"}})
 	{
 		const path file = campaignFile("bad", body);
@@ -234,6 +242,37 @@ TEST(Campaign, BadCampaignFileRunsNothing)
 														   << r.err;
 		EXPECT_FALSE(test::fs::exists(out)) << body;
 	}
+}
+
+TEST(Campaign, ReportComparesARunWithItsPublishedResult)
+{
+	// One frame: the run ends where it starts, so its final position is the
+	// start, q_init = (740 mm, -241 mm, -495 mm, 22, 3, -45 deg), and the
+	// published one below differs by -15 mm on q1 and +10 deg on q6.
+	const path file = campaignFile(
+		"published",
+		"set = [features.source=projection output.rawlog=false experiment.max_frames=1 controller.beta=0.35]\n"
+		"experiments = [" +
+			base("table1_none") +
+			"]\n"
+			"[reference.table1_none]\nsource = Table 9, final position\n"
+			"final = [0.755 -0.241 -0.495 22 3 -35]\nexcluded = [6]\n"
+			"fitted = [controller.beta experiment.frame_period_s]\nfigures = Figure 9\nnote = q6 misprinted\n");
+	const path out = test::scratch("out_published");
+	const auto r = campaign(file, out);
+	ASSERT_EQ(r.exit_code, 0) << r.err;
+	const std::string report = test::readFile(out / "report.md");
+	for (const char* text :
+		 {"| **Table 9, final position** | 755 | -241 | -495 | 22 | 3 | -35 | |",
+		  "| table1_none (max_frames, 1 frames) | 740 | -241 | -495 | 22 | 3 | -45 | |",
+		  // (15 / 30)^2, q6 left out (in brackets); q6 beyond its tolerance (bold).
+		  "| difference | -15 | +0 | +0 | +0 | +0 | (**-10**) | 0.25 |",
+		  "residual 0.25 (without q6), 5 of 6 joints within tolerance (30 30 30 5 5 5 mm/deg).",
+		  "Fitted: `controller.beta = 0.35`, `experiment.frame_period_s = 0.04`.",
+		  "Figures (paper: Figure 9): not drawn (output.plots = false).",
+		  "\n  q6 misprinted"})
+		EXPECT_NE(report.find(text), std::string::npos) << text << "\n"
+														<< report;
 }
 
 TEST(Plots, EveryFigureIsAPngOfTheExpectedSize)

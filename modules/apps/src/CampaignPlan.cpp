@@ -6,6 +6,7 @@
 #include <algorithm>
 #include <cstdio>
 #include <filesystem>
+#include <limits>
 #include <map>
 #include <random>
 
@@ -135,6 +136,60 @@ const config::Schema<VariedSection>& variedSchema(bool random)
 	return random ? random_schema : sweep_schema;
 }
 
+bool isJointNumber(const std::string& w) { return w.size() == 1 && w[0] >= '1' && w[0] <= '6'; }
+bool isKey(const std::string& w) { return w.find('.') != std::string::npos && w.find('=') == std::string::npos; }
+
+/// [reference.RUN]; `excluded` is read as words, then numbers.
+struct ReferenceSection
+{
+	PublishedResult result;
+	std::vector<std::string> excluded;
+};
+
+const config::Schema<ReferenceSection>& referenceSchema()
+{
+	static const config::Schema<ReferenceSection> schema = [] {
+		using R = ReferenceSection;
+		using P = PublishedResult;
+		config::Schema<R> s("reference.RUN");
+		s.text("source", config::field(&R::result, &P::source), "where the result is published, e.g. Table 1, final position");
+		s.require("source", "where the result is published");
+		s.vector<6>(
+			"final", config::field(&R::result, &P::final_q), "the published final joint position (none: figures and note only)",
+			config::units::joints);
+		s.vector<6>(
+			"tolerance", config::field(&R::result, &P::tolerance), "the accuracy aimed at per joint: the residual's weights",
+			config::units::joints, {config::Range::positive(), "6 numbers > 0"});
+		addList(s, "excluded", &R::excluded, "joints left out of the residual (a misprint)", "joint numbers 1 to 6", isJointNumber);
+		s.custom(
+			"fitted", "", "section.key names", "the run's keys whose values were fitted to the result",
+			[](R& o, const std::string& text) {
+				std::vector<std::string> words = tokens(text, true);
+				for (const auto& w : words)
+					if (!isKey(w)) throw config::Schema<R>::InvalidValue{};
+				o.result.fitted = std::move(words);
+			},
+			[](const R& o) {
+				std::string text = "[";
+				for (const auto& w : o.result.fitted) text += (text.size() > 1 ? " " : "") + w;
+				return text + "]";
+			});
+		s.text("figures", config::field(&R::result, &P::figures), "the published figures of the run, e.g. Figure 3");
+		s.text("note", config::field(&R::result, &P::note), "a remark shown with the comparison (a misprint, a missing value)");
+		return s;
+	}();
+	return schema;
+}
+
+PublishedResult readReference(const config::ConfigText& text, const std::string& section)
+{
+	ReferenceSection r;
+	referenceSchema().load(r, text, section);
+	r.result.run = section.substr(std::string("reference.").size());
+	for (const auto& w : r.excluded) r.result.excluded.push_back(std::stoi(w));
+	return r.result;
+}
+
 /// The section's base file, which must exist.
 std::string baseFile(const config::ConfigText& text, const std::string& section, const VariedSection& v, const fs::path& dir)
 {
@@ -256,6 +311,14 @@ void addRandom(
 }
 }  // namespace
 
+PublishedResult::PublishedResult()
+{
+	// The accuracy this reproduction aims at for the paper's Table 1.
+	const double deg5 = radiansFromDegrees(5.0);
+	tolerance << 0.03, 0.03, 0.03, deg5, deg5, deg5;
+	final_q.setConstant(std::numeric_limits<double>::quiet_NaN());
+}
+
 CampaignPlan CampaignPlan::load(const std::string& path)
 {
 	const config::ConfigText text = config::ConfigText::fromFile(path);
@@ -286,9 +349,11 @@ CampaignPlan CampaignPlan::load(const std::string& path)
 			addSweep(plan, text, section, dir, common);
 		else if (section.rfind("random.", 0) == 0 && section.size() > 7)
 			addRandom(plan, text, section, dir, common);
+		else if (section.rfind("reference.", 0) == 0 && section.size() > 10)
+			plan.references.push_back(readReference(text, section));
 		else
 			throw ConfigError(
-				text.name(), section, "", "", "[campaign], [sweep.NAME] or [random.NAME]");
+				text.name(), section, "", "", "[campaign], [sweep.NAME], [random.NAME] or [reference.RUN]");
 	}
 	if (plan.runs.empty())
 		throw ConfigError(
@@ -311,6 +376,30 @@ CampaignPlan CampaignPlan::load(const std::string& path)
 			run.config_error = e.what();
 		}
 	}
+	// Each reference names a run of the plan, and its fitted keys are keys
+	// of that run's configuration; the references follow their runs' order.
+	auto runIndex = [&](const PublishedResult& ref) {
+		return std::find_if(plan.runs.begin(), plan.runs.end(), [&](const PlannedRun& r) { return r.name == ref.run; }) -
+			   plan.runs.begin();
+	};
+	for (const auto& ref : plan.references)
+	{
+		const std::string section = "reference." + ref.run;
+		const auto run = plan.runs.begin() + runIndex(ref);
+		if (run == plan.runs.end())
+			throw ConfigError(text.name(), section, "", "", "the name of a run of this campaign after [reference.]");
+		if (!run->config) continue;
+		const auto effective = config::ConfigText::fromText(run->config->effectiveIni(), run->name);
+		for (const auto& key : ref.fitted)
+		{
+			const auto dot = key.find('.');
+			if (!config::rawValue(effective, key.substr(0, dot), key.substr(dot + 1)))
+				throw ConfigError(text.name(), section, "fitted", key, "keys of the run's experiment (section.key)");
+		}
+	}
+	std::stable_sort(plan.references.begin(), plan.references.end(), [&](const auto& a, const auto& b) {
+		return runIndex(a) < runIndex(b);
+	});
 	return plan;
 }
 

@@ -1,13 +1,16 @@
 #include <tfservo/apps/CampaignReport.h>
 #include <tfservo/apps/Plots.h>
+#include <tfservo/config/ConfigText.h>
 #include <tfservo/config/readers.h>
 #include <tfservo/record/TraceReader.h>
 #include <tfservo/record/atomic_file.h>
 
+#include <algorithm>
 #include <cstdio>
 #include <filesystem>
-#include <sstream>
 #include <map>
+#include <optional>
+#include <sstream>
 
 namespace tfservo::apps
 {
@@ -73,6 +76,124 @@ std::string displayRow(const std::string& label, const Vector6d& q)
 	return row + "\n";
 }
 
+/// The last joint position of a run's trace, if it has one.
+std::optional<Vector6d> finalPosition(const fs::path& out, const std::string& run)
+{
+	const fs::path trace = out / run / "trace.csv";
+	if (!fs::exists(trace)) return std::nullopt;
+	const record::TraceReader t(trace.string());
+	if (!t.rows()) return std::nullopt;
+	Vector6d q;
+	for (int a = 0; a < kJoints; ++a) q[a] = t.column("q" + std::to_string(a + 1)).back();
+	return q;
+}
+
+/// The figure links of a run, if it has its figures.
+std::string figureLinks(const fs::path& out, const PlannedRun& run)
+{
+	std::string links;
+	if (run.config && fs::exists(out / run.name / "plots"))
+		for (const auto& f : figureNames(run.config->target.type == vision::TargetType::Line))
+			links += "[" + f + "](" + run.name + "/plots/" + f + ".png) ";
+	return links;
+}
+
+/// q in the paper's units, space separated.
+std::string toDisplayRow(const Vector6d& q)
+{
+	const Vector6d d = toDisplayUnits(q);
+	std::string text;
+	for (int i = 0; i < kJoints; ++i) text += (i ? " " : "") + fmt(d[i], "%.0f");
+	return text + " mm/deg";
+}
+
+const char* kJointHeader =
+	"| | q1 (mm) | q2 (mm) | q3 (mm) | q4 (deg) | q5 (deg) | q6 (deg) |\n"
+	"| --- | --- | --- | --- | --- | --- | --- |\n";
+
+/// One published final position against a run's: the table's three rows
+/// (published, tfservo, difference with the residual) and the residual's
+/// sentence.
+void comparison(
+	const PublishedResult& ref, const Vector6d& q, const std::string& run_label, std::string& table,
+	std::string& details)
+{
+	const Vector6d diff = q - ref.final_q;
+	double residual = 0;
+	int within = 0;
+	std::string diff_row = "| difference |", excluded;
+	for (int a = 0; a < kJoints; ++a)
+	{
+		const bool in = std::find(ref.excluded.begin(), ref.excluded.end(), a + 1) == ref.excluded.end();
+		const bool close = std::abs(diff[a]) <= ref.tolerance[a];
+		within += close;
+		if (in) residual += std::pow(diff[a] / ref.tolerance[a], 2);
+		if (!in) excluded += (excluded.empty() ? "q" : ", q") + std::to_string(a + 1);
+		// A joint beyond its tolerance in bold; an excluded one in brackets.
+		const std::string d = fmt(toDisplayUnits(diff)[a], "%+.0f");
+		const std::string cell = close ? d : "**" + d + "**";
+		diff_row += " " + (in ? cell : "(" + cell + ")") + " |";
+	}
+	for (const auto& [label, v] : {std::pair<std::string, Vector6d>{"**" + ref.source + "**", ref.final_q}, {run_label, q}})
+	{
+		table += displayRow(label, v);
+		table.insert(table.size() - 1, " |");
+	}
+	table += diff_row + " " + fmt(residual, "%.2f") + " |\n";
+	details += ": residual " + fmt(residual, "%.2f") + (excluded.empty() ? "" : " (without " + excluded + ")") + ", " +
+			   std::to_string(within) + " of 6 joints within tolerance (" + toDisplayRow(ref.tolerance) + ").";
+}
+
+/// The published results against the runs: one table (per result with a
+/// final position: the published row, the run's, their difference and the
+/// residual), then per result its fitted values, its figures next to the
+/// published ones and its note.
+std::string referencesSection(
+	const CampaignPlan& plan, const std::vector<RunRecord>& records, const fs::path& out)
+{
+	std::string table =
+		"| | q1 (mm) | q2 (mm) | q3 (mm) | q4 (deg) | q5 (deg) | q6 (deg) | residual |\n"
+		"| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+	std::string details;
+	for (const auto& ref : plan.references)
+	{
+		const auto it = std::find_if(plan.runs.begin(), plan.runs.end(), [&](const PlannedRun& r) { return r.name == ref.run; });
+		const RunRecord& record = records[static_cast<std::size_t>(it - plan.runs.begin())];
+		const std::string outcome = std::string(toString(record.status)) + ", " + std::to_string(record.frames) + " frames";
+		details += "\n- **" + ref.source + "**, run [" + ref.run + "](" + ref.run + "/summary.json)";
+		const std::optional<Vector6d> q = finalPosition(out, ref.run);
+		if (!ref.hasFinal())
+			details += " (" + outcome + ").";
+		else if (q)
+			comparison(ref, *q, ref.run + " (" + outcome + ")", table, details);
+		else
+			details += ": no trace (" + outcome + ").";
+		if (!ref.fitted.empty() && it->config)
+		{
+			const auto effective = config::ConfigText::fromText(it->config->effectiveIni(), ref.run);
+			details += " Fitted:";
+			std::string sep = " ";
+			for (const auto& key : ref.fitted)
+			{
+				const auto dot = key.find('.');
+				details += sep + "`" + key + " = " + config::rawValue(effective, key.substr(0, dot), key.substr(dot + 1)).value_or("") + "`";
+				sep = ", ";
+			}
+			details += ".";
+		}
+		const std::string links = figureLinks(out, *it);
+		if (!ref.figures.empty() || !links.empty())
+			details += " Figures" + (ref.figures.empty() ? std::string() : " (paper: " + ref.figures + ")") + ": " +
+					   (links.empty() ? std::string("not drawn (output.plots = false).") : links);
+		if (!ref.note.empty()) details += "\n  " + ref.note;
+	}
+	return "\n## Against the published results\n\n"
+		   "Per published result: its row, the run's final position, their difference (tfservo - published; "
+		   "beyond the tolerance in bold, joints left out of the residual in brackets) and the residual, "
+		   "the sum of ((tfservo - published) / tolerance)^2 over the other joints.\n\n" +
+		   table + details + "\n";
+}
+
 void writeReport(
 	const CampaignPlan& plan, const std::vector<RunRecord>& records, const fs::path& out,
 	double wall_s)
@@ -95,10 +216,7 @@ void writeReport(
 	{
 		const auto& run = plan.runs[i];
 		const auto& r = records[i];
-		std::string figures;
-		if (run.config && fs::exists(out / run.name / "plots"))
-			for (const auto& f : figureNames(run.config->target.type == vision::TargetType::Line))
-				figures += "[" + f + "](" + run.name + "/plots/" + f + ".png) ";
+		const std::string figures = figureLinks(out, run);
 		md += "| [" + run.name + "](" + run.name + "/summary.json) | " +
 			  joined(visibleOverrides(run), ", ") + " | " + toString(r.status) +
 			  (r.error.empty() ? "" : ": " + r.error) + " | " + std::to_string(r.frames) + " | " +
@@ -128,9 +246,7 @@ void writeReport(
 		const ExperimentConfig& c = *plan.runs[members.front()].config;
 		const JointLimits& lim = c.robot.limits;
 		const double rho = c.controller.secondary.rho;
-		md +=
-			"\n| | q1 (mm) | q2 (mm) | q3 (mm) | q4 (deg) | q5 (deg) | q6 (deg) |\n"
-			"| --- | --- | --- | --- | --- | --- | --- |\n";
+		md += std::string("\n") + kJointHeader;
 		md += displayRow("Joint limit max", lim.q_max);
 		md += displayRow("Joint limit min", lim.q_min);
 		md += displayRow("Initial joint position", c.robot.q_init);
@@ -139,19 +255,16 @@ void writeReport(
 		for (const std::size_t i : members)
 		{
 			const auto& run = plan.runs[i];
-			const fs::path trace = out / run.name / "trace.csv";
-			if (!fs::exists(trace)) continue;
-			const record::TraceReader t(trace.string());
-			if (!t.rows()) continue;
-			Vector6d q;
-			for (int a = 0; a < kJoints; ++a) q[a] = t.column("q" + std::to_string(a + 1)).back();
+			const std::optional<Vector6d> q = finalPosition(out, run.name);
+			if (!q) continue;
 			md += displayRow(
 				"Final position: " + run.name + " (" +
 					control::toString(run.config->controller.secondary.joint) + ", " +
 					toString(records[i].status) + ", " + std::to_string(records[i].frames) + " frames)",
-				q);
+				*q);
 		}
 	}
+	if (!plan.references.empty()) md += referencesSection(plan, records, out);
 	record::writeFileAtomically((out / "report.md").string(), md);
 }
 }  // namespace

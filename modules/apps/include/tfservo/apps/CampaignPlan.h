@@ -20,6 +20,14 @@
 ///   seed = 1
 ///   margin = 0.05                      ; fraction of each range kept from its limits
 ///   set = [...]
+///   [reference.RUN]                    ; a published result that run RUN reproduces
+///   source = Table 1, final position   ; required
+///   final = [0.244 -0.110 -0.090 0 19 -41] ; m m m deg deg deg; none: figures only
+///   tolerance = [0.03 0.03 0.03 5 5 5] ; the residual weighs each joint by it
+///   excluded = [4]                     ; joints left out of the residual
+///   fitted = [controller.beta]         ; keys whose values the report shows
+///   figures = Figure 3                 ; the published figures of the run
+///   note = ...
 
 #include <tfservo/apps/ExperimentConfig.h>
 
@@ -42,11 +50,29 @@ struct PlannedRun
 	std::string config_error;
 };
 
+/// [reference.RUN]: a published result that a run of the campaign
+/// reproduces; the report compares them joint by joint.
+struct PublishedResult
+{
+	std::string run;  ///< the name of a run of the plan
+	std::string source;	 ///< where it is published
+	Vector6d final_q;  ///< the published final position (SI); NaN when not given
+	bool hasFinal() const { return final_q.allFinite(); }
+	Vector6d tolerance;	 ///< SI; the residual is sum((q - final_q) / tolerance)^2
+	std::vector<int> excluded;	///< joints (1..6) left out of the residual
+	std::vector<std::string> fitted;  ///< section.key of the run's fitted values
+	std::string figures;  ///< the published figures of the run
+	std::string note;
+
+	PublishedResult();
+};
+
 struct CampaignPlan
 {
 	std::string file;  ///< the campaign file
 	std::string name, description;
 	std::vector<PlannedRun> runs;
+	std::vector<PublishedResult> references;  ///< in the order of their runs
 
 	/// Reads and checks the campaign file (config::ConfigError: exit 2,
 	/// nothing run) and resolves and validates every run.

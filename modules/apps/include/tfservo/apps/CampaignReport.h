@@ -1,8 +1,9 @@
 #pragma once
 /// The reports of a campaign, from its plan, its records and the run
-/// folders: campaign.csv (one row per run) and report.md (the runs, then the
-/// joint positions in the layout of the paper's Tables 1 and 2). Whichever
-/// executor ran the campaign, the reports are the same.
+/// folders: campaign.csv (one row per run) and report.md (the runs, the
+/// joint positions in the layout of the paper's Tables 1 and 2, then the
+/// runs against the published results of the plan's [reference.RUN]
+/// sections). Whichever executor ran the campaign, the reports are the same.
 
 #include <tfservo/apps/CampaignPlan.h>
 #include <tfservo/apps/RunRecord.h>
