@@ -340,6 +340,14 @@ TEST(Campaign, PaperCampaignReproducesTheTablesAndFigures)
 		  "| Act. threshold max (rho = 0.1) | 601 | 501 | 400 | 129 | 126 | 72 |",
 		  "| Final position: table1_thresholds (thresholds, converged,",
 		  "| Final position: table2_thresholds_singularity (thresholds, converged,",
-		  "[error](table1_position/plots/error.png)"})
+		  "[error](table1_position/plots/error.png)",
+		  // Against the paper's printed rows (ini/campaigns/paper.ini), in
+		  // the paper's order, with its figure numbers.
+		  "| **Table 1, final position (position spec.)** | 244 | -110 | -90 | 0 | 19 | -41 | |",
+		  "| **Table 2, final position (thresholds and singularity avoidance)** | 601 | 501 | 171 | -121 | 101 | 52 | |",
+		  "Figures (paper: Figure 6: (a) error, (b) joints): [error](table2_none/plots/error.png)",
+		  "Figures (paper: Figure 7: (a) error, (b) h_s, (c) joints, (d) q5): [error](table2_thresholds_singularity/plots/error.png)"})
 		EXPECT_NE(report.find(row), std::string::npos) << row;
+	EXPECT_LT(report.find("| **Table 1, final position (position spec.)**"), report.find("| **Table 1, final position (velocity spec.)**"));
+	EXPECT_LT(report.find("| **Table 1, final position (velocity spec.)**"), report.find("| **Table 1, final position (activation thresholds)**"));
 }

@@ -1,12 +1,15 @@
-/// The paper's experiments (ini/paper/) reproduce its qualitative results,
-/// with features from rendered images and detectors and from exact
-/// projection: without avoidance the robot halts at a joint limit; with
-/// it the task converges (< 1 px) with no axis at a limit; thresholds
-/// converge fastest, then the velocity specification, then the position
-/// specification; after table1_thresholds the joints that started beyond a
-/// threshold end within it; in table2 q5 leaves the singularity; the Kalman
-/// motion compensation halves the tracking error (at least). No joint ever
-/// leaves its limits in any trace.
+/// The paper's experiments (ini/paper/, placed and tuned as the paper's,
+/// docs/paper.md) reproduce its claims, with features from rendered images
+/// and detectors and from exact projection: without avoidance the robot
+/// halts at a joint limit (Table 1 and Table 2 starts); with it the task
+/// converges (< 1 px) with no axis at a limit; thresholds converge fastest,
+/// then the velocity specification, then the position specification; h_s
+/// decreases along the position-spec. run and increases along the
+/// velocity-spec. run (the paper's Fig. 3b and 4b); after
+/// table1_thresholds the joints that started beyond a threshold end at it;
+/// in table2 q5 leaves the singularity; the Kalman motion compensation
+/// halves the tracking error (at least). No joint ever leaves its limits in
+/// any trace.
 
 #include <gtest/gtest.h>
 #include <mrpt/system/COutputLogger.h>
@@ -84,6 +87,17 @@ void expectHaltedFrame(const Outcome& r)
 	EXPECT_TRUE(q == lim.q_min[axis] || q == lim.q_max[axis]) << q;
 }
 
+/// h_s of every running frame (the halted frame has none).
+std::vector<double> runningCost(const Outcome& r)
+{
+	const record::TraceReader trace((r.dir / "trace.csv").string());
+	std::vector<double> h;
+	for (std::size_t k = 0; k < trace.rows(); ++k)
+		if (trace.cell(k, "status") == "running" || trace.cell(k, "status") == "converged")
+			h.push_back(trace.column("h_s")[k]);
+	return h;
+}
+
 class PaperExperiments : public ::testing::TestWithParam<std::string>
 {
 };
@@ -102,7 +116,9 @@ TEST_P(PaperExperiments, Table1MethodsRankAsInThePaper)
 	EXPECT_LT(velocity.summary.frames, position.summary.frames);
 	EXPECT_LT(thresholds.summary.frames, velocity.summary.frames);
 
-	// The joints that started beyond an activation threshold end within it.
+	// The joints that started beyond an activation threshold end at it, at
+	// +-(1 - 2 rho) = +-0.8 in the normalized position of the paper's
+	// figures, within 0.03 (the paper's own row has q5 at -0.822).
 	const JointLimits& lim = thresholds.config.robot.limits;
 	const double rho = thresholds.config.controller.secondary.rho;
 	const Vector6d q0 = thresholds.summary.q_init;
@@ -113,9 +129,27 @@ TEST_P(PaperExperiments, Table1MethodsRankAsInThePaper)
 		if (q0[i] >= lim.activationMin(rho)[i] && q0[i] <= lim.activationMax(rho)[i])
 			continue;
 		++started_beyond;
-		EXPECT_LE(std::abs(jl[i]), 0.8 + 0.02) << "axis " << i + 1;
+		EXPECT_NEAR(std::abs(jl[i]), 1 - 2 * rho, 0.03) << "axis " << i + 1;
 	}
 	EXPECT_EQ(started_beyond, 3);  // q1, q3, q5 as in the paper
+}
+
+TEST_P(PaperExperiments, CostFallsWithPositionAndRisesWithVelocitySpecification)
+{
+	// Section 4.1: h_s "increases using the velocity specification (Figure
+	// 4.b) while it logically decreases using the position specification"
+	// (printed "Figure 7.b", Figure 3.b meant): the robot lags the moving
+	// reference q*(t) of eq. (11), while eq. (8) has a fixed minimum.
+	const std::string source = GetParam();
+	const std::vector<double> position = runningCost(run("table1_position", source));
+	const std::vector<double> velocity = runningCost(run("table1_velocity", source));
+	ASSERT_GT(position.size(), 100u);
+	ASSERT_GT(velocity.size(), 100u);
+	for (std::size_t k = 1; k < position.size(); ++k) EXPECT_LE(position[k], position[k - 1]) << "frame " << k;
+	for (std::size_t k = 1; k < velocity.size(); ++k) EXPECT_GE(velocity[k], velocity[k - 1]) << "frame " << k;
+	EXPECT_LT(position.back(), 0.5 * position.front());
+	// q*(t0) = q0: the velocity cost starts at zero (to rounding).
+	EXPECT_LT(velocity.front(), 1e-9 * velocity.back());
 }
 
 TEST_P(PaperExperiments, Table2LeavesTheSingularity)

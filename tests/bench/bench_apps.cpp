@@ -8,6 +8,8 @@
 /// - one whole 1000-frame projection-mode experiment (table1_position.ini),
 ///   setup and summary.json included, recording on (rawlog + trace.csv) and
 ///   off.
+/// The experiments are those of ini/paper-guessed/, the workload the
+/// figures of docs/performance.md were measured on.
 /// Outputs go to a scratch folder under the system temp directory.
 
 #include <mrpt/system/COutputLogger.h>
@@ -54,7 +56,7 @@ apps::ExperimentConfig paperConfig(
 	const std::string& file, std::vector<std::string> overrides)
 {
 	return apps::ExperimentConfig::load(
-		std::string(TFSERVO_SOURCE_DIR) + "/ini/paper/" + file, overrides);
+		std::string(TFSERVO_SOURCE_DIR) + "/ini/paper-guessed/" + file, overrides);
 }
 
 std::string scratch(const std::string& name)

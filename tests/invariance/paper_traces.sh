@@ -1,5 +1,7 @@
 #!/usr/bin/env bash
-# The paper's traces do not change: runs every ini/paper/*.ini with both
+# The paper's traces do not change: runs every ini/paper/*.ini (the
+# experiments placed and tuned as the paper's, docs/paper.md) and every
+# ini/paper-guessed/*.ini (the earlier ones, with a guessed target) with both
 # feature sources (projection, and rendered images with no images recorded),
 # hashes trace.csv and summary.json (without its wall_time_s line, the only
 # value that differs between two identical runs) and compares them with the
@@ -16,16 +18,18 @@ reference="$src/tests/invariance/paper_traces.sha256"
 rm -rf "$work" && mkdir -p "$work"
 actual="$work/actual.sha256"
 : > "$actual"
-for ini in "$src"/ini/paper/*.ini; do
-  name=$(basename "$ini" .ini)
-  for source in projection image; do
-    out="$work/$name-$source"
-    "$run" "$ini" --out "$out" --quiet --set features.source=$source \
-      --set output.images=none
-    sha_trace=$(sha256sum < "$out/trace.csv" | cut -d' ' -f1)
-    sha_summary=$(grep -v '"wall_time_s":' "$out/summary.json" | sha256sum | cut -d' ' -f1)
-    echo "$sha_trace  paper/$name.ini $source trace.csv" >> "$actual"
-    echo "$sha_summary  paper/$name.ini $source summary.json" >> "$actual"
+for folder in paper-guessed paper; do
+  for ini in "$src/ini/$folder"/*.ini; do
+    name=$(basename "$ini" .ini)
+    for source in projection image; do
+      out="$work/$folder/$name-$source"
+      "$run" "$ini" --out "$out" --quiet --set features.source=$source \
+        --set output.images=none
+      sha_trace=$(sha256sum < "$out/trace.csv" | cut -d' ' -f1)
+      sha_summary=$(grep -v '"wall_time_s":' "$out/summary.json" | sha256sum | cut -d' ' -f1)
+      echo "$sha_trace  $folder/$name.ini $source trace.csv" >> "$actual"
+      echo "$sha_summary  $folder/$name.ini $source summary.json" >> "$actual"
+    done
   done
 done
 if [ "$mode" = --record ]; then
@@ -34,7 +38,9 @@ if [ "$mode" = --record ]; then
   exit 0
 fi
 if diff -u "$reference" "$actual"; then
-  echo "paper_traces: $(wc -l < "$actual") files identical to the recorded hashes"
+  for folder in paper-guessed paper; do
+    echo "paper_traces: ini/$folder: $(grep -c "  $folder/" "$actual") files identical to the recorded hashes"
+  done
 else
   echo "paper_traces: the paper's traces changed (lines above: - recorded, + now)" >&2
   exit 1
