@@ -139,11 +139,11 @@ const config::Schema<VariedSection>& variedSchema(bool random)
 bool isJointNumber(const std::string& w) { return w.size() == 1 && w[0] >= '1' && w[0] <= '6'; }
 bool isKey(const std::string& w) { return w.find('.') != std::string::npos && w.find('=') == std::string::npos; }
 
-/// [reference.RUN]; `excluded` is read as words, then numbers.
+/// [reference.RUN]; the lists are read as words (`excluded`, then numbers).
 struct ReferenceSection
 {
 	PublishedResult result;
-	std::vector<std::string> excluded;
+	std::vector<std::string> excluded, fitted;
 };
 
 const config::Schema<ReferenceSection>& referenceSchema()
@@ -161,19 +161,7 @@ const config::Schema<ReferenceSection>& referenceSchema()
 			"tolerance", config::field(&R::result, &P::tolerance), "the accuracy aimed at per joint: the residual's weights",
 			config::units::joints, {config::Range::positive(), "6 numbers > 0"});
 		addList(s, "excluded", &R::excluded, "joints left out of the residual (a misprint)", "joint numbers 1 to 6", isJointNumber);
-		s.custom(
-			"fitted", "", "section.key names", "the run's keys whose values were fitted to the result",
-			[](R& o, const std::string& text) {
-				std::vector<std::string> words = tokens(text, true);
-				for (const auto& w : words)
-					if (!isKey(w)) throw config::Schema<R>::InvalidValue{};
-				o.result.fitted = std::move(words);
-			},
-			[](const R& o) {
-				std::string text = "[";
-				for (const auto& w : o.result.fitted) text += (text.size() > 1 ? " " : "") + w;
-				return text + "]";
-			});
+		addList(s, "fitted", &R::fitted, "the run's keys whose values were fitted to the result", "section.key names", isKey);
 		s.text("figures", config::field(&R::result, &P::figures), "the published figures of the run, e.g. Figure 3");
 		s.text("note", config::field(&R::result, &P::note), "a remark shown with the comparison (a misprint, a missing value)");
 		return s;
@@ -187,6 +175,7 @@ PublishedResult readReference(const config::ConfigText& text, const std::string&
 	referenceSchema().load(r, text, section);
 	r.result.run = section.substr(std::string("reference.").size());
 	for (const auto& w : r.excluded) r.result.excluded.push_back(std::stoi(w));
+	r.result.fitted = std::move(r.fitted);
 	return r.result;
 }
 
