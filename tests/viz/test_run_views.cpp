@@ -52,9 +52,13 @@ std::string readBytes(const fs::path& p)
 	return s.str();
 }
 
+/// The guessed-target experiments: their image regions and target poses are
+/// those the checks below were worked out for (the target seen near the
+/// image centre, the bottom rows free of marks).
 apps::ExperimentConfig paperConfig(const std::string& name, std::vector<std::string> overrides)
 {
-	return apps::ExperimentConfig::load(std::string(TFSERVO_SOURCE_DIR) + "/ini/paper/" + name + ".ini", overrides);
+	return apps::ExperimentConfig::load(
+		std::string(TFSERVO_SOURCE_DIR) + "/ini/paper-guessed/" + name + ".ini", overrides);
 }
 
 apps::RunSummary run(const apps::ExperimentConfig& c, const fs::path& out)
