@@ -2,7 +2,9 @@
 /// labels, values), a writer killed with SIGKILL leaves every complete frame
 /// readable, the trace is exact to the last bit; summary.json keeps its
 /// layout, reads back through nlohmann, is valid UTF-8 whatever its strings
-/// hold, and a failed write is an error naming the file.
+/// hold, and a failed write is an error naming the file; a JSON Lines file
+/// has one document a line, keeps every line appended by a writer killed
+/// with SIGKILL, and skips or cuts off a torn last line.
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -13,12 +15,15 @@
 #include <mrpt/obs/CObservationRobotPose.h>
 #include <mrpt/serialization/CArchive.h>
 #include <signal.h>
+#include <sys/mman.h>
 #include <sys/wait.h>
+#include <tfservo/record/JsonLines.h>
 #include <tfservo/record/JsonWriter.h>
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceWriter.h>
 #include <unistd.h>
 
+#include <atomic>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
@@ -320,4 +325,103 @@ TEST(Json, WritesAtomicallyAndChecksTheWrite)
 		EXPECT_NE(std::string(e.what()).find(full.string() + ": write error"), std::string::npos) << e.what();
 	}
 	EXPECT_EQ(nlohmann::json::parse(std::ifstream(full))["frames"], 3);
+}
+
+TEST(JsonLines, OneDocumentALineWithTheSummaryValues)
+{
+	ordered_json o;
+	o["name"] = "a\nb";
+	o["q"] = std::vector<double>{1.0 / 3.0, -2};
+	o["err"] = std::nan("");
+	o["inner"] = ordered_json{{"k", 1}};
+	const std::string line = jsonLine(o);
+	EXPECT_EQ(line, "{\"name\": \"a\\nb\", \"q\": [0.33333333333333331, -2], \"err\": null, \"inner\": {\"k\": 1}}");
+	EXPECT_EQ(line.find('\n'), std::string::npos);
+	EXPECT_EQ(nlohmann::json::parse(line)["q"][0].get<double>(), 1.0 / 3.0);
+}
+
+TEST(JsonLines, AppendsResumesAndCutsATornLastLine)
+{
+	const fs::path path = scratch("runs.jsonl");
+	{
+		JsonLinesWriter w(path.string(), true);
+		w.append("{\"i\": 1}");
+		w.append("{\"i\": 2}");
+		w.close();
+	}
+	EXPECT_EQ(readCompleteLines(path.string()), (std::vector<std::string>{"{\"i\": 1}", "{\"i\": 2}"}));
+	// A kill in the middle of a write leaves a line without its newline:
+	// readers skip it and the next writer cuts it off.
+	std::ofstream(path, std::ios::app) << "{\"i\": 3, \"tor";
+	EXPECT_EQ(readCompleteLines(path.string()).size(), 2u);
+	{
+		JsonLinesWriter w(path.string(), false);
+		w.append("{\"i\": 4}");
+		w.close();
+	}
+	std::ifstream in(path);
+	std::stringstream text;
+	text << in.rdbuf();
+	EXPECT_EQ(text.str(), "{\"i\": 1}\n{\"i\": 2}\n{\"i\": 4}\n");
+	// truncate starts it again; a missing file has no lines.
+	JsonLinesWriter(path.string(), true).close();
+	EXPECT_TRUE(readCompleteLines(path.string()).empty());
+	EXPECT_TRUE(readCompleteLines(scratch("none.jsonl").string()).empty());
+}
+
+TEST(JsonLines, KilledWriterLosesNoAppendedLine)
+{
+	const fs::path path = scratch("killed.jsonl");
+	// What the writer claims to have appended, once append returned.
+	auto* appended = static_cast<std::atomic<int>*>(
+		mmap(nullptr, sizeof(std::atomic<int>), PROT_READ | PROT_WRITE, MAP_SHARED | MAP_ANONYMOUS, -1, 0));
+	ASSERT_NE(appended, MAP_FAILED);
+	new (appended) std::atomic<int>(0);
+	const pid_t child = fork();
+	ASSERT_GE(child, 0);
+	if (child == 0)
+	{
+		JsonLinesWriter w(path.string(), true);
+		for (int i = 0;; ++i)
+		{
+			w.append("{\"i\": " + std::to_string(i) + ", \"pad\": \"" + std::string(200, 'x') + "\"}");
+			appended->store(i + 1);
+		}
+	}
+	std::this_thread::sleep_for(std::chrono::milliseconds(300));
+	kill(child, SIGKILL);
+	waitpid(child, nullptr, 0);
+	const int claimed = appended->load();
+	munmap(appended, sizeof(std::atomic<int>));
+	const auto lines = readCompleteLines(path.string());
+	EXPECT_GT(claimed, 10);
+	ASSERT_GE(lines.size(), static_cast<std::size_t>(claimed));
+	for (std::size_t i = 0; i < lines.size(); ++i)
+		EXPECT_EQ(nlohmann::json::parse(lines[i])["i"].get<std::size_t>(), i);
+}
+
+TEST(JsonLines, AFailedWriteNamesTheFile)
+{
+	const fs::path full = scratch("full.jsonl");
+	fs::create_symlink("/dev/full", full);
+	try
+	{
+		JsonLinesWriter w(full.string(), false);
+		w.append("{}");
+		w.close();
+		ADD_FAILURE() << "no error";
+	}
+	catch (const std::runtime_error& e)
+	{
+		EXPECT_NE(std::string(e.what()).find(full.string()), std::string::npos) << e.what();
+	}
+	try
+	{
+		JsonLinesWriter w(scratch("no/such/folder/x.jsonl").string(), true);
+		ADD_FAILURE() << "no error";
+	}
+	catch (const std::runtime_error& e)
+	{
+		EXPECT_NE(std::string(e.what()).find("no/such/folder/x.jsonl"), std::string::npos) << e.what();
+	}
 }

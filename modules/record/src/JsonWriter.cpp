@@ -16,21 +16,26 @@ std::string quoted(const std::string& s)
 	return ordered_json(s).dump(-1, ' ', false, ordered_json::error_handler_t::replace);
 }
 
+/// indent < 0: the whole document on one line.
 void print(const ordered_json& v, int indent, std::string& out)
 {
 	switch (v.type())
 	{
 		case ordered_json::value_t::object: {
-			const std::string pad(indent + 2, ' ');
-			out += "{\n";
+			const bool one_line = indent < 0;
+			const std::string pad = one_line ? "" : std::string(indent + 2, ' ');
+			out += one_line ? "{" : "{\n";
 			std::size_t i = 0;
 			for (const auto& [key, value] : v.items())
 			{
 				out += pad + quoted(key) + ": ";
-				print(value, indent + 2, out);
-				out += ++i < v.size() ? ",\n" : "\n";
+				print(value, one_line ? indent : indent + 2, out);
+				if (one_line)
+					out += ++i < v.size() ? ", " : "";
+				else
+					out += ++i < v.size() ? ",\n" : "\n";
 			}
-			out += std::string(indent, ' ') + "}";
+			out += one_line ? "}" : std::string(indent, ' ') + "}";
 			break;
 		}
 		case ordered_json::value_t::array:
@@ -67,6 +72,13 @@ std::string jsonText(const ordered_json& document)
 {
 	std::string out;
 	print(document, 0, out);
+	return out;
+}
+
+std::string jsonLine(const ordered_json& document)
+{
+	std::string out;
+	print(document, -1, out);
 	return out;
 }
 

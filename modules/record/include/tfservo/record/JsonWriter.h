@@ -17,6 +17,11 @@ namespace tfservo::record
 /// The document as text, without a final newline.
 std::string jsonText(const nlohmann::ordered_json& document);
 
+/// The same values on one line, `{"a": 1, "b": [1, 2]}` (a line of a JSON
+/// Lines file such as a campaign's runs.jsonl; strings never hold a raw
+/// newline, nlohmann escapes it).
+std::string jsonLine(const nlohmann::ordered_json& document);
+
 /// jsonText and a newline, written atomically (writeFileAtomically).
 void writeJsonFile(const nlohmann::ordered_json& document, const std::string& path);
 

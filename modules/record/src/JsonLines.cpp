@@ -1,0 +1,116 @@
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <tfservo/record/JsonLines.h>
+#include <unistd.h>
+
+#include <cerrno>
+#include <cstring>
+#include <fstream>
+#include <sstream>
+#include <stdexcept>
+
+namespace tfservo::record
+{
+namespace
+{
+std::runtime_error failure(const std::string& path, const std::string& what)
+{
+	return std::runtime_error(path + ": " + what + " (" + std::strerror(errno) + ")");
+}
+
+/// The size of the file's complete lines: up to its last newline.
+off_t completeSize(int fd)
+{
+	struct stat st;
+	if (fstat(fd, &st) != 0) return -1;
+	off_t end = st.st_size;
+	char c = 0;
+	while (end > 0 && pread(fd, &c, 1, end - 1) == 1 && c != '\n') --end;
+	return end;
+}
+}  // namespace
+
+JsonLinesWriter::JsonLinesWriter(const std::string& path, bool truncate) : path_(path)
+{
+	fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC | (truncate ? O_TRUNC : 0), 0644);
+	if (fd_ < 0) throw failure(path, "cannot open for appending");
+	const off_t complete = completeSize(fd_);
+	if (complete < 0 || ftruncate(fd_, complete) != 0)
+	{
+		const auto e = failure(path, "cannot cut off a torn last line");
+		::close(fd_);
+		throw e;
+	}
+	sync_ = std::thread([this] { syncLoop(); });
+}
+
+JsonLinesWriter::~JsonLinesWriter()
+{
+	stopSync();
+	if (fd_ >= 0) ::close(fd_);
+}
+
+void JsonLinesWriter::append(const std::string& line)
+{
+	const std::string text = line + "\n";
+	std::lock_guard<std::mutex> lock(mutex_);
+	if (!error_.empty()) throw std::runtime_error(error_);
+	// One write: O_APPEND puts it whole at the end; a short write (a full
+	// disk) is a failure, the rest of the line is not retried.
+	const ssize_t n = ::write(fd_, text.data(), text.size());
+	if (n != static_cast<ssize_t>(text.size())) throw failure(path_, "write error");
+	++written_;
+	wake_.notify_one();
+}
+
+void JsonLinesWriter::close()
+{
+	stopSync();
+	const int fd = fd_;
+	fd_ = -1;
+	if (fd >= 0 && (::fsync(fd) != 0 || ::close(fd) != 0)) throw failure(path_, "write error");
+	if (!error_.empty()) throw std::runtime_error(error_);
+}
+
+void JsonLinesWriter::syncLoop()
+{
+	std::unique_lock<std::mutex> lock(mutex_);
+	while (true)
+	{
+		wake_.wait(lock, [this] { return closing_ || written_ > synced_; });
+		if (closing_) return;
+		const std::uint64_t target = written_;
+		lock.unlock();
+		const bool ok = ::fdatasync(fd_) == 0;
+		const std::string why = ok ? "" : std::strerror(errno);
+		lock.lock();
+		if (!ok && error_.empty()) error_ = path_ + ": write error (" + why + ")";
+		synced_ = target;
+	}
+}
+
+void JsonLinesWriter::stopSync()
+{
+	if (!sync_.joinable()) return;
+	{
+		std::lock_guard<std::mutex> lock(mutex_);
+		closing_ = true;
+	}
+	wake_.notify_one();
+	sync_.join();
+}
+
+std::vector<std::string> readCompleteLines(const std::string& path)
+{
+	std::ifstream in(path, std::ios::binary);
+	std::ostringstream s;
+	s << in.rdbuf();
+	const std::string text = s.str();
+	std::vector<std::string> lines;
+	std::size_t begin = 0;
+	for (std::size_t nl; (nl = text.find('\n', begin)) != std::string::npos; begin = nl + 1)
+		if (nl > begin) lines.push_back(text.substr(begin, nl - begin));
+	return lines;
+}
+
+}  // namespace tfservo::record
