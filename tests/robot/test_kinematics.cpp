@@ -103,6 +103,12 @@ void expectSnapshotEqualsClosedForm(robot::GantryOptions options)
 			accessor_err, (gantry.cameraJacobian() - robot::afma6::cameraJacobian(g, q))
 							  .cwiseAbs()
 							  .maxCoeff());
+		// Without the gradient: the same pose, J and det J, bit for bit.
+		const robot::KinematicSnapshot lean = gantry.kinematics(false);
+		EXPECT_EQ(lean.fMc.matrix(), kin.fMc.matrix());
+		EXPECT_EQ(lean.J, kin.J);
+		EXPECT_EQ(lean.det_J, kin.det_J);
+		EXPECT_EQ(lean.ddet_dq, Vector6d::Zero());
 	}
 	EXPECT_LE(pose_err, 1e-9);
 	EXPECT_LE(jac_err, 1e-9);

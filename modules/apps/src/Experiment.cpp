@@ -99,6 +99,7 @@ class Recorder
 		mrpt::Clock::time_point start)
 		: config_(c), start_(start)
 	{
+		if (out_dir.empty()) return;  // a summary-only run records nothing
 		if (c.output.csv)
 			trace_ = std::make_unique<record::TraceWriter>(
 				(fs::path(out_dir) / "trace.csv").string(), 2);
@@ -208,6 +209,7 @@ struct ExperimentSession::Impl
 
 	bool prepareOutDir()
 	{
+		if (out_dir.empty()) return false;
 		fs::create_directories(out_dir);
 		std::ofstream ini(fs::path(out_dir) / "effective.ini");
 		ini << c.effectiveIni();
@@ -224,7 +226,7 @@ struct ExperimentSession::Impl
 		f.k = k;
 		f.t = k * dt;
 		f.q = gantry.jointPositions();
-		const robot::KinematicSnapshot kin = gantry.kinematics();
+		const robot::KinematicSnapshot kin = gantry.kinematics(c.controller.secondary.singularity_K != 0.0);
 		f.fMc = kin.fMc;
 		f.det_j = kin.det_J;
 		const Eigen::Isometry3d fMt = c.target.poseInBase(fMc_init, f.t);
@@ -307,7 +309,7 @@ struct ExperimentSession::Impl
 		summary.wall_time_s = std::chrono::duration<double>(
 								  std::chrono::steady_clock::now() - wall_start)
 								  .count();
-		writeSummary(summary, c, (fs::path(out_dir) / "summary.json").string());
+		if (out_dir_ready) writeSummary(summary, c, (fs::path(out_dir) / "summary.json").string());
 		return summary;
 	}
 };
@@ -345,8 +347,7 @@ RunSummary Experiment::run(
 	return session.finish();
 }
 
-void writeSummary(
-	const RunSummary& s, const ExperimentConfig& c, const std::string& path)
+nlohmann::ordered_json summaryJson(const RunSummary& s, const ExperimentConfig& c)
 {
 	auto joints = [](const Vector6d& q) {
 		const Vector6d d = toDisplayUnits(q);
@@ -369,7 +370,13 @@ void writeSummary(
 	o["feature_source"] = vision::toString(c.features.source);
 	o["secondary"] = control::toString(c.controller.secondary.joint);
 	o["wall_time_s"] = s.wall_time_s;
-	record::writeJsonFile(o, path);
+	return o;
+}
+
+void writeSummary(
+	const RunSummary& s, const ExperimentConfig& c, const std::string& path)
+{
+	record::writeJsonFile(summaryJson(s, c), path);
 }
 
 }  // namespace tfservo::apps

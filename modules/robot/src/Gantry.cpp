@@ -461,7 +461,7 @@ Matrix6d Gantry::Impl::jointJacobian(const Matrix6d& J_u) const
 	return J;
 }
 
-KinematicSnapshot Gantry::kinematics() const
+KinematicSnapshot Gantry::kinematics(bool determinant_gradient) const
 {
 	const Impl& m = *impl_;
 	KinematicSnapshot k;
@@ -469,6 +469,7 @@ KinematicSnapshot Gantry::kinematics() const
 	const Matrix6d J_u = m.mobilityJacobian(k.fMc);
 	k.J = m.jointJacobian(J_u);
 	k.det_J = k.J.determinant();
+	if (!determinant_gradient) return k;
 	// The chain formula wants the chain's own twists, the columns of J_u
 	// (mobilizer j's twist does not move with Q_j: a Pin keeps its axis, a
 	// Slider its direction); J's q5 column, xi_5 - gamma xi_6, is not one.

@@ -18,6 +18,7 @@
 /// reached (max_frames).
 
 #include <mrpt/system/COutputLogger.h>
+#include <nlohmann/json_fwd.hpp>
 #include <tfservo/apps/ExperimentConfig.h>
 #include <tfservo/apps/RunStatus.h>
 #include <tfservo/apps/StopRule.h>
@@ -51,7 +52,9 @@ struct RunSummary
 /// feature extractor, the controller, the recorder), step() runs one frame
 /// of the loop above and returns false once the run has ended, finish()
 /// writes summary.json and returns the summary. Experiment::run is exactly
-/// this sequence. `config` and `log` must outlive the session.
+/// this sequence. `config` and `log` must outlive the session. An empty
+/// `out_dir` writes no file at all (a campaign's summary-only runs): the
+/// summary is only returned.
 class ExperimentSession
 {
    public:
@@ -91,6 +94,10 @@ class Experiment
    private:
 	ExperimentConfig config_;
 };
+
+/// summary.json's document: what a run's record is read from, whether it
+/// goes to a file or to a campaign's runs.jsonl.
+nlohmann::ordered_json summaryJson(const RunSummary& s, const ExperimentConfig& config);
 
 /// summary.json of a run.
 void writeSummary(

@@ -80,8 +80,10 @@ class Gantry
 
 	/// fMc, J, det J and d(det J)/dq at the current joint position, from the
 	/// Simbody model's mobilizer frames; what the loop reads once per frame.
-	/// Allocation-free.
-	KinematicSnapshot kinematics() const;
+	/// Without `determinant_gradient` ddet_dq is left zero: its 15 6x6
+	/// determinants are a fifth of a projection-mode frame, and only the
+	/// singularity cost (singularity_K > 0) reads them. Allocation-free.
+	KinematicSnapshot kinematics(bool determinant_gradient = true) const;
 	/// kinematics().fMc alone.
 	Eigen::Isometry3d cameraPose() const;
 	/// kinematics().J alone (no determinant gradient). Allocation-free.
