@@ -3,7 +3,8 @@
 tfservo_add_module(apps
   SOURCES src/ExperimentOptions.cpp src/ExperimentConfig.cpp
     src/Experiment.cpp src/RunApp.cpp src/Plots.cpp src/CampaignPlan.cpp
-    src/RunRecord.cpp src/SignalStop.cpp src/LocalExecutor.cpp
+    src/RunRecord.cpp src/SignalStop.cpp src/Progress.cpp src/LocalExecutor.cpp
+    src/WorkerPool.cpp src/CampaignStatistics.cpp src/SlurmExecutor.cpp
     src/CampaignReport.cpp src/Campaign.cpp src/CampaignApp.cpp src/cli.cpp
   PUBLIC tfservo::robot_config tfservo::control_config tfservo::vision_config
     tfservo::record tfservo::config mrpt::system
@@ -11,3 +12,7 @@ tfservo_add_module(apps
 target_include_directories(tfservo_apps SYSTEM PUBLIC ${TCLAP_INCLUDE_DIR})
 target_compile_definitions(tfservo_apps PRIVATE
   TFSERVO_VERSION="${PROJECT_VERSION}")
+# The faults on purpose of TestHooks.h, in a build with the tests only.
+if(TFSERVO_BUILD_TESTS)
+  target_compile_definitions(tfservo_apps PRIVATE TFSERVO_TEST_HOOKS)
+endif()

@@ -53,10 +53,11 @@ struct CampaignSection
 {
 	std::string name, description;
 	std::vector<std::string> experiments, set;
+	RunOutputs run_outputs = RunOutputs::Full;
 };
 
-/// [random.NAME]; [sweep.NAME] uses base and set (its other keys are the
-/// swept section.key entries).
+/// [random.NAME] and [sweep.NAME] (base and set only); their other keys
+/// are the swept section.key entries.
 struct VariedSection
 {
 	std::string base;
@@ -106,6 +107,9 @@ const config::Schema<CampaignSection>& campaignSchema()
 		s.text("description", config::field(&C::description), "one line, copied to the report");
 		addList(s, "experiments", &C::experiments, "experiment files, relative to this file", "existing experiment files", anyWord);
 		addList(s, "set", &C::set, "overrides applied to every run", kOverrides, isOverride);
+		s.choice(
+			"run_outputs", config::field(&C::run_outputs),
+			"full: a folder per run with its files; summary: one line per run in runs.jsonl, no folder (fast workers)");
 		return s;
 	}();
 	return schema;
@@ -165,6 +169,53 @@ std::string numbered(const std::string& prefix, std::size_t i, std::size_t n)
 	return prefix + "-" + buf;
 }
 
+/// The swept section.key entries of a section, in the file's key order,
+/// with their values; the grid product of their values.
+class Grid
+{
+   public:
+	Grid(const config::ConfigText& text, const std::string& section)
+	{
+		std::vector<std::string> keys;
+		text.getAllKeys(section, keys);
+		for (const auto& key : keys)
+		{
+			if (key.find('.') == std::string::npos) continue;
+			const std::string value = config::rawValue(text, section, key).value_or("");
+			const auto values = tokens(value, false);
+			if (values.empty())
+				throw ConfigError(text.name(), section, key, "", "one or more values separated by spaces");
+			axes_.emplace_back(key, values);
+		}
+	}
+
+	bool empty() const { return axes_.empty(); }
+	std::size_t points() const
+	{
+		std::size_t total = 1;
+		for (const auto& a : axes_) total *= a.second.size();
+		return total;
+	}
+	/// Point i's overrides: the grid product, the last key varying fastest.
+	std::vector<std::string> point(std::size_t i) const
+	{
+		std::vector<std::string> overrides;
+		std::size_t rest = i, stride = points();
+		for (const auto& [key, values] : axes_)
+		{
+			stride /= values.size();
+			overrides.push_back(key + "=" + values[rest / stride]);
+			rest %= stride;
+		}
+		return overrides;
+	}
+
+   private:
+	std::vector<std::pair<std::string, std::vector<std::string>>> axes_;
+};
+
+bool isSweptKey(const std::string& key) { return key.find('.') != std::string::npos; }
+
 void addSweep(
 	CampaignPlan& plan, const config::ConfigText& text, const std::string& section,
 	const fs::path& dir, const std::vector<std::string>& common)
@@ -174,29 +225,19 @@ void addSweep(
 	text.getAllKeys(section, keys);
 	const auto own = schema.keys();
 	for (const auto& key : keys)
-		if (key.find('.') == std::string::npos && std::find(own.begin(), own.end(), key) == own.end())
+		if (!isSweptKey(key) && std::find(own.begin(), own.end(), key) == own.end())
 			throw ConfigError(
 				text.name(), section, key, config::rawValue(text, section, key).value_or(""),
 				"base, set, or a swept section.key (e.g. controller.rho = 0.05 0.1)");
 	VariedSection v;
-	schema.load(v, text, section, [](const std::string& key) { return key.find('.') != std::string::npos; });
+	schema.load(v, text, section, isSweptKey);
 	const std::string base = baseFile(text, section, v, dir);
 	const std::vector<std::string>& fixed = v.set;
-	std::vector<std::pair<std::string, std::vector<std::string>>> axes;
-	for (const auto& key : keys)
-	{
-		if (key.find('.') == std::string::npos) continue;
-		const std::string value = config::rawValue(text, section, key).value_or("");
-		const auto values = tokens(value, false);
-		if (values.empty())
-			throw ConfigError(text.name(), section, key, "", "one or more values separated by spaces");
-		axes.emplace_back(key, values);
-	}
-	if (axes.empty())
+	const Grid grid(text, section);
+	if (grid.empty())
 		throw ConfigError(text.name(), section, "", "", "at least one swept section.key");
 
-	std::size_t total = 1;
-	for (const auto& a : axes) total *= a.second.size();
+	const std::size_t total = grid.points();
 	const std::string label = section.substr(std::string("sweep.").size());
 	for (std::size_t i = 0; i < total; ++i)
 	{
@@ -206,14 +247,8 @@ void addSweep(
 		run.ini = base;
 		run.overrides = common;
 		run.overrides.insert(run.overrides.end(), fixed.begin(), fixed.end());
-		// Grid product, the last key varying fastest.
-		std::size_t rest = i, stride = total;
-		for (const auto& [key, values] : axes)
-		{
-			stride /= values.size();
-			run.overrides.push_back(key + "=" + values[rest / stride]);
-			rest %= stride;
-		}
+		const auto point = grid.point(i);
+		run.overrides.insert(run.overrides.end(), point.begin(), point.end());
 		plan.runs.push_back(std::move(run));
 	}
 }
@@ -223,18 +258,20 @@ void addRandom(
 	const fs::path& dir, const std::vector<std::string>& common)
 {
 	VariedSection v;
-	variedSchema(true).load(v, text, section);
+	variedSchema(true).load(v, text, section, isSweptKey);
 	const std::string base = baseFile(text, section, v, dir);
 	const int count = v.count;
 	const double margin = v.margin;
 	const std::vector<std::string>& fixed = v.set;
 
-	// The limits come from the base file with the campaign's overrides.
+	// The limits come from the base file with the campaign's overrides; the
+	// swept keys do not move the starts, so that every grid point gets the
+	// same ones (a swept limit can leave some outside: those runs fail).
 	std::vector<std::string> base_overrides = common;
 	base_overrides.insert(base_overrides.end(), fixed.begin(), fixed.end());
 	const JointLimits limits = ExperimentConfig::load(base, base_overrides).robot.limits;
 	std::mt19937 rng(static_cast<unsigned>(v.seed));
-	const std::string label = section.substr(std::string("random.").size());
+	std::vector<std::string> starts;
 	for (int i = 0; i < count; ++i)
 	{
 		Vector6d q;
@@ -245,27 +282,69 @@ void addRandom(
 			const double v = std::uniform_real_distribution<double>(lo, hi)(rng);
 			q[a] = isPrismatic(a) ? v : config::degreesFromRadians(v);	// INI units
 		}
-		PlannedRun run;
-		run.name = numbered(label, static_cast<std::size_t>(i), static_cast<std::size_t>(count));
-		run.group = section;
-		run.ini = base;
-		run.overrides = base_overrides;
-		run.overrides.push_back("robot.q_init=" + config::formatVector<6>(q));
-		plan.runs.push_back(std::move(run));
+		starts.push_back("robot.q_init=" + config::formatVector<6>(q));
 	}
+
+	const Grid grid(text, section);
+	const std::size_t points = grid.points();
+	const std::string label = section.substr(std::string("random.").size());
+	for (std::size_t p = 0; p < points; ++p)
+	{
+		const auto point = grid.point(p);
+		const std::string prefix = grid.empty() ? label : numbered(label, p, points);
+		for (int i = 0; i < count; ++i)
+		{
+			PlannedRun run;
+			run.name = numbered(prefix, static_cast<std::size_t>(i), static_cast<std::size_t>(count));
+			run.group = section;
+			run.start = i;
+			run.ini = base;
+			run.overrides = base_overrides;
+			run.overrides.insert(run.overrides.end(), point.begin(), point.end());
+			for (const auto& o : point) run.point += (run.point.empty() ? "" : " ") + o;
+			run.overrides.push_back(starts[static_cast<std::size_t>(i)]);
+			plan.runs.push_back(std::move(run));
+		}
+	}
+}
+
+/// tfservo-campaign --set SECTION.KEY=VALUE on the campaign file: SECTION
+/// is the longest of its sections that the name begins with, so that
+/// random.starts.count and random.starts.controller.rho both resolve.
+void applyCampaignOverride(config::ConfigText& text, const std::string& assignment)
+{
+	const auto eq = assignment.find('=');
+	const std::string lhs = eq == std::string::npos ? "" : assignment.substr(0, eq);
+	std::string section;
+	for (const auto& s : text.sections())
+		if (lhs.size() > s.size() + 1 && lhs.compare(0, s.size(), s) == 0 && lhs[s.size()] == '.' &&
+			s.size() > section.size())
+			section = s;
+	if (section.empty())
+		throw ConfigError(
+			"--set", "", "", assignment,
+			"SECTION.KEY=VALUE with SECTION one of the sections of " + text.name() +
+				" (e.g. random.starts.count=10000)");
+	std::string value = assignment.substr(eq + 1);
+	value.erase(0, value.find_first_not_of(" \t"));
+	value.erase(value.find_last_not_of(" \t") + 1);
+	text.write(section, lhs.substr(section.size() + 1), value);
 }
 }  // namespace
 
-CampaignPlan CampaignPlan::load(const std::string& path)
+CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::string>& overrides)
 {
-	const config::ConfigText text = config::ConfigText::fromFile(path);
+	config::ConfigText text = config::ConfigText::fromFile(path);
+	for (const auto& o : overrides) applyCampaignOverride(text, o);
 	const fs::path dir = fs::absolute(path).parent_path();
 	CampaignPlan plan;
 	plan.file = path;
+	plan.overrides = overrides;
 	CampaignSection c;
 	campaignSchema().load(c, text);
 	plan.name = c.name;
 	plan.description = c.description;
+	plan.run_outputs = c.run_outputs;
 	const std::vector<std::string>& common = c.set;
 
 	for (const auto& file : c.experiments)
@@ -299,12 +378,26 @@ CampaignPlan CampaignPlan::load(const std::string& path)
 	std::map<std::string, int> seen;
 	for (auto& run : plan.runs)
 		if (seen[run.name]++) run.name += "-" + std::to_string(seen[run.name]);
+	// The random starts of one grid point differ by their q_init and name
+	// only: each point's file is read once (ExperimentVariants).
+	std::map<std::string, ExperimentVariants> variants;
 	for (auto& run : plan.runs)
 	{
 		run.overrides.push_back("experiment.name=" + run.name);
 		try
 		{
-			run.config = ExperimentConfig::load(run.ini, run.overrides);
+			if (run.start < 0)
+			{
+				run.config = ExperimentConfig::load(run.ini, run.overrides);
+				continue;
+			}
+			const auto own = run.overrides.end() - 2;  // q_init, name
+			const std::vector<std::string> shared(run.overrides.begin(), own);
+			std::string key = run.ini;
+			for (const auto& o : shared) key += "\n" + o;
+			auto it = variants.find(key);
+			if (it == variants.end()) it = variants.emplace(key, ExperimentVariants(run.ini, shared)).first;
+			run.config = it->second.variant({own, run.overrides.end()});
 		}
 		catch (const ConfigError& e)
 		{

@@ -1,9 +1,12 @@
 #include <tfservo/apps/CampaignReport.h>
+#include <tfservo/apps/CampaignStatistics.h>
 #include <tfservo/apps/Plots.h>
 #include <tfservo/config/readers.h>
 #include <tfservo/record/TraceReader.h>
 #include <tfservo/record/atomic_file.h>
 
+#include <algorithm>
+#include <cmath>
 #include <cstdio>
 #include <filesystem>
 #include <sstream>
@@ -55,7 +58,7 @@ void writeCsv(
 	for (std::size_t i = 0; i < records.size(); ++i)
 	{
 		const auto& r = records[i];
-		f << csvField(plan.runs[i].name) << ',' << csvField(plan.runs[i].group) << ','
+		f << csvField(plan.runs[i].name) << ',' << csvField(plan.runs[i].groupLabel()) << ','
 		  << csvField(joined(visibleOverrides(plan.runs[i]), " ")) << ',' << toString(r.status) << ','
 		  << r.frames << ',' << fmt(r.final_err_px, "%.17g") << ','
 		  << fmt(r.min_limit_margin, "%.17g") << ',' << fmt(r.wall_time_s, "%.17g") << ','
@@ -73,6 +76,190 @@ std::string displayRow(const std::string& label, const Vector6d& q)
 	return row + "\n";
 }
 
+std::string percent(double fraction) { return fmt(100 * fraction, "%.1f") + (std::isfinite(fraction) ? " %" : ""); }
+
+/// A text cell of a gnuplot data block: double quotes, none inside.
+std::string gnuplotString(std::string s)
+{
+	for (char& c : s)
+		if (c == '"') c = '\'';
+	return "\"" + s + "\"";
+}
+
+/// A group's name in a figure: without the section kind and the
+/// controller section ("classic secondary=none" for "random.classic
+/// controller.secondary=none").
+std::string figureLabel(std::string label)
+{
+	for (const char* prefix : {"random.", "sweep."})
+		if (label.rfind(prefix, 0) == 0) label.erase(0, std::string(prefix).size());
+	for (std::size_t at; (at = label.find("controller.")) != std::string::npos;) label.erase(at, 11);
+	return label;
+}
+
+/// The campaign's figures in out/plots/: success rate with its interval,
+/// ECDF of the frames to converge, histogram of the min limit margin, one
+/// entry or curve per group. Returns report.md's figure section.
+std::string campaignFigures(
+	const CampaignStatistics& stats, const std::vector<RunRecord>& records, const fs::path& out)
+{
+	const std::size_t n = stats.groups.size();
+	std::string rate;
+	for (std::size_t k = 0; k < n; ++k)
+	{
+		const auto& g = stats.groups[k];
+		if (!g.finished) continue;
+		rate += std::to_string(k) + " " + config::formatDouble(g.success_rate) + " " +
+				config::formatDouble(g.success_interval.low) + " " +
+				config::formatDouble(g.success_interval.high) + " " + gnuplotString(figureLabel(g.label)) + "\n";
+	}
+	// ECDF: the fraction of the finished runs converged within f frames
+	// (a run that did not converge counts as never), one block per group.
+	std::vector<std::pair<std::string, std::string>> data = {{"rate", rate}};
+	std::string ecdf_plot = "plot ", margin_plot = "plot ";
+	const double bin = 0.01;
+	const int bins = 50;  // the margin is in [0, 0.5]
+	std::vector<std::vector<double>> histogram(n, std::vector<double>(bins, 0.0));
+	for (std::size_t k = 0; k < n; ++k)
+	{
+		const auto& g = stats.groups[k];
+		if (!g.finished) continue;
+		std::map<int, int> converged;
+		for (const std::size_t i : g.runs)
+		{
+			const RunRecord& r = records[i];
+			if (!isFinal(r.status)) continue;
+			if (r.status == RunStatus::Converged) ++converged[r.frames];
+			if (std::isfinite(r.min_limit_margin))
+				histogram[k][std::clamp(static_cast<int>(r.min_limit_margin / bin), 0, bins - 1)] += 1.0 / g.finished;
+		}
+		std::string block = "0 0\n";
+		int cumulated = 0;
+		for (const auto& [frames, count] : converged)
+		{
+			cumulated += count;
+			block += std::to_string(frames) + " " + config::formatDouble(static_cast<double>(cumulated) / g.finished) + "\n";
+		}
+		data.emplace_back("ecdf" + std::to_string(k), block);
+		const std::string title = " title " + gnuplotString(figureLabel(g.label));
+		ecdf_plot += std::string(ecdf_plot.size() > 5 ? ", " : "") + "$ecdf" + std::to_string(k) + " using 1:2 with steps lw 2" + title;
+		margin_plot += std::string(margin_plot.size() > 5 ? ", " : "") + "$margin using 1:" + std::to_string(k + 2) + " with histeps lw 2" + title;
+	}
+	std::string margins;
+	for (int b = 0; b < bins; ++b)
+	{
+		margins += config::formatDouble((b + 0.5) * bin);
+		for (std::size_t k = 0; k < n; ++k) margins += " " + config::formatDouble(histogram[k][b]);
+		margins += "\n";
+	}
+	data.emplace_back("margin", margins);
+	if (rate.empty()) return "";
+
+	const std::string common = "set termoption noenhanced\n";
+	const std::vector<Figure> figures = {
+		{"success_rate",
+		 common + "set title 'Success rate per group (converged, no joint at a hard stop), 95 % Wilson interval'\n"
+				  "set ylabel 'success rate'\nset yrange [0:1.05]\nset xrange [-0.5:" +
+			 std::to_string(n) + " - 0.5]\nset xtics rotate by -25\nset bmargin 7\nunset key",
+		 "plot $rate using 1:2:3:4:xticlabels(5) with yerrorbars pt 7 ps 1.5 lw 2"},
+		{"frames_ecdf",
+		 common + "set title 'Frames to converge: fraction of the finished runs converged within N frames'\n"
+				  "set xlabel 'frames'\nset ylabel 'fraction of the runs'\nset yrange [0:1.05]\nset key inside bottom right",
+		 ecdf_plot},
+		{"limit_margin",
+		 common + "set title 'Min limit margin over each run (fraction of the finished runs per 0.01 bin)'\n"
+				  "set xlabel 'min over time and joints of the distance to the nearest limit / range'\n"
+				  "set ylabel 'fraction of the runs'\nset xrange [0:0.5]\nset key inside top right",
+		 margin_plot}};
+	std::string md = "\n## Figures\n\n";
+	try
+	{
+		drawFigures((out / "plots").string(), figures, data);
+		for (const auto& f : figures) md += "![" + f.name + "](plots/" + f.name + ".png) ";
+		md += "\n\nPNG and SVG in `plots/`; `gnuplot figures.gp` there redraws them.\n";
+	}
+	catch (const PlotError& e)
+	{
+		md += std::string("No figures: ") + e.what() + "\n";
+	}
+	return md;
+}
+
+/// report.md's statistics: per group, the paired comparisons, the first
+/// failures with the command that reruns each, the figures.
+std::string statisticsSection(
+	const CampaignPlan& plan, const std::vector<RunRecord>& records, const fs::path& out)
+{
+	const CampaignStatistics stats = campaignStatistics(plan, records);
+	bool scales = false;
+	for (const auto& g : stats.groups) scales = scales || g.task_scale_runs > 0;
+	std::string md =
+		"## Statistics per group\n\n"
+		"Solved: converged with no joint ever at a hard stop (min limit margin > 0). The rate is over the "
+		"runs that ended on their own (converged, joint_limit, target_lost, max_frames), with its 95 % "
+		"Wilson score interval; frames over the converged runs, margins over the finished runs "
+		"(quantiles of type 7).\n\n";
+	std::vector<std::string> columns = {
+		"group", "runs", "finished", "solved", "success rate", "95 % interval", "frames median",
+		"frames p90", "frames max", "margin p5", "margin median"};
+	if (scales) columns.insert(columns.end(), {"task scale min", "task scale p5", "task scale median"});
+	columns.push_back("statuses");
+	md += "| " + joined(columns, " | ") + " |\n|";
+	for (std::size_t c = 0; c < columns.size(); ++c) md += " --- |";
+	md += "\n";
+	for (const auto& g : stats.groups)
+	{
+		std::string statuses, sep;
+		for (const auto& [status, count] : byName(g.counts))
+		{
+			statuses += sep + status + " " + std::to_string(count);
+			sep = ", ";
+		}
+		md += "| " + g.label + " | " + std::to_string(g.runs.size()) + " | " + std::to_string(g.finished) + " | " +
+			  std::to_string(g.successes) + " | " + percent(g.success_rate) + " | " +
+			  (g.finished ? "[" + percent(g.success_interval.low) + ", " + percent(g.success_interval.high) + "]" : "") +
+			  " | " + fmt(g.frames_median, "%.1f") + " | " + fmt(g.frames_p90, "%.1f") + " | " +
+			  fmt(g.frames_max, "%.0f") + " | " + fmt(g.margin_p5, "%.4f") + " | " + fmt(g.margin_median, "%.4f") +
+			  " | " +
+			  (scales ? fmt(g.task_scale_min, "%.4f") + " | " + fmt(g.task_scale_p5, "%.4f") + " | " +
+							fmt(g.task_scale_median, "%.4f") + " | "
+					  : std::string()) +
+			  statuses + " |\n";
+	}
+
+	if (!stats.pairs.empty())
+	{
+		md +=
+			"\n## Paired comparisons\n\n"
+			"Groups with the same random starts, compared start by start over the starts finished in both.\n\n"
+			"| A | B | starts | A solves, B does not | B solves, A does not |\n| --- | --- | --- | --- | --- |\n";
+		for (const auto& p : stats.pairs)
+			md += "| " + stats.groups[p.a].label + " | " + stats.groups[p.b].label + " | " +
+				  std::to_string(p.starts) + " | " + std::to_string(p.a_not_b) + " | " +
+				  std::to_string(p.b_not_a) + " |\n";
+	}
+
+	bool failures = false;
+	for (const auto& g : stats.groups) failures = failures || !g.first_failures.empty();
+	if (failures)
+	{
+		md += "\n## First failures\n\nEach runs again on its own, with its files, by the command shown.\n";
+		for (const auto& g : stats.groups)
+		{
+			if (g.first_failures.empty()) continue;
+			md += "\n### " + g.label + "\n\n";
+			for (const std::size_t i : g.first_failures)
+			{
+				const RunRecord& r = records[i];
+				md += "- " + plan.runs[i].name + ": " + toString(r.status) + " after " + std::to_string(r.frames) +
+					  " frames, min limit margin " + fmt(r.min_limit_margin, "%.4f") + "\n  `" +
+					  rerunCommand(plan.runs[i]) + "`\n";
+			}
+		}
+	}
+	return md + campaignFigures(stats, records, out);
+}
+
 void writeReport(
 	const CampaignPlan& plan, const std::vector<RunRecord>& records, const fs::path& out,
 	double wall_s)
@@ -87,6 +274,13 @@ void writeReport(
 		sep = ", ";
 	}
 	md += "), " + fmt(wall_s, "%.1f") + " s wall time. One row per run in `campaign.csv`.\n\n";
+	md += statisticsSection(plan, records, out) + "\n";
+	if (plan.run_outputs == RunOutputs::Summary)
+	{
+		// No run folder, no trace: the runs are the lines of campaign.csv.
+		record::writeFileAtomically((out / "report.md").string(), md);
+		return;
+	}
 
 	md +=
 		"## Runs\n\n| run | overrides | status | frames | final error (px) | min limit margin | wall (s) | figures |\n"

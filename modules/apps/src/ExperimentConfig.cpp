@@ -30,6 +30,19 @@ ExperimentConfig parse(const ConfigText& text)
 	return c;
 }
 
+/// `e`, naming the override it came from when there is one.
+[[noreturn]] void rethrowNamingOverride(const ConfigError& e, const std::vector<std::string>& overrides)
+{
+	// Say so when the offending value came from the command line.
+	const std::string prefix = e.section() + "." + e.key() + "=";
+	for (const auto& o : overrides)
+		if (o.rfind(prefix, 0) == 0)
+			throw ConfigError(
+				e.file() + " (--set " + o + ")", e.section(), e.key(),
+				e.found(), e.expected());
+	throw e;
+}
+
 ExperimentConfig withOverrides(
 	ConfigText text, const std::vector<std::string>& overrides)
 {
@@ -40,15 +53,14 @@ ExperimentConfig withOverrides(
 	}
 	catch (const ConfigError& e)
 	{
-		// Say so when the offending value came from the command line.
-		const std::string prefix = e.section() + "." + e.key() + "=";
-		for (const auto& o : overrides)
-			if (o.rfind(prefix, 0) == 0)
-				throw ConfigError(
-					e.file() + " (--set " + o + ")", e.section(), e.key(),
-					e.found(), e.expected());
-		throw;
+		rethrowNamingOverride(e, overrides);
 	}
+}
+
+/// The section an override "section.key=value" names.
+std::string overrideSection(const std::string& o)
+{
+	return o.substr(0, o.find('.'));
 }
 
 /// A Markdown table cell: '|' would end it, '<' start an HTML tag.
@@ -84,6 +96,56 @@ ExperimentConfig ExperimentConfig::fromText(
 	const std::vector<std::string>& overrides)
 {
 	return withOverrides(ConfigText::fromText(text, name), overrides);
+}
+
+ExperimentVariants::ExperimentVariants(const std::string& path, std::vector<std::string> overrides)
+	: path_(path), overrides_(std::move(overrides)), text_(ConfigText::fromFile(path))
+{
+	for (const auto& o : overrides_) text_.applyOverride(o);
+	try
+	{
+		parsed_ = parse(text_);
+	}
+	catch (const ConfigError&)
+	{
+		// variant() loads every variant whole and reports its own error.
+	}
+}
+
+ExperimentConfig ExperimentVariants::variant(const std::vector<std::string>& more) const
+{
+	std::vector<std::string> all = overrides_;
+	all.insert(all.end(), more.begin(), more.end());
+	const auto& known = ExperimentConfig::sectionNames();
+	bool only_known_sections = parsed_.has_value();
+	for (const auto& o : more)
+		only_known_sections = only_known_sections &&
+							  std::find(known.begin(), known.end(), overrideSection(o)) != known.end();
+	// A section the file does not have yet, or an invalid base: the whole
+	// path, which reports the error.
+	if (!only_known_sections) return withOverrides(text_, all);
+
+	ConfigText text = text_;
+	for (const auto& o : more) text.applyOverride(o);
+	ExperimentConfig c = *parsed_;
+	try
+	{
+		// parse() as it reads these sections: defaults, then the file.
+		ExperimentConfig::forEachSection(c, [&](auto& options, const auto& schema) {
+			for (const auto& o : more)
+				if (overrideSection(o) == schema.section())
+				{
+					options = {};
+					schema.load(options, text);
+					return;
+				}
+		});
+	}
+	catch (const ConfigError& e)
+	{
+		rethrowNamingOverride(e, all);
+	}
+	return c;
 }
 
 std::string ExperimentConfig::effectiveIni() const

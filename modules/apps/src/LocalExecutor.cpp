@@ -4,6 +4,8 @@
 #include <tfservo/apps/Experiment.h>
 #include <tfservo/apps/LocalExecutor.h>
 #include <tfservo/apps/Plots.h>
+#include <tfservo/apps/Progress.h>
+#include <tfservo/apps/TestHooks.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -43,6 +45,7 @@ void stopRun(int) { g_run_stop = true; }
 	}
 	try
 	{
+		crashIfTestAsks(run.name);
 		mrpt::system::COutputLogger logger(run.name);
 		logger.setMinLoggingLevel(mrpt::system::LVL_INFO);
 		const RunSummary s = Experiment(*run.config).run(dir.string(), &g_run_stop, logger);
@@ -78,78 +81,6 @@ std::string lastLine(const fs::path& p)
 	return last;
 }
 
-/// Progress on stderr: a redrawn bar on a terminal, one line per run otherwise.
-class Progress
-{
-   public:
-	Progress(std::size_t total, bool quiet)
-		: total_(total), quiet_(quiet), tty_(isatty(STDERR_FILENO)), start_(std::chrono::steady_clock::now())
-	{
-	}
-
-	void finished(const std::string& name, const RunRecord& r)
-	{
-		++done_;
-		if (r.reused)
-			++reused_;
-		else
-			++counts_[r.status];
-		if (quiet_) return;
-		if (tty_)
-			draw();
-		else
-			std::fprintf(
-				stderr, "[%zu/%zu] %s: %s%s (%d frames, %.2f s)%s%s\n", done_, total_,
-				name.c_str(), toString(r.status), r.reused ? ", reused" : "", r.frames,
-				r.wall_time_s, r.error.empty() ? "" : ": ", r.error.c_str());
-	}
-
-	void tick()
-	{
-		if (!quiet_ && tty_) draw();
-	}
-
-	void end()
-	{
-		if (!quiet_ && tty_) std::fprintf(stderr, "\n");
-	}
-
-	double elapsed() const
-	{
-		return std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count();
-	}
-
-   private:
-	void draw()
-	{
-		const int width = 30;
-		const int filled = total_ ? static_cast<int>(width * done_ / total_) : width;
-		const double t = elapsed();
-		const double eta = done_ ? t / done_ * (total_ - done_) : 0;
-		auto list = byName(counts_);
-		if (reused_) list.emplace_back("reused", reused_);
-		std::sort(list.begin(), list.end());
-		std::string counts;
-		for (const auto& [status, n] : list) counts += " " + status + " " + std::to_string(n);
-		std::fprintf(
-			stderr, "\r[%s%s] %zu/%zu  elapsed %s  ETA %s %s\033[K",
-			std::string(filled, '#').c_str(), std::string(width - filled, '.').c_str(),
-			done_, total_, clock(t).c_str(), done_ ? clock(eta).c_str() : "--:--",
-			counts.c_str());
-	}
-	static std::string clock(double s)
-	{
-		char buf[32];
-		std::snprintf(buf, sizeof(buf), "%d:%02d", static_cast<int>(s) / 60, static_cast<int>(s) % 60);
-		return buf;
-	}
-
-	std::size_t total_, done_ = 0;
-	bool quiet_, tty_;
-	std::chrono::steady_clock::time_point start_;
-	StatusCounts counts_;
-	int reused_ = 0;  ///< counted apart from their status
-};
 }  // namespace
 
 CampaignResult runLocal(

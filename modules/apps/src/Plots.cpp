@@ -1,6 +1,7 @@
 #include <sys/wait.h>
 #include <tfservo/apps/ExperimentConfig.h>
 #include <tfservo/apps/Plots.h>
+#include <tfservo/apps/cli.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/record/TraceReader.h>
 #include <unistd.h>
@@ -33,11 +34,15 @@ std::string findExecutable(const std::string& name)
 	return "";
 }
 
-std::string shellQuote(const std::string& s)
+/// gnuplot's path; PlotError when it is missing.
+std::string gnuplotPath(const std::string& gnuplot)
 {
-	std::string q = "'";
-	for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-	return q + "'";
+	const std::string path = findExecutable(gnuplot);
+	if (path.empty())
+		throw PlotError(
+			"gnuplot not found (looked for '" + gnuplot +
+			"' on PATH): install it with `apt-get install gnuplot-nox`");
+	return path;
 }
 
 std::string number(double v)
@@ -48,18 +53,10 @@ std::string number(double v)
 	return buf;
 }
 
-/// One figure: its settings and plot command, drawn on both terminals.
-struct Figure
+std::string script(const std::vector<Figure>& figures, const std::vector<std::pair<std::string, std::string>>& data)
 {
-	std::string name, settings, plot;
-};
-
-std::string script(const std::vector<Figure>& figures, const std::string& data)
-{
-	std::string s =
-		"# tfservo figures: `gnuplot figures.gp` in this folder redraws them.\n"
-		"$trace << EOD\n" +
-		data + "EOD\n";
+	std::string s = "# tfservo figures: `gnuplot figures.gp` in this folder redraws them.\n";
+	for (const auto& [name, text] : data) s += "$" + name + " << EOD\n" + text + "EOD\n";
 	for (const auto& f : figures)
 		for (const char* ext : {"png", "svg"})
 		{
@@ -74,6 +71,31 @@ std::string script(const std::vector<Figure>& figures, const std::string& data)
 	return s;
 }
 }  // namespace
+
+std::vector<std::string> drawFigures(
+	const std::string& dir, const std::vector<Figure>& figures,
+	const std::vector<std::pair<std::string, std::string>>& data, const std::string& gnuplot)
+{
+	const std::string gnuplot_path = gnuplotPath(gnuplot);
+	const fs::path plots(dir);
+	fs::create_directories(plots);
+	{
+		std::ofstream f(plots / "figures.gp");
+		f << script(figures, data);
+	}
+	const std::string log = (plots / "gnuplot.log").string();
+	const std::string command = "cd " + shellWord(plots.string()) + " && " +
+								shellWord(gnuplot_path) + " figures.gp > " +
+								shellWord(log) + " 2>&1";
+	const int status = std::system(command.c_str());
+	if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+		throw PlotError("gnuplot failed on " + (plots / "figures.gp").string() + ", see " + log);
+
+	std::vector<std::string> files;
+	for (const auto& f : figures)
+		for (const char* ext : {".png", ".svg"}) files.push_back((plots / (f.name + ext)).string());
+	return files;
+}
 
 const std::vector<std::string>& figureNames(bool line_target)
 {
@@ -94,11 +116,7 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 	const auto& K = c.camera.intrinsics;
 	const double rho = c.controller.secondary.rho;
 
-	const std::string gnuplot_path = findExecutable(gnuplot);
-	if (gnuplot_path.empty())
-		throw PlotError(
-			"gnuplot not found (looked for '" + gnuplot +
-			"' on PATH): install it with `apt-get install gnuplot-nox`");
+	gnuplotPath(gnuplot);  // missing: say so before reading the whole trace
 
 	// Columns: 1 frame, 2-3 error, 4 h_s, 5-10 jl, 11 q5 (deg), 12-17 dq,
 	// 18-19 image point (px).
@@ -189,24 +207,7 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 				 vd + ") every ::0::0 with points pt 6 ps 3 lw 2 title 'desired'"});
 	}
 
-	const fs::path plots = dir / "plots";
-	fs::create_directories(plots);
-	{
-		std::ofstream f(plots / "figures.gp");
-		f << script(figures, data);
-	}
-	const std::string log = (plots / "gnuplot.log").string();
-	const std::string command = "cd " + shellQuote(plots.string()) + " && " +
-								shellQuote(gnuplot_path) + " figures.gp > " +
-								shellQuote(log) + " 2>&1";
-	const int status = std::system(command.c_str());
-	if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-		throw PlotError("gnuplot failed on " + (plots / "figures.gp").string() + ", see " + log);
-
-	std::vector<std::string> files;
-	for (const auto& f : figures)
-		for (const char* ext : {".png", ".svg"}) files.push_back((plots / (f.name + ext)).string());
-	return files;
+	return drawFigures((dir / "plots").string(), figures, {{"trace", data}}, gnuplot);
 }
 
 }  // namespace tfservo::apps

@@ -9,6 +9,7 @@
 #include <tfservo/apps/CampaignReport.h>
 #include <tfservo/apps/LocalExecutor.h>
 #include <tfservo/apps/RunRecord.h>
+#include <tfservo/apps/WorkerPool.h>
 
 namespace tfservo::apps
 {

@@ -9,6 +9,7 @@
 ///   description = ...
 ///   experiments = [a.ini b.ini]        ; experiment files, relative to this file
 ///   set = [features.source=projection] ; overrides applied to every run
+///   run_outputs = full                 ; full: a folder per run; summary: runs.jsonl
 ///   [sweep.NAME]                       ; the grid product of its keys' values
 ///   base = a.ini                       ; required
 ///   controller.secondary = none position velocity thresholds
@@ -20,6 +21,8 @@
 ///   seed = 1
 ///   margin = 0.05                      ; fraction of each range kept from its limits
 ///   set = [...]
+///   controller.secondary = none thresholds  ; swept keys: every grid point
+///                                      ; gets the same count starts (paired)
 
 #include <tfservo/apps/ExperimentConfig.h>
 
@@ -29,28 +32,53 @@
 
 namespace tfservo::apps
 {
+/// What a campaign keeps of each run: full, a folder DIR/<run>/ with the
+/// run's files (effective.ini, trace.csv, summary.json, ...); summary, one
+/// line of DIR/runs.jsonl and nothing else (fast: docs/campaigns.md).
+enum class RunOutputs
+{
+	Full,
+	Summary
+};
+constexpr std::array<EnumName<RunOutputs>, 2> enumNames(RunOutputs) { return {{{RunOutputs::Full, "full"}, {RunOutputs::Summary, "summary"}}}; }
+using tfservo::toString;
+
 /// One run of a campaign, fully resolved.
 struct PlannedRun
 {
 	std::string name;  ///< its folder, unique in the campaign
 	std::string group;	///< "experiments", "sweep.NAME" or "random.NAME"
+	/// A [random.NAME] with swept keys: the run's grid point, its
+	/// section.key=value overrides separated by spaces; empty otherwise.
+	std::string point;
+	/// A random start: its index in its section, 0-based; the same index
+	/// is the same q_init at every grid point. -1 for other runs.
+	int start = -1;
 	std::string ini;  ///< the experiment file (absolute)
 	std::vector<std::string> overrides;	 ///< section.key=value, in order
 	/// The validated configuration, or the error that makes the run fail
 	/// (a bad override fails its run, not the campaign).
 	std::optional<ExperimentConfig> config;
 	std::string config_error;
+
+	/// The group its statistics are in: `group`, then the grid point if any
+	/// ("random.starts controller.secondary=none"); campaign.csv's group.
+	std::string groupLabel() const { return point.empty() ? group : group + " " + point; }
 };
 
 struct CampaignPlan
 {
 	std::string file;  ///< the campaign file
+	std::vector<std::string> overrides;	 ///< applied to it (tfservo-campaign --set)
 	std::string name, description;
+	RunOutputs run_outputs = RunOutputs::Full;
 	std::vector<PlannedRun> runs;
 
 	/// Reads and checks the campaign file (config::ConfigError: exit 2,
-	/// nothing run) and resolves and validates every run.
-	static CampaignPlan load(const std::string& path);
+	/// nothing run) with `overrides` "SECTION.KEY=VALUE" applied (SECTION
+	/// one of its sections, e.g. random.starts.count=10000), and resolves
+	/// and validates every run.
+	static CampaignPlan load(const std::string& path, const std::vector<std::string>& overrides = {});
 };
 
 }  // namespace tfservo::apps

@@ -6,10 +6,12 @@
 /// is the one list of them that loading, saving and the key list share.
 
 #include <tfservo/apps/ExperimentOptions.h>
+#include <tfservo/config/ConfigText.h>
 #include <tfservo/control/ControllerSchema.h>
 #include <tfservo/robot/GantrySchema.h>
 #include <tfservo/vision/VisionSchema.h>
 
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -61,6 +63,27 @@ struct ExperimentConfig
 	/// tables of docs/experiments.md.
 	static std::string keyList();
 	static std::string keyTablesMarkdown();
+};
+
+/// One experiment file with overrides, read and validated once, and its
+/// variants by a few more overrides: variant(more) is exactly
+/// ExperimentConfig::load(path, overrides + more) (same values, same
+/// errors) but reads again only the sections that `more` names, about ten
+/// times faster (a campaign's random starts differ by q_init and name only).
+class ExperimentVariants
+{
+   public:
+	/// Throws config::ConfigError for a file that cannot be read; a file
+	/// whose configuration is invalid as it stands is not an error here,
+	/// since more overrides may mend it (variant() then loads it whole).
+	ExperimentVariants(const std::string& path, std::vector<std::string> overrides);
+	ExperimentConfig variant(const std::vector<std::string>& more) const;
+
+   private:
+	std::string path_;
+	std::vector<std::string> overrides_;
+	config::ConfigText text_;  ///< the file with overrides_ applied
+	std::optional<ExperimentConfig> parsed_;  ///< of text_, if valid
 };
 
 }  // namespace tfservo::apps

@@ -15,6 +15,7 @@
 
 #include <stdexcept>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tfservo::apps
@@ -24,6 +25,21 @@ class PlotError : public std::runtime_error
 {
 	using std::runtime_error::runtime_error;
 };
+
+/// One figure: its gnuplot settings and plot command.
+struct Figure
+{
+	std::string name, settings, plot;
+};
+
+/// Writes DIR/figures.gp, the named data blocks inline ($name << EOD) and
+/// then every figure as NAME.png (900x600) and NAME.svg, and runs gnuplot
+/// on it in DIR (created); returns the files written. Throws PlotError when
+/// gnuplot cannot be found or fails (its output is in DIR/gnuplot.log).
+/// tfservo-plot's figures and a campaign's are drawn through it.
+std::vector<std::string> drawFigures(
+	const std::string& dir, const std::vector<Figure>& figures,
+	const std::vector<std::pair<std::string, std::string>>& data, const std::string& gnuplot = "gnuplot");
 
 /// Draws the figures; returns the files written. Throws config::ConfigError
 /// for a folder that is not a run (no effective.ini / trace.csv), PlotError

@@ -5,6 +5,7 @@
 #include <mrpt/3rdparty/tclap/CmdLine.h>
 
 #include <functional>
+#include <string>
 
 namespace tfservo::apps
 {
@@ -15,6 +16,10 @@ struct ExitRequest
 {
 	int code;
 };
+
+/// `s` as one word of a POSIX shell command line: as it is when it is
+/// made of characters no shell treats specially, else in single quotes.
+std::string shellWord(const std::string& s);
 
 /// tfservo's version, for --version.
 const char* version();
