@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian (bookworm) package tfservo needs to build, test and run,
 # package it (debhelper, help2man, lintian) and test the rawlogs in RawLogViewer
-# under Xvfb (xvfb, xauth, xdotool, xclip, imagemagick).
+# under Xvfb (xvfb, xauth, xdotool, xclip, imagemagick), and run the campaign
+# cluster test on a single-node Slurm (slurm-wlm, munge).
 # Idempotent: when everything is present it installs nothing.
 set -euo pipefail
 
@@ -20,6 +21,7 @@ packages=(
   libvisp-dev
   debhelper dpkg-dev fakeroot help2man lintian
   xvfb xauth xdotool xclip imagemagick
+  slurm-wlm munge
 )
 
 missing=()

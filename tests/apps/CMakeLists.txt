@@ -30,3 +30,17 @@ tfservo_add_test(test_experiment_docs
 tfservo_add_test(test_stop_rule
   SOURCES test_stop_rule.cpp
   LIBS tfservo::apps)
+# Campaigns at scale: paired starts, summary-only workers, resume from
+# runs.jsonl, crashes, the Slurm slices by hand; and the statistics.
+tfservo_add_test(test_campaign_scale
+  SOURCES test_campaign_scale.cpp
+  LIBS tfservo::apps nlohmann_json::nlohmann_json)
+target_compile_definitions(test_campaign_scale PRIVATE
+  TFSERVO_CAMPAIGN_EXE="$<TARGET_FILE:tfservo-campaign>")
+add_dependencies(test_campaign_scale tfservo-campaign)
+tfservo_add_test(test_campaign_statistics
+  SOURCES test_campaign_statistics.cpp
+  LIBS tfservo::apps)
+target_compile_definitions(test_campaign_statistics PRIVATE
+  TFSERVO_RUN_EXE="$<TARGET_FILE:tfservo-run>")
+add_dependencies(test_campaign_statistics tfservo-run)

@@ -66,4 +66,42 @@ inline CommandResult shell(const std::string& command)
 	return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(out), readFile(err)};
 }
 
+/// A campaign file in the scratch folder: [campaign] name = `name`, then `body`.
+inline fs::path campaignFile(const std::string& name, const std::string& body)
+{
+	const fs::path file = scratch(name + ".ini");
+	std::ofstream(file) << "[campaign]\nname = " << name << "\n"
+						<< body;
+	return file;
+}
+
+/// The rows of a campaign.csv after its header, as cells; a quoted cell
+/// ("a, b") is one cell without its quotes.
+inline std::vector<std::vector<std::string>> csvRows(const fs::path& csv)
+{
+	std::vector<std::vector<std::string>> rows;
+	std::ifstream in(csv);
+	std::string line;
+	std::getline(in, line);
+	while (std::getline(in, line))
+	{
+		std::vector<std::string> cells(1);
+		bool quoted = false;
+		for (std::size_t i = 0; i < line.size(); ++i)
+		{
+			const char c = line[i];
+			if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"')
+				cells.back() += line[++i];
+			else if (c == '"')
+				quoted = !quoted;
+			else if (c == ',' && !quoted)
+				cells.emplace_back();
+			else
+				cells.back() += c;
+		}
+		rows.push_back(cells);
+	}
+	return rows;
+}
+
 }  // namespace tfservo::test

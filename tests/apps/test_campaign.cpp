@@ -18,20 +18,12 @@
 #include "apps_test_util.h"
 
 using namespace tfservo;
+using test::campaignFile;
 using test::quote;
 using test::fs::path;
 
 namespace
 {
-/// A campaign file in a scratch folder, its experiments taken from ini/paper.
-path campaignFile(const std::string& name, const std::string& body)
-{
-	const path file = test::scratch(name + ".ini");
-	std::ofstream(file) << "[campaign]\nname = " << name << "\n"
-						<< body;
-	return file;
-}
-
 std::string base(const std::string& experiment) { return test::paperIni(experiment); }
 
 test::CommandResult campaign(const path& file, const path& out, const std::string& extra = "")

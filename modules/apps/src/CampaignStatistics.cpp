@@ -24,8 +24,9 @@ Interval wilsonInterval(int successes, int n, double z)
 	const double centre = p + z2 / (2 * N);
 	const double half = z * std::sqrt(p * (1 - p) / N + z2 / (4 * N * N));
 	const double scale = 1 + z2 / N;
-	// Clamped: at p = 0 or 1 the bound is 0 or 1 up to rounding.
-	return {std::max(0.0, (centre - half) / scale), std::min(1.0, (centre + half) / scale)};
+	// At p = 0 (p = 1) the lower (upper) bound is exactly 0 (1); the
+	// formula gives it up to rounding, on either side.
+	return {successes == 0 ? 0.0 : (centre - half) / scale, successes == n ? 1.0 : (centre + half) / scale};
 }
 
 double quantile(std::vector<double> values, double p)

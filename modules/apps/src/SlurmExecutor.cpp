@@ -431,7 +431,7 @@ int runSlurm(
 	writeSubmission(plan, s);
 	log.logFmt(
 		mrpt::system::LVL_INFO,
-		"submitted array job %s (%d tasks, %zu runs) and collect job %s (after the array); "
+		"submitted array job %s (%d array tasks, %zu runs) and collect job %s (after the array); "
 		"tables in %s/campaign.csv and report.md when it ends",
 		s.array_job.c_str(), s.array_size, s.todo.size(), s.collect_job.c_str(), options.out_dir.c_str());
 	if (!slurm.wait) return 0;
