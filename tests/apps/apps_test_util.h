@@ -75,6 +75,29 @@ inline fs::path campaignFile(const std::string& name, const std::string& body)
 	return file;
 }
 
+#ifdef TFSERVO_CAMPAIGN_EXE
+/// tfservo-campaign FILE --out OUT EXTRA, its output captured.
+inline CommandResult campaign(const fs::path& file, const fs::path& out, const std::string& extra = "")
+{
+	return shell(
+		std::string(TFSERVO_CAMPAIGN_EXE) + " " + quote(file.string()) + " --out " + quote(out.string()) + " " +
+		extra);
+}
+
+/// tfservo-campaign FILE --out OUT -j 2 --quiet started in the background
+/// (to be signalled); its pid.
+inline pid_t startCampaign(const fs::path& file, const fs::path& out)
+{
+	const pid_t pid = fork();
+	if (pid == 0)
+	{
+		execl(TFSERVO_CAMPAIGN_EXE, TFSERVO_CAMPAIGN_EXE, file.c_str(), "--out", out.c_str(), "-j", "2", "--quiet", static_cast<char*>(nullptr));
+		_exit(127);
+	}
+	return pid;
+}
+#endif
+
 /// The rows of a campaign.csv after its header, as cells; a quoted cell
 /// ("a, b") is one cell without its quotes.
 inline std::vector<std::vector<std::string>> csvRows(const fs::path& csv)

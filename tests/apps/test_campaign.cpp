@@ -18,6 +18,7 @@
 #include "apps_test_util.h"
 
 using namespace tfservo;
+using test::campaign;
 using test::campaignFile;
 using test::quote;
 using test::fs::path;
@@ -25,13 +26,6 @@ using test::fs::path;
 namespace
 {
 std::string base(const std::string& experiment) { return test::paperIni(experiment); }
-
-test::CommandResult campaign(const path& file, const path& out, const std::string& extra = "")
-{
-	return test::shell(
-		std::string(TFSERVO_CAMPAIGN_EXE) + " " + quote(file.string()) + " --out " +
-		quote(out.string()) + " " + extra);
-}
 
 /// campaign.csv rows by run name (name -> status).
 std::map<std::string, std::string> csvStatus(const path& csv)
@@ -160,13 +154,8 @@ TEST_P(CampaignKill, ResumeEndsWithEveryRunOnceAndKeepsFinishedOnes)
 			"\n"
 			"controller.rho = 0.05 0.08 0.1 0.12 0.15 0.18\n");
 	const path out = test::scratch("out_kill" + std::to_string(signal));
-	const pid_t pid = fork();
+	const pid_t pid = test::startCampaign(file, out);
 	ASSERT_GE(pid, 0);
-	if (pid == 0)
-	{
-		execl(TFSERVO_CAMPAIGN_EXE, TFSERVO_CAMPAIGN_EXE, file.c_str(), "--out", out.c_str(), "-j", "2", "--quiet", static_cast<char*>(nullptr));
-		_exit(127);
-	}
 	// Kill once at least one run is complete and others are under way.
 	const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
 	auto complete = [&] {

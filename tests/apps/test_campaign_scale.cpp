@@ -23,6 +23,7 @@
 #include "apps_test_util.h"
 
 using namespace tfservo;
+using test::campaign;
 using test::campaignFile;
 using test::quote;
 using test::fs::path;
@@ -30,12 +31,6 @@ using test::fs::path;
 namespace
 {
 std::string base(const std::string& experiment) { return test::paperIni(experiment); }
-
-test::CommandResult campaign(const path& file, const path& out, const std::string& extra = "")
-{
-	return test::shell(
-		std::string(TFSERVO_CAMPAIGN_EXE) + " " + quote(file.string()) + " --out " + quote(out.string()) + " " + extra);
-}
 
 /// campaign.csv without its wall_time_s column, by run name.
 std::map<std::string, std::vector<std::string>> results(const path& csv)
@@ -196,13 +191,8 @@ TEST(CampaignScale, KilledCampaignResumesWithEveryRunOnce)
 	const path file = campaignFile(
 		"killed", pairedBody("summary", "output.images=none experiment.max_frames=120 experiment.stop_error_px=1e-9"));
 	const path out = test::scratch("out_killed");
-	const pid_t pid = fork();
+	const pid_t pid = test::startCampaign(file, out);
 	ASSERT_GE(pid, 0);
-	if (pid == 0)
-	{
-		execl(TFSERVO_CAMPAIGN_EXE, TFSERVO_CAMPAIGN_EXE, file.c_str(), "--out", out.c_str(), "-j", "2", "--quiet", static_cast<char*>(nullptr));
-		_exit(127);
-	}
 	const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
 	while (lines(out / "runs.jsonl").size() < 2 && std::chrono::steady_clock::now() < deadline)
 		std::this_thread::sleep_for(std::chrono::milliseconds(5));
@@ -254,13 +244,8 @@ TEST(CampaignScale, SigtermStopsTheWorkers)
 	const path file = campaignFile(
 		"stopped", pairedBody("summary", "output.images=none experiment.max_frames=100000 experiment.stop_error_px=1e-9"));
 	const path out = test::scratch("out_stopped");
-	const pid_t pid = fork();
+	const pid_t pid = test::startCampaign(file, out);
 	ASSERT_GE(pid, 0);
-	if (pid == 0)
-	{
-		execl(TFSERVO_CAMPAIGN_EXE, TFSERVO_CAMPAIGN_EXE, file.c_str(), "--out", out.c_str(), "-j", "2", "--quiet", static_cast<char*>(nullptr));
-		_exit(127);
-	}
 	// runs.jsonl exists once the campaign handles signals and its workers start.
 	const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
 	while (!test::fs::exists(out / "runs.jsonl") && std::chrono::steady_clock::now() < deadline)

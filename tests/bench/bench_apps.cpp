@@ -7,10 +7,13 @@
 ///   (rawlog with the images inline + trace.csv);
 /// - one whole 1000-frame projection-mode experiment (table1_position.ini),
 ///   setup and summary.json included, recording on (rawlog + trace.csv) and
-///   off.
+///   off;
+/// - one run of the Table 1 random-start campaign as a summary-only
+///   campaign worker runs it (no file), and the campaign's plan.
 /// Outputs go to a scratch folder under the system temp directory.
 
 #include <mrpt/system/COutputLogger.h>
+#include <tfservo/apps/CampaignPlan.h>
 #include <tfservo/apps/Experiment.h>
 #include <tfservo/apps/ExperimentConfig.h>
 
@@ -147,5 +150,39 @@ BENCHMARK_CAPTURE(BM_Experiment1000Projection, record_off, Recording::None)
 	->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_Experiment1000Projection, record_on, Recording::Numbers)
 	->Unit(benchmark::kMillisecond);
+
+const char* randomStarts() { return TFSERVO_SOURCE_DIR "/ini/campaigns/random_starts.ini"; }
+
+/// One run of the Table 1 random-start campaign (ini/campaigns/random_starts.ini:
+/// thresholds, exact projection) as a summary-only campaign worker runs it:
+/// its planned configuration to its record, no file written. The
+/// iterations take the campaign's 100 starts in turn.
+void BM_CampaignRunSummaryOnly(benchmark::State& st)
+{
+	const auto plan = apps::CampaignPlan::load(randomStarts());
+	std::size_t next = 0;
+	long frames = 0, runs = 0;
+	bench::AllocationMeter allocs(st);
+	allocs.start();
+	for (auto _ : st)
+	{
+		apps::Experiment experiment(*plan.runs[next].config);
+		frames += experiment.run("", nullptr, quietLogger()).frames;
+		++runs;
+		next = (next + 1) % plan.runs.size();
+	}
+	allocs.stop();
+	st.counters["frames"] = static_cast<double>(frames) / static_cast<double>(runs);
+}
+BENCHMARK(BM_CampaignRunSummaryOnly)->Unit(benchmark::kMillisecond);
+
+/// The plan of that campaign with 10,000 starts: the file, the starts and
+/// every run's validated configuration.
+void BM_CampaignPlan10000(benchmark::State& st)
+{
+	for (auto _ : st)
+		benchmark::DoNotOptimize(apps::CampaignPlan::load(randomStarts(), {"random.starts.count=10000"}));
+}
+BENCHMARK(BM_CampaignPlan10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
