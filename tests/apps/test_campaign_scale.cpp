@@ -265,48 +265,56 @@ TEST(CampaignScale, SigtermStopsTheWorkers)
 
 TEST(CampaignScale, SlurmSlicesAndCollectGiveTheLocalTables)
 {
-	const path file = campaignFile("sliced", pairedBody("summary"));
-	const path local = test::scratch("out_sliced_local"), out = test::scratch("out_sliced");
-	ASSERT_EQ(campaign(file, local, "-j 2 --quiet").exit_code, 0);
+	for (const std::string outputs : {"summary", "full"})
+	{
+		SCOPED_TRACE(outputs);
+		const path file = campaignFile("sliced_" + outputs, pairedBody(outputs));
+		const path local = test::scratch("out_sliced_local_" + outputs), out = test::scratch("out_sliced_" + outputs);
+		ASSERT_EQ(campaign(file, local, "-j 2 --quiet").exit_code, 0);
 
-	const auto plan = apps::CampaignPlan::load(file.string());
-	apps::CampaignOptions options;
-	options.out_dir = out.string();
-	apps::SlurmOptions slurm;
-	slurm.array_size = 3;
-	const apps::SlurmSubmission s = apps::prepareSlurm(plan, options, slurm);
-	ASSERT_EQ(s.todo.size(), 8u);
-	ASSERT_EQ(s.array_size, 3);
-	const std::string script = test::readFile(out / "slurm" / "campaign.sbatch");
-	EXPECT_NE(script.find("#SBATCH --array=0-2\n"), std::string::npos) << script;
-	EXPECT_NE(script.find(" --slurm-task " + out.string() + " -j \"${SLURM_CPUS_PER_TASK:-1}\""), std::string::npos) << script;
+		const auto plan = apps::CampaignPlan::load(file.string());
+		apps::CampaignOptions options;
+		options.out_dir = out.string();
+		apps::SlurmOptions slurm;
+		slurm.array_size = 3;
+		const apps::SlurmSubmission s = apps::prepareSlurm(plan, options, slurm);
+		ASSERT_EQ(s.todo.size(), 8u);
+		ASSERT_EQ(s.array_size, 3);
+		const std::string script = test::readFile(out / "slurm" / "campaign.sbatch");
+		EXPECT_NE(script.find("#SBATCH --array=0-2\n"), std::string::npos) << script;
+		EXPECT_NE(script.find(" --slurm-task " + out.string() + " -j \"${SLURM_CPUS_PER_TASK:-1}\""), std::string::npos)
+			<< script;
 
-	auto task = [&](int t) {
-		return test::shell(
-			"SLURM_ARRAY_JOB_ID=77 SLURM_ARRAY_TASK_ID=" + std::to_string(t) + " " + TFSERVO_CAMPAIGN_EXE +
-			" --slurm-task " + quote(out.string()) + " -j 2");
-	};
-	auto collect = [&] { return test::shell(std::string(TFSERVO_CAMPAIGN_EXE) + " --collect " + quote(out.string())); };
-	ASSERT_EQ(task(0).exit_code, 0);
-	// Task 0 of 3 has runs 0, 3, 6: the others are not run yet.
-	const auto partial = collect();
-	EXPECT_EQ(partial.exit_code, 1) << partial.err;
-	const std::string said = partial.out + partial.err;
-	EXPECT_NE(said.find("5 runs not run or interrupted"), std::string::npos) << said;
-	EXPECT_NE(said.find("--backend slurm --resume` submits them"), std::string::npos) << said;
-	ASSERT_EQ(task(2).exit_code, 0);
-	ASSERT_EQ(task(1).exit_code, 0);
-	const auto complete = collect();
-	EXPECT_EQ(complete.exit_code, 0) << complete.err;
-	EXPECT_EQ(results(out / "campaign.csv"), results(local / "campaign.csv"));
-	// runs.jsonl merged in plan order.
-	const auto merged = lines(out / "runs.jsonl");
-	ASSERT_EQ(merged.size(), 8u);
-	for (std::size_t i = 0; i < merged.size(); ++i)
-		EXPECT_EQ(nlohmann::json::parse(merged[i])["name"], plan.runs[i].name);
-	// A task of an edited campaign refuses to run.
-	std::ofstream(file, std::ios::app) << "controller.rho = 0.1 0.2\n";
-	const auto edited = task(0);
-	EXPECT_EQ(edited.exit_code, 2);
-	EXPECT_NE(edited.err.find("expected the campaign as it was submitted"), std::string::npos) << edited.err;
+		auto task = [&](int t) {
+			return test::shell(
+				"SLURM_ARRAY_JOB_ID=77 SLURM_ARRAY_TASK_ID=" + std::to_string(t) + " " + TFSERVO_CAMPAIGN_EXE +
+				" --slurm-task " + quote(out.string()) + " -j 2");
+		};
+		auto collect = [&] { return test::shell(std::string(TFSERVO_CAMPAIGN_EXE) + " --collect " + quote(out.string())); };
+		ASSERT_EQ(task(0).exit_code, 0);
+		// Task 0 of 3 has runs 0, 3, 6: the others are not run yet.
+		const auto partial = collect();
+		EXPECT_EQ(partial.exit_code, 1) << partial.err;
+		const std::string said = partial.out + partial.err;
+		EXPECT_NE(said.find("5 runs not run or interrupted"), std::string::npos) << said;
+		EXPECT_NE(said.find("--backend slurm --resume` submits them"), std::string::npos) << said;
+		ASSERT_EQ(task(2).exit_code, 0);
+		ASSERT_EQ(task(1).exit_code, 0);
+		const auto complete = collect();
+		EXPECT_EQ(complete.exit_code, 0) << complete.err;
+		EXPECT_EQ(results(out / "campaign.csv"), results(local / "campaign.csv"));
+		if (outputs == "summary")
+		{
+			// runs.jsonl merged in plan order.
+			const auto merged = lines(out / "runs.jsonl");
+			ASSERT_EQ(merged.size(), 8u);
+			for (std::size_t i = 0; i < merged.size(); ++i)
+				EXPECT_EQ(nlohmann::json::parse(merged[i])["name"], plan.runs[i].name);
+		}
+		// A task of an edited campaign refuses to run.
+		std::ofstream(file, std::ios::app) << "controller.rho = 0.1 0.2\n";
+		const auto edited = task(0);
+		EXPECT_EQ(edited.exit_code, 2);
+		EXPECT_NE(edited.err.find("expected the campaign as it was submitted"), std::string::npos) << edited.err;
+	}
 }
