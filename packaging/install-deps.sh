@@ -4,7 +4,8 @@
 # the 3D scenes in SceneViewer3D and tfservo-run --gui under Xvfb (xvfb, xauth,
 # xdotool, xclip, imagemagick; libgl1-mesa-dri: the OpenGL software renderer);
 # the printable targets' test rasterizes and parses them (librsvg2-bin,
-# poppler-utils, libxml2-utils).
+# poppler-utils, libxml2-utils), and run the campaign cluster test on a
+# single-node Slurm (slurm-wlm, munge).
 # Idempotent: when everything is present it installs nothing.
 set -euo pipefail
 
@@ -24,6 +25,7 @@ packages=(
   debhelper dpkg-dev fakeroot help2man lintian
   xvfb xauth xdotool xclip imagemagick libgl1-mesa-dri
   librsvg2-bin poppler-utils libxml2-utils
+  slurm-wlm munge
 )
 
 missing=()
