@@ -13,10 +13,12 @@ tfservo_add_test(test_control_no_alloc SOURCES test_no_alloc.cpp
   LIBS tfservo::control tfservo::robot)
 tfservo_add_test(test_control_options SOURCES test_controller_options.cpp
   LIBS tfservo::control_config)
+tfservo_add_test(test_control_sns SOURCES test_sns.cpp
+  LIBS tfservo::control)
 
 if(VISP_FOUND)
   tfservo_add_test(test_control_visp
-    SOURCES test_visp_features.cpp test_visp_servo.cpp
+    SOURCES test_visp_features.cpp test_visp_servo.cpp test_visp_strategies.cpp
     LIBS tfservo::control tfservo::robot ${VISP_LIBRARIES}
     LABELS visp)
 endif()

@@ -44,6 +44,21 @@ Task threePointTask(test::Random& rnd)
 	return t;
 }
 
+/// A tag's four corners as points (8 rows), the error scaled by `gain`.
+Task cornersTask(test::Random& rnd, double gain)
+{
+	Task t;
+	const double h = 0.04 / rnd.uniform(0.5, 1.5);
+	const Eigen::Vector2d c(rnd.uniform(-0.1, 0.1), rnd.uniform(-0.1, 0.1));
+	const Eigen::Vector2d corners[4] = {{-h, h}, {h, h}, {h, -h}, {-h, -h}};
+	for (const auto& k : corners)
+	{
+		const Eigen::Vector2d e(rnd.uniform(-1, 1), rnd.uniform(-1, 1));
+		t.add(Feature::point(c + k + gain * e, c + k, rnd.uniform(0.5, 2), rnd.uniform(0.5, 2)));
+	}
+	return t;
+}
+
 ControllerParams trueDepthParams(JointCost joint = JointCost::Thresholds)
 {
 	ControllerParams p;
@@ -140,6 +155,108 @@ TEST(Controller, FullRankTaskHasNoSecondaryMotion)
 		const StepReport& b = without.step(t, robot, 0);
 		EXPECT_EQ(a.qdot, b.qdot);
 	}
+}
+
+TEST(Controller, CornersTaskWithClassicProjectionLeavesNoDofAndLargeStillActs)
+{
+	const JointLimits lim = test::paperLimits();
+	test::Random rnd(23);
+	ControllerParams classic = trueDepthParams(JointCost::Thresholds);
+	ControllerParams none = trueDepthParams(JointCost::None);
+	ControllerParams large = classic;
+	large.projection = Projection::Large;
+	ControllerParams marey = trueDepthParams(JointCost::Marey);
+	TaskFunctionController a(classic, lim), b(none, lim), c(large, lim), d(marey, lim);
+	int acting = 0;
+	for (int k = 0; k < 50; ++k)
+	{
+		const Task t = cornersTask(rnd, k % 2 ? 0.05 : 0.8);
+		RobotState robot = randomRobot(rnd, lim, 6);
+		// Beyond the activation thresholds: a non-zero secondary cost.
+		robot.q[0] = lim.q_max[0] - 0.01;
+		const StepReport& ra = a.step(t, robot, 0);
+		EXPECT_EQ(ra.rows, 8);
+		EXPECT_EQ(ra.rank, 6);
+		EXPECT_TRUE(ra.I_WpW == Matrix6d::Zero());	// exactly, not noise
+		EXPECT_TRUE(ra.P == Matrix6d::Zero());
+		EXPECT_GT(ra.cost.g.norm(), 0.0);
+		const Vector6d qa = ra.qdot;
+		EXPECT_EQ(qa, b.step(t, robot, 0).qdot);  // thresholds change nothing
+		EXPECT_TRUE(d.step(t, robot, 0).q2 == Vector6d::Zero());  // nor marey
+
+		const StepReport& rc = c.step(t, robot, 0);
+		if (rc.error.norm() > large.large.e1)
+		{
+			// sigma = 1: P = P_|e| has rank 5, the secondary task acts.
+			EXPECT_EQ(rc.sigma, 1.0);
+			EXPECT_NEAR(rc.P.trace(), 5.0, 1e-12);
+			EXPECT_GT((rc.qdot - qa).norm(), 1e-6);
+			++acting;
+		}
+		EXPECT_LE((rc.error.transpose() * rc.H * rc.P).norm(), 1e-12 * rc.error.norm() * rc.H.norm());
+	}
+	EXPECT_GT(acting, 10);
+}
+
+TEST(Controller, MareyWithClassicProjectionStaysInTheKernelOfH)
+{
+	const JointLimits lim = test::paperLimits();
+	test::Random rnd(24);
+	TaskFunctionController c(trueDepthParams(JointCost::Marey), lim);
+	int active = 0;
+	for (int k = 0; k < 100; ++k)
+	{
+		const Task t = k % 2 ? pointTask(rnd) : pointLineTask(rnd);
+		RobotState robot = randomRobot(rnd, lim, 6);
+		// q3 alone beyond its outer threshold, the others in the middle.
+		robot.q = lim.middle();
+		robot.q[2] = lim.q_min[2] + 0.02 * (lim.q_max[2] - lim.q_min[2]);
+		const StepReport& r = c.step(t, robot, 0);
+		const double scale = std::max(1.0, r.H.norm() * r.q2.norm());
+		EXPECT_LE((r.H * r.q2).norm(), 1e-12 * scale) << k;
+		active += r.q2.norm() > 0;
+		// Its q3 component moves q3 away from its limit.
+		if (r.q2.norm() > 0) EXPECT_GT(r.q2[2], 0.0);
+	}
+	EXPECT_GT(active, 30);
+}
+
+TEST(Controller, SnsKeepsTheLawInsideTheBoundsAndTheTaskDirection)
+{
+	const JointLimits lim = test::paperLimits();
+	test::Random rnd(25);
+	ControllerParams soft = trueDepthParams(JointCost::Thresholds);
+	ControllerParams sns = soft;
+	sns.limits = LimitMode::Sns;
+	MotionBounds bounds;
+	bounds.dq_max << 0.3, 0.3, 0.3, 0.5, 0.5, 0.5;
+	TaskFunctionController a(soft, lim, {}, bounds), b(sns, lim, {}, bounds);
+	int unchanged = 0, limited = 0;
+	for (int k = 0; k < 200; ++k)
+	{
+		const Task t = k % 2 ? pointTask(rnd) : pointLineTask(rnd);
+		RobotState robot = randomRobot(rnd, lim, 6);
+		for (int i = 0; i < 6; ++i) robot.qdot[i] = rnd.uniform(-0.03, 0.03);  // 0 stays within the box
+		const Vector6d law = a.step(t, robot, 0).qdot;
+		const StepReport& r = b.step(t, robot, 0);
+		const VelocityBox box = velocityBox(lim, robot.q, robot.qdot, bounds.dq_max, sns.sns, bounds.period_s);
+		EXPECT_TRUE(box.contains(r.qdot)) << k;
+		if (box.contains(law))
+		{
+			EXPECT_EQ(r.qdot, law);	 // the paper's law, bit for bit
+			EXPECT_EQ(r.task_scale, 1.0);
+			++unchanged;
+			continue;
+		}
+		++limited;
+		// The task in the row space of H at scale s: H qdot = s H qdot1,
+		// qdot1 = -lambda H+ (P - Pd).
+		ASSERT_GT(r.task_scale, 0.0);
+		const TaskVector want = r.task_scale * (r.H * (-r.lambda * r.primary));
+		EXPECT_LE((r.H * r.qdot - want).norm(), 1e-9 * (1 + want.norm())) << k;
+	}
+	EXPECT_GT(unchanged, 20);
+	EXPECT_GT(limited, 20);
 }
 
 TEST(Controller, ClosedLoopDecreasesErrorAtRateLambda)

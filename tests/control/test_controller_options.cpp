@@ -108,6 +108,51 @@ TEST(ControllerOptions, BadValuesNameTheirKey)
 	EXPECT_EQ(badKey("rank_threshold = 1"), "rank_threshold");
 	EXPECT_EQ(badKey("lambda_at_zero = 0.1"), "lambda_at_zero");  // < at_infinity
 	EXPECT_EQ(badKey("lamda = 0.5"), "lamda");	// unknown key
+	// The strategies after the paper.
+	EXPECT_EQ(badKey("projection = wide"), "projection");
+	EXPECT_EQ(badKey("large_e0 = -0.1"), "large_e0");
+	EXPECT_EQ(badKey("large_e1 = 0.05"), "large_e1");  // <= large_e0 = 0.1
+	EXPECT_EQ(badKey("large_e0 = 0.8"), "large_e1");  // large_e1 = 0.7 <= large_e0
+	EXPECT_EQ(badKey("marey_rho = 0.5"), "marey_rho");
+	EXPECT_EQ(badKey("marey_rho1 = 0"), "marey_rho1");
+	EXPECT_EQ(badKey("marey_rho1 = 1.01"), "marey_rho1");
+	EXPECT_EQ(badKey("marey_lambda_tune = 1.5"), "marey_lambda_tune");
+	EXPECT_EQ(badKey("limits = hard"), "limits");
+	EXPECT_EQ(badKey("sns_ddq_max = [1 1 1 180 180 0]"), "sns_ddq_max");
+	EXPECT_EQ(badKey("sns_ddq_max = [1 1 1 180 180]"), "sns_ddq_max");
+	EXPECT_EQ(badKey("sns_margin = 0.5"), "sns_margin");
+	EXPECT_EQ(badKey("limits = sns\nprojection = large"), "limits");
+	EXPECT_EQ(badKey("limits = sns\nsecondary = marey"), "limits");
+}
+
+TEST(ControllerOptions, StrategiesAreSelectedByKeysAlone)
+{
+	const ControllerParams d = load("[controller]\n");
+	// The defaults are today's loop.
+	EXPECT_EQ(d.projection, Projection::Classic);
+	EXPECT_EQ(d.limits, LimitMode::Soft);
+	EXPECT_EQ(d.large.e0, 0.1);
+	EXPECT_EQ(d.large.e1, 0.7);
+	EXPECT_EQ(d.marey.rho, 0.1);
+	EXPECT_EQ(d.marey.rho1, 0.3);
+	EXPECT_EQ(d.marey.lambda_tune, 0.7);
+	EXPECT_EQ(d.sns.ddq_max, (Vector6d() << 1, 1, 1, M_PI, M_PI, M_PI).finished());
+
+	const ControllerParams p = load(
+		"[controller]\nprojection = large\nlarge_e0 = 0\nlarge_e1 = 0.3\nsecondary = marey\nmarey_rho = 0.2\n"
+		"marey_rho1 = 1\nmarey_lambda_tune = 0\n");
+	EXPECT_EQ(p.projection, Projection::Large);
+	EXPECT_EQ(p.large.e0, 0.0);
+	EXPECT_EQ(p.large.e1, 0.3);
+	EXPECT_EQ(p.secondary.joint, JointCost::Marey);
+	EXPECT_EQ(p.marey.rho, 0.2);
+	EXPECT_EQ(p.marey.rho1, 1.0);
+	EXPECT_EQ(p.marey.lambda_tune, 0.0);
+
+	const ControllerParams s = load("[controller]\nlimits = sns\nsns_ddq_max = [2 2 2 90 90 90]\nsns_margin = 0.01\n");
+	EXPECT_EQ(s.limits, LimitMode::Sns);
+	EXPECT_EQ(s.sns.ddq_max, (Vector6d() << 2, 2, 2, M_PI / 2, M_PI / 2, M_PI / 2).finished());
+	EXPECT_EQ(s.sns.margin, 0.01);
 }
 
 TEST(ControllerOptions, SaveLoadRoundTripIsBitExact)
@@ -130,6 +175,14 @@ TEST(ControllerOptions, SaveLoadRoundTripIsBitExact)
 	p.secondary.singularity_epsilon = M_PI / 31;
 	p.target_motion = TargetMotion::Kalman;
 	p.rank_threshold = 1.2345e-7;
+	p.projection = Projection::Large;
+	p.large.e0 = 1.0 / 30;
+	p.large.e1 = 2.0 / 3;
+	p.marey.rho = 0.1 + 0.2;
+	p.marey.rho1 = 1.0 / 3;
+	p.marey.lambda_tune = 0.7000000000000001;
+	p.sns.ddq_max << 0.1, 0.2, 0.3, M_PI / 7, 1.0 / 3, 2.5;
+	p.sns.margin = 1.0 / 7e5;
 	ControllerOptions back;
 	const mrpt::config::CConfigFileMemory mem(written(o, "controller"));
 	back.loadFromConfigFile(mem, "controller");
@@ -150,6 +203,15 @@ TEST(ControllerOptions, SaveLoadRoundTripIsBitExact)
 	EXPECT_EQ(b.secondary.singularity_epsilon, p.secondary.singularity_epsilon);
 	EXPECT_EQ(b.target_motion, p.target_motion);
 	EXPECT_EQ(b.rank_threshold, p.rank_threshold);
+	EXPECT_EQ(b.projection, p.projection);
+	EXPECT_EQ(b.large.e0, p.large.e0);
+	EXPECT_EQ(b.large.e1, p.large.e1);
+	EXPECT_EQ(b.marey.rho, p.marey.rho);
+	EXPECT_EQ(b.marey.rho1, p.marey.rho1);
+	EXPECT_EQ(b.marey.lambda_tune, p.marey.lambda_tune);
+	EXPECT_EQ(b.limits, p.limits);
+	EXPECT_EQ(b.sns.ddq_max, p.sns.ddq_max);
+	EXPECT_EQ(b.sns.margin, p.sns.margin);
 
 	std::ostringstream dump;
 	back.dumpToTextStream(dump);

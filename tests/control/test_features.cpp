@@ -131,7 +131,7 @@ TEST(Features, LineErrorWrapsThetaPointErrorDoesNot)
 	EXPECT_DOUBLE_EQ(p.error()[0], 6.2);
 }
 
-TEST(Features, TaskStacksUpToThreeFeatures)
+TEST(Features, TaskStacksUpToFourFeatures)
 {
 	Task t;
 	t.add(Feature::point({0.1, 0.2}, {0, 0}, 1, 1));
@@ -139,5 +139,8 @@ TEST(Features, TaskStacksUpToThreeFeatures)
 	EXPECT_EQ(t.rows(), 4);
 	t.add(Feature::point({0.1, 0.2}, {0, 0}, 1, 1));
 	EXPECT_EQ(t.rows(), 6);
+	t.add(Feature::point({-0.1, 0.2}, {0, 0}, 1, 1));
+	EXPECT_EQ(t.rows(), 8);	 // a tag's four corners
+	EXPECT_EQ(t.rows(), kMaxRows);
 	EXPECT_THROW(t.add(Feature::point({0, 0}, {0, 0}, 1, 1)), std::length_error);
 }

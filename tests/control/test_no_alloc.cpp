@@ -56,16 +56,31 @@ using namespace tfservo::control;
 
 namespace
 {
-void expectNoAllocation(const Task& task, InteractionMode mode)
+/// A step with these strategies (the paper's by default), Kalman on.
+struct Strategy
+{
+	JointCost joint = JointCost::Thresholds;
+	Projection projection = Projection::Classic;
+	LimitMode limits = LimitMode::Soft;
+};
+
+/// Returns how many steps SNS had to limit (saturate or scale).
+int expectNoAllocation(const Task& task, InteractionMode mode, Strategy s = {})
 {
 	const robot::GantryOptions ro;
 	const robot::GantryGeometry geo = ro.geometry();
 	ControllerParams p;
 	p.interaction = mode;
-	p.secondary.joint = JointCost::Thresholds;
+	p.secondary.joint = s.joint;
 	p.secondary.singularity_K = 0.0005;
 	p.target_motion = TargetMotion::Kalman;
-	TaskFunctionController c(p, test::paperLimits());
+	p.projection = s.projection;
+	p.limits = s.limits;
+	// Tight speed limits: SNS saturates and scales.
+	MotionBounds bounds;
+	bounds.dq_max.setConstant(0.02);
+	TaskFunctionController c(p, test::paperLimits(), {}, bounds);
+	int limited = 0;
 	RobotState robot;
 	robot.q = ro.q_init;
 	c.reset(robot.q, 0.0);
@@ -79,9 +94,12 @@ void expectNoAllocation(const Task& task, InteractionMode mode)
 		const StepReport& r = c.step(t, robot, 0.04 * k);
 		const long after = g_allocations.load();
 		EXPECT_EQ(after - before, 0) << "step " << k;
+		limited += r.saturated != 0 || r.task_scale < 1;
 		robot.q += 0.04 * r.qdot;
+		robot.qdot = r.qdot;
 		t[0].s *= 0.98;
 	}
+	return limited;
 }
 }  // namespace
 
@@ -117,4 +135,31 @@ TEST(NoAllocation, FullRankThreePointTaskStep)
 	t.add(Feature::point({-0.2, 0.1}, {-0.1, 0}, 1.2, 1.0));
 	t.add(Feature::point({0.1, 0.25}, {0, 0.1}, 0.9, 1.0));
 	expectNoAllocation(t, InteractionMode::Current);
+}
+
+TEST(NoAllocation, CornersTaskStep)
+{
+	Task t;
+	const double h = 0.04;
+	const Eigen::Vector2d corners[4] = {{-h, h}, {h, h}, {h, -h}, {-h, -h}};
+	for (const auto& k : corners) t.add(Feature::point(k + Eigen::Vector2d(0.2, -0.1), k, 1.0, 0.8));
+	expectNoAllocation(t, InteractionMode::Desired);
+	expectNoAllocation(t, InteractionMode::Desired, {JointCost::Marey, Projection::Large});
+	expectNoAllocation(t, InteractionMode::Current, {JointCost::Thresholds, Projection::Classic, LimitMode::Sns});
+}
+
+TEST(NoAllocation, EveryStrategyStep)
+{
+	Task point, point_line;
+	point.add(Feature::point({0.2, -0.1}, {0, 0}, 1.0, 1.0));
+	point_line.add(Feature::point({0.2, -0.1}, {0, 0}, 1.0, 1.0));
+	point_line.add(Feature::line({0.1, 0.3}, {0, M_PI / 2}, {0, 0.2, 1, -1}, {0, 0, 1, -1}));
+	for (const Task* t : {&point, &point_line})
+	{
+		for (JointCost joint : {JointCost::Thresholds, JointCost::Marey})
+			expectNoAllocation(*t, InteractionMode::Current, {joint, Projection::Large});
+		expectNoAllocation(*t, InteractionMode::Current, {JointCost::Marey, Projection::Classic});
+		for (JointCost joint : {JointCost::None, JointCost::Thresholds, JointCost::Velocity})
+			EXPECT_GT(expectNoAllocation(*t, InteractionMode::Current, {joint, Projection::Classic, LimitMode::Sns}), 5);
+	}
 }

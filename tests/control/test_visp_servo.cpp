@@ -11,31 +11,16 @@
 #include <tfservo/control/TaskFunctionController.h>
 #include <tfservo/robot/GantryOptions.h>
 #include <tfservo/robot/afma6_closed_form.h>
-#include <visp3/visual_features/vpFeatureLine.h>
-#include <visp3/visual_features/vpFeaturePoint.h>
-#include <visp3/vs/vpServo.h>
 
 #include "helpers.h"
+#include "visp_peer.h"
 
 using namespace tfservo;
 using namespace tfservo::control;
+using test::toVisp;
 
 namespace
 {
-vpMatrix toVisp(const Matrix6d& m)
-{
-	vpMatrix r(6, 6);
-	for (int i = 0; i < 6; ++i)
-		for (int j = 0; j < 6; ++j) r[i][j] = m(i, j);
-	return r;
-}
-vpColVector toVisp(const Vector6d& v)
-{
-	vpColVector r(6);
-	for (int i = 0; i < 6; ++i) r[i] = v[i];
-	return r;
-}
-
 struct Outcome
 {
 	double diff = 0, scale = 0;
@@ -90,35 +75,8 @@ Outcome compareOne(test::Random& rnd, bool with_line, InteractionMode mode)
 	const StepReport& r = c.step(task, robot, t);
 
 	// ViSP on identical inputs.
-	const bool use_true = p.depth_source == DepthSource::True;
-	const Feature& pt = task[0];
-	vpFeaturePoint vp, vpd;
-	vp.buildFrom(pt.s[0], pt.s[1], use_true ? pt.Z : p.depth_m);
-	vpd.buildFrom(pt.s_star[0], pt.s_star[1], use_true ? pt.Z_star : p.depth_m);
-	vpFeatureLine vl, vld;
-	const Eigen::Vector4d cfg_plane(0, 0, 1, -p.depth_m);
-	vpServo servo;
-	servo.setServo(vpServo::EYEINHAND_L_cVe_eJe);
-	servo.setInteractionMatrixType(
-		mode == InteractionMode::Desired ? vpServo::DESIRED : vpServo::CURRENT,
-		vpServo::PSEUDO_INVERSE);
-	if (p.gain == GainMode::Constant)
-		servo.setLambda(p.lambda);
-	else
-		servo.setLambda(
-			p.lambda_at_zero, p.lambda_at_infinity, p.lambda_slope_at_zero);
-	servo.set_cVe(vpVelocityTwistMatrix());
-	servo.set_eJe(toVisp(robot.J));
-	servo.addFeature(vp, vpd);
-	if (with_line)
-	{
-		const Feature& ln = task[1];
-		const Eigen::Vector4d pl = use_true ? ln.plane : cfg_plane;
-		const Eigen::Vector4d pld = use_true ? ln.plane_star : cfg_plane;
-		vl.buildFrom(ln.s[0], ln.s[1], pl[0], pl[1], pl[2], pl[3]);
-		vld.buildFrom(ln.s_star[0], ln.s_star[1], pld[0], pld[1], pld[2], pld[3]);
-		servo.addFeature(vl, vld);
-	}
+	test::ViSPServo peer(task, p, robot.J);
+	vpServo& servo = peer.servo;
 	vpColVector v = servo.computeControlLaw();
 	v += servo.secondaryTask(toVisp(r.cost.g), toVisp(Vector6d(-r.cost.dg_dt)));
 

@@ -40,6 +40,35 @@ const config::Schema<ControllerParams>& controllerSchema()
 		s.number(
 			"rank_threshold", field(&P::rank_threshold), "a singular value of H counts above this fraction of the largest",
 			Range::open(0.0, 1.0));
+		s.choice("projection", field(&P::projection), "projector of the secondary terms: I - W+W, or Marey & Chaumette's large operator");
+		s.number("large_e0", field(&P::large, &LargeProjectionParams::e0), "projection = large: below this |s - s*|, I - W+W", Range::nonNegative());
+		s.number("large_e1", field(&P::large, &LargeProjectionParams::e1), "projection = large: above this |s - s*|, P_|e| alone", Range::positive());
+		s.check("large_e1", [](const P& p) -> std::optional<std::string> {
+			if (p.large.e1 > p.large.e0) return std::nullopt;
+			return Range{p.large.e0, std::nullopt, true, false}.describe() + " (large_e0)";
+		});
+		s.number("marey_rho", field(&P::marey, &MareyParams::rho), "secondary = marey: inner thresholds at this fraction of each range", Range::open(0.0, 0.5));
+		s.number(
+			"marey_rho1", field(&P::marey, &MareyParams::rho1), "secondary = marey: outer thresholds, rho1 rho beyond the inner ones",
+			Range{0.0, 1.0, true, false});
+		s.number(
+			"marey_lambda_tune", field(&P::marey, &MareyParams::lambda_tune), "secondary = marey: how far the term outruns the primary motion",
+			Range::closed(0.0, 1.0));
+		s.choice("limits", field(&P::limits), "joint limits through the secondary task only, or hard bounds by SNS");
+		s.check("limits", [](const P& p) -> std::optional<std::string> {
+			if (p.limits != LimitMode::Sns) return std::nullopt;
+			if (p.projection != Projection::Classic) return std::string("soft when projection = large (sns keeps the task exact, P_|e| only its norm)");
+			if (p.secondary.joint == JointCost::Marey) return std::string("soft when secondary = marey (sns takes the secondary motion of a cost)");
+			return std::nullopt;
+		});
+		s.vector<6>(
+			"sns_ddq_max", field(&P::sns, &SnsParams::ddq_max), "limits = sns: acceleration bound per axis (braking included)",
+			{config::Unit{"m/s^2"}, config::Unit{"m/s^2"}, config::Unit{"m/s^2"}, config::Unit{"deg/s^2", true}, config::Unit{"deg/s^2", true},
+			 config::Unit{"deg/s^2", true}},
+			{Range::positive(), "6 positive accelerations (m/s^2 m/s^2 m/s^2 deg/s^2 deg/s^2 deg/s^2)"});
+		s.number(
+			"sns_margin", field(&P::sns, &SnsParams::margin), "limits = sns: fraction of each range kept free at both ends",
+			Range{0.0, 0.5, false, true});
 		return s;
 	}();
 	return schema;

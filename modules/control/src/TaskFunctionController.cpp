@@ -16,8 +16,14 @@ double ControllerParams::gainFor(const Vector6d& primary) const
 
 TaskFunctionController::TaskFunctionController(
 	const ControllerParams& params, const JointLimits& limits,
-	const KalmanParams& kalman)
-	: p_(params), secondary_(params.secondary, limits), kalman_(kalman)
+	const KalmanParams& kalman, const MotionBounds& bounds)
+	: p_(params),
+	  limits_(limits),
+	  bounds_(bounds),
+	  secondary_(params.secondary, limits),
+	  projector_(params.projection, params.large),
+	  sns_(params.rank_threshold),
+	  kalman_(kalman)
 {
 	reset(limits.middle(), 0.0);
 }
@@ -202,11 +208,12 @@ const StepReport& TaskFunctionController::step(
 			V.rightCols(6 - rank) * V.rightCols(6 - rank).transpose();
 	}
 
+	r_.sigma = projector_.compute(r_.H, r_.error, r_.I_WpW, r_.P);
 	r_.cost = secondary_.evaluate(robot.q, t, robot.det_J, robot.ddet_dq);
 
-	// Eq. (5).
+	// Eq. (5), with P for I - W+W.
 	r_.e = r_.primary;
-	r_.e.noalias() += r_.I_WpW * r_.cost.g;
+	r_.e.noalias() += r_.P * r_.cost.g;
 
 	// Section 4.2: the feature motion the robot did not cause, i.e. beyond
 	// the H qdot of eq. (2).
@@ -234,7 +241,17 @@ const StepReport& TaskFunctionController::step(
 	r_.lambda = p_.gainFor(r_.primary);
 	r_.qdot = -r_.lambda * r_.e;
 	r_.qdot.noalias() -= Hpinv_ * r_.target_motion;
-	r_.qdot.noalias() -= r_.I_WpW * r_.cost.dg_dt;
+	r_.qdot.noalias() -= r_.P * r_.cost.dg_dt;
+
+	if (p_.secondary.joint == JointCost::Marey)
+	{
+		// dq1: the primary task's joint velocity of this step.
+		Vector6d dq1 = -r_.lambda * r_.primary;
+		dq1.noalias() -= Hpinv_ * r_.target_motion;
+		r_.q2 = mareyJointLimitAvoidance(limits_, p_.marey, r_.P, robot.q, dq1);
+		r_.qdot += r_.q2;
+	}
+	if (p_.limits == LimitMode::Sns) limitBySns(robot);
 
 	has_previous_ = true;
 	t_prev_ = t;
@@ -242,6 +259,28 @@ const StepReport& TaskFunctionController::step(
 	H_prev_ = r_.H;
 	qdot_prev_ = r_.qdot;
 	return r_;
+}
+
+void TaskFunctionController::limitBySns(const RobotState& robot)
+{
+	r_.task_scale = r_.secondary_scale = 1.0;
+	r_.saturated = 0;
+	r_.bounds = velocityBox(limits_, robot.q, robot.qdot, bounds_.dq_max, p_.sns, bounds_.period_s);
+	if (r_.bounds.contains(r_.qdot)) return;  // the law as it is
+	// The task in the row space of H: W qdot = W qdot1, W = V_r^T with
+	// orthonormal rows (full row rank even when H is not), qdot1 the primary
+	// joint velocity; the secondary motion unprojected, SNS projects it.
+	const int rank = r_.rank;
+	sns_A_ = basis_.leftCols(rank).transpose();
+	Vector6d qdot1 = -r_.lambda * r_.primary;
+	qdot1.noalias() -= Hpinv_ * r_.target_motion;
+	sns_y_.noalias() = sns_A_ * qdot1;
+	Vector6d qdot2 = -r_.lambda * r_.cost.g - r_.cost.dg_dt;
+	const SnsResult& s = sns_.solve(sns_A_, sns_y_, qdot2, r_.bounds);
+	r_.qdot = s.qdot;
+	r_.task_scale = s.task_scale;
+	r_.secondary_scale = s.secondary_scale;
+	r_.saturated = s.saturated;
 }
 
 }  // namespace tfservo::control

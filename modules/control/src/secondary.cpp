@@ -103,6 +103,7 @@ CostValue SecondaryTask::evaluate(
 	switch (p_.joint)
 	{
 		case JointCost::None:
+		case JointCost::Marey:	// a velocity term of the controller
 			break;
 		case JointCost::Position:
 			c = positionCost(lim_, p_.beta, q);

@@ -15,13 +15,32 @@
 /// constrains all 6 joints, I - W+W = 0 exactly and the secondary task has
 /// no effect.
 ///
-/// A step allocates nothing: every matrix is fixed-size (at most 6 rows)
+/// Redundancy strategies after the paper, composed from the options once
+/// (docs/control.md):
+/// - projection: the P that replaces I - W+W in the secondary terms of eq.
+///   (5)-(6), classic (I - W+W) or Marey & Chaumette's large operator
+///   (projection.h):
+///     e = H+ (P - Pd) + P g_s,
+///     qdot = -lambda e - H+ d(P - Pd)/dt_hat - P d(g_s)/dt;
+/// - secondary = marey: Marey & Chaumette's q2 (marey.h) added to qdot, with
+///   dq1 = -lambda H+ (P - Pd) - H+ d(P - Pd)/dt_hat the primary joint
+///   velocity of this step;
+/// - limits = sns: qdot within the frame's position, velocity and
+///   acceleration bounds by SNS (sns.h): the task W qdot = W qdot1 (the
+///   row space of H) at the largest scale s <= 1, the secondary motion
+///   -(lambda g_s + d(g_s)/dt) at lower priority; the law above, when it is
+///   within the bounds, unchanged.
+///
+/// A step allocates nothing: every matrix is fixed-size (at most 8 rows)
 /// and lives in the controller's workspace (the StepReport).
 
 #include <tfservo/core/enum_names.h>
 #include <tfservo/control/TargetMotionKalman.h>
 #include <tfservo/control/features.h>
+#include <tfservo/control/marey.h>
+#include <tfservo/control/projection.h>
 #include <tfservo/control/secondary.h>
+#include <tfservo/control/sns.h>
 #include <tfservo/core/joints.h>
 
 #include <Eigen/SVD>
@@ -81,15 +100,30 @@ struct ControllerParams
 	/// A singular value of H counts when it exceeds this fraction of the
 	/// largest one (vpServo uses 1e-6).
 	double rank_threshold = 1e-6;
+	Projection projection = Projection::Classic;
+	LargeProjectionParams large;
+	MareyParams marey;	///< secondary.joint = marey
+	LimitMode limits = LimitMode::Soft;
+	SnsParams sns;	///< limits = sns
 
 	/// The gain for a primary-task correction W+ e1.
 	double gainFor(const Vector6d& primary) const;
+};
+
+/// The robot's speed limits and the control period, for limits = sns.
+struct MotionBounds
+{
+	Vector6d dq_max = Vector6d::Constant(std::numeric_limits<double>::infinity());
+	double period_s = 0.04;	 ///< T: the command holds for one period
 };
 
 /// What the robot model supplies at each step.
 struct RobotState
 {
 	Vector6d q = Vector6d::Zero();
+	/// The joint velocity the robot executed over the last period (the last
+	/// command as applied; 0 at rest): limits = sns bounds the change.
+	Vector6d qdot = Vector6d::Zero();
 	Matrix6d J = Matrix6d::Identity();	///< camera Jacobian, twist (v, omega)
 	double det_J = 1.0;	 ///< det J(q)
 	Vector6d ddet_dq = Vector6d::Zero();  ///< d(det J)/dq
@@ -107,11 +141,22 @@ struct StepReport
 	Vector6d primary = Vector6d::Zero();  ///< W+ e1 = H+ (P - Pd)
 	Matrix6d WpW = Matrix6d::Zero();  ///< projector onto the row space of H
 	Matrix6d I_WpW = Matrix6d::Identity();	///< I - W+W, onto Ker H
+	/// The projector of the secondary terms: I - W+W, or the large operator
+	/// (sigma its switch, 0 when P = I - W+W).
+	Matrix6d P = Matrix6d::Identity();
+	double sigma = 0.0;
 	CostValue cost;	 ///< h_s, g_s, d(g_s)/dt
 	Vector6d e = Vector6d::Zero();	///< eq. (5)
 	TaskVector target_motion;  ///< d(P - Pd)/dt not caused by the robot
 	double lambda = 0.0;
-	Vector6d qdot = Vector6d::Zero();  ///< eq. (6)
+	Vector6d q2 = Vector6d::Zero();	 ///< secondary = marey: Marey's term
+	/// limits = sns: the frame's box and the SNS outcome (task_scale = 1
+	/// otherwise).
+	VelocityBox bounds;
+	double task_scale = 1.0;
+	double secondary_scale = 1.0;
+	std::uint8_t saturated = 0;
+	Vector6d qdot = Vector6d::Zero();  ///< eq. (6), with the strategies above
 };
 
 class TaskFunctionController
@@ -119,7 +164,7 @@ class TaskFunctionController
    public:
 	TaskFunctionController(
 		const ControllerParams& params, const JointLimits& limits,
-		const KalmanParams& kalman = {});
+		const KalmanParams& kalman = {}, const MotionBounds& bounds = {});
 
 	/// Start of a run: the velocity specification's (q0, t0) and a fresh
 	/// target-motion filter.
@@ -135,8 +180,15 @@ class TaskFunctionController
 	void interaction(const Task& task, TaskMatrix& L) const;
 
    private:
+	/// limits = sns: r_.qdot within this frame's bounds (r_.bounds).
+	void limitBySns(const RobotState& robot);
+
 	ControllerParams p_;
+	JointLimits limits_;
+	MotionBounds bounds_;
 	SecondaryTask secondary_;
+	SecondaryProjector projector_;
+	SnsSolver sns_;
 	TargetMotionKalman kalman_;
 	StepReport r_;
 
@@ -146,6 +198,8 @@ class TaskFunctionController
 	Matrix6d basis_ = Matrix6d::Identity();
 	Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxRows> Hpinv_;
 	TaskVector measurement_;
+	SnsSolver::RowMatrix sns_A_;
+	SnsSolver::RowVector sns_y_;
 
 	// The previous step, for the target-motion measurement.
 	bool has_previous_ = false;

@@ -14,13 +14,14 @@
 
 namespace tfservo::control
 {
-/// Up to 6 feature rows: the task never has more rows than the robot joints
-/// that it could constrain, and the fixed bound keeps every step on the stack.
-constexpr int kMaxRows = 6;
-constexpr int kMaxFeatures = 3;
+/// Up to 8 feature rows, 4 features: the tag's four corners as points (the
+/// classic 6-DOF positioning task, 8 rows of rank 6) is the largest task;
+/// the fixed bound keeps every step on the stack.
+constexpr int kMaxRows = 8;
+constexpr int kMaxFeatures = 4;
 
 using Matrix26d = Eigen::Matrix<double, 2, 6>;
-/// m x 6 with m <= 6: fixed capacity, no heap allocation.
+/// m x 6 with m <= 8: fixed capacity, no heap allocation.
 using TaskMatrix = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxRows, 6>;
 using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
 

@@ -51,15 +51,17 @@ CostValue thresholdCost(
 /// true derivative of det (over epsilon^2), so the robot is still driven out.
 CostValue singularityCost(double det, const Vector6d& ddet_dq, double epsilon);
 
-/// Which joint-limit cost of section 3.1 is used.
+/// Which joint-limit avoidance is used: a cost of section 3.1, or Marey &
+/// Chaumette's velocity term (marey.h), which has no cost (h = 0 here).
 enum class JointCost
 {
 	None,
 	Position,  ///< eq. (7)-(9)
 	Velocity,  ///< eq. (10)-(14)
-	Thresholds	///< eq. (15)-(18)
+	Thresholds,	 ///< eq. (15)-(18)
+	Marey  ///< Marey & Chaumette, IROS 2010 (not a cost)
 };
-constexpr std::array<EnumName<JointCost>, 4> enumNames(JointCost) { return {{{JointCost::None, "none"}, {JointCost::Position, "position"}, {JointCost::Velocity, "velocity"}, {JointCost::Thresholds, "thresholds"}}}; }
+constexpr std::array<EnumName<JointCost>, 5> enumNames(JointCost) { return {{{JointCost::None, "none"}, {JointCost::Position, "position"}, {JointCost::Velocity, "velocity"}, {JointCost::Thresholds, "thresholds"}, {JointCost::Marey, "marey"}}}; }
 using tfservo::toString;
 
 struct SecondaryParams

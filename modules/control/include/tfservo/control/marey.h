@@ -1,0 +1,44 @@
+#pragma once
+/// Joint-limit avoidance of Marey & Chaumette, "New strategies for avoiding
+/// robot joint limits: application to visual servoing using a large
+/// projection operator", IROS 2010 (ViSP 3.5:
+/// vpServo::secondaryTaskJointLimitAvoidance).
+///
+/// Instead of a cost gradient, a velocity q2 added to the primary joint
+/// velocity dq1, built joint by joint. With r_i = q_max - q_min:
+///   inner thresholds  q_l0 = q_min + rho r,  q_max - rho r
+///   outer thresholds  q_l1 = q_l0 -/+ rho rho1 r  (towards the limits)
+/// A joint i beyond an inner threshold gets g_i = -+ e_i (the unit vector
+/// away from its near limit) and
+///   q2_i = -lambda_l(q_i) (1 + lambda_tune) b_i P g_i,
+///   b_i  = |dq1_i| / |(P g_i)_i|,
+/// so that the i-th component of q2_i is (1 + lambda_tune) lambda_l |dq1_i|
+/// away from the limit: it cancels the primary motion of that joint
+/// (lambda_tune = 0) or outruns it (IROS 2010, eq. 17). lambda_l rises from
+/// 1/(1 + e^6) at q_l0 to 1 - 1/(1 + e^6) at q_l1 (the sigmoid of the large
+/// projection operator) and is 1 beyond q_l1. As in ViSP, a joint with
+/// b_i >= 1 (its own motion too large for what P leaves it) is not
+/// activated, and P is the large projection operator, so that q2 does not
+/// change |e| to first order; with projection = classic tfservo uses
+/// I - W+W, which keeps q2 out of the whole task (an extension).
+/// q2 = sum over the activated joints of q2_i. q2 = 0 when every joint is
+/// within its inner thresholds (bounds included).
+
+#include <tfservo/core/joints.h>
+
+namespace tfservo::control
+{
+struct MareyParams
+{
+	double rho = 0.1;  ///< inner thresholds, in (0, 0.5)
+	double rho1 = 0.3;	///< outer thresholds, in (0, 1]
+	double lambda_tune = 0.7;  ///< in [0, 1]
+};
+
+/// q2 for joint positions q and primary joint velocity dq1, with the
+/// projector P of the secondary terms.
+Vector6d mareyJointLimitAvoidance(
+	const JointLimits& lim, const MareyParams& p, const Matrix6d& P,
+	const Vector6d& q, const Vector6d& dq1);
+
+}  // namespace tfservo::control

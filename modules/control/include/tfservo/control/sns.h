@@ -1,0 +1,158 @@
+#pragma once
+/// Hard joint limits by Saturation in the Null Space (SNS): Flacco, De Luca,
+/// Khatib, "Control of Redundant Robots Under Hard Joint Constraints:
+/// Saturation in the Null Space", IEEE T-RO 31(3), 2015.
+///
+/// Bounds. Each frame the joint position, velocity and acceleration bounds
+/// become one box on the joint velocity of the coming frame period T
+/// (T-RO section III.A, with the braking distance made exact for a
+/// zero-order hold, velocityBox()).
+///
+/// Task. A r x 6 matrix A of full row rank and a task velocity y: the joint
+/// velocity must satisfy A qdot = s y with the task scale s in (0, 1] as
+/// large as possible (1: the task exact). Algorithm 1 of the paper: start
+/// with every joint free; while the solution
+///   qdot = qdot_N + (A W)# (s y - A qdot_N)                     (T-RO eq. 11)
+/// (W: diagonal, 1 for a free joint; qdot_N: the saturated joints' values,
+/// 0 for the free ones) leaves the box, compute the largest scale that the
+/// free joints allow for qdot(s) = s a + b, a = (A W)# y, b = qdot - a
+/// (Algorithm 2), remember the set with the largest scale so far, saturate
+/// the most critical joint (the one that limits that scale) at the bound it
+/// exceeds and go on; when A W loses rank no joint is left to keep the task
+/// exact: the remembered set with its scale is the answer.
+///
+/// Secondary motion. A joint velocity qdot_2 of lower priority (the paper's
+/// treatment of a further task, here with Jacobian I): after the task, the
+/// same iteration adds s_2 N qdot_2, N = W - (A W)# A W the projector onto
+/// the motions of the free joints that leave A qdot unchanged, with its own
+/// scale s_2 in [0, 1] and its own saturations, while the task keeps its
+/// scale s; s_2 = 0 is the task's solution, so the result is always within
+/// the box when the task's is.
+///
+/// The unconstrained solution A# y + (I - A# A) qdot_2 is returned unchanged
+/// (s = s_2 = 1) whenever it is within the box. When the box admits no
+/// solution of the task at any scale > 0 (possible only when it excludes
+/// qdot = 0, i.e. through the acceleration bound), qdot is the task's
+/// best-effort answer clamped into the box, with s = 0 and feasible = false.
+/// No heap allocation.
+
+#include <tfservo/core/enum_names.h>
+#include <tfservo/core/joints.h>
+
+#include <Eigen/QR>
+#include <cstdint>
+
+namespace tfservo::control
+{
+/// How the joint limits are enforced.
+enum class LimitMode
+{
+	Soft,  ///< only through the secondary task (the paper)
+	Sns	 ///< hard bounds on position, velocity and acceleration (SNS)
+};
+constexpr std::array<EnumName<LimitMode>, 2> enumNames(LimitMode) { return {{{LimitMode::Soft, "soft"}, {LimitMode::Sns, "sns"}}}; }
+using tfservo::toString;
+
+struct SnsParams
+{
+	/// Joint acceleration bound (m/s^2, rad/s^2): the velocity changes by at
+	/// most ddq_max T per frame, and an axis must be able to brake before its
+	/// limit.
+	Vector6d ddq_max = (Vector6d() << 1, 1, 1, M_PI, M_PI, M_PI).finished();
+	/// Kept free at both ends of each axis, as a fraction of its range, so
+	/// that an axis riding its bound stays strictly inside its hard stops.
+	double margin = 1e-6;
+};
+
+/// lo <= qdot <= hi.
+struct VelocityBox
+{
+	Vector6d lo = Vector6d::Constant(-std::numeric_limits<double>::infinity());
+	Vector6d hi = Vector6d::Constant(std::numeric_limits<double>::infinity());
+
+	bool contains(const Vector6d& qdot, double tolerance = 0.0) const
+	{
+		return ((qdot - lo).array() >= -tolerance).all() &&
+			   ((hi - qdot).array() >= -tolerance).all();
+	}
+};
+
+/// The largest speed v >= 0 from which an axis at distance d >= 0 from its
+/// limit can stop before it, commanding a velocity held over each period T
+/// and changing it by at most A T per period: the stopping distance of the
+/// sequence v, v - A T, v - 2 A T, ... (positive terms), T times their sum,
+/// is piecewise linear in v and is inverted exactly. It is at most d / T
+/// (the limit reached within one period) and tends to sqrt(2 A d) for
+/// A T^2 << d. Unlike sqrt(2 A d), it is recursively feasible: from
+/// v <= V(d), v - A T <= V(d - v T) next period.
+double brakingSpeed(double d, double A, double T);
+
+/// The box of the coming period: with the limits shrunk by `margin` of each
+/// range, d_max = q_max - q, d_min = q - q_min,
+///   lo = max(-V(d_min), -dq_max, qdot_prev - ddq_max T)
+///   hi = min( V(d_max),  dq_max, qdot_prev + ddq_max T)
+/// V = brakingSpeed. The acceleration bound is relaxed on an axis where it
+/// contradicts the others (only after a command that did not respect the
+/// previous box): the position limits come first.
+VelocityBox velocityBox(
+	const JointLimits& lim, const Vector6d& q, const Vector6d& qdot_prev,
+	const Vector6d& dq_max, const SnsParams& p, double T);
+
+struct SnsResult
+{
+	Vector6d qdot = Vector6d::Zero();
+	double task_scale = 1.0;  ///< s
+	double secondary_scale = 1.0;  ///< s_2
+	std::uint8_t saturated = 0;	 ///< bit i: joint i at a bound (not free)
+	bool feasible = true;  ///< qdot is within the box with s > 0
+};
+
+class SnsSolver
+{
+   public:
+	/// Row-space matrices of the task: r x 6, r <= 6.
+	using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
+	using RowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+
+	/// `rank_threshold`: A W counts as rank deficient when an upper bound on
+	/// its condition number, |R|_F |R^-1|_F of its QR factors, reaches
+	/// 1 / (2 rank_threshold) (the controller's rule for H).
+	explicit SnsSolver(double rank_threshold = 1e-6)
+		: rank_threshold_(rank_threshold)
+	{
+	}
+
+	/// A: r x 6 of full row rank, y: r; qdot_2: the secondary motion (zero
+	/// for none).
+	const SnsResult& solve(
+		const RowMatrix& A, const RowVector& y, const Vector6d& qdot_2,
+		const VelocityBox& box);
+
+	const SnsResult& result() const { return result_; }
+
+   private:
+	/// (A W)# for the free set: false when A W has lost rank.
+	bool factor(std::uint8_t free);
+	/// (A W)# v.
+	Vector6d solveFree(const RowVector& v) const;
+	/// The task at scale s with the current saturations: qN + (AW)#(s y - A qN).
+	Vector6d taskSolution(double s) const;
+	/// The secondary motion N qdot_2 of the current free set.
+	Vector6d nullMotion(const Vector6d& qdot_2) const;
+
+	using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+
+	double rank_threshold_;
+	SnsResult result_;
+	// The current problem and saturation set: A W, the QR factors of its
+	// transpose (R^-1 explicit), the saturated joints' values qN_.
+	const RowMatrix* A_ = nullptr;
+	const RowVector* y_ = nullptr;
+	std::uint8_t free_ = 0;
+	RowMatrix AW_;
+	Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>> qr_;
+	Gram Rinv_;
+	Vector6d qN_ = Vector6d::Zero();
+};
+
+}  // namespace tfservo::control

@@ -1,0 +1,41 @@
+#include <tfservo/control/marey.h>
+
+#include <cmath>
+
+namespace tfservo::control
+{
+Vector6d mareyJointLimitAvoidance(
+	const JointLimits& lim, const MareyParams& p, const Matrix6d& P,
+	const Vector6d& q, const Vector6d& dq1)
+{
+	Vector6d q2 = Vector6d::Zero();
+	for (int i = 0; i < kJoints; ++i)
+	{
+		const double r = lim.q_max[i] - lim.q_min[i];
+		const double l0_min = lim.q_min[i] + p.rho * r;
+		const double l0_max = lim.q_max[i] - p.rho * r;
+		const double width = p.rho * p.rho1 * r;  // from q_l0 to q_l1
+		double sign, depth;	 // g_i = sign e_i; depth past q_l0 over width
+		if (q[i] > l0_max)
+		{
+			sign = 1.0;
+			depth = (q[i] - l0_max) / width;
+		}
+		else if (q[i] < l0_min)
+		{
+			sign = -1.0;
+			depth = (l0_min - q[i]) / width;
+		}
+		else
+			continue;
+		// (P g_i)_i = sign P_ii; NaN or infinite b (P_ii = 0) is not < 1.
+		const double b = std::abs(dq1[i]) / std::abs(P(i, i));
+		if (!(b < 1.0)) continue;
+		const double lambda_l =
+			depth > 1.0 ? 1.0 : 1.0 / (1.0 + std::exp(-12.0 * depth + 6.0));
+		q2 -= (lambda_l * (1.0 + p.lambda_tune) * b * sign) * P.col(i);
+	}
+	return q2;
+}
+
+}  // namespace tfservo::control

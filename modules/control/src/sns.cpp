@@ -1,0 +1,263 @@
+#include <tfservo/control/sns.h>
+
+#include <algorithm>
+#include <cmath>
+
+namespace tfservo::control
+{
+double brakingSpeed(double d, double A, double T)
+{
+	if (!(d > 0.0)) return 0.0;
+	// The stopping distance D(v) = T sum_{j=0}^{n-1} (v - j A T) for
+	// v in ((n-1) A T, n A T] reaches A T^2 n (n + 1) / 2 at v = n A T.
+	const double x = d / (A * T * T);
+	double n = std::max(1.0, std::ceil(0.5 * (std::sqrt(1.0 + 8.0 * x) - 1.0)));
+	while (0.5 * n * (n + 1.0) < x) n += 1.0;  // rounding of the root
+	while (n > 1.0 && 0.5 * n * (n - 1.0) >= x) n -= 1.0;
+	if (n == 1.0) return d / T;	 // A T^2 >= d: the limit within one period
+	return (d / T + 0.5 * A * T * n * (n - 1.0)) / n;
+}
+
+VelocityBox velocityBox(
+	const JointLimits& lim, const Vector6d& q, const Vector6d& qdot_prev,
+	const Vector6d& dq_max, const SnsParams& p, double T)
+{
+	VelocityBox box;
+	for (int i = 0; i < kJoints; ++i)
+	{
+		const double keep = p.margin * (lim.q_max[i] - lim.q_min[i]);
+		const double A = p.ddq_max[i];
+		const double lo = std::max(-brakingSpeed(q[i] - lim.q_min[i] - keep, A, T), -dq_max[i]);
+		const double hi = std::min(brakingSpeed(lim.q_max[i] - keep - q[i], A, T), dq_max[i]);
+		// [lo, hi] holds 0; the acceleration bound may not (and, after a
+		// command outside the last box, may miss [lo, hi]: then the speed of
+		// [lo, hi] nearest to it).
+		box.lo[i] = std::clamp(qdot_prev[i] - A * T, lo, hi);
+		box.hi[i] = std::clamp(qdot_prev[i] + A * T, lo, hi);
+	}
+	return box;
+}
+
+bool SnsSolver::factor(std::uint8_t free)
+{
+	free_ = free;
+	AW_ = *A_;
+	for (int j = 0; j < kJoints; ++j)
+		if (!(free & (1u << j))) AW_.col(j).setZero();
+	// (A W)^T = Q [R; 0], so that (A W)# = Q_r R^-T (accurate to cond(A W)
+	// eps, where the normal equations would square it).
+	qr_.compute(AW_.transpose());
+	const int r = static_cast<int>(AW_.rows());
+	const auto& QR = qr_.matrixQR();
+	double r_norm2 = 0.0;
+	for (int j = 0; j < r; ++j)
+	{
+		if (QR(j, j) == 0.0) return false;
+		for (int i = 0; i <= j; ++i) r_norm2 += QR(i, j) * QR(i, j);
+	}
+	Rinv_.setIdentity(r, r);
+	QR.topLeftCorner(r, r).template triangularView<Eigen::Upper>().solveInPlace(Rinv_);
+	// |R|_F |R^-1|_F bounds cond(A W) from above: the controller's rule.
+	return std::sqrt(r_norm2) * Rinv_.norm() * rank_threshold_ < 0.5;  // NaN too
+}
+
+Vector6d SnsSolver::solveFree(const RowVector& v) const
+{
+	// Q [R^-T v; 0].
+	Vector6d z = Vector6d::Zero();
+	z.head(v.size()).noalias() = Rinv_.transpose() * v;
+	return qr_.householderQ() * z;
+}
+
+Vector6d SnsSolver::taskSolution(double s) const
+{
+	const RowVector rhs = s * (*y_) - (*A_) * qN_;
+	return qN_ + solveFree(rhs);
+}
+
+Vector6d SnsSolver::nullMotion(const Vector6d& qdot_2) const
+{
+	// W qdot_2 - (A W)# (A W) W qdot_2.
+	Vector6d w = qdot_2;
+	for (int j = 0; j < kJoints; ++j)
+		if (!(free_ & (1u << j))) w[j] = 0.0;
+	const RowVector Aw = AW_ * w;
+	return w - solveFree(Aw);
+}
+
+namespace
+{
+struct Scaling
+{
+	double s = 0.0;	 ///< the largest feasible scale in [0, 1], 0 if none
+	int joint = -1;	 ///< the most critical joint
+};
+
+/// Algorithm 2 of the paper, for qdot(s) = s a + b over the free joints:
+/// each free joint allows s in [lower_i, upper_i]; the scale is the
+/// largest s <= 1 in their intersection; the most critical joint is the
+/// violated one (at s = 1) that allows the smallest upper_i.
+Scaling scalingFactor(
+	const Vector6d& a, const Vector6d& b, std::uint8_t free,
+	const VelocityBox& box)
+{
+	constexpr double inf = std::numeric_limits<double>::infinity();
+	double smin = -inf, smax = inf, critical = inf;
+	Scaling r;
+	for (int i = 0; i < kJoints; ++i)
+	{
+		if (!(free & (1u << i))) continue;
+		double lower, upper;
+		if (a[i] > 0)
+		{
+			lower = (box.lo[i] - b[i]) / a[i];
+			upper = (box.hi[i] - b[i]) / a[i];
+		}
+		else if (a[i] < 0)
+		{
+			lower = (box.hi[i] - b[i]) / a[i];
+			upper = (box.lo[i] - b[i]) / a[i];
+		}
+		else if (b[i] >= box.lo[i] && b[i] <= box.hi[i])
+			continue;  // any scale
+		else
+		{
+			lower = inf;
+			upper = -inf;
+		}
+		smin = std::max(smin, lower);
+		smax = std::min(smax, upper);
+		const double qi = a[i] + b[i];
+		const bool violated = qi > box.hi[i] || qi < box.lo[i];
+		if (violated && upper < critical)
+		{
+			critical = upper;
+			r.joint = i;
+		}
+		else if (violated && r.joint < 0)
+			r.joint = i;
+	}
+	if (smin <= smax && smax > 0.0 && smin <= 1.0) r.s = std::min(smax, 1.0);
+	return r;
+}
+
+Vector6d clampInto(const Vector6d& v, const VelocityBox& box)
+{
+	return v.cwiseMax(box.lo).cwiseMin(box.hi);
+}
+}  // namespace
+
+const SnsResult& SnsSolver::solve(
+	const RowMatrix& A, const RowVector& y, const Vector6d& qdot_2,
+	const VelocityBox& box)
+{
+	A_ = &A;
+	y_ = &y;
+	result_ = SnsResult{};
+	qN_.setZero();
+	constexpr std::uint8_t all = (1u << kJoints) - 1;
+	std::uint8_t free = all;
+	auto infeasible = [&](const Vector6d& best_effort) -> const SnsResult& {
+		result_.qdot = clampInto(best_effort, box);
+		result_.task_scale = result_.secondary_scale = 0.0;
+		result_.saturated = static_cast<std::uint8_t>(~free & all);
+		result_.feasible = false;
+		return result_;
+	};
+	if (!factor(free)) return infeasible(Vector6d::Zero());	 // A rank deficient: no task
+
+	const bool secondary = qdot_2.squaredNorm() > 0.0;
+	Vector6d q = taskSolution(1.0);
+	const Vector6d unconstrained = secondary ? Vector6d(q + nullMotion(qdot_2)) : q;
+	if (box.contains(unconstrained))
+	{
+		result_.qdot = unconstrained;
+		return result_;
+	}
+
+	// Algorithm 1: the task, scale s.
+	double s = 1.0, best_s = 0.0;
+	std::uint8_t best_free = all;
+	Vector6d best_qN = Vector6d::Zero(), best_q = Vector6d::Zero();
+	while (!box.contains(q))
+	{
+		const Vector6d a = solveFree(y);
+		const Vector6d b = q - a;
+		const Scaling sc = scalingFactor(a, b, free, box);
+		if (sc.s > best_s)
+		{
+			best_s = sc.s;
+			best_free = free;
+			best_qN = qN_;
+			best_q = sc.s * a + b;
+		}
+		bool done = sc.joint < 0;  // no violated free joint: rounding only
+		if (!done)
+		{
+			qN_[sc.joint] = q[sc.joint] > box.hi[sc.joint] ? box.hi[sc.joint] : box.lo[sc.joint];
+			free &= static_cast<std::uint8_t>(~(1u << sc.joint));
+			done = !factor(free);
+		}
+		if (done)
+		{
+			// No joint left to keep the task exact: the best set, scaled.
+			if (!(best_s > 0.0)) return infeasible(unconstrained);
+			free = best_free;
+			qN_ = best_qN;
+			factor(free);
+			s = best_s;
+			q = best_q;
+			break;
+		}
+		q = taskSolution(1.0);
+	}
+
+	// The secondary motion, at lower priority: scale s2, the task kept at s.
+	double s2 = 1.0;
+	if (secondary)
+	{
+		s2 = 0.0;
+		std::uint8_t best2_free = free;
+		Vector6d best2_q = q;
+		for (;;)
+		{
+			const Vector6d a = nullMotion(qdot_2);
+			const Vector6d b = taskSolution(s);
+			const Vector6d candidate = a + b;
+			if (box.contains(candidate))
+			{
+				s2 = 1.0;
+				q = candidate;
+				break;
+			}
+			const Scaling sc = scalingFactor(a, b, free, box);
+			if (sc.s > s2)
+			{
+				s2 = sc.s;
+				best2_free = free;
+				best2_q = sc.s * a + b;
+			}
+			bool done = sc.joint < 0;
+			if (!done)
+			{
+				qN_[sc.joint] = candidate[sc.joint] > box.hi[sc.joint] ? box.hi[sc.joint] : box.lo[sc.joint];
+				free &= static_cast<std::uint8_t>(~(1u << sc.joint));
+				done = !factor(free);
+			}
+			if (done)
+			{
+				free = best2_free;
+				q = best2_q;
+				break;
+			}
+		}
+	}
+	// Rounding only: every candidate above is within the box but for ulps.
+	result_.qdot = clampInto(q, box);
+	result_.task_scale = s;
+	result_.secondary_scale = s2;
+	result_.saturated = static_cast<std::uint8_t>(~free & all);
+	return result_;
+}
+
+}  // namespace tfservo::control

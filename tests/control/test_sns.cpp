@@ -1,0 +1,294 @@
+/// SNS (sns.h) on random tasks, against independent references:
+/// - the braking speed against a step-by-step simulation of the braking;
+/// - on >= 1000 random (H, task velocity, box) cases: every bound holds; the
+///   unconstrained solution H+ xdot (SVD) is returned unchanged when it is
+///   within the box; H qdot = s xdot with 0 < s <= 1; the secondary motion
+///   never changes H qdot;
+/// - the task scale against a brute-force enumeration of the saturation sets
+///   (each joint free, at its min or at its max: 3^6 candidates; for each,
+///   the min-norm solution of the free joints at the largest scale that
+///   keeps them within their bounds): how often SNS finds the best scale,
+///   and the worst ratio, printed.
+
+#include <gtest/gtest.h>
+#include <tfservo/control/sns.h>
+
+#include <Eigen/SVD>
+
+#include "helpers.h"
+
+using namespace tfservo;
+using namespace tfservo::control;
+
+namespace
+{
+using RowMatrix = SnsSolver::RowMatrix;
+using RowVector = SnsSolver::RowVector;
+
+Eigen::MatrixXd pinv(const Eigen::MatrixXd& M)
+{
+	Eigen::JacobiSVD<Eigen::MatrixXd> svd(M, Eigen::ComputeThinU | Eigen::ComputeThinV);
+	Eigen::VectorXd inv = svd.singularValues();
+	const double tol = 1e-12 * (inv.size() ? inv[0] : 0.0);
+	for (int i = 0; i < inv.size(); ++i) inv[i] = inv[i] > tol ? 1.0 / inv[i] : 0.0;
+	return svd.matrixV() * inv.asDiagonal() * svd.matrixU().transpose();
+}
+
+/// The largest s in (0, 1] with lo <= s a + b <= hi (0 if none).
+double bestScale(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen::VectorXd& lo, const Eigen::VectorXd& hi)
+{
+	double smin = 0.0, smax = 1.0;
+	for (int i = 0; i < a.size(); ++i)
+	{
+		if (a[i] == 0.0)
+		{
+			if (b[i] < lo[i] - 1e-12 || b[i] > hi[i] + 1e-12) return 0.0;
+			continue;
+		}
+		double l = (lo[i] - b[i]) / a[i], u = (hi[i] - b[i]) / a[i];
+		if (a[i] < 0) std::swap(l, u);
+		smin = std::max(smin, l);
+		smax = std::min(smax, u);
+	}
+	return smin <= smax + 1e-12 ? smax : 0.0;
+}
+
+/// Brute force over the 3^6 saturation sets.
+double bruteForceScale(const Eigen::MatrixXd& H, const Eigen::VectorXd& xdot, const VelocityBox& box)
+{
+	const int m = static_cast<int>(H.rows());
+	double best = 0.0;
+	for (int code = 0; code < 729; ++code)
+	{
+		int c = code;
+		std::vector<int> freeJoints;
+		Eigen::VectorXd qs = Eigen::VectorXd::Zero(6);
+		for (int j = 0; j < 6; ++j, c /= 3)
+		{
+			if (c % 3 == 0)
+				freeJoints.push_back(j);
+			else
+				qs[j] = c % 3 == 1 ? box.lo[j] : box.hi[j];
+		}
+		const int k = static_cast<int>(freeJoints.size());
+		if (k < m) continue;
+		Eigen::MatrixXd HF(m, k);
+		Eigen::VectorXd lo(k), hi(k);
+		for (int i = 0; i < k; ++i)
+		{
+			HF.col(i) = H.col(freeJoints[i]);
+			lo[i] = box.lo[freeJoints[i]];
+			hi[i] = box.hi[freeJoints[i]];
+		}
+		Eigen::JacobiSVD<Eigen::MatrixXd> svd(HF);
+		if (svd.singularValues()[m - 1] < 1e-9 * svd.singularValues()[0]) continue;	 // not exact for every s
+		const Eigen::MatrixXd HFp = pinv(HF);
+		const Eigen::VectorXd a = HFp * xdot, b = -HFp * (H * qs);
+		best = std::max(best, bestScale(a, b, lo, hi));
+	}
+	return best;
+}
+
+struct RandomProblem
+{
+	Eigen::MatrixXd H;
+	Eigen::VectorXd xdot;
+	VelocityBox box;
+	Vector6d qdot2 = Vector6d::Zero();
+};
+
+RandomProblem randomProblem(test::Random& rnd, int m, double demand, bool secondary)
+{
+	RandomProblem p;
+	p.H = Eigen::MatrixXd(m, 6);
+	for (int i = 0; i < m; ++i)
+		for (int j = 0; j < 6; ++j) p.H(i, j) = rnd.uniform(-1, 1);
+	for (int j = 0; j < 6; ++j)
+	{
+		p.box.lo[j] = -rnd.uniform(0.05, 1.0);
+		p.box.hi[j] = rnd.uniform(0.05, 1.0);
+	}
+	// The task velocity, so that H+ xdot overshoots the box by about `demand`.
+	Eigen::VectorXd x(m);
+	for (int i = 0; i < m; ++i) x[i] = rnd.normal(1.0);
+	const Eigen::VectorXd q = pinv(p.H) * x;
+	p.xdot = x * (demand / q.cwiseAbs().maxCoeff());
+	if (secondary)
+		for (int j = 0; j < 6; ++j) p.qdot2[j] = rnd.normal(0.5);
+	return p;
+}
+
+SnsResult solve(SnsSolver& sns, const RandomProblem& p)
+{
+	const RowMatrix A = p.H;
+	const RowVector y = p.xdot;
+	return sns.solve(A, y, p.qdot2, p.box);
+}
+}  // namespace
+
+TEST(Sns, BrakingSpeedStopsWithinTheDistanceAndNoFaster)
+{
+	test::Random rnd(80);
+	for (int k = 0; k < 2000; ++k)
+	{
+		const double A = rnd.uniform(0.1, 10), T = rnd.uniform(0.001, 0.1);
+		const double d = std::pow(10.0, rnd.uniform(-6, 0));
+		const double v = brakingSpeed(d, A, T);
+		// Simulated braking: each period holds the speed, which then drops by
+		// A T until a stop is allowed (speed <= A T).
+		auto distance = [&](double speed) {
+			double s = 0;
+			for (double w = speed; w > 0; w -= A * T) s += w * T;
+			return s;
+		};
+		EXPECT_LE(distance(v), d * (1 + 1e-12)) << k;
+		EXPECT_GT(distance(v * (1 + 1e-6) + 1e-12), d) << k;
+		EXPECT_LE(v, d / T * (1 + 1e-12));
+		// Recursively feasible: from v, the next period still can brake.
+		EXPECT_GE(brakingSpeed(d - v * T, A, T), v - A * T - 1e-12 * (1 + v)) << k;
+	}
+	// Far from the limit, the continuous sqrt(2 A d), minus about A T / 2.
+	EXPECT_NEAR(brakingSpeed(1.0, 1.0, 0.001), std::sqrt(2.0) - 0.0005, 1e-6);
+	EXPECT_EQ(brakingSpeed(0.0, 1.0, 0.04), 0.0);
+	EXPECT_EQ(brakingSpeed(0.001, 1.0, 0.04), 0.001 / 0.04);  // A T^2 = 1.6 mm
+}
+
+TEST(Sns, VelocityBoxHoldsThePositionVelocityAndAccelerationBounds)
+{
+	const JointLimits lim = test::paperLimits();
+	test::Random rnd(81);
+	SnsParams p;
+	const double T = 0.04;
+	const Vector6d dq_max = (Vector6d() << 0.3, 0.3, 0.3, 0.5, 0.5, 0.5).finished();
+	for (int k = 0; k < 1000; ++k)
+	{
+		const Vector6d q = rnd.jointsWithin(lim);
+		Vector6d prev;
+		for (int i = 0; i < 6; ++i) prev[i] = rnd.uniform(-0.5, 0.5);
+		const VelocityBox box = velocityBox(lim, q, prev, dq_max, p, T);
+		for (int i = 0; i < 6; ++i)
+		{
+			ASSERT_LE(box.lo[i], box.hi[i]);
+			const double keep = p.margin * (lim.q_max[i] - lim.q_min[i]);
+			// Within the shrunk limits after one period, whatever the command.
+			EXPECT_LE(q[i] + T * box.hi[i], lim.q_max[i] - keep + 1e-15);
+			EXPECT_GE(q[i] + T * box.lo[i], lim.q_min[i] + keep - 1e-15);
+			EXPECT_LE(box.hi[i], dq_max[i]);
+			EXPECT_GE(box.lo[i], -dq_max[i]);
+			// The acceleration bound, unless it contradicts the others: then
+			// the box is the single admissible speed nearest to it.
+			const bool reachable = box.hi[i] >= prev[i] - p.ddq_max[i] * T && box.lo[i] <= prev[i] + p.ddq_max[i] * T;
+			if (box.lo[i] < box.hi[i])
+			{
+				EXPECT_TRUE(reachable);
+				EXPECT_GE(box.lo[i], prev[i] - p.ddq_max[i] * T - 1e-15);
+				EXPECT_LE(box.hi[i], prev[i] + p.ddq_max[i] * T + 1e-15);
+			}
+		}
+	}
+}
+
+TEST(Sns, RandomTasksKeepEveryBoundAndTheTaskDirectionAgainstBruteForce)
+{
+	test::Random rnd(82);
+	SnsSolver sns;
+	int cases = 0, unconstrained = 0, scaled = 0, best_found = 0, saturated_all = 0;
+	double worst_ratio = 1.0, worst_bound = 0.0, worst_task = 0.0;
+	for (int k = 0; k < 1200; ++k)
+	{
+		const int m = k % 3 == 0 ? 4 : 2;
+		const double demand = std::pow(10.0, rnd.uniform(-1.0, 1.0));
+		const RandomProblem p = randomProblem(rnd, m, demand, false);
+		const SnsResult r = solve(sns, p);
+		++cases;
+		ASSERT_TRUE(r.feasible) << k;  // 0 is in every box
+		// Every bound.
+		const double over = std::max((p.box.lo - r.qdot).maxCoeff(), (r.qdot - p.box.hi).maxCoeff());
+		worst_bound = std::max(worst_bound, over);
+		EXPECT_LE(over, 1e-12) << k;
+		// The task, scaled: H qdot = s xdot.
+		EXPECT_GT(r.task_scale, 0.0) << k;
+		EXPECT_LE(r.task_scale, 1.0) << k;
+		const double task = (p.H * r.qdot - r.task_scale * p.xdot).cwiseAbs().maxCoeff();
+		worst_task = std::max(worst_task, task);
+		EXPECT_LE(task, 1e-9) << k;
+		// The unconstrained solution, when feasible, unchanged.
+		const Eigen::VectorXd q_star = pinv(p.H) * p.xdot;
+		const bool inside = ((q_star.array() >= p.box.lo.array()) && (q_star.array() <= p.box.hi.array())).all();
+		if (inside)
+		{
+			++unconstrained;
+			EXPECT_LE((r.qdot - q_star).cwiseAbs().maxCoeff(), 1e-12) << k;
+			EXPECT_EQ(r.task_scale, 1.0);
+		}
+		scaled += r.task_scale < 1.0;
+		saturated_all += __builtin_popcount(r.saturated) == 6 - m;
+		// Against brute force.
+		const double best = bruteForceScale(p.H, p.xdot, p.box);
+		EXPECT_LE(r.task_scale, best + 1e-9) << k;	// a scale above the best cannot be exact and feasible
+		const double ratio = best > 0 ? r.task_scale / best : 1.0;
+		worst_ratio = std::min(worst_ratio, ratio);
+		best_found += ratio >= 1.0 - 1e-9;
+	}
+	EXPECT_GT(unconstrained, 100);
+	EXPECT_GT(scaled, 300);
+	EXPECT_GT(saturated_all, 100);
+	std::printf(
+		"sns: %d random cases (H 2x6 and 4x6), %d unconstrained feasible, %d scaled, %d with every free joint "
+		"saturated; worst bound excess %.3g, worst |H qdot - s xdot| %.3g; best scale (brute force, 3^6 sets) "
+		"found in %d of %d (%.1f %%), worst ratio s / s_best = %.4f\n",
+		cases, unconstrained, scaled, saturated_all, worst_bound, worst_task, best_found, cases, 100.0 * best_found / cases,
+		worst_ratio);
+}
+
+TEST(Sns, SecondaryMotionKeepsTheTaskAndTheBounds)
+{
+	test::Random rnd(83);
+	SnsSolver sns;
+	int with_room = 0;
+	for (int k = 0; k < 1000; ++k)
+	{
+		const int m = k % 2 == 0 ? 2 : 4;
+		const RandomProblem p = randomProblem(rnd, m, std::pow(10.0, rnd.uniform(-1.0, 0.7)), true);
+		const SnsResult r = solve(sns, p);
+		ASSERT_TRUE(r.feasible);
+		EXPECT_LE(std::max((p.box.lo - r.qdot).maxCoeff(), (r.qdot - p.box.hi).maxCoeff()), 1e-12) << k;
+		EXPECT_LE((p.H * r.qdot - r.task_scale * p.xdot).cwiseAbs().maxCoeff(), 1e-9) << k;
+		EXPECT_GE(r.secondary_scale, 0.0);
+		EXPECT_LE(r.secondary_scale, 1.0);
+		// The secondary motion is of lower priority: the task keeps the scale
+		// it has alone, unless the unconstrained solution with the secondary
+		// motion is within the box (returned unchanged, s = 1).
+		RandomProblem alone = p;
+		alone.qdot2.setZero();
+		if (solve(sns, alone).task_scale != r.task_scale)
+		{
+			const Eigen::MatrixXd Hp = pinv(p.H);
+			const Eigen::VectorXd q = Hp * p.xdot + (Eigen::MatrixXd::Identity(6, 6) - Hp * p.H) * p.qdot2;
+			EXPECT_TRUE(((q.array() >= p.box.lo.array()) && (q.array() <= p.box.hi.array())).all()) << k;
+			EXPECT_EQ(r.task_scale, 1.0);
+		}
+		with_room += r.secondary_scale > 0.0;
+	}
+	EXPECT_GT(with_room, 300);
+}
+
+TEST(Sns, EmptyBoxAtRestIsReportedInfeasibleAndClamped)
+{
+	// A box that excludes 0 and every exact solution: one row, H = e1^T, and
+	// joint 1 bounded away from the task's sign.
+	RowMatrix A(1, 6);
+	A << 1, 0, 0, 0, 0, 0;
+	RowVector y(1);
+	y << 1.0;
+	VelocityBox box;
+	box.lo.setConstant(-1);
+	box.hi.setConstant(1);
+	box.lo[0] = -0.5;
+	box.hi[0] = -0.2;
+	SnsSolver sns;
+	const SnsResult& r = sns.solve(A, y, Vector6d::Zero(), box);
+	EXPECT_FALSE(r.feasible);
+	EXPECT_EQ(r.task_scale, 0.0);
+	EXPECT_TRUE(box.contains(r.qdot));
+}
