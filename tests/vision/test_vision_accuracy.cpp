@@ -172,3 +172,43 @@ TEST(VisionAccuracy, BlurredNoisy)
 	EXPECT_LE(median(l.a), 0.2);
 	EXPECT_LE(median(l.b), 0.05);
 }
+
+TEST(VisionAccuracy, CornersTargetFromBothSources)
+{
+	// type = corners: the same tag and detector as a point target, its four
+	// corners normalized; the image source agrees with the projection.
+	CameraOptions camera;
+	TargetOptions target;
+	target.type = TargetType::Corners;
+	FeatureOptions image, projection;
+	projection.source = FeatureSource::Projection;
+	FeatureExtractor from_image(camera, target, image, 3), from_projection(camera, target, projection, 3);
+	const Intrinsics& K = camera.intrinsics;
+	std::mt19937 rng(31);
+	std::vector<double> err;
+	for (int i = 0; i < 100; ++i)
+	{
+		Eigen::Isometry3d cMt;
+		do
+			cMt = randomPose(K, rng);
+		while (!projectPoint(cMt, target.size_m, K).found);
+		from_image.reset();
+		const FeatureMeasurement a = from_image.measure(cMt);
+		const FeatureMeasurement& b = from_projection.measure(cMt);
+		ASSERT_TRUE(b.found);
+		if (!a.found) continue;
+		for (int c = 0; c < 4; ++c)
+		{
+			err.push_back((K.pixel(a.corners[c]) - K.pixel(b.corners[c])).norm());
+			EXPECT_NEAR((K.pixel(a.corners[c]) - a.corners_px[c]).norm(), 0, 1e-9);
+			EXPECT_EQ(a.corner_depth_m[c], b.corner_depth_m[c]);  // the truth, from both
+		}
+	}
+	ASSERT_GT(err.size(), 300u);
+	std::cout << "corners target, image vs projection: median " << median(err) << " px, max "
+			  << *std::max_element(err.begin(), err.end()) << " px\n";
+	// Small tags (down to about 30 px) tilted up to 60 deg: a corner is off
+	// by about a pixel at worst.
+	EXPECT_LT(median(err), 0.1);
+	EXPECT_LT(*std::max_element(err.begin(), err.end()), 2.0);
+}

@@ -3,6 +3,7 @@
 
 #include <gtest/gtest.h>
 #include <mrpt/poses/CPose3D.h>
+#include <tfservo/vision/FeatureOptions.h>
 #include <tfservo/vision/Scene.h>
 #include <tfservo/vision/line_convention.h>
 #include <tfservo/vision/projection.h>
@@ -76,6 +77,13 @@ TEST(VisionGeometry, ProjectedPointAndTruth)
 	// Corners: (-h, h), (h, h), (h, -h), (-h, -h) with h = 0.04 at Z = 1.
 	EXPECT_DOUBLE_EQ(m.corners_px[1].x(), 320 + 800 * 0.24);
 	EXPECT_DOUBLE_EQ(m.corners_px[1].y(), 240 + 800 * 0.14);
+	const double corner_x[4] = {0.16, 0.24, 0.24, 0.16}, corner_y[4] = {0.14, 0.14, 0.06, 0.06};
+	for (int i = 0; i < 4; ++i)
+	{
+		EXPECT_NEAR(m.corners[i].x(), corner_x[i], 1e-15) << i;
+		EXPECT_NEAR(m.corners[i].y(), corner_y[i], 1e-15) << i;
+		EXPECT_DOUBLE_EQ(m.corner_depth_m[i], 1.0);
+	}
 
 	// Out of the image: lost, NaN values, truth kept.
 	Eigen::Isometry3d far = t.initialPose();
@@ -84,6 +92,7 @@ TEST(VisionGeometry, ProjectedPointAndTruth)
 	EXPECT_FALSE(lost.found);
 	EXPECT_TRUE(std::isnan(lost.s.x()) && std::isnan(lost.s_px.y()));
 	EXPECT_TRUE(std::isnan(lost.corners_px[0].x()));
+	EXPECT_TRUE(std::isnan(lost.corners[3].y()));
 	EXPECT_DOUBLE_EQ(lost.depth_m, 1.0);
 	// Behind the camera.
 	far.translation() << 0, 0, -1;
@@ -168,4 +177,56 @@ TEST(VisionGeometry, UnwrapPicksTheNearestRepresentation)
 	EXPECT_NEAR(d.y(), M_PI + 0.1, 1e-15);
 	u.reset();
 	EXPECT_NEAR(u.apply({0.2, -M_PI / 2}).y(), M_PI / 2, 1e-15);  // a new track
+}
+
+TEST(VisionGeometry, CornerDepthsOfATiltedTag)
+{
+	// Tilted by 30 deg about its x axis at Z = 1: the corners at y = +-h
+	// are at Z = 1 -+ h sin(30 deg) (rows along +y, the far side up).
+	Eigen::Isometry3d cMt = Eigen::Isometry3d::Identity();
+	cMt.translation() << 0, 0, 1;
+	cMt.linear() = Eigen::AngleAxisd(M_PI / 6, Eigen::Vector3d::UnitX()).toRotationMatrix();
+	Intrinsics K;
+	const FeatureMeasurement m = projectPoint(cMt, 0.08, K);
+	ASSERT_TRUE(m.found);
+	const double h = 0.04, c = std::cos(M_PI / 6), s = std::sin(M_PI / 6);
+	// Corner i at (x, y, 0) goes to (x, c y, 1 + s y).
+	const double xs[4] = {-h, h, h, -h}, ys[4] = {h, h, -h, -h};
+	for (int i = 0; i < 4; ++i)
+	{
+		EXPECT_NEAR(m.corner_depth_m[i], 1 + s * ys[i], 1e-15) << i;
+		EXPECT_NEAR(m.corners[i].x(), xs[i] / (1 + s * ys[i]), 1e-15) << i;
+		EXPECT_NEAR(m.corners[i].y(), c * ys[i] / (1 + s * ys[i]), 1e-15) << i;
+		EXPECT_NEAR((m.corners_px[i] - K.pixel(m.corners[i])).norm(), 0, 1e-12);
+	}
+}
+
+TEST(VisionGeometry, DesiredCornersFromAPoseOrListed)
+{
+	FeatureOptions f;
+	// The tag 0.5 m ahead, parallel: corners (-+h, +-h) / 0.5.
+	f.desired_pose = (tfservo::Vector6d() << 0, 0, 0.5, 0, 0, 0).finished();
+	const auto c = f.desiredCorners(0.08);
+	const double xs[4] = {-0.08, 0.08, 0.08, -0.08}, ys[4] = {0.08, 0.08, -0.08, -0.08};
+	for (int i = 0; i < 4; ++i)
+	{
+		EXPECT_NEAR(c.s[i].x(), xs[i], 1e-15);
+		EXPECT_NEAR(c.s[i].y(), ys[i], 1e-15);
+		EXPECT_DOUBLE_EQ(c.depth_m[i], 0.5);
+	}
+	// A pose agrees with the exact projection of the tag at that pose.
+	f.desired_pose = (tfservo::Vector6d() << 0.03, -0.02, 0.7, 0.4, -0.2, 0.3).finished();
+	const auto d = f.desiredCorners(0.08);
+	const FeatureMeasurement m = projectPoint(poseFromXyzYpr(*f.desired_pose), 0.08, Intrinsics());
+	for (int i = 0; i < 4; ++i)
+	{
+		EXPECT_NEAR((d.s[i] - m.corners[i]).norm(), 0, 1e-15);
+		EXPECT_NEAR(d.depth_m[i], m.corner_depth_m[i], 1e-15);
+	}
+	// Listed: the 8 values in corner order, no depth.
+	f.desired_pose.reset();
+	f.desired = {1, 2, 3, 4, 5, 6, 7, 8};
+	const auto e = f.desiredCorners(0.08);
+	EXPECT_EQ(e.s[2], Eigen::Vector2d(5, 6));
+	EXPECT_TRUE(std::isnan(e.depth_m[0]));
 }

@@ -116,6 +116,22 @@ TEST(VisionOptions, BadValuesNameTheKey)
 	expectKeyError<FeatureOptions>("features", "line_hough_window_deg = 0", "line_hough_window_deg");
 }
 
+TEST(VisionOptions, DesiredOfTwoOrEightValuesAndDesiredPose)
+{
+	expectKeyError<FeatureOptions>("features", "desired = [0 0 0]", "desired");
+	expectKeyError<FeatureOptions>("features", "desired = [0 0 0 0 0 0 0 0 0]", "desired");
+	expectKeyError<FeatureOptions>("features", "desired_pose = [0 0 0.5 0 0]", "desired_pose");
+	expectKeyError<FeatureOptions>("features", "desired_pose = [0 0 0 0 0 0]", "desired_pose");	 // z > 0
+	expectKeyError<FeatureOptions>("features", "desired_pose = [0 0 -1 0 0 0]", "desired_pose");
+	mrpt::config::CConfigFileMemory mem("[features]\ndesired = [1 2 3 4 5 6 7 8]\ndesired_pose = [0 0 0.5 90 0 0]\n");
+	Loadable<FeatureOptions> f;
+	f.loadFromConfigFile(mem, "features");
+	EXPECT_EQ(f.desired.size(), 8u);
+	ASSERT_TRUE(f.desired_pose.has_value());
+	EXPECT_DOUBLE_EQ((*f.desired_pose)[3], M_PI / 2);  // degrees in the file
+	EXPECT_FALSE(FeatureOptions().desired_pose.has_value());  // [] by default
+}
+
 TEST(VisionOptions, SaveLoadIsExact)
 {
 	CameraOptions c;
@@ -157,7 +173,10 @@ TEST(VisionOptions, SaveLoadIsExact)
 	f.apriltag_decimate = 1.5;
 	f.apriltag_refine_edges = false;
 	f.line_hough_votes = 77;
+	f.desired_pose = (tfservo::Vector6d() << 0.1, -0.2, 0.5, M_PI / 7, 0.3, -1.0 / 3).finished();
 	const FeatureOptions f2 = reloaded(f, "features");
+	ASSERT_TRUE(f2.desired_pose.has_value());
+	for (int i = 0; i < 6; ++i) EXPECT_EQ((*f2.desired_pose)[i], (*f.desired_pose)[i]) << i;
 	EXPECT_EQ(f2.source, f.source);
 	EXPECT_EQ(f2.desired, f.desired);
 	EXPECT_EQ(f2.apriltag_decimate, 1.5);
@@ -165,6 +184,10 @@ TEST(VisionOptions, SaveLoadIsExact)
 	EXPECT_EQ(f2.line_hough_votes, 77);
 	EXPECT_EQ(saved(f2, "features"), saved(f, "features"));
 	EXPECT_DOUBLE_EQ(f.desiredFeature(TargetType::Line).y(), 91.7 * M_PI / 180);
+	f.desired_pose.reset();
+	f.desired = {0.1, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 1.0 / 3};
+	EXPECT_EQ(reloaded(f, "features").desired, f.desired);
+	EXPECT_FALSE(reloaded(f, "features").desired_pose.has_value());
 }
 
 TEST(VisionOptions, DefaultsFileIsTheDefaults)

@@ -12,7 +12,7 @@ FeatureExtractor::FeatureExtractor(
 	  unwrap_(features.desiredFeature(TargetType::Line).y())
 {
 	if (features_.source != FeatureSource::Image) return;
-	if (target_.type == TargetType::Point)
+	if (isTag(target_.type))
 		tag_ = std::make_unique<TagDetector>(
 			features_, target_.tag_family, target_.tag_id, camera.intrinsics);
 	else
@@ -29,7 +29,7 @@ void FeatureExtractor::reset()
 const FeatureMeasurement& FeatureExtractor::measure(const Eigen::Isometry3d& cMt)
 {
 	const Intrinsics& K = scene_.intrinsics();
-	const bool point = target_.type == TargetType::Point;
+	const bool point = isTag(target_.type);
 	if (features_.source == FeatureSource::Projection)
 		m_ = point ? projectPoint(cMt, target_.size_m, K)
 				   : projectLine(cMt, K, features_.line_min_length_px);
@@ -37,7 +37,7 @@ const FeatureMeasurement& FeatureExtractor::measure(const Eigen::Isometry3d& cMt
 	{
 		scene_.render(cMt, image_);
 		m_ = FeatureMeasurement();
-		fillTruth(cMt, target_.type, m_);
+		fillTruth(cMt, target_.type, m_, target_.size_m);
 		if (point)
 			tag_->detect(image_, m_);
 		else if (const auto l = line_->detect(image_))

@@ -80,7 +80,7 @@ Scene::Scene(const CameraOptions& camera, const TargetOptions& target, std::uint
 		fine.convertTo(background_, CV_8U, 1.0, target_.background_grey);
 	}
 
-	if (target_.type == TargetType::Point)
+	if (isTag(target_.type))
 	{
 		if (target_.tag_family != "tag36h11")
 			throw std::invalid_argument("Scene: unsupported tag family " + target_.tag_family);
@@ -125,7 +125,7 @@ Eigen::Matrix3d Scene::planeToImage(const Eigen::Isometry3d& cMt) const
 void Scene::render(const Eigen::Isometry3d& cMt, cv::Mat& image)
 {
 	background_.copyTo(image);
-	if (target_.type == TargetType::Point)
+	if (isTag(target_.type))
 		renderTag(cMt, image);
 	else
 		renderLine(cMt, image);

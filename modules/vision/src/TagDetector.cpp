@@ -79,6 +79,7 @@ bool TagDetector::detectIn(const cv::Mat& image, const cv::Rect& roi, FeatureMea
 		for (int i = 0; i < 4; ++i)
 		{
 			m.corners_px[i] = {best->p[i][0] + du, best->p[i][1] + dv};
+			m.corners[i] = K_.normalized(m.corners_px[i]);
 			umin = std::min(umin, m.corners_px[i].x());
 			umax = std::max(umax, m.corners_px[i].x());
 			vmin = std::min(vmin, m.corners_px[i].y());

@@ -55,7 +55,7 @@ const config::Schema<TargetOptions>& targetSchema()
 		using T = TargetOptions;
 		using Invalid = config::Schema<T>::InvalidValue;
 		config::Schema<T> s("target");
-		s.choice("type", field(&T::type), "an AprilTag (a point feature) or a dark stripe (a line)");
+		s.choice("type", field(&T::type), "an AprilTag (its centre, a point), a dark stripe (a line), or the AprilTag's 4 corners (4 points, 6 DOF)");
 		s.vector<6>("pose", field(&T::pose), "the target frame in pose_frame: x y z, yaw pitch roll (R = Rz Ry Rx)", units::pose);
 		s.choice("pose_frame", field(&T::pose_frame), "the frame of pose: the camera at q_init, or the robot base");
 		s.text(
@@ -114,9 +114,37 @@ const config::Schema<FeatureOptions>& featuresSchema()
 		using F = FeatureOptions;
 		config::Schema<F> s("features");
 		s.choice("source", field(&F::source), "render the image and run the detector, or project the target exactly");
-		s.vector<2>(
-			"desired", field(&F::desired), "desired feature: point x y (normalized); line rho (normalized) theta (deg)",
-			{config::Unit{}, config::Unit{}});
+		s.custom(
+			"desired", "", "2 numbers (point, line) or 8 (corners)",
+			"desired feature: point x y (normalized); line rho (normalized) theta (deg); corners x1 y1 .. x4 y4",
+			[](F& o, const std::string& text) {
+				const auto v = config::parseVector(text, 0);
+				if (!v || (v->size() != 2 && v->size() != 8)) throw config::Schema<F>::InvalidValue{};
+				o.desired = *v;
+			},
+			[](const F& o) { return config::formatVector(o.desired.data(), o.desired.size()); });
+		s.custom(
+			"desired_pose", "m m m deg deg deg", "[] or 6 numbers [x y z yaw pitch roll] with z > 0",
+			"corners: the tag's pose in the desired camera frame, instead of 8 desired values; [] = none",
+			[](F& o, const std::string& text) {
+				const auto v = config::parseVector(text, 0);
+				if (!v || (!v->empty() && v->size() != 6)) throw config::Schema<F>::InvalidValue{};
+				if (v->empty())
+				{
+					o.desired_pose.reset();
+					return;
+				}
+				Vector6d pose;
+				for (int i = 0; i < 6; ++i) pose[i] = config::units::pose[i].toSI((*v)[i]);
+				if (!(pose[2] > 0)) throw config::Schema<F>::InvalidValue{};
+				o.desired_pose = pose;
+			},
+			[](const F& o) {
+				if (!o.desired_pose) return std::string("[]");
+				Vector6d file;
+				for (int i = 0; i < 6; ++i) file[i] = config::units::pose[i].fromSI((*o.desired_pose)[i]);
+				return config::formatVector(file);
+			});
 		s.number("apriltag_decimate", field(&F::apriltag_decimate), "AprilTag quad search on a 1/n image", Range::closed(1, 8));
 		s.integer("apriltag_threads", field(&F::apriltag_threads), "AprilTag detector threads", Range::closed(1, 64));
 		s.flag("apriltag_refine_edges", field(&F::apriltag_refine_edges), "re-fit the quad edges at full resolution");

@@ -20,11 +20,13 @@ std::array<Eigen::Vector3d, 4> tagCorners(double size_m)
 	return {{{-h, h, 0}, {h, h, 0}, {h, -h, 0}, {-h, -h, 0}}};
 }
 
-void fillTruth(const Eigen::Isometry3d& cMt, TargetType type, FeatureMeasurement& m)
+void fillTruth(const Eigen::Isometry3d& cMt, TargetType type, FeatureMeasurement& m, double size_m)
 {
-	if (type == TargetType::Point)
+	if (isTag(type))
 	{
 		m.depth_m = cMt.translation().z();
+		const auto corners = tagCorners(size_m);
+		for (int i = 0; i < 4; ++i) m.corner_depth_m[i] = (cMt * corners[i]).z();
 		return;
 	}
 	const Eigen::Vector3d n = cMt.linear().col(2);
@@ -37,7 +39,7 @@ FeatureMeasurement projectPoint(
 	const Eigen::Isometry3d& cMt, double size_m, const Intrinsics& K)
 {
 	FeatureMeasurement m;
-	fillTruth(cMt, TargetType::Point, m);
+	fillTruth(cMt, TargetType::Point, m, size_m);
 	// Only the printed (-z) face can be read: the camera centre must be on
 	// the target's -z side, i.e. the plane normal points away from it.
 	if (!(cMt.linear().col(2).dot(cMt.translation()) > 0)) return m;
@@ -45,8 +47,13 @@ FeatureMeasurement projectPoint(
 	for (int i = 0; i < 4; ++i)
 	{
 		const Eigen::Vector3d P = cMt * corners[i];
-		if (P.z() < kNearZ) return m;
-		m.corners_px[i] = K.pixel(P.head<2>() / P.z());
+		if (P.z() < kNearZ)
+		{
+			m.setLost();
+			return m;
+		}
+		m.corners[i] = P.head<2>() / P.z();
+		m.corners_px[i] = K.pixel(m.corners[i]);
 		if (!K.inside(m.corners_px[i]))
 		{
 			m.setLost();
@@ -101,7 +108,7 @@ FeatureMeasurement projectLine(
 	const Eigen::Isometry3d& cMt, const Intrinsics& K, double min_length_px)
 {
 	FeatureMeasurement m;
-	fillTruth(cMt, TargetType::Line, m);
+	fillTruth(cMt, TargetType::Line, m, 0.0);
 	if (visibleLineLength(cMt, K) < min_length_px) return m;
 	// The interpretation plane of the line (through the optical centre) cuts
 	// the image plane z = 1 along the image line.

@@ -11,7 +11,7 @@ struct FeatureMeasurement
 {
 	static constexpr double kNaN = std::numeric_limits<double>::quiet_NaN();
 
-	/// False when the target is lost: then s, s_px and corners_px are NaN,
+	/// False when the target is lost: then s, s_px and the corners are NaN,
 	/// never the last good values.
 	bool found = false;
 	/// Point: (x, y) normalized. Line: (rho, theta) of x cos(theta) +
@@ -25,11 +25,17 @@ struct FeatureMeasurement
 	/// tag's bitmap frame, starting at its (-1, +1) corner); NaN for a line.
 	std::array<Eigen::Vector2d, 4> corners_px{
 		{{kNaN, kNaN}, {kNaN, kNaN}, {kNaN, kNaN}, {kNaN, kNaN}}};
+	/// The same corners in normalized coordinates (x, y): the features of a
+	/// corners target.
+	std::array<Eigen::Vector2d, 4> corners{
+		{{kNaN, kNaN}, {kNaN, kNaN}, {kNaN, kNaN}, {kNaN, kNaN}}};
 
 	/// The scene's truth, for a controller with depth_source = true; filled by
 	/// both sources whether or not the target is found.
 	/// Point: Z of the tag centre in the camera frame (m).
 	double depth_m = kNaN;
+	/// Point, corners: Z of each corner in the camera frame (m).
+	std::array<double, 4> corner_depth_m{{kNaN, kNaN, kNaN, kNaN}};
 	/// Line: the target plane A X + B Y + C Z + D = 0 in the camera frame,
 	/// |(A, B, C)| = 1 and D >= 0 (D > 0 unless the camera is in the plane).
 	Eigen::Vector4d plane{kNaN, kNaN, kNaN, kNaN};
@@ -40,6 +46,7 @@ struct FeatureMeasurement
 		s.setConstant(kNaN);
 		s_px.setConstant(kNaN);
 		for (auto& c : corners_px) c.setConstant(kNaN);
+		for (auto& c : corners) c.setConstant(kNaN);
 	}
 };
 

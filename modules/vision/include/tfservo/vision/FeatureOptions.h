@@ -6,6 +6,8 @@
 #include <tfservo/vision/TargetOptions.h>
 
 #include <Eigen/Core>
+#include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -23,8 +25,13 @@ struct FeatureOptions
 {
 	FeatureSource source = FeatureSource::Image;
 	/// As written in the file: point x y (normalized); line rho (normalized)
-	/// theta (deg). desiredFeature() gives it in SI.
-	Eigen::Vector2d desired = Eigen::Vector2d::Zero();
+	/// theta (deg); corners x1 y1 .. x4 y4 (normalized, the tag's corners in
+	/// the order of FeatureMeasurement::corners). desiredFeature() and
+	/// desiredCorners() give it in SI.
+	std::vector<double> desired{0.0, 0.0};
+	/// Corners only, instead of 8 `desired` values: the tag's pose in the
+	/// desired camera frame (x y z m, yaw pitch roll rad, R = Rz Ry Rx).
+	std::optional<Vector6d> desired_pose;
 
 	// AprilTag detector (libapriltag's apriltag_detector_t fields).
 	double apriltag_decimate = 2;  ///< quad_decimate: quad search on a 1/n image
@@ -50,6 +57,16 @@ struct FeatureOptions
 
 	/// `desired` in SI: point (x, y); line (rho, theta rad).
 	Eigen::Vector2d desiredFeature(TargetType type) const;
+
+	/// The desired corners (normalized) and their depths (m; NaN when the
+	/// desired corners are listed rather than given by desired_pose), for a
+	/// tag of side size_m.
+	struct Corners
+	{
+		std::array<Eigen::Vector2d, 4> s;
+		std::array<double, 4> depth_m;
+	};
+	Corners desiredCorners(double size_m) const;
 };
 
 }  // namespace tfservo::vision

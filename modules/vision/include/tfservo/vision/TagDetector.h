@@ -26,7 +26,8 @@ class TagDetector
 	TagDetector(const TagDetector&) = delete;
 	TagDetector& operator=(const TagDetector&) = delete;
 
-	/// Sets found, s, s_px and corners_px of `m` (lost: found false, NaN);
+	/// Sets found, s, s_px, corners_px and corners of `m` (lost: found
+	/// false, NaN);
 	/// the truth fields are left alone.
 	void detect(const cv::Mat& image, FeatureMeasurement& m);
 

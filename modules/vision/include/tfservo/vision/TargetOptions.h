@@ -3,7 +3,8 @@
 ///
 /// The target frame t: its xy plane is the target plane. A point target is an
 /// AprilTag centred on the origin, its bitmap columns along +x and rows along
-/// +y; a line target is a dark stripe centred on the x axis on a light plane.
+/// +y; a line target is a dark stripe centred on the x axis on a light plane;
+/// a corners target is the point target's tag seen through its 4 corners.
 /// The printed face is the one seen from the -z side (AprilTag's own
 /// convention: z points into the tag, away from a camera that reads it); the
 /// sheet is rendered as if transparent, so from the +z side the pattern
@@ -22,10 +23,16 @@ namespace tfservo::vision
 {
 enum class TargetType
 {
-	Point,
-	Line
+	Point,	///< an AprilTag; the feature is its centre (2 rows)
+	Line,  ///< a dark stripe; the feature is its image line (2 rows)
+	/// An AprilTag; the features are its four corners as points (8 rows,
+	/// the classic 6-DOF positioning task).
+	Corners
 };
-constexpr std::array<EnumName<TargetType>, 2> enumNames(TargetType) { return {{{TargetType::Point, "point"}, {TargetType::Line, "line"}}}; }
+constexpr std::array<EnumName<TargetType>, 3> enumNames(TargetType) { return {{{TargetType::Point, "point"}, {TargetType::Line, "line"}, {TargetType::Corners, "corners"}}}; }
+
+/// Whether the target is an AprilTag (point or corners).
+constexpr bool isTag(TargetType t) { return t != TargetType::Line; }
 
 /// The frame `pose` is expressed in.
 enum class PoseFrame

@@ -15,9 +15,9 @@ namespace tfservo::vision
 /// FeatureMeasurement::corners_px.
 std::array<Eigen::Vector3d, 4> tagCorners(double size_m);
 
-/// The tag centre; found when the camera faces the printed side (-z) and the
-/// four border corners are in front of it and inside the image (what a
-/// detector needs to see). Fills truth.
+/// The tag centre and its four corners; found when the camera faces the
+/// printed side (-z) and the four border corners are in front of it and
+/// inside the image (what a detector needs to see). Fills truth.
 FeatureMeasurement projectPoint(
 	const Eigen::Isometry3d& cMt, double size_m, const Intrinsics& K);
 
@@ -31,9 +31,10 @@ FeatureMeasurement projectLine(
 /// camera and inside the image; 0 when none is.
 double visibleLineLength(const Eigen::Isometry3d& cMt, const Intrinsics& K);
 
-/// The scene's truth fields of a measurement (depth_m for a point, plane for
-/// a line).
+/// The scene's truth fields of a measurement (depth_m and corner_depth_m
+/// for a tag of side size_m, plane for a line).
 void fillTruth(
-	const Eigen::Isometry3d& cMt, TargetType type, FeatureMeasurement& m);
+	const Eigen::Isometry3d& cMt, TargetType type, FeatureMeasurement& m,
+	double size_m);
 
 }  // namespace tfservo::vision
