@@ -206,6 +206,31 @@ TEST(Trace, HeaderAndExactValues)
 	EXPECT_EQ(std::stod(cells[27]), -2e-300);
 }
 
+TEST(Trace, TaskScaleColumnOnlyWhenAskedForAndLast)
+{
+	// limits = sns: 8 corner features and task_scale after every other column.
+	EXPECT_EQ(TraceWriter::header(8, false).find("task_scale"), std::string::npos);
+	const std::string h = TraceWriter::header(8, true);
+	EXPECT_EQ(h, TraceWriter::header(8) + ",task_scale");
+	EXPECT_NE(h.find(",s8,sd1,"), std::string::npos);
+	const fs::path path = scratch("trace_sns.csv");
+	const double s[8] = {1, 2, 3, 4, 5, 6, 7, 8}, sd[8] = {};
+	TraceRow row;
+	row.s = s;
+	row.sd = sd;
+	row.task_scale = 0.25;
+	{
+		TraceWriter w(path.string(), 8, true);
+		w.write(row);
+	}
+	std::ifstream in(path);
+	std::string header, line;
+	std::getline(in, header);
+	std::getline(in, line);
+	EXPECT_EQ(header, h);
+	EXPECT_EQ(line.substr(line.rfind(',') + 1), "0.25");
+}
+
 using nlohmann::ordered_json;
 
 /// The layout summary.json has always had, written out by hand.

@@ -2,7 +2,9 @@
 /// trace.csv: one row per frame, full double precision, flushed row by row
 /// so that an interrupted run keeps every frame it recorded. Columns:
 /// frame,t,q1..q6,dq1..dq6,err_px,h_s,det_j,jl1..jl6,status,s1..sm,sd1..sdm
-/// (SI units; jl = (q - q_end) / (q_max - q_end)).
+/// (SI units; jl = (q - q_end) / (q_max - q_end)), then task_scale when
+/// asked for (limits = sns): new columns go at the end, so that a trace
+/// without them keeps its bytes.
 
 #include <tfservo/core/joints.h>
 
@@ -24,6 +26,7 @@ struct TraceRow
 	const char* status = "running";
 	const double* s = nullptr;	///< feature_count values
 	const double* sd = nullptr;	 ///< feature_count values
+	double task_scale = 1;	///< written only with the task_scale column
 };
 
 class TraceWriter
@@ -31,7 +34,7 @@ class TraceWriter
    public:
 	/// Creates `path` and writes the header; throws std::runtime_error
 	/// naming the file on failure.
-	TraceWriter(const std::string& path, int feature_count);
+	TraceWriter(const std::string& path, int feature_count, bool task_scale = false);
 	~TraceWriter();
 	TraceWriter(const TraceWriter&) = delete;
 	TraceWriter& operator=(const TraceWriter&) = delete;
@@ -39,12 +42,13 @@ class TraceWriter
 	void write(const TraceRow& row);
 	void close();
 
-	static std::string header(int feature_count);
+	static std::string header(int feature_count, bool task_scale = false);
 
    private:
 	std::FILE* file_ = nullptr;
 	std::string path_;
 	int feature_count_;
+	bool task_scale_;
 };
 
 }  // namespace tfservo::record
