@@ -3,6 +3,10 @@
 tfservo_add_test(test_paper_experiments
   SOURCES test_paper_experiments.cpp
   LIBS tfservo::apps)
+# The strategies after the paper (ini/strategies/) in closed loop.
+tfservo_add_test(test_strategies
+  SOURCES test_strategies.cpp
+  LIBS tfservo::apps)
 tfservo_add_test(test_run_cli
   SOURCES test_run_cli.cpp
   LIBS tfservo::apps nlohmann_json::nlohmann_json)

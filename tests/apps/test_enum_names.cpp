@@ -38,8 +38,10 @@ TEST(EnumNames, EveryTableIsABijection)
 	expectBijective<control::DepthSource>(2);
 	expectBijective<control::GainMode>(2);
 	expectBijective<control::TargetMotion>(2);
-	expectBijective<control::JointCost>(4);
-	expectBijective<vision::TargetType>(2);
+	expectBijective<control::JointCost>(5);
+	expectBijective<control::Projection>(2);
+	expectBijective<control::LimitMode>(2);
+	expectBijective<vision::TargetType>(3);
 	expectBijective<vision::PoseFrame>(2);
 	expectBijective<vision::Background>(2);
 	expectBijective<vision::FeatureSource>(2);
@@ -50,7 +52,7 @@ TEST(EnumNames, EveryTableIsABijection)
 TEST(EnumNames, ChoicesListTheWordsInTableOrder)
 {
 	EXPECT_EQ(enumChoices<record::ImageStorage>(), "inline | external | none");
-	EXPECT_EQ(enumChoices<control::JointCost>(), "none | position | velocity | thresholds");
+	EXPECT_EQ(enumChoices<control::JointCost>(), "none | position | velocity | thresholds | marey");
 	EXPECT_STREQ(toString(apps::RunStatus::JointLimit), "joint_limit");
 	// The campaign's own two, as campaign.csv has always written them.
 	EXPECT_STREQ(toString(apps::RunStatus::Error), "error");

@@ -147,7 +147,7 @@ void writeReport(
 			for (int a = 0; a < kJoints; ++a) q[a] = t.column("q" + std::to_string(a + 1)).back();
 			md += displayRow(
 				"Final position: " + run.name + " (" +
-					control::toString(run.config->controller.secondary.joint) + ", " +
+					control::strategyName(run.config->controller) + ", " +
 					toString(records[i].status) + ", " + std::to_string(records[i].frames) + " frames)",
 				q);
 		}

@@ -24,8 +24,14 @@ bool isLine(const ExperimentConfig& c)
 	return c.target.type == vision::TargetType::Line;
 }
 
+bool isCorners(const ExperimentConfig& c)
+{
+	return c.target.type == vision::TargetType::Corners;
+}
+
 /// The image-space error of the stop test: point |P - Pd| in pixels, line
-/// |rho - rho*| fx; also the theta error for a line.
+/// |rho - rho*| fx, corners the largest |P - Pd| of the four; also the theta
+/// error for a line.
 struct ImageError
 {
 	double px = std::numeric_limits<double>::quiet_NaN();
@@ -33,7 +39,7 @@ struct ImageError
 };
 
 ImageError imageError(
-	const ExperimentConfig& c, const Eigen::Vector2d& error)
+	const ExperimentConfig& c, const control::TaskVector& error)
 {
 	const auto& K = c.camera.intrinsics;
 	ImageError e;
@@ -43,7 +49,11 @@ ImageError imageError(
 		e.theta_rad = std::abs(error[1]);
 	}
 	else
+	{
 		e.px = std::hypot(K.fx * error[0], K.fy * error[1]);
+		for (int i = 2; i + 1 < error.size(); i += 2)
+			e.px = std::max(e.px, std::hypot(K.fx * error[i], K.fy * error[i + 1]));
+	}
 	return e;
 }
 
@@ -84,10 +94,11 @@ struct FrameState
 	double t = 0;
 	Vector6d q, qdot = Vector6d::Zero();
 	Eigen::Isometry3d fMc;
-	Eigen::Vector2d s, s_star, error;
+	control::TaskVector s, s_star, error;  ///< 2 rows, 8 for corners
 	ImageError err;
 	double h_s = std::numeric_limits<double>::quiet_NaN();
 	double det_j = 0;
+	double task_scale = 1;	///< limits = sns
 	RunStatus status = RunStatus::Running;
 };
 
@@ -99,9 +110,11 @@ class Recorder
 		mrpt::Clock::time_point start)
 		: config_(c), start_(start)
 	{
+		// task_scale only with sns: the other traces keep their columns.
 		if (c.output.csv)
 			trace_ = std::make_unique<record::TraceWriter>(
-				(fs::path(out_dir) / "trace.csv").string(), 2);
+				(fs::path(out_dir) / "trace.csv").string(), isCorners(c) ? 8 : 2,
+				c.controller.limits == control::LimitMode::Sns);
 		if (c.output.rawlog)
 		{
 			rawlog_ = std::make_unique<record::RawlogWriter>(
@@ -127,6 +140,7 @@ class Recorder
 			row.status = toString(f.status);
 			row.s = f.s.data();
 			row.sd = f.s_star.data();
+			row.task_scale = f.task_scale;
 			trace_->write(row);
 		}
 		if (rawlog_)
@@ -175,11 +189,13 @@ struct ExperimentSession::Impl
 	vision::FeatureExtractor extractor{
 		c.camera, c.target, c.features, c.experiment.seed};
 	control::TaskFunctionController controller{
-		c.controller, c.robot.limits, c.kalman};
+		c.controller, c.robot.limits, c.kalman, {c.robot.dq_max, c.experiment.frame_period_s}};
 	Recorder recorder;
 
 	double dt = c.experiment.frame_period_s;
-	Eigen::Vector2d s_star = c.features.desiredFeature(c.target.type);
+	vision::FeatureOptions::Corners corners_star =
+		isCorners(c) ? c.features.desiredCorners(c.target.size_m) : vision::FeatureOptions::Corners{};
+	control::TaskVector s_star = desired();
 	StopRule stop_rule = stopRule(c);
 	RunSummary summary;
 	double moving_err_sum = 0;
@@ -206,6 +222,42 @@ struct ExperimentSession::Impl
 		f.s_star = s_star;
 	}
 
+	/// s*: the one feature, or the 4 desired corners stacked.
+	control::TaskVector desired() const
+	{
+		control::TaskVector d(isCorners(c) ? 8 : 2);
+		if (!isCorners(c)) return d = c.features.desiredFeature(c.target.type);
+		for (int i = 0; i < 4; ++i) d.segment<2>(2 * i) = corners_star.s[i];
+		return d;
+	}
+
+	/// The task of a found measurement. With depth_source = true the
+	/// controller takes the scene's truth; a goal's depth that the file does
+	/// not give (all but corners with desired_pose) is the current one.
+	void buildTask(const vision::FeatureMeasurement& m)
+	{
+		task.clear();
+		if (isLine(c))
+			task.add(control::Feature::line(m.s, s_star, m.plane, m.plane));
+		else if (!isCorners(c))
+			task.add(control::Feature::point(m.s, s_star, m.depth_m, m.depth_m));
+		else
+			for (int i = 0; i < 4; ++i)
+			{
+				const double Z = m.corner_depth_m[i], Z_star = corners_star.depth_m[i];
+				task.add(control::Feature::point(m.corners[i], corners_star.s[i], Z, std::isnan(Z_star) ? Z : Z_star));
+			}
+	}
+
+	/// The measured features as trace.csv and the rawlog write them.
+	control::TaskVector measured(const vision::FeatureMeasurement& m) const
+	{
+		if (!isCorners(c)) return m.s;
+		control::TaskVector s(8);
+		for (int i = 0; i < 4; ++i) s.segment<2>(2 * i) = m.corners[i];
+		return s;
+	}
+
 	bool prepareOutDir()
 	{
 		fs::create_directories(out_dir);
@@ -229,28 +281,24 @@ struct ExperimentSession::Impl
 		f.det_j = kin.det_J;
 		const Eigen::Isometry3d fMt = c.target.poseInBase(fMc_init, f.t);
 		const auto& m = extractor.measure(f.fMc.inverse() * fMt);
-		f.s = m.s;
+		f.s = measured(m);
 		f.qdot.setZero();
 		f.h_s = std::nan("");
-		f.error.setConstant(std::nan(""));
+		f.task_scale = std::nan("");
+		f.error.setConstant(s_star.size(), std::nan(""));
 		if (m.found)
 		{
 			lost_frames = 0;
-			task.clear();
-			// With depth_source = true the controller takes the scene's truth;
-			// the goal's depth is unknown, the current one stands for it.
-			if (isLine(c))
-				task.add(control::Feature::line(m.s, s_star, m.plane, m.plane));
-			else
-				task.add(control::Feature::point(m.s, s_star, m.depth_m, m.depth_m));
+			buildTask(m);
 			robot_state.q = f.q;
 			robot_state.J = kin.J;
 			robot_state.det_J = kin.det_J;
 			robot_state.ddet_dq = kin.ddet_dq;
 			const auto& rep = controller.step(task, robot_state, f.t);
-			f.error = rep.error.head<2>();
+			f.error = rep.error;
 			f.qdot = rep.qdot;
 			f.h_s = rep.cost.h;
+			f.task_scale = rep.task_scale;
 		}
 		else
 			++lost_frames;
@@ -270,6 +318,7 @@ struct ExperimentSession::Impl
 		{
 			f.qdot.setZero();
 			f.h_s = std::nan("");
+			f.task_scale = std::nan("");
 		}
 
 		recorder.write(f, extractor.image());
@@ -284,7 +333,7 @@ struct ExperimentSession::Impl
 		}
 		if (f.status != RunStatus::Running) return false;
 
-		gantry.step(f.qdot, dt);
+		robot_state.qdot = gantry.step(f.qdot, dt).qdot_applied;
 		if (k % 100 == 0)
 			log.logFmt(
 				mrpt::system::LVL_DEBUG, "frame %d: err %.3f px", k, f.err.px);

@@ -11,6 +11,27 @@ using config::ConfigText;
 
 namespace
 {
+/// [features] desired and desired_pose against [target] type, the one rule
+/// across sections.
+void checkFeaturesForTarget(const ExperimentConfig& c, const ConfigText& text)
+{
+	const auto& f = c.features;
+	const std::string type = vision::toString(c.target.type);
+	auto fail = [&](const std::string& key, const std::string& expected, const std::string& why) {
+		const std::string found = text.read_string("features", key, key == "desired" ? config::formatVector(f.desired.data(), f.desired.size()) : "[]");
+		throw ConfigError(text.name(), "features", key, found, expected + " with [target] type = " + type + " (" + why + ")");
+	};
+	if (c.target.type != vision::TargetType::Corners)
+	{
+		if (f.desired.size() != 2) fail("desired", "2 numbers", "8 are the corners of type = corners");
+		if (f.desired_pose) fail("desired_pose", "[]", "a desired pose is for type = corners");
+	}
+	else if (f.desired_pose && f.desired.size() == 8)
+		fail("desired_pose", "[]", "8 desired values are listed: one or the other");
+	else if (!f.desired_pose && f.desired.size() != 8)
+		fail("desired", "8 numbers", "the 4 corners, or a desired_pose");
+}
+
 ExperimentConfig parse(const ConfigText& text)
 {
 	const auto& known = ExperimentConfig::sectionNames();
@@ -27,6 +48,7 @@ ExperimentConfig parse(const ConfigText& text)
 
 	ExperimentConfig c;
 	ExperimentConfig::forEachSection(c, [&](auto& options, const auto& schema) { schema.load(options, text); });
+	checkFeaturesForTarget(c, text);
 	return c;
 }
 

@@ -91,6 +91,7 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 	const ExperimentConfig c = ExperimentConfig::load((dir / "effective.ini").string());
 	const record::TraceReader trace((dir / "trace.csv").string());
 	const bool line = c.target.type == vision::TargetType::Line;
+	const int points = c.target.type == vision::TargetType::Corners ? 4 : 1;  // image points
 	const auto& K = c.camera.intrinsics;
 	const double rho = c.controller.secondary.rho;
 
@@ -101,8 +102,16 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 			"' on PATH): install it with `apt-get install gnuplot-nox`");
 
 	// Columns: 1 frame, 2-3 error, 4 h_s, 5-10 jl, 11 q5 (deg), 12-17 dq,
-	// 18-19 image point (px).
+	// 18-19 image point (px), then for corners 20 err_px (the largest corner
+	// error) and 21-26 the other corners (px).
 	const auto frame = trace.column("frame");
+	std::vector<std::vector<double>> s, sd;
+	for (int i = 1; i <= 2 * points; ++i)
+	{
+		s.push_back(trace.column("s" + std::to_string(i)));
+		sd.push_back(trace.column("sd" + std::to_string(i)));
+	}
+	const auto err_px = trace.column("err_px");
 	const auto s1 = trace.column("s1"), s2 = trace.column("s2");
 	const auto sd1 = trace.column("sd1"), sd2 = trace.column("sd2");
 	const auto h = trace.column("h_s");
@@ -124,6 +133,9 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		row += " " + number(q5[k] * 180 / M_PI);
 		for (int i = 0; i < 6; ++i) row += " " + number(dq[i][k]);
 		row += " " + number(K.cx + K.fx * s1[k]) + " " + number(K.cy + K.fy * s2[k]);
+		if (points > 1) row += " " + number(err_px[k]);
+		for (int p = 1; p < points; ++p)
+			row += " " + number(K.cx + K.fx * s[2 * p][k]) + " " + number(K.cy + K.fy * s[2 * p + 1][k]);
 		data += row + "\n";
 	}
 
@@ -138,6 +150,13 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 				 "set ytics nomirror\nset y2tics",
 			 "plot $trace using 1:2 with lines lw 2 title 'rho - rho* (px)', "
 			 "$trace using 1:3 axes x1y2 with lines lw 2 title 'theta - theta* (deg)'"});
+	else if (points > 1)
+		figures.push_back(
+			{"error",
+			 frames + "set title '" + title + ": error (P - Pd), first corner and largest' noenhanced\nset ylabel 'pixels'",
+			 "plot $trace using 1:2 with lines lw 2 title 'x (corner 1)', "
+			 "$trace using 1:3 with lines lw 2 title 'y (corner 1)', "
+			 "$trace using 1:20 with lines lw 2 title 'largest |P - Pd|'"});
 	else
 		figures.push_back(
 			{"error",
@@ -175,18 +194,28 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		 velocities});
 	if (!line)
 	{
-		const std::string u0 = number(K.cx + K.fx * s1.front()), v0 = number(K.cy + K.fy * s2.front());
-		const std::string ud = number(K.cx + K.fx * sd1.front()), vd = number(K.cy + K.fy * sd2.front());
+		std::string plot = "plot ";
+		for (int p = 0; p < points; ++p)
+		{
+			const std::string u0 = number(K.cx + K.fx * s[2 * p].front()), v0 = number(K.cy + K.fy * s[2 * p + 1].front());
+			const std::string ud = number(K.cx + K.fx * sd[2 * p].front()), vd = number(K.cy + K.fy * sd[2 * p + 1].front());
+			const std::string u = std::to_string(p ? 21 + 2 * (p - 1) : 18), v = std::to_string(p ? 22 + 2 * (p - 1) : 19);
+			const bool first = p == 0;
+			plot += std::string(first ? "" : ", ") + "$trace using " + u + ":" + v + " with lines lw 2 lc " +
+					std::to_string(p + 1) + (first ? " title 'path'" : " notitle") + ", '+' using (" + u0 + "):(" + v0 +
+					") every ::0::0 with points pt 7 ps 2 lc " + std::to_string(p + 1) + (first ? " title 'initial'" : " notitle") +
+					", '+' using (" + ud + "):(" + vd + ") every ::0::0 with points pt 6 ps 3 lw 2 lc " + std::to_string(p + 1) +
+					(first ? " title 'desired'" : " notitle");
+		}
 		figures.push_back(
 			{"image",
-			 "set title '" + title + ": the point in the image' noenhanced\nset xlabel 'u (pixels)'\n"
-									 "set ylabel 'v (pixels)'\nset xrange [0:" +
+			 "set title '" + title + (points > 1 ? ": the corners in the image" : ": the point in the image") +
+				 "' noenhanced\nset xlabel 'u (pixels)'\n"
+				 "set ylabel 'v (pixels)'\nset xrange [0:" +
 				 std::to_string(K.width) + "]\n"
 										   "set yrange [" +
 				 std::to_string(K.height) + ":0]\nset size ratio -1",
-			 "plot $trace using 18:19 with lines lw 2 title 'path', '+' using (" + u0 + "):(" + v0 +
-				 ") every ::0::0 with points pt 7 ps 2 title 'initial', '+' using (" + ud + "):(" +
-				 vd + ") every ::0::0 with points pt 6 ps 3 lw 2 title 'desired'"});
+			 plot});
 	}
 
 	const fs::path plots = dir / "plots";

@@ -100,7 +100,7 @@ int RunApp::run()
 		mrpt::system::LVL_INFO, "%s: %s, features from %s, secondary task %s",
 		c.experiment.name.c_str(), c.experiment.description.c_str(),
 		vision::toString(c.features.source),
-		control::toString(c.controller.secondary.joint));
+		control::strategyName(c.controller).c_str());
 
 	Experiment experiment(c);
 	const RunSummary s = experiment.run(out_dir_, &g_stop_requested, *this);

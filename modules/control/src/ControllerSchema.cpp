@@ -26,7 +26,7 @@ const config::Schema<ControllerParams>& controllerSchema()
 		s.choice("interaction", field(&P::interaction), "where the interaction matrix is evaluated");
 		s.number("depth_m", field(&P::depth_m), "depth Z the controller assumes (paper: 2 m, true about 1 m)", Range::positive(), units::m);
 		s.choice("depth_source", field(&P::depth_source), "the depth_m above, or the scene's true depth");
-		s.choice("secondary", field(&P::secondary, &SecondaryParams::joint), "joint-limit cost of section 3.1");
+		s.choice("secondary", field(&P::secondary, &SecondaryParams::joint), "joint-limit avoidance: a cost of section 3.1, or Marey & Chaumette's term (marey)");
 		s.number("beta", field(&P::secondary, &SecondaryParams::beta), "amplitude of the secondary task, eq. (8), (12), (16)", Range::nonNegative());
 		s.number("alpha", field(&P::secondary, &SecondaryParams::alpha), "decay of the joint-velocity specification, eq. (10)", Range::positive());
 		s.number("rho", field(&P::secondary, &SecondaryParams::rho), "activation thresholds, eq. (15)", Range::open(0.0, 0.5));

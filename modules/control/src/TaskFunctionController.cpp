@@ -14,6 +14,14 @@ double ControllerParams::gainFor(const Vector6d& primary) const
 		   lambda_at_infinity;
 }
 
+std::string strategyName(const ControllerParams& p)
+{
+	std::string s = toString(p.secondary.joint);
+	if (p.projection == Projection::Large) s += " + large";
+	if (p.limits == LimitMode::Sns) s += " + sns";
+	return s;
+}
+
 TaskFunctionController::TaskFunctionController(
 	const ControllerParams& params, const JointLimits& limits,
 	const KalmanParams& kalman, const MotionBounds& bounds)

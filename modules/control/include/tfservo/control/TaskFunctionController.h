@@ -44,6 +44,7 @@
 #include <tfservo/core/joints.h>
 
 #include <Eigen/SVD>
+#include <string>
 
 namespace tfservo::control
 {
@@ -109,6 +110,10 @@ struct ControllerParams
 	/// The gain for a primary-task correction W+ e1.
 	double gainFor(const Vector6d& primary) const;
 };
+
+/// The redundancy strategy in words: the secondary word, then "+ large"
+/// and "+ sns" when set (e.g. "thresholds", "marey + large", "none + sns").
+std::string strategyName(const ControllerParams& p);
 
 /// The robot's speed limits and the control period, for limits = sns.
 struct MotionBounds
