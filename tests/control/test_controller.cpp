@@ -216,7 +216,10 @@ TEST(Controller, MareyWithClassicProjectionStaysInTheKernelOfH)
 		EXPECT_LE((r.H * r.q2).norm(), 1e-12 * scale) << k;
 		active += r.q2.norm() > 0;
 		// Its q3 component moves q3 away from its limit.
-		if (r.q2.norm() > 0) EXPECT_GT(r.q2[2], 0.0);
+		if (r.q2.norm() > 0)
+		{
+			EXPECT_GT(r.q2[2], 0.0);
+		}
 	}
 	EXPECT_GT(active, 30);
 }

@@ -292,3 +292,29 @@ TEST(Sns, EmptyBoxAtRestIsReportedInfeasibleAndClamped)
 	EXPECT_EQ(r.task_scale, 0.0);
 	EXPECT_TRUE(box.contains(r.qdot));
 }
+
+TEST(Sns, FullRankTaskIntoABoundItSitsAtIsClampedWithScaleZero)
+{
+	// A task of rank 6 (no redundancy) that needs joint 3 to move below a
+	// bound of 0 (the axis on its position limit): no scale > 0 is feasible,
+	// though 0 is in the box. The answer: A^-1 y clamped into the box.
+	test::Random rnd(84);
+	RowMatrix A(6, 6);
+	for (int i = 0; i < 6; ++i)
+		for (int j = 0; j < 6; ++j) A(i, j) = rnd.normal(1.0) + (i == j ? 3.0 : 0.0);
+	Vector6d wanted;
+	wanted << 0.1, -0.2, -0.3, 0.05, 0.5, -0.05;
+	const RowVector y = A * wanted;
+	VelocityBox box;
+	box.lo.setConstant(-0.4);
+	box.hi.setConstant(0.4);
+	box.lo[2] = 0.0;
+	SnsSolver sns;
+	const SnsResult& r = sns.solve(A, y, Vector6d::Zero(), box);
+	EXPECT_FALSE(r.feasible);
+	EXPECT_EQ(r.task_scale, 0.0);
+	Vector6d clamped = wanted;
+	clamped[2] = 0.0;
+	clamped[4] = 0.4;
+	EXPECT_LE((r.qdot - clamped).cwiseAbs().maxCoeff(), 1e-12);
+}

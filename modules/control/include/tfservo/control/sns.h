@@ -30,11 +30,14 @@
 /// the box when the task's is.
 ///
 /// The unconstrained solution A# y + (I - A# A) qdot_2 is returned unchanged
-/// (s = s_2 = 1) whenever it is within the box. When the box admits no
-/// solution of the task at any scale > 0 (possible only when it excludes
-/// qdot = 0, i.e. through the acceleration bound), qdot is the task's
-/// best-effort answer clamped into the box, with s = 0 and feasible = false.
-/// No heap allocation.
+/// (s = s_2 = 1) whenever it is within the box. When no scale > 0 is
+/// feasible, SNS has no answer: the box excludes qdot = 0 (through the
+/// acceleration bound), or the task needs an axis to move past a bound it
+/// sits at and no free joint can make up for it (a task of rank 6, e.g. a
+/// tag's 4 corners, with an axis on its position bound). qdot is then the
+/// unconstrained solution clamped into the box (every bound kept, the task
+/// direction not), with s = 0 and feasible = false: a halt would keep the
+/// robot where the task can never progress. No heap allocation.
 
 #include <tfservo/core/enum_names.h>
 #include <tfservo/core/joints.h>
