@@ -1,6 +1,8 @@
 /// One controller step (eq. 2-6 with thresholds + singularity avoidance) for
 /// a point task (2 x 6) and a point + line task (4 x 6), and ViSP's vpServo
-/// on identical inputs.
+/// on identical inputs; the same step with the strategies after the paper
+/// (large projection operator, Marey's joint-limit avoidance, SNS) next to
+/// ViSP's calls for the first two.
 
 #include <benchmark/benchmark.h>
 #include <tfservo/control/TaskFunctionController.h>
@@ -28,7 +30,15 @@ struct Inputs
 	JointLimits limits;
 };
 
-Inputs makeInputs(bool with_line, bool kalman)
+/// The strategies after the paper: projection, secondary cost, limits.
+struct Strategy
+{
+	Projection projection = Projection::Classic;
+	JointCost joint = JointCost::Thresholds;
+	LimitMode limits = LimitMode::Soft;
+};
+
+Inputs makeInputs(bool with_line, bool kalman, Strategy s = {})
 {
 	Inputs in;
 	const robot::GantryOptions ro;
@@ -46,6 +56,9 @@ Inputs makeInputs(bool with_line, bool kalman)
 	in.params.secondary.joint = JointCost::Thresholds;
 	in.params.secondary.singularity_K = 0.0005;
 	in.params.target_motion = kalman ? TargetMotion::Kalman : TargetMotion::None;
+	in.params.projection = s.projection;
+	in.params.secondary.joint = s.joint;
+	in.params.limits = s.limits;
 	return in;
 }
 
@@ -69,6 +82,50 @@ BENCHMARK_CAPTURE(BM_ControllerStep, point, false, false);
 BENCHMARK_CAPTURE(BM_ControllerStep, point_line, true, false);
 BENCHMARK_CAPTURE(BM_ControllerStep, point_kalman, false, true);
 BENCHMARK_CAPTURE(BM_ControllerStep, point_line_kalman, true, true);
+
+/// The step with a strategy after the paper; for limits = sns, `dq_max`
+/// bounds every axis (tiny: SNS saturates joints until A W loses rank and
+/// scales the task, its worst case). Counters: sigma of the large
+/// operator, SNS's task scale and the saturated joints of its answer.
+void BM_StrategyStep(benchmark::State& st, bool with_line, Strategy s, double dq_max)
+{
+	Inputs in = makeInputs(with_line, false, s);
+	MotionBounds bounds;
+	bounds.dq_max.setConstant(dq_max);
+	TaskFunctionController c(in.params, in.limits, {}, bounds);
+	c.reset(in.robot.q, 0.0);
+	double t = 0;
+	bench::AllocationMeter allocs(st);
+	allocs.start();
+	for (auto _ : st)
+	{
+		benchmark::DoNotOptimize(in.robot);
+		const StepReport& r = c.step(in.task, in.robot, t += 0.04);
+		benchmark::DoNotOptimize(r.qdot);
+	}
+	allocs.stop();
+	const StepReport& r = c.report();
+	st.counters["sigma"] = r.sigma;
+	st.counters["task_scale"] = r.task_scale;
+	int saturated = 0;
+	for (int i = 0; i < kJoints; ++i) saturated += (r.saturated >> i) & 1;
+	st.counters["saturated"] = saturated;
+	// SNS stops early only when a saturation set makes the task exact: a
+	// scale below 1 means it saturated joints until A W lost rank.
+	if (s.limits == LimitMode::Sns && !(r.task_scale < 1)) st.SkipWithError("SNS did not scale the task");
+	if (s.joint == JointCost::Marey && r.q2.isZero()) st.SkipWithError("Marey's q2 is zero");
+}
+constexpr double kFree = std::numeric_limits<double>::infinity();
+BENCHMARK_CAPTURE(BM_StrategyStep, point_large, false, Strategy{Projection::Large}, kFree);
+BENCHMARK_CAPTURE(BM_StrategyStep, point_line_large, true, Strategy{Projection::Large}, kFree);
+BENCHMARK_CAPTURE(BM_StrategyStep, point_marey, false, Strategy{Projection::Large, JointCost::Marey}, kFree);
+BENCHMARK_CAPTURE(BM_StrategyStep, point_line_marey, true, Strategy{Projection::Large, JointCost::Marey}, kFree);
+BENCHMARK_CAPTURE(
+	BM_StrategyStep, point_sns_saturate_all, false,
+	Strategy{Projection::Classic, JointCost::Thresholds, LimitMode::Sns}, 1e-4);
+BENCHMARK_CAPTURE(
+	BM_StrategyStep, point_line_sns_saturate_all, true,
+	Strategy{Projection::Classic, JointCost::Thresholds, LimitMode::Sns}, 1e-4);
 
 #ifdef TFSERVO_HAVE_VISP
 /// vpServo with the same H (cVe = I, eJe = J), the same L (current, true
@@ -123,6 +180,72 @@ void BM_ViSPServoStep(benchmark::State& st, bool with_line)
 }
 BENCHMARK_CAPTURE(BM_ViSPServoStep, point, false);
 BENCHMARK_CAPTURE(BM_ViSPServoStep, point_line, true);
+
+/// ViSP's calls for the same strategies: the large operator
+/// (computeControlLaw() + secondaryTask(e2, de2dt, true), our cost as e2,
+/// de2dt), and Marey's avoidance (computeControlLaw(), then
+/// secondaryTaskJointLimitAvoidance(q, dq, qmin, qmax, rho, rho1,
+/// lambda_tune) with dq the primary velocity, as ViSP's examples).
+void BM_ViSPStrategyStep(benchmark::State& st, bool with_line, JointCost joint)
+{
+	Inputs in = makeInputs(with_line, false, {Projection::Large, joint});
+	const SecondaryTask sec(in.params.secondary, in.limits);
+	vpMatrix eJe(6, 6);
+	for (int i = 0; i < 6; ++i)
+		for (int j = 0; j < 6; ++j) eJe[i][j] = in.robot.J(i, j);
+	const Feature& pt = in.task[0];
+	vpFeaturePoint p, pd;
+	p.buildFrom(pt.s[0], pt.s[1], pt.Z);
+	pd.buildFrom(pt.s_star[0], pt.s_star[1], pt.Z_star);
+	vpFeatureLine l, ld;
+	vpServo servo;
+	servo.setServo(vpServo::EYEINHAND_L_cVe_eJe);
+	servo.setInteractionMatrixType(vpServo::CURRENT, vpServo::PSEUDO_INVERSE);
+	servo.setLambda(in.params.lambda);
+	servo.set_cVe(vpVelocityTwistMatrix());
+	servo.addFeature(p, pd);
+	if (with_line)
+	{
+		const Feature& ln = in.task[1];
+		l.buildFrom(ln.s[0], ln.s[1], ln.plane[0], ln.plane[1], ln.plane[2], ln.plane[3]);
+		ld.buildFrom(
+			ln.s_star[0], ln.s_star[1], ln.plane_star[0], ln.plane_star[1], ln.plane_star[2], ln.plane_star[3]);
+		servo.addFeature(l, ld);
+	}
+	vpColVector e2(6), de2dt(6), q(6), qmin(6), qmax(6);
+	for (int i = 0; i < 6; ++i)
+	{
+		q[i] = in.robot.q[i];
+		qmin[i] = in.limits.q_min[i];
+		qmax[i] = in.limits.q_max[i];
+	}
+	const MareyParams& m = in.params.marey;
+	bench::AllocationMeter allocs(st);
+	allocs.start();
+	for (auto _ : st)
+	{
+		servo.set_eJe(eJe);
+		vpColVector v = servo.computeControlLaw();
+		if (joint == JointCost::Marey)
+			v += servo.secondaryTaskJointLimitAvoidance(q, v, qmin, qmax, m.rho, m.rho1, m.lambda_tune);
+		else
+		{
+			const CostValue c = sec.evaluate(in.robot.q, 0.0, in.robot.det_J, in.robot.ddet_dq);
+			for (int i = 0; i < 6; ++i)
+			{
+				e2[i] = c.g[i];
+				de2dt[i] = -c.dg_dt[i];
+			}
+			v += servo.secondaryTask(e2, de2dt, true);
+		}
+		benchmark::DoNotOptimize(v.data);
+	}
+	allocs.stop();
+}
+BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_large, false, JointCost::Thresholds);
+BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_line_large, true, JointCost::Thresholds);
+BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_marey, false, JointCost::Marey);
+BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_line_marey, true, JointCost::Marey);
 #endif
 
 }  // namespace

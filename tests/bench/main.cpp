@@ -40,6 +40,13 @@ class RatioReporter : public benchmark::ConsoleReporter
 			{"controller step, point (2x6)", "BM_ControllerStep/point", "BM_ViSPServoStep/point"},
 			{"controller step, point+line (4x6)", "BM_ControllerStep/point_line",
 			 "BM_ViSPServoStep/point_line"},
+			{"controller step, large projection, point", "BM_StrategyStep/point_large",
+			 "BM_ViSPStrategyStep/point_large"},
+			{"controller step, large projection, point+line", "BM_StrategyStep/point_line_large",
+			 "BM_ViSPStrategyStep/point_line_large"},
+			{"controller step, marey, point", "BM_StrategyStep/point_marey", "BM_ViSPStrategyStep/point_marey"},
+			{"controller step, marey, point+line", "BM_StrategyStep/point_line_marey",
+			 "BM_ViSPStrategyStep/point_line_marey"},
 			{"camera Jacobian, closed form", "BM_JacobianClosedForm", "BM_JacobianViSP"},
 			{"camera Jacobian, Simbody", "BM_JacobianSimbody", "BM_JacobianViSP"},
 		};

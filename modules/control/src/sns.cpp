@@ -55,10 +55,36 @@ bool SnsSolver::factor(std::uint8_t free)
 		if (QR(j, j) == 0.0) return false;
 		for (int i = 0; i <= j; ++i) r_norm2 += QR(i, j) * QR(i, j);
 	}
-	Rinv_.setIdentity(r, r);
-	QR.topLeftCorner(r, r).template triangularView<Eigen::Upper>().solveInPlace(Rinv_);
+	// R^-1 by back substitution (upper triangular too): Eigen's general
+	// triangular solver costs more than the whole product at r <= 6.
+	Rinv_.setZero(r, r);
+	for (int j = 0; j < r; ++j)
+	{
+		Rinv_(j, j) = 1.0 / QR(j, j);
+		for (int i = j - 1; i >= 0; --i)
+		{
+			double sum = 0.0;
+			for (int k = i + 1; k <= j; ++k) sum += QR(i, k) * Rinv_(k, j);
+			Rinv_(i, j) = -sum / QR(i, i);
+		}
+	}
 	// |R|_F |R^-1|_F bounds cond(A W) from above: the controller's rule.
 	return std::sqrt(r_norm2) * Rinv_.norm() * rank_threshold_ < 0.5;  // NaN too
+}
+
+void SnsSolver::saveFactors()
+{
+	saved_AW_ = AW_;
+	saved_qr_ = qr_;
+	saved_Rinv_ = Rinv_;
+}
+
+void SnsSolver::restoreFactors(std::uint8_t free)
+{
+	free_ = free;
+	AW_ = saved_AW_;
+	qr_ = saved_qr_;
+	Rinv_ = saved_Rinv_;
 }
 
 Vector6d SnsSolver::solveFree(const RowVector& v) const
@@ -190,6 +216,7 @@ const SnsResult& SnsSolver::solve(
 			best_free = free;
 			best_qN = qN_;
 			best_q = sc.s * a + b;
+			saveFactors();
 		}
 		bool done = sc.joint < 0;  // no violated free joint: rounding only
 		if (!done)
@@ -204,7 +231,7 @@ const SnsResult& SnsSolver::solve(
 			if (!(best_s > 0.0)) return infeasible(unconstrained);
 			free = best_free;
 			qN_ = best_qN;
-			factor(free);
+			restoreFactors(free);
 			s = best_s;
 			q = best_q;
 			break;

@@ -136,6 +136,10 @@ class SnsSolver
    private:
 	/// (A W)# for the free set: false when A W has lost rank.
 	bool factor(std::uint8_t free);
+	/// The factors of the best saturation set so far, kept so that going
+	/// back to it costs no factorization.
+	void saveFactors();
+	void restoreFactors(std::uint8_t free);
 	/// (A W)# v.
 	Vector6d solveFree(const RowVector& v) const;
 	/// The task at scale s with the current saturations: qN + (AW)#(s y - A qN).
@@ -156,6 +160,9 @@ class SnsSolver
 	Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>> qr_;
 	Gram Rinv_;
 	Vector6d qN_ = Vector6d::Zero();
+	RowMatrix saved_AW_;
+	Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>> saved_qr_;
+	Gram saved_Rinv_;
 };
 
 }  // namespace tfservo::control
