@@ -8,35 +8,20 @@
 /// motion compensation halves the tracking error (at least). No joint ever
 /// leaves its limits in any trace.
 
-#include <gtest/gtest.h>
-#include <mrpt/system/COutputLogger.h>
-#include <tfservo/apps/Experiment.h>
 #include <tfservo/record/TraceReader.h>
 
-#include "apps_test_util.h"
+#include "experiment_outcome.h"
 
 using namespace tfservo;
 using apps::RunStatus;
+using test::expectConverged;
+using test::Outcome;
 
 namespace
 {
-struct Outcome
-{
-	apps::ExperimentConfig config;
-	apps::RunSummary summary;
-	test::fs::path dir;
-};
-
 Outcome run(const std::string& name, const std::string& source)
 {
-	Outcome r;
-	r.config = apps::ExperimentConfig::load(
-		test::paperIni(name),
-		{"features.source=" + source, "output.rawlog=false"});
-	r.dir = test::scratch(name + "_" + source);
-	mrpt::system::COutputLogger log("test");
-	log.setMinLoggingLevel(mrpt::system::LVL_ERROR);
-	r.summary = apps::Experiment(r.config).run(r.dir.string(), nullptr, log);
+	const Outcome r = test::runExperiment(test::paperIni(name), name + "_" + source, {"features.source=" + source});
 	// Whatever the outcome, the hard stops hold in every recorded frame.
 	const record::TraceReader trace((r.dir / "trace.csv").string());
 	EXPECT_EQ(static_cast<int>(trace.rows()), r.summary.frames);
@@ -51,13 +36,6 @@ Outcome run(const std::string& name, const std::string& source)
 		}
 	}
 	return r;
-}
-
-void expectConverged(const Outcome& r)
-{
-	EXPECT_EQ(r.summary.status, RunStatus::Converged) << r.summary.name;
-	EXPECT_LT(r.summary.final_err_px, 1.0) << r.summary.name;
-	EXPECT_TRUE(r.summary.joints_at_limit.empty()) << r.summary.name;
 }
 
 /// A run that halted on a hard stop ends with the frame measured where the

@@ -12,26 +12,18 @@
 ///   converges, the task scaled (or clamped, task_scale = 0, on the frames
 ///   where no scale > 0 is feasible: q3 on its bound).
 
-#include <gtest/gtest.h>
-#include <mrpt/system/COutputLogger.h>
-#include <tfservo/apps/Experiment.h>
 #include <tfservo/control/projection.h>
 #include <tfservo/record/TraceReader.h>
 
-#include "apps_test_util.h"
+#include "experiment_outcome.h"
 
 using namespace tfservo;
 using apps::RunStatus;
+using test::expectConverged;
+using test::Outcome;
 
 namespace
 {
-struct Outcome
-{
-	apps::ExperimentConfig config;
-	apps::RunSummary summary;
-	test::fs::path dir;
-};
-
 std::string strategiesIni(const std::string& name)
 {
 	return std::string(TFSERVO_SOURCE_DIR) + "/ini/strategies/" + name + ".ini";
@@ -39,26 +31,14 @@ std::string strategiesIni(const std::string& name)
 
 Outcome run(const std::string& path, const std::string& source, const std::string& extra = "")
 {
-	Outcome r;
-	std::vector<std::string> overrides{"features.source=" + source, "output.rawlog=false"};
+	std::vector<std::string> overrides{"features.source=" + source};
 	if (!extra.empty()) overrides.push_back(extra);
-	r.config = apps::ExperimentConfig::load(path, overrides);
-	r.dir = test::scratch(test::fs::path(path).stem().string() + "_" + source + (extra.empty() ? "" : "_" + extra));
-	mrpt::system::COutputLogger log("test");
-	log.setMinLoggingLevel(mrpt::system::LVL_ERROR);
-	r.summary = apps::Experiment(r.config).run(r.dir.string(), nullptr, log);
-	return r;
-}
-
-void expectConverged(const Outcome& r)
-{
-	EXPECT_EQ(r.summary.status, RunStatus::Converged) << r.summary.name;
-	EXPECT_LT(r.summary.final_err_px, 1.0) << r.summary.name;
-	EXPECT_TRUE(r.summary.joints_at_limit.empty()) << r.summary.name;
+	return test::runExperiment(
+		path, test::fs::path(path).stem().string() + "_" + source + (extra.empty() ? "" : "_" + extra), overrides);
 }
 
 /// limits = sns: every frame strictly inside the limits, the task scale of
-/// each measured frame in (0, 1]; returns the smallest distance of an axis
+/// each measured frame in [0, 1]; returns the smallest distance of an axis
 /// to its limit over the run, as a fraction of its range.
 double expectStrictlyInside(const Outcome& r)
 {

@@ -12,9 +12,7 @@
 #include "alloc_counter.h"
 
 #ifdef TFSERVO_HAVE_VISP
-#include <visp3/visual_features/vpFeatureLine.h>
-#include <visp3/visual_features/vpFeaturePoint.h>
-#include <visp3/vs/vpServo.h>
+#include "../control/visp_peer.h"
 #endif
 
 using namespace tfservo;
@@ -62,10 +60,10 @@ Inputs makeInputs(bool with_line, bool kalman, Strategy s = {})
 	return in;
 }
 
-void BM_ControllerStep(benchmark::State& st, bool with_line, bool kalman)
+/// Times c.step on the same inputs, counting its allocations; returns the
+/// last step's report.
+const StepReport& timeSteps(benchmark::State& st, TaskFunctionController& c, Inputs& in)
 {
-	Inputs in = makeInputs(with_line, kalman);
-	TaskFunctionController c(in.params, in.limits);
 	c.reset(in.robot.q, 0.0);
 	double t = 0;
 	bench::AllocationMeter allocs(st);
@@ -77,6 +75,14 @@ void BM_ControllerStep(benchmark::State& st, bool with_line, bool kalman)
 		benchmark::DoNotOptimize(r.qdot);
 	}
 	allocs.stop();
+	return c.report();
+}
+
+void BM_ControllerStep(benchmark::State& st, bool with_line, bool kalman)
+{
+	Inputs in = makeInputs(with_line, kalman);
+	TaskFunctionController c(in.params, in.limits);
+	timeSteps(st, c, in);
 }
 BENCHMARK_CAPTURE(BM_ControllerStep, point, false, false);
 BENCHMARK_CAPTURE(BM_ControllerStep, point_line, true, false);
@@ -93,18 +99,7 @@ void BM_StrategyStep(benchmark::State& st, bool with_line, Strategy s, double dq
 	MotionBounds bounds;
 	bounds.dq_max.setConstant(dq_max);
 	TaskFunctionController c(in.params, in.limits, {}, bounds);
-	c.reset(in.robot.q, 0.0);
-	double t = 0;
-	bench::AllocationMeter allocs(st);
-	allocs.start();
-	for (auto _ : st)
-	{
-		benchmark::DoNotOptimize(in.robot);
-		const StepReport& r = c.step(in.task, in.robot, t += 0.04);
-		benchmark::DoNotOptimize(r.qdot);
-	}
-	allocs.stop();
-	const StepReport& r = c.report();
+	const StepReport& r = timeSteps(st, c, in);
 	st.counters["sigma"] = r.sigma;
 	st.counters["task_scale"] = r.task_scale;
 	int saturated = 0;
@@ -136,29 +131,9 @@ void BM_ViSPServoStep(benchmark::State& st, bool with_line)
 {
 	Inputs in = makeInputs(with_line, false);
 	const SecondaryTask sec(in.params.secondary, in.limits);
-	vpMatrix eJe(6, 6);
-	for (int i = 0; i < 6; ++i)
-		for (int j = 0; j < 6; ++j) eJe[i][j] = in.robot.J(i, j);
-	const Feature& pt = in.task[0];
-	vpFeaturePoint p, pd;
-	p.buildFrom(pt.s[0], pt.s[1], pt.Z);
-	pd.buildFrom(pt.s_star[0], pt.s_star[1], pt.Z_star);
-	vpFeatureLine l, ld;
-	vpServo servo;
-	servo.setServo(vpServo::EYEINHAND_L_cVe_eJe);
-	servo.setInteractionMatrixType(vpServo::CURRENT, vpServo::PSEUDO_INVERSE);
-	servo.setLambda(in.params.lambda);
-	servo.set_cVe(vpVelocityTwistMatrix());
-	servo.addFeature(p, pd);
-	if (with_line)
-	{
-		const Feature& ln = in.task[1];
-		l.buildFrom(ln.s[0], ln.s[1], ln.plane[0], ln.plane[1], ln.plane[2], ln.plane[3]);
-		ld.buildFrom(
-			ln.s_star[0], ln.s_star[1], ln.plane_star[0], ln.plane_star[1],
-			ln.plane_star[2], ln.plane_star[3]);
-		servo.addFeature(l, ld);
-	}
+	const vpMatrix eJe = control::test::toVisp(in.robot.J);
+	control::test::ViSPServo peer(in.task, in.params, in.robot.J);
+	vpServo& servo = peer.servo;
 	vpColVector e2(6), de2dt(6);
 	bench::AllocationMeter allocs(st);
 	allocs.start();
@@ -190,35 +165,12 @@ void BM_ViSPStrategyStep(benchmark::State& st, bool with_line, JointCost joint)
 {
 	Inputs in = makeInputs(with_line, false, {Projection::Large, joint});
 	const SecondaryTask sec(in.params.secondary, in.limits);
-	vpMatrix eJe(6, 6);
-	for (int i = 0; i < 6; ++i)
-		for (int j = 0; j < 6; ++j) eJe[i][j] = in.robot.J(i, j);
-	const Feature& pt = in.task[0];
-	vpFeaturePoint p, pd;
-	p.buildFrom(pt.s[0], pt.s[1], pt.Z);
-	pd.buildFrom(pt.s_star[0], pt.s_star[1], pt.Z_star);
-	vpFeatureLine l, ld;
-	vpServo servo;
-	servo.setServo(vpServo::EYEINHAND_L_cVe_eJe);
-	servo.setInteractionMatrixType(vpServo::CURRENT, vpServo::PSEUDO_INVERSE);
-	servo.setLambda(in.params.lambda);
-	servo.set_cVe(vpVelocityTwistMatrix());
-	servo.addFeature(p, pd);
-	if (with_line)
-	{
-		const Feature& ln = in.task[1];
-		l.buildFrom(ln.s[0], ln.s[1], ln.plane[0], ln.plane[1], ln.plane[2], ln.plane[3]);
-		ld.buildFrom(
-			ln.s_star[0], ln.s_star[1], ln.plane_star[0], ln.plane_star[1], ln.plane_star[2], ln.plane_star[3]);
-		servo.addFeature(l, ld);
-	}
-	vpColVector e2(6), de2dt(6), q(6), qmin(6), qmax(6);
-	for (int i = 0; i < 6; ++i)
-	{
-		q[i] = in.robot.q[i];
-		qmin[i] = in.limits.q_min[i];
-		qmax[i] = in.limits.q_max[i];
-	}
+	const vpMatrix eJe = control::test::toVisp(in.robot.J);
+	control::test::ViSPServo peer(in.task, in.params, in.robot.J);
+	vpServo& servo = peer.servo;
+	const vpColVector q = control::test::toVisp(in.robot.q);
+	const vpColVector qmin = control::test::toVisp(in.limits.q_min), qmax = control::test::toVisp(in.limits.q_max);
+	vpColVector e2(6), de2dt(6);
 	const MareyParams& m = in.params.marey;
 	bench::AllocationMeter allocs(st);
 	allocs.start();
