@@ -41,6 +41,8 @@ VelocityBox velocityBox(
 bool SnsSolver::factor(std::uint8_t free)
 {
 	free_ = free;
+	// Fewer free joints than rows: A W has lost rank, no QR needed to see it.
+	if (__builtin_popcount(free) < A_->rows()) return false;
 	AW_ = *A_;
 	for (int j = 0; j < kJoints; ++j)
 		if (!(free & (1u << j))) AW_.col(j).setZero();
