@@ -5,7 +5,8 @@
 ///   limits, where the paper's runs without avoidance halt; the bound is
 ///   really used (an axis rides it);
 /// - projection = large with thresholds against the paper's thresholds
-///   (I - W+W): measured, see LargeProjectionBarelyActsOnAPointTask;
+///   (I - W+W, ini/paper-guessed/: the same target): measured, see
+///   LargeProjectionBarelyActsOnAPointTask;
 /// - secondary = marey converges from both starts;
 /// - the 6-DOF corners task: with I - W+W no secondary task can act and the
 ///   robot halts on a stop; the large operator with marey converges; SNS
@@ -27,6 +28,13 @@ namespace
 std::string strategiesIni(const std::string& name)
 {
 	return std::string(TFSERVO_SOURCE_DIR) + "/ini/strategies/" + name + ".ini";
+}
+
+/// The paper's runs with the target of ini/strategies/ (ini/paper/ places
+/// it where the paper's tables put it, elsewhere).
+std::string guessedIni(const std::string& name)
+{
+	return std::string(TFSERVO_SOURCE_DIR) + "/ini/paper-guessed/" + name + ".ini";
 }
 
 Outcome run(const std::string& path, const std::string& source, const std::string& extra = "")
@@ -110,7 +118,7 @@ TEST_P(Strategies, LargeProjectionBarelyActsOnAPointTask)
 	{
 		const Outcome large = run(strategiesIni(std::string(start) + "_large_thresholds"), source);
 		const Outcome classic = run(
-			test::paperIni(std::string(start) == "table1" ? "table1_thresholds" : "table2_thresholds_singularity"), source);
+			guessedIni(std::string(start) == "table1" ? "table1_thresholds" : "table2_thresholds_singularity"), source);
 		expectConverged(large);
 		expectConverged(classic);
 		const record::TraceReader trace((large.dir / "trace.csv").string());
@@ -134,7 +142,7 @@ TEST_P(Strategies, MareyConvergesFromBothStarts)
 	// With the singularity term, q5 leaves 90 deg.
 	EXPECT_GT(std::abs(t2.summary.q_final[4] - M_PI / 2), 5 * M_PI / 180);
 	// Faster than the paper's thresholds from the Table 1 start.
-	const Outcome thresholds = run(test::paperIni("table1_thresholds"), source);
+	const Outcome thresholds = run(guessedIni("table1_thresholds"), source);
 	EXPECT_LT(frames(t1), frames(thresholds));
 }
 
