@@ -52,3 +52,17 @@ add_test(NAME bash_completion
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh
           ${PROJECT_SOURCE_DIR}/share/bash-completion/completions/tfservo ${command_files})
 set_tests_properties(bash_completion PROPERTIES LABELS unit)
+# Campaigns at scale: paired starts, summary-only workers, resume from
+# runs.jsonl, crashes, the Slurm slices by hand; and the statistics.
+tfservo_add_test(test_campaign_scale
+  SOURCES test_campaign_scale.cpp
+  LIBS tfservo::apps nlohmann_json::nlohmann_json)
+target_compile_definitions(test_campaign_scale PRIVATE
+  TFSERVO_CAMPAIGN_EXE="$<TARGET_FILE:tfservo-campaign>")
+add_dependencies(test_campaign_scale tfservo-campaign)
+tfservo_add_test(test_campaign_statistics
+  SOURCES test_campaign_statistics.cpp
+  LIBS tfservo::apps)
+target_compile_definitions(test_campaign_statistics PRIVATE
+  TFSERVO_RUN_EXE="$<TARGET_FILE:tfservo-run>")
+add_dependencies(test_campaign_statistics tfservo-run)

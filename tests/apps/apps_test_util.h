@@ -66,4 +66,65 @@ inline CommandResult shell(const std::string& command)
 	return {WIFEXITED(status) ? WEXITSTATUS(status) : -1, readFile(out), readFile(err)};
 }
 
+/// A campaign file in the scratch folder: [campaign] name = `name`, then `body`.
+inline fs::path campaignFile(const std::string& name, const std::string& body)
+{
+	const fs::path file = scratch(name + ".ini");
+	std::ofstream(file) << "[campaign]\nname = " << name << "\n"
+						<< body;
+	return file;
+}
+
+#ifdef TFSERVO_CAMPAIGN_EXE
+/// tfservo-campaign FILE --out OUT EXTRA, its output captured.
+inline CommandResult campaign(const fs::path& file, const fs::path& out, const std::string& extra = "")
+{
+	return shell(
+		std::string(TFSERVO_CAMPAIGN_EXE) + " " + quote(file.string()) + " --out " + quote(out.string()) + " " +
+		extra);
+}
+
+/// tfservo-campaign FILE --out OUT -j 2 --quiet started in the background
+/// (to be signalled); its pid.
+inline pid_t startCampaign(const fs::path& file, const fs::path& out)
+{
+	const pid_t pid = fork();
+	if (pid == 0)
+	{
+		execl(TFSERVO_CAMPAIGN_EXE, TFSERVO_CAMPAIGN_EXE, file.c_str(), "--out", out.c_str(), "-j", "2", "--quiet", static_cast<char*>(nullptr));
+		_exit(127);
+	}
+	return pid;
+}
+#endif
+
+/// The rows of a campaign.csv after its header, as cells; a quoted cell
+/// ("a, b") is one cell without its quotes.
+inline std::vector<std::vector<std::string>> csvRows(const fs::path& csv)
+{
+	std::vector<std::vector<std::string>> rows;
+	std::ifstream in(csv);
+	std::string line;
+	std::getline(in, line);
+	while (std::getline(in, line))
+	{
+		std::vector<std::string> cells(1);
+		bool quoted = false;
+		for (std::size_t i = 0; i < line.size(); ++i)
+		{
+			const char c = line[i];
+			if (c == '"' && quoted && i + 1 < line.size() && line[i + 1] == '"')
+				cells.back() += line[++i];
+			else if (c == '"')
+				quoted = !quoted;
+			else if (c == ',' && !quoted)
+				cells.emplace_back();
+			else
+				cells.back() += c;
+		}
+		rows.push_back(cells);
+	}
+	return rows;
+}
+
 }  // namespace tfservo::test

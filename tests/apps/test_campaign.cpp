@@ -18,28 +18,14 @@
 #include "apps_test_util.h"
 
 using namespace tfservo;
+using test::campaign;
+using test::campaignFile;
 using test::quote;
 using test::fs::path;
 
 namespace
 {
-/// A campaign file in a scratch folder, its experiments taken from ini/paper.
-path campaignFile(const std::string& name, const std::string& body)
-{
-	const path file = test::scratch(name + ".ini");
-	std::ofstream(file) << "[campaign]\nname = " << name << "\n"
-						<< body;
-	return file;
-}
-
 std::string base(const std::string& experiment) { return test::paperIni(experiment); }
-
-test::CommandResult campaign(const path& file, const path& out, const std::string& extra = "")
-{
-	return test::shell(
-		std::string(TFSERVO_CAMPAIGN_EXE) + " " + quote(file.string()) + " --out " +
-		quote(out.string()) + " " + extra);
-}
 
 /// campaign.csv rows by run name (name -> status).
 std::map<std::string, std::string> csvStatus(const path& csv)
@@ -168,13 +154,8 @@ TEST_P(CampaignKill, ResumeEndsWithEveryRunOnceAndKeepsFinishedOnes)
 			"\n"
 			"controller.rho = 0.05 0.08 0.1 0.12 0.15 0.18\n");
 	const path out = test::scratch("out_kill" + std::to_string(signal));
-	const pid_t pid = fork();
+	const pid_t pid = test::startCampaign(file, out);
 	ASSERT_GE(pid, 0);
-	if (pid == 0)
-	{
-		execl(TFSERVO_CAMPAIGN_EXE, TFSERVO_CAMPAIGN_EXE, file.c_str(), "--out", out.c_str(), "-j", "2", "--quiet", static_cast<char*>(nullptr));
-		_exit(127);
-	}
 	// Kill once at least one run is complete and others are under way.
 	const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
 	auto complete = [&] {
@@ -333,10 +314,12 @@ TEST(Plots, TemplatesComeFromTheSharedFolder)
 	// The "##" comments of the templates stay out of the script.
 	EXPECT_EQ(script.find("##"), std::string::npos);
 
+	const std::string edited = test::readFile(share / "gnuplot" / "cost.gp");
 	std::ofstream(share / "gnuplot" / "cost.gp", std::ios::app) << "set label '@NO_SUCH_FIELD@'\n";
 	auto r = plot();
 	EXPECT_EQ(r.exit_code, 1);
 	EXPECT_NE(r.err.find("gnuplot template cost.gp: unknown field @NO_SUCH_FIELD@"), std::string::npos) << r.err;
+	std::ofstream(share / "gnuplot" / "cost.gp") << edited;
 	test::fs::remove(share / "gnuplot" / "page.gp");
 	r = plot();
 	EXPECT_EQ(r.exit_code, 1);

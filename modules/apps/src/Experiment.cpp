@@ -112,6 +112,7 @@ class Recorder
 		mrpt::Clock::time_point start)
 		: config_(c), start_(start)
 	{
+		if (out_dir.empty()) return;  // a summary-only run records nothing
 		// task_scale only with sns: the other traces keep their columns.
 		if (c.output.csv)
 			trace_ = std::make_unique<record::TraceWriter>(
@@ -282,6 +283,7 @@ struct ExperimentSession::Impl
 
 	bool prepareOutDir()
 	{
+		if (out_dir.empty()) return false;
 		fs::create_directories(out_dir);
 		std::ofstream ini(fs::path(out_dir) / "effective.ini");
 		ini << c.effectiveIni();
@@ -298,7 +300,7 @@ struct ExperimentSession::Impl
 		f.k = k;
 		f.t = k * dt;
 		f.q = gantry.jointPositions();
-		const robot::KinematicSnapshot kin = gantry.kinematics();
+		const robot::KinematicSnapshot kin = gantry.kinematics(c.controller.secondary.singularity_K != 0.0);
 		f.fMc = kin.fMc;
 		f.det_j = kin.det_J;
 		snap.fMt = c.target.poseInBase(fMc_init, f.t);
@@ -389,7 +391,7 @@ struct ExperimentSession::Impl
 								  std::chrono::steady_clock::now() - wall_start)
 								  .count();
 		recorder.finish();
-		writeSummary(summary, c, (fs::path(out_dir) / "summary.json").string());
+		if (out_dir_ready) writeSummary(summary, c, (fs::path(out_dir) / "summary.json").string());
 		return summary;
 	}
 };
@@ -443,8 +445,7 @@ RunSummary Experiment::run(
 	return session.finish();
 }
 
-void writeSummary(
-	const RunSummary& s, const ExperimentConfig& c, const std::string& path)
+nlohmann::ordered_json summaryJson(const RunSummary& s, const ExperimentConfig& c)
 {
 	auto joints = [](const Vector6d& q) {
 		const Vector6d d = toDisplayUnits(q);
@@ -467,7 +468,13 @@ void writeSummary(
 	o["feature_source"] = vision::toString(c.features.source);
 	o["secondary"] = control::toString(c.controller.secondary.joint);
 	o["wall_time_s"] = s.wall_time_s;
-	record::writeJsonFile(o, path);
+	return o;
+}
+
+void writeSummary(
+	const RunSummary& s, const ExperimentConfig& c, const std::string& path)
+{
+	record::writeJsonFile(summaryJson(s, c), path);
 }
 
 }  // namespace tfservo::apps

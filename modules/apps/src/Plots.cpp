@@ -1,6 +1,7 @@
 #include <sys/wait.h>
 #include <tfservo/apps/ExperimentConfig.h>
 #include <tfservo/apps/Plots.h>
+#include <tfservo/apps/cli.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/paths.h>
 #include <tfservo/record/atomic_file.h>
@@ -38,11 +39,15 @@ std::string findExecutable(const std::string& name)
 	return "";
 }
 
-std::string shellQuote(const std::string& s)
+/// gnuplot's path; PlotError when it is missing.
+std::string gnuplotPath(const std::string& gnuplot)
 {
-	std::string q = "'";
-	for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-	return q + "'";
+	const std::string path = findExecutable(gnuplot);
+	if (path.empty())
+		throw PlotError(
+			"gnuplot not found (looked for '" + gnuplot +
+			"' on PATH): install it with `apt-get install gnuplot-nox`");
+	return path;
 }
 
 std::string number(double v)
@@ -53,9 +58,9 @@ std::string number(double v)
 	return buf;
 }
 
-/// A figure: its file name and template (share/tfservo/gnuplot/), for the
-/// point target, the line target, the corners target.
-struct Figure
+/// A run figure: its file name and template (share/tfservo/gnuplot/), for
+/// the point target, the line target, the corners target.
+struct RunFigure
 {
 	const char* name;
 	const char* script;
@@ -64,7 +69,7 @@ struct Figure
 
 /// In the paper's order; a new figure is one more row and its template. The
 /// corners target has the point's figures, error and image of its own.
-constexpr Figure kFigures[] = {
+constexpr RunFigure kFigures[] = {
 	{"error", "error-point.gp", true, false, false},
 	{"error", "error-line.gp", false, true, false},
 	{"error", "error-corners.gp", false, false, true},
@@ -125,6 +130,39 @@ std::string figureText(const std::string& name, const Fields& fields)
 }
 }  // namespace
 
+std::string inlineData(const std::vector<std::pair<std::string, std::string>>& data)
+{
+	std::string s = "# tfservo figures: `gnuplot figures.gp` in this folder redraws them.\n";
+	for (const auto& [name, rows] : data) s += "$" + name + " << EOD\n" + rows + "EOD\n";
+	return s;
+}
+
+std::vector<std::string> drawFigures(
+	const std::string& dir, const std::string& head, const std::vector<Figure>& figures, const std::string& gnuplot)
+{
+	const std::string gnuplot_path = gnuplotPath(gnuplot);
+	std::string script = head;
+	const std::string page = loadTemplate("page.gp");
+	for (const auto& f : figures)
+		for (const auto& [ext, terminal] : kFormats)
+			script += fill(page, {{"FIGURE", f.commands}, {"TERMINAL", terminal}, {"OUTPUT", f.name + "." + ext}}, "page.gp");
+
+	const fs::path plots(dir);
+	fs::create_directories(plots);
+	record::writeFileAtomically((plots / "figures.gp").string(), script);
+	const std::string log = (plots / "gnuplot.log").string();
+	const std::string command = "cd " + shellWord(plots.string()) + " && " + shellWord(gnuplot_path) +
+								" figures.gp > " + shellWord(log) + " 2>&1";
+	const int status = std::system(command.c_str());
+	if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
+		throw PlotError("gnuplot failed on " + (plots / "figures.gp").string() + ", see " + log);
+
+	std::vector<std::string> files;
+	for (const auto& f : figures)
+		for (const auto& format : kFormats) files.push_back((plots / (f.name + "." + format.first)).string());
+	return files;
+}
+
 const std::vector<std::string>& figureNames(bool line_target)
 {
 	static const auto names = [](bool line) {
@@ -150,11 +188,7 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 	const auto& K = c.camera.intrinsics;
 	const double rho = c.controller.secondary.rho;
 
-	const std::string gnuplot_path = findExecutable(gnuplot);
-	if (gnuplot_path.empty())
-		throw PlotError(
-			"gnuplot not found (looked for '" + gnuplot +
-			"' on PATH): install it with `apt-get install gnuplot-nox`");
+	gnuplotPath(gnuplot);  // missing: say so before reading the whole trace
 
 	// The columns of share/tfservo/gnuplot/figures.gp: 1 frame, 2-3 error,
 	// 4 h_s, 5-10 jl, 11 q5 (deg), 12-17 dq, 18-19 image point (px), 20-22
@@ -233,37 +267,12 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		fields["UD_" + i] = first(K.cx, K.fx, sd[2 * p]);
 		fields["VD_" + i] = first(K.cy, K.fy, sd[2 * p + 1]);
 	}
-	std::string script = fill(loadTemplate("figures.gp"), fields, "figures.gp");
-	std::vector<const Figure*> figures;
+	std::vector<Figure> figures;
 	for (const auto& f : kFigures)
 		if (line ? f.line : corners ? f.corners
-									: f.point) figures.push_back(&f);
-	const std::string page = loadTemplate("page.gp");
-	for (const Figure* f : figures)
-	{
-		const std::string figure = figureText(f->script, fields);
-		for (const auto& [ext, terminal] : kFormats)
-			script += fill(
-				page, {{"FIGURE", figure}, {"TERMINAL", terminal}, {"OUTPUT", std::string(f->name) + "." + ext}},
-				"page.gp");
-	}
-
-	const fs::path plots = dir / "plots";
-	fs::create_directories(plots);
-	record::writeFileAtomically((plots / "figures.gp").string(), script);
-	const std::string log = (plots / "gnuplot.log").string();
-	const std::string command = "cd " + shellQuote(plots.string()) + " && " +
-								shellQuote(gnuplot_path) + " figures.gp > " +
-								shellQuote(log) + " 2>&1";
-	const int status = std::system(command.c_str());
-	if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-		throw PlotError("gnuplot failed on " + (plots / "figures.gp").string() + ", see " + log);
-
-	std::vector<std::string> files;
-	for (const Figure* f : figures)
-		for (const auto& format : kFormats)
-			files.push_back((plots / (std::string(f->name) + "." + format.first)).string());
-	return files;
+									: f.point) figures.push_back({f.name, figureText(f.script, fields)});
+	return drawFigures(
+		(dir / "plots").string(), fill(loadTemplate("figures.gp"), fields, "figures.gp"), figures, gnuplot);
 }
 
 }  // namespace tfservo::apps
