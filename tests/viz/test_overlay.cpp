@@ -146,3 +146,25 @@ TEST(Overlay, ProjectionModeDrawsOnAGreyCanvas)
 	EXPECT_EQ(out.at<cv::Vec3b>(450, 600), cv::Vec3b(128, 128, 128));
 	EXPECT_TRUE(isGreen(at(out, 207, 300)));
 }
+
+TEST(Overlay, CornersEachCornerToItsGoalNoCentreMarks)
+{
+	// The same quad; the desired corners a 100 px square about (440, 200).
+	PointFrame p;
+	const Eigen::Vector2d goal[4] = {{390, 250}, {490, 250}, {490, 150}, {390, 150}};
+	for (int i = 0; i < 4; ++i) p.f.corners_star[i] = {(goal[i].x() - 320) / 800.0, (goal[i].y() - 240) / 800.0};
+	viz::OverlayPainter painter(setup(vision::TargetType::Corners));
+	const cv::Mat& out = painter.draw(p.f);
+	for (int i = 0; i < 4; ++i)
+	{
+		EXPECT_TRUE(isRed(at(out, goal[i].x() + 7, goal[i].y()))) << i;
+		EXPECT_TRUE(isRed(at(out, goal[i].x(), goal[i].y() - 7))) << i;
+		// Halfway from the measured corner to its goal.
+		const Eigen::Vector2d mid = 0.5 * (p.m.corners_px[i] + goal[i]);
+		EXPECT_TRUE(isYellow(at(out, mid.x(), mid.y()))) << i;
+	}
+	EXPECT_TRUE(isGreen(at(out, 200, 330)));  // the quad
+	// Neither the centre's cross nor the point's desired mark.
+	EXPECT_FALSE(isGreen(at(out, 207, 300)));
+	EXPECT_TRUE(isInput(at(out, 440 + 7, 120)));
+}

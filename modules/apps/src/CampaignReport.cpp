@@ -452,7 +452,7 @@ void writeReport(
 			if (!q) continue;
 			md += displayRow(
 				"Final position: " + run.name + " (" +
-					control::toString(run.config->controller.secondary.joint) + ", " +
+					control::strategyName(run.config->controller) + ", " +
 					toString(records[i].status) + ", " + std::to_string(records[i].frames) + " frames)",
 				*q);
 		}

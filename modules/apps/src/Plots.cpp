@@ -59,24 +59,27 @@ std::string number(double v)
 }
 
 /// A run figure: its file name and template (share/tfservo/gnuplot/), for
-/// the point target, the line target or both.
+/// the point target, the line target, the corners target.
 struct RunFigure
 {
 	const char* name;
 	const char* script;
-	bool point, line;
+	bool point, line, corners;
 };
 
-/// In the paper's order; a new figure is one more row and its template.
+/// In the paper's order; a new figure is one more row and its template. The
+/// corners target has the point's figures, error and image of its own.
 constexpr RunFigure kFigures[] = {
-	{"error", "error-point.gp", true, false},
-	{"error", "error-line.gp", false, true},
-	{"cost", "cost.gp", true, true},
-	{"joints", "joints.gp", true, true},
-	{"q5", "q5.gp", true, true},
-	{"velocities", "velocities.gp", true, true},
-	{"image", "image.gp", true, false},
-	{"camera_path", "camera_path.gp", true, true},
+	{"error", "error-point.gp", true, false, false},
+	{"error", "error-line.gp", false, true, false},
+	{"error", "error-corners.gp", false, false, true},
+	{"cost", "cost.gp", true, true, true},
+	{"joints", "joints.gp", true, true, true},
+	{"q5", "q5.gp", true, true, true},
+	{"velocities", "velocities.gp", true, true, true},
+	{"image", "image.gp", true, false, false},
+	{"image", "image-corners.gp", false, false, true},
+	{"camera_path", "camera_path.gp", true, true, true},
 };
 
 /// The output formats and their gnuplot terminals.
@@ -181,6 +184,7 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 	const ExperimentConfig c = ExperimentConfig::load((dir / "effective.ini").string());
 	const record::TraceReader trace((dir / "trace.csv").string());
 	const bool line = c.target.type == vision::TargetType::Line;
+	const bool corners = c.target.type == vision::TargetType::Corners;
 	const auto& K = c.camera.intrinsics;
 	const double rho = c.controller.secondary.rho;
 
@@ -189,8 +193,16 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 	// The columns of share/tfservo/gnuplot/figures.gp: 1 frame, 2-3 error,
 	// 4 h_s, 5-10 jl, 11 q5 (deg), 12-17 dq, 18-19 image point (px), 20-22
 	// camera centre in the base frame (mm, from the gantry model at the
-	// row's q).
+	// row's q); for corners 23 err_px (the largest corner error) and 24-29
+	// the other corners (px).
 	const auto frame = trace.column("frame");
+	std::vector<std::vector<double>> s, sd;
+	for (int i = 1; i <= (corners ? 8 : 0); ++i)
+	{
+		s.push_back(trace.column("s" + std::to_string(i)));
+		sd.push_back(trace.column("sd" + std::to_string(i)));
+	}
+	const auto err_px = trace.column("err_px");
 	const auto s1 = trace.column("s1"), s2 = trace.column("s2");
 	const auto sd1 = trace.column("sd1"), sd2 = trace.column("sd2");
 	const auto h = trace.column("h_s");
@@ -220,6 +232,12 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		gantry.setJointPositions(qk);
 		const Eigen::Vector3d camera = 1000 * gantry.cameraPose().translation();
 		for (int i = 0; i < 3; ++i) row += " " + number(camera[i]);
+		if (corners)
+		{
+			row += " " + number(err_px[k]);
+			for (int p = 1; p < 4; ++p)
+				row += " " + number(K.cx + K.fx * s[2 * p][k]) + " " + number(K.cy + K.fy * s[2 * p + 1][k]);
+		}
 		data += row + "\n";
 	}
 
@@ -227,7 +245,7 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 	auto first = [](double c, double f, const std::vector<double>& s) {
 		return number(s.empty() ? NAN : c + f * s.front());
 	};
-	const Fields fields = {
+	Fields fields = {
 		{"DATA", "$trace"},
 		{"ROWS", data},
 		{"TITLE", c.experiment.name},
@@ -240,9 +258,19 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		{"VD", first(K.cy, K.fy, sd2)},
 		{"LAST", std::to_string(trace.rows() == 0 ? 0 : trace.rows() - 1)},
 	};
+	// Corners: corner i's initial and desired pixels.
+	for (int p = 0; p < static_cast<int>(s.size()) / 2; ++p)
+	{
+		const std::string i = std::to_string(p + 1);
+		fields["U0_" + i] = first(K.cx, K.fx, s[2 * p]);
+		fields["V0_" + i] = first(K.cy, K.fy, s[2 * p + 1]);
+		fields["UD_" + i] = first(K.cx, K.fx, sd[2 * p]);
+		fields["VD_" + i] = first(K.cy, K.fy, sd[2 * p + 1]);
+	}
 	std::vector<Figure> figures;
 	for (const auto& f : kFigures)
-		if (line ? f.line : f.point) figures.push_back({f.name, figureText(f.script, fields)});
+		if (line ? f.line : corners ? f.corners
+									: f.point) figures.push_back({f.name, figureText(f.script, fields)});
 	return drawFigures(
 		(dir / "plots").string(), fill(loadTemplate("figures.gp"), fields, "figures.gp"), figures, gnuplot);
 }

@@ -120,7 +120,7 @@ int RunApp::run()
 		mrpt::system::LVL_INFO, "%s: %s, features from %s, secondary task %s",
 		c.experiment.name.c_str(), c.experiment.description.c_str(),
 		vision::toString(c.features.source),
-		control::toString(c.controller.secondary.joint));
+		control::strategyName(c.controller).c_str());
 
 	std::unique_ptr<viz::LiveView> view;
 	if (gui_) view = std::make_unique<viz::LiveView>(runSetup(c), gui_speed_);

@@ -82,8 +82,8 @@ Drawing printableTarget(const TargetOptions& t, const PrintOptions& p)
 	y += kLine;
 	d.texts.push_back(
 		{x0, y + kFont, kFont,
-		 t.type == TargetType::Point ? "cut along the dashed line, keeping the white border; print at 100 %"
-									 : "keep light paper on both sides of the stripe; print at 100 %"});
+		 isTag(t.type) ? "cut along the dashed line, keeping the white border; print at 100 %"
+					   : "keep light paper on both sides of the stripe; print at 100 %"});
 	y += kLine + kGap;
 
 	const auto [w, h] = targetSize(t, p);

@@ -77,7 +77,7 @@ Scene::Scene(const CameraOptions& camera, const TargetOptions& target, std::uint
 		fine.convertTo(background_, CV_8U, 1.0, target_.background_grey);
 	}
 
-	if (target_.type == TargetType::Point)
+	if (isTag(target_.type))
 	{
 		const TagBitmap bitmap = tagBitmap(target_.tag_family, target_.tag_id);
 		// The library's own rendering of the code: its cells with the black
@@ -96,7 +96,7 @@ Scene::Scene(const CameraOptions& camera, const TargetOptions& target, std::uint
 TargetSheet Scene::targetSheet(double px_per_m) const
 {
 	TargetSheet sheet;
-	if (target_.type == TargetType::Point)
+	if (isTag(target_.type))
 	{
 		cv::Mat(cells_.rows, cells_.cols, CV_8U, const_cast<uint8_t*>(cell_u8_.data())).copyTo(sheet.grey);
 		sheet.width_m = sheet.height_m = cells_.cols * cell_m_;
@@ -127,7 +127,7 @@ Eigen::Matrix3d Scene::planeToImage(const Eigen::Isometry3d& cMt) const
 void Scene::render(const Eigen::Isometry3d& cMt, cv::Mat& image)
 {
 	background_.copyTo(image);
-	if (target_.type == TargetType::Point)
+	if (isTag(target_.type))
 		renderTag(cMt, image);
 	else
 		renderLine(cMt, image);

@@ -45,6 +45,7 @@ void fullLine(cv::Mat& img, const vision::PixelLine& l, const vision::Intrinsics
 OverlayPainter::OverlayPainter(const RunSetup& setup)
 	: K_(setup.camera.intrinsics),
 	  line_(setup.target.type == vision::TargetType::Line),
+	  corners_(setup.target.type == vision::TargetType::Corners),
 	  secondary_(setup.secondary)
 {
 }
@@ -72,6 +73,24 @@ const cv::Mat& OverlayPainter::draw(const FrameSnapshot& f)
 			fullLine(bgr_, current, K_, overlay_colour::current);
 		}
 		fullLine(bgr_, desired, K_, overlay_colour::desired);
+	}
+	else if (corners_)
+	{
+		// Each corner's error, the measured quad, the desired corners.
+		for (int i = 0; i < 4; ++i)
+		{
+			const Eigen::Vector2d desired = K_.pixel(f.corners_star[i]);
+			if (found)
+			{
+				const auto& c = f.m->corners_px;
+				cv::arrowedLine(
+					bgr_, fixedPoint(c[i]), fixedPoint(desired), overlay_colour::error, 2, cv::LINE_AA, kShift, 0.1);
+				cv::line(
+					bgr_, fixedPoint(c[i]), fixedPoint(c[(i + 1) % 4]), overlay_colour::current, 1, cv::LINE_AA,
+					kShift);
+			}
+			cross(bgr_, desired, 10, overlay_colour::desired);
+		}
 	}
 	else
 	{

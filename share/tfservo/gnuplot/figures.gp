@@ -6,7 +6,8 @@
 ##   @DATA@  the data block's name          @ROWS@  its rows, one per frame
 ## Columns: 1 frame, 2-3 error, 4 h_s, 5-10 normalized joint positions,
 ## 11 q5 (deg), 12-17 joint velocities (m/s, rad/s), 18-19 image point (px),
-## 20-22 the camera centre in the base frame (mm).
+## 20-22 the camera centre in the base frame (mm); corners target: 23 the
+## largest corner error (px), 24-29 the other corners in the image (px).
 # tfservo figures: `gnuplot figures.gp` in this folder redraws them.
 @DATA@ << EOD
 @ROWS@EOD

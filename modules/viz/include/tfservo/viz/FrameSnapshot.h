@@ -9,6 +9,7 @@
 #include <tfservo/vision/TargetOptions.h>
 
 #include <Eigen/Geometry>
+#include <array>
 #include <limits>
 #include <opencv2/core.hpp>
 #include <string>
@@ -23,7 +24,7 @@ struct RunSetup
 	vision::TargetOptions target;
 	JointLimits limits;
 	double rho = 0.1;  ///< activation thresholds at rho of each range (eq. 15)
-	std::string secondary;	///< the secondary task's word, for the legend
+	std::string secondary;	///< the strategy's words (control::strategyName), for the legend
 	double frame_period_s = 0.04;
 	int max_frames = 0;	 ///< capacity reserved for the paths
 };
@@ -37,8 +38,12 @@ struct FrameSnapshot
 	Eigen::Isometry3d fMt = Eigen::Isometry3d::Identity();	///< base -> target
 	/// The measured feature (found or not); null for none.
 	const vision::FeatureMeasurement* m = nullptr;
-	/// The desired feature, same convention as m->s.
+	/// The desired feature, same convention as m->s (corners: the first).
 	Eigen::Vector2d s_star = Eigen::Vector2d::Zero();
+	/// Corners target: the desired corners (normalized), in the order of
+	/// m->corners.
+	std::array<Eigen::Vector2d, 4> corners_star{
+		{Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero(), Eigen::Vector2d::Zero()}};
 	double err_px = std::numeric_limits<double>::quiet_NaN();
 	const char* status = "";
 	/// The clean rendered image (8-bit grey); null or empty in projection mode.

@@ -26,6 +26,7 @@ class OverlayPainter
    private:
 	vision::Intrinsics K_;
 	bool line_;
+	bool corners_;	///< the 4 corners and their goals, not the centre
 	std::string secondary_;
 	cv::Mat bgr_;
 };
