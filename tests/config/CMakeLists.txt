@@ -6,3 +6,6 @@ tfservo_add_test(test_config_paths
   LIBS tfservo::config)
 target_compile_definitions(test_config_paths PRIVATE
   TFSERVO_TEST_INSTALL_PREFIX="${CMAKE_INSTALL_PREFIX}")
+tfservo_add_test(test_config_text
+  SOURCES test_config_text.cpp
+  LIBS tfservo::config)

@@ -126,4 +126,12 @@ TEST(Readers, WrittenValuesReadBack)
 	EXPECT_EQ(
 		readVector(c, "s", "a_rather_long_key_name_here", {}, 3),
 		(std::vector<double>{0.1, -2.5e-7, 1e300}));
+	// Text that MRPT's "//" comments would change (found by the fuzzer: an
+	// empty description read back as its own comment).
+	for (const std::string text : {"", "see http://example.org", "a/b", "x y"})
+	{
+		writeValue(c, "s", "text", text, "doc");
+		const mrpt::config::CConfigFileMemory back(c.getContent());
+		EXPECT_EQ(readString(back, "s", "text", "<none>"), text) << c.getContent();
+	}
 }

@@ -98,6 +98,13 @@ TEST(RobotOptions, BadValuesNameTheKeyAndTheExpectation)
 	expectError("dq_max = [0.3 0.3 0 30 30 30]\n", "dq_max", "positive");
 	expectError("coupling_56 = abc\n", "coupling_56", "a number in (-1, 1)");
 	expectError("q_inti = [0 0 0 0 0 0]\n", "q_inti", "did you mean 'q_init'");
+	// Ranges that keep the dynamic servo's arithmetic defined: the substeps
+	// of a frame an int (before: 1e-300 ran as one substep per frame), and
+	// Simbody's inertias finite (before: its exception, in the run).
+	expectError("dynamic_substep_s = 1e-300\n", "dynamic_substep_s", "expected a number in [1e-06, 0.1]");
+	expectError("dynamic_gravity_mps2 = [0 0 1e308]\n", "dynamic_gravity_mps2", "3 numbers in [-1000, 1000] (m/s^2, 100 g)");
+	expectError("dynamic_body_radius_m = 1e-300\n", "dynamic_body_radius_m", "a number in [0.001, 10]");
+	expectError("wrist_offset_m = 1e300\n", "wrist_offset_m", "a number in [-10, 10]");
 }
 
 TEST(RobotOptions, ErrorNamesTheFile)

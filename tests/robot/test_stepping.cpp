@@ -226,6 +226,19 @@ TEST(Stepping, DynamicServoLagsThenTracksTheCommand)
 	EXPECT_LE((gantry.jointVelocities() - qdot).cwiseAbs().maxCoeff(), 1e-6);
 }
 
+TEST(Stepping, DynamicServoRefusesMoreSubstepsThanAnInt)
+{
+	// frame / substep past INT_MAX: the conversion would be undefined (it
+	// ran as one substep); the schema keeps files below it, code gets an
+	// error.
+	GantryOptions o = optionsWith(JointLimitPolicy::Stop, ServoModel::Dynamic);
+	o.dynamic_substep_s = 1e-300;
+	Gantry gantry(o);
+	const Vector6d q = gantry.jointPositions();
+	EXPECT_THROW(gantry.step(Vector6d::Constant(0.01), kDt), std::invalid_argument);
+	EXPECT_EQ(gantry.jointPositions(), q);
+}
+
 TEST(Stepping, DynamicServoSaturatedDriveIsSlower)
 {
 	// With a tiny force limit on q1 the carriage accelerates at most

@@ -7,3 +7,5 @@ tfservo_add_test(test_vision_tracking SOURCES test_vision_tracking.cpp LIBS ${vi
 # Writes docs/images/vision_*.png when TFSERVO_WRITE_DOC_IMAGES is set.
 tfservo_add_test(test_vision_doc_images SOURCES test_vision_doc_images.cpp
   LIBS ${vision_libs} opencv_imgcodecs)
+# libapriltag itself, as the reference of the detector's limits.
+tfservo_add_test(test_detector_limits SOURCES test_detector_limits.cpp LIBS ${vision_libs} apriltag::apriltag)

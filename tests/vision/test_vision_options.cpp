@@ -8,6 +8,7 @@
 #include <tfservo/config/Loadable.h>
 #include <tfservo/vision/VisionSchema.h>
 
+#include <cmath>
 #include <fstream>
 #include <sstream>
 
@@ -89,6 +90,18 @@ TEST(VisionOptions, BadValuesNameTheKey)
 	expectKeyError<CameraOptions>("camera", "resolution = [640]", "resolution");
 	expectKeyError<CameraOptions>("camera", "resolution = [640.5 480]", "resolution");
 	expectKeyError<CameraOptions>("camera", "resolution = [0 480]", "resolution");
+	// What libapriltag can search at every decimation (test_detector_limits).
+	expectKeyError<CameraOptions>("camera", "resolution = [640 4]", "resolution");
+	expectKeyError<CameraOptions>("camera", "resolution = [640 16]", "resolution");
+	expectKeyError<CameraOptions>("camera", "resolution = [2 480]", "resolution");
+	expectKeyError<CameraOptions>("camera", "resolution = [32768 480]", "resolution");
+	expectKeyError<CameraOptions>("camera", "resolution = [65536 65536]", "resolution");
+	// The principal point on the image, a field of view of at most 160 deg.
+	expectKeyError<CameraOptions>("camera", "cx = 640", "cx");
+	expectKeyError<CameraOptions>("camera", "cy = -0.6", "cy");
+	expectKeyError<CameraOptions>("camera", "cx = 1e300", "cx");
+	expectKeyError<CameraOptions>("camera", "fx = 56", "fx");
+	expectKeyError<CameraOptions>("camera", "resolution = [64 48]\ncx = 32\ncy = 24\nfy = 4.2", "fy");
 	expectKeyError<CameraOptions>("camera", "fx = 0", "fx");
 	expectKeyError<CameraOptions>("camera", "fy = -800", "fy");
 	expectKeyError<CameraOptions>("camera", "noise_std = -1", "noise_std");
@@ -114,6 +127,57 @@ TEST(VisionOptions, BadValuesNameTheKey)
 	expectKeyError<FeatureOptions>("features", "apriltag_refine_edges = maybe", "apriltag_refine_edges");
 	expectKeyError<FeatureOptions>("features", "line_canny_low = 50\nline_canny_high = 40", "line_canny_high");
 	expectKeyError<FeatureOptions>("features", "line_hough_window_deg = 0", "line_hough_window_deg");
+	expectKeyError<FeatureOptions>("features", "roi_margin_px = 1e300", "roi_margin_px");
+}
+
+TEST(VisionOptions, CameraLimitsAreTheirOwnEdges)
+{
+	const auto load = [](const std::string& body) {
+		mrpt::config::CConfigFileMemory mem("[camera]\n" + body + "\n");
+		Loadable<CameraOptions> o;
+		o.loadFromConfigFile(mem, "camera");
+		return static_cast<CameraOptions>(o);
+	};
+	EXPECT_EQ(load("resolution = [3 17]\ncx = 1\ncy = 8\nfx = 1\nfy = 2").intrinsics.height, 17);
+	EXPECT_EQ(load("resolution = [32767 32767]\nfx = 2900\nfy = 2900").intrinsics.width, 32767);
+	// fx >= 640 / (2 tan 80 deg) = 56.42 px, the principal point on [-0.5, 639.5].
+	EXPECT_EQ(load("fx = 56.5\ncx = 639.5").intrinsics.fx, 56.5);
+	EXPECT_EQ(load("cx = -0.5").intrinsics.cx, -0.5);
+	try
+	{
+		load("fx = 50");
+		ADD_FAILURE() << "no error";
+	}
+	catch (const ConfigError& e)
+	{
+		EXPECT_EQ(e.expected(), "a focal length >= 56.42 px (a field of view of at most 160 deg across the width of 640 px)");
+	}
+}
+
+TEST(VisionOptions, DesiredFeatureMustBeOnTheImage)
+{
+	const Intrinsics K;	 // 640 x 480, f 800, principal point (320, 240)
+	FeatureOptions f;
+	f.desired = {0.399, -0.299};
+	EXPECT_FALSE(desiredFeatureOutsideImage(f, TargetType::Point, K));
+	f.desired = {0.4, 0};  // u = 640, past the last pixel's edge 639.5
+	EXPECT_EQ(
+		desiredFeatureOutsideImage(f, TargetType::Point, K).value_or(""),
+		"a point on the 640 x 480 px image (it is at pixel [640 240])");
+	// A line: the row v = 240 + 800 rho (theta 90 deg) crosses 640 px while
+	// on the image; at 45 deg across a corner its chord is twice its distance
+	// from that corner, at 559 / sqrt(2) px from the principal point.
+	f.desired = {0.299, 90};
+	EXPECT_FALSE(desiredFeatureOutsideImage(f, TargetType::Line, K));
+	f.desired = {0.3, 90};
+	EXPECT_TRUE(desiredFeatureOutsideImage(f, TargetType::Line, K));
+	const double corner = 559 / std::sqrt(2.0);
+	f.desired = {(corner - 25) / 800, 45};	// a 50 px chord
+	EXPECT_FALSE(desiredFeatureOutsideImage(f, TargetType::Line, K));
+	f.desired = {(corner - 15) / 800, 45};	// a 30 px chord
+	EXPECT_EQ(
+		desiredFeatureOutsideImage(f, TargetType::Line, K).value_or(""),
+		"a line crossing the 640 x 480 px image over at least line_min_length_px = 40 px (it crosses 30 px)");
 }
 
 TEST(VisionOptions, SaveLoadIsExact)

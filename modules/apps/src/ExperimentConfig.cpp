@@ -27,6 +27,12 @@ ExperimentConfig parse(const ConfigText& text)
 
 	ExperimentConfig c;
 	ExperimentConfig::forEachSection(c, [&](auto& options, const auto& schema) { schema.load(options, text); });
+	// The rule over several sections, once they are all read.
+	if (const auto expected = vision::desiredFeatureOutsideImage(c.features, c.target.type, c.camera.intrinsics))
+		throw ConfigError(
+			text.name(), "features", "desired",
+			config::rawValue(text, "features", "desired").value_or(config::formatVector<2>(c.features.desired) + " (default)"),
+			*expected);
 	return c;
 }
 
@@ -40,8 +46,9 @@ ExperimentConfig withOverrides(
 	}
 	catch (const ConfigError& e)
 	{
-		// Say so when the offending value came from the command line.
-		const std::string prefix = e.section() + "." + e.key() + "=";
+		// Say so when the offending value (or section) came from the
+		// command line.
+		const std::string prefix = e.section() + "." + (e.key().empty() ? "" : e.key() + "=");
 		for (const auto& o : overrides)
 			if (o.rfind(prefix, 0) == 0)
 				throw ConfigError(

@@ -9,28 +9,31 @@ namespace
 using config::field;
 using config::Range;
 namespace units = config::units;
+}  // namespace
 
 bool isValidName(const std::string& name)
 {
-	if (name.empty() || name == "." || name == "..") return false;
+	if (name.empty() || name.size() > kMaxNameLength || name == "." || name == "..") return false;
 	for (const char c : name)
 		if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') return false;
 	return true;
 }
-}  // namespace
+
+std::string validNameExpected()
+{
+	return "a name of 1 to " + std::to_string(kMaxNameLength) + " letters, digits, '_', '-' or '.' (it names the output folder)";
+}
 
 const config::Schema<ExperimentOptions>& experimentSchema()
 {
 	static const config::Schema<ExperimentOptions> schema = [] {
 		using E = ExperimentOptions;
 		config::Schema<E> s("experiment");
-		s.text(
-			"name", field(&E::name), "names the output folder and the rawlog", isValidName,
-			"a name of letters, digits, '_', '-' or '.' (it names the output folder)");
+		s.text("name", field(&E::name), "names the output folder and the rawlog", isValidName, validNameExpected());
 		s.text("description", field(&E::description), "one line, copied to the summary");
 		s.number(
-			"frame_period_s", field(&E::frame_period_s), "one control iteration per video frame (paper: 25 Hz)", Range::positive(),
-			units::s);
+			"frame_period_s", field(&E::frame_period_s), "one control iteration per video frame (paper: 25 Hz)",
+			Range{0.0, kMaxFramePeriod_s, true, false}, units::s);
 		s.integer("max_frames", field(&E::max_frames), "the run ends with status max_frames after this many frames", Range{1.0, std::nullopt});
 		s.number(
 			"stop_error_px", field(&E::stop_error_px), "converged below: point |P - Pd| in pixels; line |rho - rho*| * fx",

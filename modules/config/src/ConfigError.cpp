@@ -1,6 +1,7 @@
 #include <mrpt/config/CConfigFile.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/ConfigText.h>
+#include <tfservo/core/text.h>
 
 namespace tfservo::config
 {
@@ -10,7 +11,8 @@ std::string formatMessage(
 	const std::string& file, const std::string& section, const std::string& key,
 	const std::string& found, const std::string& expected)
 {
-	// file: [section] key = 'found': expected ...   (parts omitted when empty)
+	// file: [section] key = 'found': expected ...   (parts omitted when empty),
+	// on one line whatever bytes the parts hold.
 	std::string msg = file + ":";
 	if (!section.empty()) msg += " [" + section + "]";
 	if (!key.empty()) msg += " " + key;
@@ -18,7 +20,7 @@ std::string formatMessage(
 		msg += (key.empty() ? " '" : " = '") + found + "'";
 	else if (!key.empty())
 		msg += ": missing";
-	return msg + (msg.back() == ':' ? " expected " : ": expected ") + expected;
+	return printable(msg + (msg.back() == ':' ? " expected " : ": expected ") + expected);
 }
 }  // namespace
 

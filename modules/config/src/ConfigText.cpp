@@ -1,8 +1,12 @@
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/ConfigText.h>
+#include <tfservo/core/text.h>
 
+#include <cctype>
 #include <filesystem>
 #include <fstream>
+#include <map>
+#include <optional>
 #include <sstream>
 
 namespace tfservo::config
@@ -30,43 +34,94 @@ bool looksLikeText(const std::string& text)
 	return true;
 }
 
+/// ASCII lower case: MRPT finds sections and keys whatever their case.
+std::string folded(std::string s)
+{
+	for (char& c : s) c = static_cast<char>(std::tolower(static_cast<unsigned char>(c)));
+	return s;
+}
+
+/// MRPT's parser would replace these (or fail on an unknown variable): a
+/// run's values are the file's text, as effective.ini writes them back.
+std::optional<std::string> substitution(const std::string& text)
+{
+	for (const char* s : {"${", "$env{", "$eval{"})
+		if (text.find(s) != std::string::npos) return std::string(s) + "...}";
+	return std::nullopt;
+}
+
+std::string onLine(int number) { return "line " + std::to_string(number); }
+
 void checkSyntax(const std::string& text, const std::string& name)
 {
 	if (!looksLikeText(text))
 		throw ConfigError(name, "", "", "binary data", "a text INI file");
 	std::istringstream lines(text);
 	std::string section;
+	// Where each section and each section's key first appear.
+	std::map<std::string, int> section_lines;
+	std::map<std::pair<std::string, std::string>, int> key_lines;
 	int number = 0;
 	for (std::string raw; std::getline(lines, raw);)
 	{
 		++number;
 		const std::string line = trim(raw);
 		if (line.empty() || isComment(line)) continue;
+		if (firstInvalidUtf8(line) != std::string::npos)
+			throw ConfigError(name, section, "", line, "UTF-8 text (" + onLine(number) + ")");
+		if (line.back() == '\\')
+			throw ConfigError(
+				name, section, "", line, "one line per value (" + onLine(number) + " ends in '\\', a line continuation)");
+		if (const auto s = substitution(line))
+			throw ConfigError(
+				name, section, "", line,
+				"literal values, not MRPT's " + *s + " substitution (" + onLine(number) + ")");
 		if (line.front() == '[')
 		{
 			if (line.back() != ']' || line.size() < 3)
-				throw ConfigError(
-					name, section, "", line,
-					"a [section] header (line " + std::to_string(number) + ")");
+				throw ConfigError(name, section, "", line, "a [section] header (" + onLine(number) + ")");
 			section = trim(line.substr(1, line.size() - 2));
+			const auto [first, inserted] = section_lines.emplace(folded(section), number);
+			if (!inserted)
+				throw ConfigError(
+					name, section, "", "",
+					"each section once ([" + section + "] on lines " + std::to_string(first->second) + " and " +
+						std::to_string(number) + ")");
 			continue;
 		}
 		const auto eq = line.find('=');
 		if (eq == std::string::npos || trim(line.substr(0, eq)).empty())
+			throw ConfigError(name, section, "", line, "'key = value' (" + onLine(number) + ")");
+		const std::string key = trim(line.substr(0, eq));
+		if (section.empty()) throw ConfigError(name, "", key, line, "keys inside a [section] (" + onLine(number) + ")");
+		const auto [first, inserted] = key_lines.emplace(std::make_pair(folded(section), folded(key)), number);
+		if (!inserted)
 			throw ConfigError(
-				name, section, "", line,
-				"'key = value' (line " + std::to_string(number) + ")");
-		if (section.empty())
-			throw ConfigError(
-				name, "", trim(line.substr(0, eq)), line,
-				"keys inside a [section] (line " + std::to_string(number) + ")");
+				name, section, key, trim(line.substr(eq + 1)),
+				"one '" + key + "' in [" + section + "] (set on lines " + std::to_string(first->second) + " and " +
+					std::to_string(number) + ")");
 	}
+}
+
+/// A UTF-8 byte-order mark is no part of the first line.
+std::string withoutByteOrderMark(const std::string& text)
+{
+	static const std::string bom = "\xEF\xBB\xBF";
+	return text.compare(0, bom.size(), bom) == 0 ? text.substr(bom.size()) : text;
 }
 }  // namespace
 
-ConfigText::ConfigText(const std::string& text, std::string name)
-	: mrpt::config::CConfigFileMemory(text), name_(std::move(name))
+ConfigText::ConfigText(const std::string& text, std::string name) : name_(std::move(name))
 {
+	try
+	{
+		setContent(text);
+	}
+	catch (const std::exception& e)
+	{
+		// MRPT's own parser: its message, on one line, with the file's name.
+		throw ConfigError(name_, "", "", oneLine(e.what()), "an INI file MRPT can parse");
+	}
 }
 
 ConfigText ConfigText::fromFile(const std::string& path)
@@ -87,12 +142,21 @@ ConfigText ConfigText::fromFile(const std::string& path)
 
 ConfigText ConfigText::fromText(const std::string& text, const std::string& name)
 {
-	checkSyntax(text, name);
-	return ConfigText(text, name);
+	const std::string body = withoutByteOrderMark(text);
+	checkSyntax(body, name);
+	return ConfigText(body, name);
 }
 
 void ConfigText::applyOverride(const std::string& assignment)
 {
+	// The value goes into effective.ini: it must read back as it is.
+	for (const unsigned char c : assignment)
+		if (isControl(c, false))
+			throw ConfigError("--set", "", "", assignment, "one line of text without control characters");
+	if (firstInvalidUtf8(assignment) != std::string::npos)
+		throw ConfigError("--set", "", "", assignment, "UTF-8 text");
+	if (const auto s = substitution(assignment))
+		throw ConfigError("--set", "", "", assignment, "a literal value, not MRPT's " + *s + " substitution");
 	const auto eq = assignment.find('=');
 	const std::string lhs = trim(assignment.substr(0, eq));
 	const auto dot = lhs.find('.');

@@ -100,6 +100,30 @@ std::string Range::describe() const
 	return s.str();
 }
 
+std::string Range::describeInteger() const
+{
+	const Range r = intersection(integers<int>());
+	const long long lo = static_cast<long long>(r.min_open ? std::floor(*r.min) + 1 : std::ceil(*r.min));
+	const long long hi = static_cast<long long>(r.max_open ? std::ceil(*r.max) - 1 : std::floor(*r.max));
+	return "an integer in [" + std::to_string(lo) + ", " + std::to_string(hi) + "]";
+}
+
+Range Range::intersection(const Range& other) const
+{
+	Range r = *this;
+	if (other.min && (!r.min || *other.min > *r.min || (*other.min == *r.min && other.min_open)))
+	{
+		r.min = other.min;
+		r.min_open = other.min_open;
+	}
+	if (other.max && (!r.max || *other.max < *r.max || (*other.max == *r.max && other.max_open)))
+	{
+		r.max = other.max;
+		r.max_open = other.max_open;
+	}
+	return r;
+}
+
 double readDouble(
 	const mrpt::config::CConfigFileBase& source, const std::string& section,
 	const std::string& key, double default_value, const Range& range)
@@ -124,9 +148,7 @@ int readInt(
 	const bool whole = !text->empty() && end == text->c_str() + text->size();
 	if (!whole || errno == ERANGE || v < INT32_MIN || v > INT32_MAX ||
 		!range.contains(static_cast<double>(v)))
-		throw error(
-			source, section, key, *text,
-			"an integer" + range.describe().substr(std::string("a number").size()));
+		throw error(source, section, key, *text, range.describeInteger());
 	return static_cast<int>(v);
 }
 
@@ -217,7 +239,11 @@ void writeValue(
 	const std::string& comment)
 {
 	// Key names are not padded: MRPT would keep the padding in the name.
-	target.write(section, key, value, -1, 36, comment);
+	// MRPT cuts a "// comment" only after a value, and only at the first
+	// "//": after an empty value or one holding "//" (a URL) the comment
+	// would be read as part of the value, so such a value goes without it.
+	const bool comment_reads_back = !value.empty() && value.find("//") == std::string::npos;
+	target.write(section, key, value, -1, 36, comment_reads_back ? comment : "");
 }
 
 }  // namespace tfservo::config

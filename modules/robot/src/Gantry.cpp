@@ -1,7 +1,9 @@
 #include <Simbody.h>
 #include <tfservo/robot/Gantry.h>
+#include <tfservo/core/units.h>
 
 #include <cmath>
+#include <limits>
 #include <stdexcept>
 
 namespace tfservo::robot
@@ -329,8 +331,14 @@ void Gantry::Impl::integrateRK4(double h)
 void Gantry::Impl::stepDynamic(
 	const Vector6d& qdot_cmd, double dt, StepReport& report)
 {
-	const int substeps =
-		std::max(1, static_cast<int>(std::ceil(dt / options.dynamic_substep_s - 1e-9)));
+	// The schema keeps frame_period_s / dynamic_substep_s far below this;
+	// a caller outside it gets an error, not an undefined conversion.
+	const double n = std::ceil(dt / options.dynamic_substep_s - 1e-9);
+	if (!(n <= std::numeric_limits<int>::max()))
+		throw std::invalid_argument(
+			"Gantry: a step of " + formatDouble(dt) + " s in substeps of " + formatDouble(options.dynamic_substep_s) +
+			" s is more than " + std::to_string(std::numeric_limits<int>::max()) + " substeps");
+	const int substeps = std::max(1, static_cast<int>(n));
 	const double h = dt / substeps;
 	const double t_end = state.getTime() + dt;
 	SimTK::Vector f(kJoints);

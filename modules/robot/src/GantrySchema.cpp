@@ -44,7 +44,9 @@ const config::Schema<GantryOptions>& robotSchema()
 		s.vector<6>(
 			"dq_max", field(&GantryOptions::dq_max), "speed limit per axis; a faster command is scaled down whole",
 			units::joint_rates, positive("6 positive speeds (m/s m/s m/s deg/s deg/s deg/s)"));
-		s.number("wrist_offset_m", field(&GantryOptions::wrist_offset_m), "L between the q5 and q6 axes", {}, units::m);
+		// Bounds of the robot's size: beyond them Simbody's inertia
+		// arithmetic overflows (NaN inertia: an exception in the run).
+		s.number("wrist_offset_m", field(&GantryOptions::wrist_offset_m), "L between the q5 and q6 axes", Range::closed(-10, 10), units::m);
 		s.number("coupling_56", field(&GantryOptions::coupling_56), "gamma: the wrist turns q6 - gamma q5", Range::open(-1, 1));
 		s.vector<3>(
 			"camera_mount_rxyz_deg", field(&GantryOptions::camera_mount_rxyz_rad),
@@ -58,7 +60,7 @@ const config::Schema<GantryOptions>& robotSchema()
 			positive("6 positive masses (kg)"));
 		s.number(
 			"dynamic_body_radius_m", field(&GantryOptions::dynamic_body_radius_m), "servo = dynamic: inertia of a sphere of this radius",
-			Range::positive(), units::m);
+			Range::closed(1e-3, 10), units::m);
 		s.vector<6>(
 			"dynamic_bandwidth_hz", field(&GantryOptions::dynamic_bandwidth_hz), "servo = dynamic: velocity-loop bandwidth per axis",
 			{units::hz, units::hz, units::hz, units::hz, units::hz, units::hz}, positive("6 positive bandwidths (Hz)"));
@@ -68,10 +70,11 @@ const config::Schema<GantryOptions>& robotSchema()
 			positive("6 positive drive limits (N N N N.m N.m N.m)"));
 		s.number(
 			"dynamic_substep_s", field(&GantryOptions::dynamic_substep_s), "servo = dynamic: drive period = integration step",
-			Range{0.0, 0.1, true, false}, units::s);
+			Range::closed(kMinDynamicSubstep_s, 0.1), units::s);
 		s.vector<3>(
 			"dynamic_gravity_mps2", field(&GantryOptions::dynamic_gravity_mps2), "servo = dynamic: gravity in the base frame (z down)",
-			{config::Unit{"m/s^2"}, config::Unit{"m/s^2"}, config::Unit{"m/s^2"}});
+			{config::Unit{"m/s^2"}, config::Unit{"m/s^2"}, config::Unit{"m/s^2"}},
+			{Range::closed(-1000, 1000), "3 numbers in [-1000, 1000] (m/s^2, 100 g)"});
 		return s;
 	}();
 	return schema;

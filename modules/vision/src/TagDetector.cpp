@@ -1,12 +1,37 @@
 #include <apriltag/apriltag.h>
 #include <apriltag/tag36h11.h>
 #include <tfservo/vision/TagDetector.h>
+#include <tfservo/core/units.h>
 
 #include <cmath>
 #include <stdexcept>
 
 namespace tfservo::vision
 {
+std::optional<std::string> aprilTagImageProblem(int width, int height, double decimate)
+{
+	// The decimated size, as libapriltag's image_u8_decimate computes it.
+	int w = width, h = height;
+	if (decimate == 1.5)
+	{
+		w = width / 3 * 2;
+		h = height / 3 * 2;
+	}
+	else if (decimate > 1)
+	{
+		const int factor = static_cast<int>(decimate);
+		w = 1 + (width - 1) / factor;
+		h = 1 + (height - 1) / factor;
+	}
+	const std::string size = std::to_string(width) + " x " + std::to_string(height) + " px";
+	if (width > kAprilTagMaxSide || height > kAprilTagMaxSide)
+		return size + " exceeds libapriltag's " + std::to_string(kAprilTagMaxSide) + " px per side";
+	if (w < 1 || h < 3)
+		return size + " at decimate " + formatDouble(decimate) + " leaves " + std::to_string(w) + " x " + std::to_string(h) +
+			   " px, below libapriltag's 1 x 3";
+	return std::nullopt;
+}
+
 TagDetector::TagDetector(
 	const FeatureOptions& o, const std::string& family, int tag_id, const Intrinsics& K)
 	: tag_id_(tag_id), K_(K), margin_px_(o.roi_margin_px), decimate_(o.apriltag_decimate)
@@ -54,6 +79,12 @@ void TagDetector::detect(const cv::Mat& image, FeatureMeasurement& m)
 
 bool TagDetector::detectIn(const cv::Mat& image, const cv::Rect& roi, FeatureMeasurement& m)
 {
+	if (const auto problem = aprilTagImageProblem(roi.width, roi.height, td_->quad_decimate))
+	{
+		// A thin tracking window is only a shortcut: the full image follows.
+		if (roi.size() != image.size()) return false;
+		throw std::invalid_argument("AprilTag detector: the image of " + *problem);
+	}
 	// libapriltag reads the window in place through the image's stride.
 	image_u8_t im = {
 		roi.width, roi.height, static_cast<int32_t>(image.step[0]),

@@ -1,6 +1,10 @@
+#include <tfservo/vision/TagDetector.h>
 #include <tfservo/vision/VisionSchema.h>
+#include <tfservo/vision/line_convention.h>
 
 #include <cmath>
+#include <cstdio>
+#include <limits>
 
 namespace tfservo::vision
 {
@@ -17,20 +21,89 @@ std::vector<double> flatSchedule(const std::vector<MotionSegment>& schedule)
 	for (const MotionSegment& m : schedule) flat.insert(flat.end(), {m.t_s, m.v_mps.x(), m.v_mps.y(), m.v_mps.z()});
 	return flat;
 }
+
+/// A principal point on the sensor (pixel edges included, Intrinsics::inside).
+std::optional<std::string> onSensor(double c, int side, const char* side_name)
+{
+	if (c >= -0.5 && c <= side - 0.5) return std::nullopt;
+	return "a principal point on the image, in [-0.5, " + formatDouble(side - 0.5) + "] (" + side_name + " " + std::to_string(side) +
+		   " px)";
+}
+
+/// The pinhole model without distortion: beyond a wide-angle lens's field
+/// of view the image is no camera's, and a pixel error of the stop test
+/// stands for an ever larger normalized error.
+constexpr double kMaxFieldOfViewDeg = 160;
+
+std::optional<std::string> narrowerThanMaxFieldOfView(double f, int side, const char* side_name)
+{
+	const double min_f = side / (2 * std::tan(radiansFromDegrees(kMaxFieldOfViewDeg / 2)));
+	if (f >= min_f) return std::nullopt;
+	char buf[32];
+	std::snprintf(buf, sizeof(buf), "%.4g", min_f);
+	return std::string("a focal length >= ") + buf + " px (a field of view of at most " + formatDouble(kMaxFieldOfViewDeg) +
+		   " deg across the " + side_name + " of " + std::to_string(side) + " px)";
+}
+/// The length of the pixel line a u + b v = c (a^2 + b^2 = 1) inside the
+/// image, pixel edges included (Liang-Barsky clipping of the line).
+double visibleLength(const PixelLine& l, const Intrinsics& K)
+{
+	const Eigen::Vector2d p0 = l.z() * l.head<2>(), d(-l.y(), l.x());
+	double t0 = -std::numeric_limits<double>::infinity(), t1 = std::numeric_limits<double>::infinity();
+	const double lo[2] = {-0.5, -0.5}, hi[2] = {K.width - 0.5, K.height - 0.5};
+	for (int i = 0; i < 2; ++i)
+	{
+		if (d[i] == 0)
+		{
+			if (p0[i] < lo[i] || p0[i] > hi[i]) return 0;
+			continue;
+		}
+		const double a = (lo[i] - p0[i]) / d[i], b = (hi[i] - p0[i]) / d[i];
+		t0 = std::max(t0, std::min(a, b));
+		t1 = std::min(t1, std::max(a, b));
+	}
+	return std::max(0.0, t1 - t0);
+}
 }  // namespace
+
+std::optional<std::string> desiredFeatureOutsideImage(
+	const FeatureOptions& features, TargetType type, const Intrinsics& K)
+{
+	const std::string image = std::to_string(K.width) + " x " + std::to_string(K.height) + " px image";
+	const Eigen::Vector2d desired = features.desiredFeature(type);
+	if (type == TargetType::Point)
+	{
+		const Eigen::Vector2d uv = K.pixel(desired);
+		if (K.inside(uv)) return std::nullopt;
+		return "a point on the " + image + " (it is at pixel [" + formatDouble(uv.x()) + " " + formatDouble(uv.y()) + "])";
+	}
+	const double length = visibleLength(pixelLineFromNormalized(desired, K), K);
+	if (length >= features.line_min_length_px) return std::nullopt;
+	char buf[32];
+	std::snprintf(buf, sizeof(buf), "%.4g", length);
+	return "a line crossing the " + image + " over at least line_min_length_px = " + formatDouble(features.line_min_length_px) +
+		   " px (it crosses " + buf + " px)";
+}
 
 const config::Schema<CameraOptions>& cameraSchema()
 {
 	static const config::Schema<CameraOptions> schema = [] {
 		using C = CameraOptions;
 		config::Schema<C> s("camera");
+		const std::string resolution_expected = "2 integers [width height] (px), width in [" + std::to_string(kAprilTagMinWidth) + ", " +
+												std::to_string(kAprilTagMaxSide) + "], height in [" + std::to_string(kAprilTagMinHeight) +
+												", " + std::to_string(kAprilTagMaxSide) + "] (the images libapriltag can search)";
 		s.custom(
-			"resolution", "px", "2 positive integers [width height] (px)", "image width and height",
+			"resolution", "px", resolution_expected, "image width and height",
 			[](C& o, const std::string& text) {
 				const auto v = config::parseVector(text, 2);
 				if (!v) throw config::Schema<C>::InvalidValue{};
-				for (const double x : *v)
-					if (!(x >= 1 && x <= 1 << 16 && x == std::floor(x))) throw config::Schema<C>::InvalidValue{};
+				const double min[2] = {kAprilTagMinWidth, kAprilTagMinHeight};
+				for (int i = 0; i < 2; ++i)
+				{
+					const double x = (*v)[i];
+					if (!(x >= min[i] && x <= kAprilTagMaxSide && x == std::floor(x))) throw config::Schema<C>::InvalidValue{};
+				}
 				o.intrinsics.width = static_cast<int>((*v)[0]);
 				o.intrinsics.height = static_cast<int>((*v)[1]);
 			},
@@ -39,9 +112,13 @@ const config::Schema<CameraOptions>& cameraSchema()
 				return config::formatVector(res, 2);
 			});
 		s.number("cx", field(&C::intrinsics, &Intrinsics::cx), "principal point, column", {}, units::px);
+		s.check("cx", [](const C& o) { return onSensor(o.intrinsics.cx, o.intrinsics.width, "width"); });
 		s.number("cy", field(&C::intrinsics, &Intrinsics::cy), "principal point, row", {}, units::px);
+		s.check("cy", [](const C& o) { return onSensor(o.intrinsics.cy, o.intrinsics.height, "height"); });
 		s.number("fx", field(&C::intrinsics, &Intrinsics::fx), "focal length along the rows", Range::positive(), units::px);
+		s.check("fx", [](const C& o) { return narrowerThanMaxFieldOfView(o.intrinsics.fx, o.intrinsics.width, "width"); });
 		s.number("fy", field(&C::intrinsics, &Intrinsics::fy), "focal length along the columns", Range::positive(), units::px);
+		s.check("fy", [](const C& o) { return narrowerThanMaxFieldOfView(o.intrinsics.fy, o.intrinsics.height, "height"); });
 		s.number("noise_std", field(&C::noise_std), "Gaussian pixel noise", Range::closed(0, 100), units::grey);
 		s.number("blur_sigma_px", field(&C::blur_sigma_px), "Gaussian optical blur, 0 = sharp", Range::closed(0, 20), units::px);
 		return s;
@@ -123,7 +200,7 @@ const config::Schema<FeatureOptions>& featuresSchema()
 		s.number("apriltag_sigma_px", field(&F::apriltag_sigma_px), "Gaussian blur before the quad search", Range::closed(0, 10), units::px);
 		s.number(
 			"roi_margin_px", field(&F::roi_margin_px), "tracking window: the last detection's box grown by this; 0 = full image",
-			Range::nonNegative(), units::px);
+			Range::closed(0, kAprilTagMaxSide), units::px);
 		s.number(
 			"line_band_px", field(&F::line_band_px), "half-width of the edge search band around the last line",
 			Range::closed(2, 1000), units::px);

@@ -6,11 +6,26 @@
 #include <tfservo/core/units.h>
 #include <tfservo/record/RawlogWriter.h>
 
+#include <cstddef>
 #include <cstdint>
 #include <string>
 
 namespace tfservo::apps
 {
+/// The longest run name: "<name>.rawlog" and "<name>_Images" must fit a
+/// file name (NAME_MAX, 255 bytes).
+inline constexpr std::size_t kMaxNameLength = 248;
+
+/// A run or campaign name, which names folders and files: 1 to
+/// kMaxNameLength letters, digits, '_', '-' or '.', and not "." or "..".
+bool isValidName(const std::string& name);
+/// What isValidName accepts, in words.
+std::string validNameExpected();
+
+/// The longest frame period the schema takes (a 0.1 Hz camera), which bounds
+/// the substeps of a dynamic servo's frame (robot::kMinDynamicSubstep_s).
+inline constexpr double kMaxFramePeriod_s = 10;
+
 struct ExperimentOptions
 {
 	/// Names the output folder and the rawlog: letters, digits, '_', '-', '.'.

@@ -114,18 +114,19 @@ class Schema
 			 [=](const T& o) { return formatDouble(unit.fromSI(get(o))); }});
 	}
 
-	/// An int or std::uint64_t member.
+	/// An int or std::uint64_t member: the range is cut to what the member
+	/// holds, so that every value converts and the message names the limit.
 	template <class Get>
 	Schema& integer(std::string key, Get get, std::string doc, Range range = {})
 	{
+		using V = std::decay_t<std::invoke_result_t<Get, T&>>;
+		const Range r = range.intersection(Range::integers<V>());
 		const std::string k = key;
 		return add(
-			{std::move(key), "", "an integer" + range.describe().substr(std::string("a number").size()),
-			 std::move(doc),
+			{std::move(key), "", r.describeInteger(), std::move(doc),
 			 [=](T& o, const auto& src, const std::string& section) {
 				 auto& v = get(o);
-				 using V = std::decay_t<decltype(v)>;
-				 v = static_cast<V>(readInt(src, section, k, static_cast<int>(v), range));
+				 v = static_cast<V>(readInt(src, section, k, static_cast<int>(v), r));
 			 },
 			 [=](const T& o) { return std::to_string(get(o)); }});
 	}

@@ -13,8 +13,10 @@
 #include <tfservo/core/units.h>
 
 #include <Eigen/Core>
+#include <algorithm>
 #include <functional>
 #include <initializer_list>
+#include <limits>
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,12 +42,27 @@ struct Range
 
 	bool contains(double v) const;
 	std::string describe() const;
+	/// "an integer in [a, b]", open bounds moved to the integers inside.
+	std::string describeInteger() const;
+	/// The values both ranges hold.
+	Range intersection(const Range& other) const;
+
+	/// What an integer member of type V holds and readInt reads (an int):
+	/// the limits of the conversion, named by the messages.
+	template <class V>
+	static Range integers()
+	{
+		return closed(
+			std::max<double>(static_cast<double>(std::numeric_limits<V>::lowest()), std::numeric_limits<int>::lowest()),
+			std::min<double>(static_cast<double>(std::numeric_limits<V>::max()), std::numeric_limits<int>::max()));
+	}
 };
 
 double readDouble(
 	const mrpt::config::CConfigFileBase& source, const std::string& section,
 	const std::string& key, double default_value, const Range& range = {});
 
+/// An int within `range` and int's limits; the message names both.
 int readInt(
 	const mrpt::config::CConfigFileBase& source, const std::string& section,
 	const std::string& key, int default_value, const Range& range = {});
@@ -99,7 +116,9 @@ std::string formatVector(const Eigen::Matrix<double, N, 1>& v)
 	return formatVector(v.data(), N);
 }
 
-/// Writes `key = value ; comment` with the alignment MRPT uses.
+/// Writes `key = value // comment` with the alignment MRPT uses; the
+/// comment is left out where MRPT would read it as part of the value (an
+/// empty value, a value holding "//").
 void writeValue(
 	mrpt::config::CConfigFileBase& target, const std::string& section,
 	const std::string& key, const std::string& value,

@@ -10,6 +10,10 @@
 
 namespace tfservo::robot
 {
+/// The shortest drive period the schema takes: with frame periods of at most
+/// 10 s, a frame is at most 1e7 substeps (an int, and a finite run).
+inline constexpr double kMinDynamicSubstep_s = 1e-6;
+
 /// What the controller does when an axis reaches a hard stop.
 enum class JointLimitPolicy
 {
@@ -48,7 +52,8 @@ struct GantryOptions
 	Vector6d dynamic_bandwidth_hz;
 	/// Drive limit per axis: N for prismatic, N m for revolute axes.
 	Vector6d dynamic_effort_max;
-	/// The drives' control period (and integration step), s.
+	/// The drives' control period (and integration step), s; at least
+	/// kMinDynamicSubstep_s.
 	double dynamic_substep_s = 0.001;
 	Eigen::Vector3d dynamic_gravity_mps2;
 

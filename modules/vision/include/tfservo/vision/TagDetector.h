@@ -12,12 +12,27 @@
 
 #include <opencv2/core.hpp>
 #include <optional>
+#include <string>
 
 struct apriltag_detector;
 struct apriltag_family;
 
 namespace tfservo::vision
 {
+/// The images libapriltag 3.3 can search, found by experiment (every
+/// decimate of [1, 8], docs/reliability.md): its quad search asserts a side
+/// below 32768 px and reads out of bounds (SIGSEGV) when the decimated
+/// image has fewer than 3 rows or no column. The full-resolution retry
+/// searches at decimate 1, so the limits hold at both.
+inline constexpr int kAprilTagMaxSide = 32767;
+/// The smallest sides every apriltag_decimate of [1, 8] can search: 3
+/// columns (decimate 1.5 keeps 2 of 3) and 17 rows (decimate 8 keeps 3).
+inline constexpr int kAprilTagMinWidth = 3, kAprilTagMinHeight = 17;
+
+/// Why libapriltag cannot search a `width` x `height` image at quad
+/// decimation `decimate`, or nullopt when it can.
+std::optional<std::string> aprilTagImageProblem(int width, int height, double decimate);
+
 class TagDetector
 {
    public:
@@ -27,7 +42,8 @@ class TagDetector
 	TagDetector& operator=(const TagDetector&) = delete;
 
 	/// Sets found, s, s_px and corners_px of `m` (lost: found false, NaN);
-	/// the truth fields are left alone.
+	/// the truth fields are left alone. An image libapriltag cannot search
+	/// (aprilTagImageProblem) throws std::invalid_argument saying why.
 	void detect(const cv::Mat& image, FeatureMeasurement& m);
 
 	/// Forgets the track: the next frame searches the full image.
