@@ -5,6 +5,7 @@ tfservo_add_module(apps
     src/Experiment.cpp src/RunApp.cpp src/Plots.cpp src/CampaignPlan.cpp
     src/RunRecord.cpp src/SignalStop.cpp src/LocalExecutor.cpp
     src/CampaignReport.cpp src/Campaign.cpp src/CampaignApp.cpp src/cli.cpp
+    src/OutputFolder.cpp
   PUBLIC tfservo::robot_config tfservo::control_config tfservo::vision_config
     tfservo::record tfservo::config mrpt::system
   PRIVATE nlohmann_json::nlohmann_json)

@@ -3,4 +3,4 @@ tfservo_add_module(record
     src/TraceReader.cpp
     src/JsonWriter.cpp src/atomic_file.cpp
   PUBLIC tfservo::core mrpt::obs mrpt::io mrpt::img mrpt::poses
-  PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json)
+  PRIVATE ZLIB::ZLIB nlohmann_json::nlohmann_json opencv_imgcodecs)

@@ -10,6 +10,7 @@
 #include <signal.h>
 #include <tfservo/apps/Campaign.h>
 #include <tfservo/apps/Plots.h>
+#include <tfservo/record/TraceReader.h>
 
 #include <chrono>
 #include <set>
@@ -224,6 +225,10 @@ TEST(Campaign, BadCampaignFileRunsNothing)
 			 {"[sweep.x]\ncontroller.rho = 0.1\n", "[sweep.x] base: missing"},
 			 {"[sweep.x]\nbase = " + base("table1_thresholds") + "\nrho = 0.1\n", "[sweep.x] rho = '0.1': expected base, set, or a swept section.key"},
 			 {"[swept]\nbase = a.ini\n", "[swept]: expected [campaign], [sweep.NAME] or [random.NAME]"},
+			 // NAME names the runs' folders: nothing outside the campaign's.
+			 {"[sweep.../up]\nbase = " + base("table1_thresholds") + "\ncontroller.rho = 0.1\n",
+			  "[sweep.../up]: expected [sweep.NAME] with NAME of 1 to 243 letters, digits, '_', '-' or '.' (it names the runs' folders)"},
+			 {"[random./tmp/x]\nbase = " + base("table1_thresholds") + "\ncount = 1\n", "[random./tmp/x]: expected [random.NAME] with NAME of 1 to 243"},
 			 {"", "expected at least one run"}})
 	{
 		const path file = campaignFile("bad", body);
@@ -234,6 +239,45 @@ TEST(Campaign, BadCampaignFileRunsNothing)
 														   << r.err;
 		EXPECT_FALSE(test::fs::exists(out)) << body;
 	}
+}
+
+TEST(Campaign, ItsNameStaysInsideTheOutputFolder)
+{
+	// The default output folder is out/<name>: an absolute name or one with
+	// ".." would be a folder elsewhere.
+	const path cwd = test::scratch("names_cwd");
+	test::fs::create_directories(cwd);
+	const path elsewhere = test::scratch("elsewhere");
+	for (const std::string& name : {elsewhere.string(), std::string("../up"), std::string("..")})
+	{
+		const path file = test::scratch("named.ini");
+		std::ofstream(file) << "[campaign]\nname = " << name << "\nexperiments = [" << base("table1_none") << "]\n";
+		const auto r = test::shell("cd " + quote(cwd.string()) + " && " + TFSERVO_CAMPAIGN_EXE + " " + quote(file.string()) + " --quiet");
+		EXPECT_EQ(r.exit_code, 2) << name << "\n"
+								  << r.err;
+		EXPECT_NE(r.err.find("[campaign] name = '" + name + "': expected a name of 1 to 248 letters"), std::string::npos) << r.err;
+	}
+	EXPECT_FALSE(test::fs::exists(elsewhere));
+	EXPECT_FALSE(test::fs::exists(test::scratch("up")));
+	EXPECT_TRUE(test::fs::is_empty(cwd));
+}
+
+TEST(Campaign, JobsWithoutASpaceAndResumeRedoesARunWhoseFilesAreGone)
+{
+	const path file = campaignFile(
+		"redo", "set = [features.source=projection output.rawlog=false experiment.max_frames=20]\n[sweep.r]\nbase = " +
+					base("table1_thresholds") + "\ncontroller.rho = 0.1 0.2\n");
+	const path out = test::scratch("out_redo");
+	const auto first = campaign(file, out, "-j2");
+	ASSERT_EQ(first.exit_code, 0) << first.err;
+	const std::string kept = test::readFile(out / "r-002" / "summary.json");
+	test::fs::remove(out / "r-001" / "trace.csv");
+	const auto again = campaign(file, out, "-j1 --resume");
+	ASSERT_EQ(again.exit_code, 0) << again.err;
+	EXPECT_NE(again.err.find("r-001: max_frames (20 frames"), std::string::npos) << again.err;
+	EXPECT_NE(again.err.find("r-002: max_frames, reused"), std::string::npos) << again.err;
+	EXPECT_EQ(record::TraceReader((out / "r-001" / "trace.csv").string()).rows(), 20u);
+	EXPECT_EQ(test::readFile(out / "r-002" / "summary.json"), kept);
 }
 
 TEST(Plots, EveryFigureIsAPngOfTheExpectedSize)

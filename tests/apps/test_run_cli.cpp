@@ -1,8 +1,11 @@
-/// tfservo-run as a user runs it: bad input gives exit code 2, one line
-/// naming the file, section and key, and no output folder; effective.ini
+/// tfservo-run as a user runs it: bad input (the files of tests/data/bad-ini,
+/// bad overrides, bad output folders) gives exit code 2, one line naming
+/// the file, section and key, and no output folder; effective.ini
 /// reproduces a run bit for bit; the rawlog opens in MRPT's rawlog-edit and
 /// reads back to the trace's values; a run killed with SIGKILL leaves every
-/// complete frame readable.
+/// complete frame readable; a reused output folder keeps no file of an
+/// earlier run and no link is written through; a failed write (a file-size
+/// limit, a full disk) is a failed run, exit code 1, status error.
 
 #include <gtest/gtest.h>
 #include <mrpt/io/CFileGZInputStream.h>
@@ -21,6 +24,7 @@
 #include <cstdlib>
 #include <thread>
 
+#include "../faults.h"
 #include "apps_test_util.h"
 
 using namespace tfservo;
@@ -34,15 +38,26 @@ using Result = test::CommandResult;
 
 Result tfservoRun(const std::string& args) { return shell(std::string(TFSERVO_RUN_EXE) + " " + args); }
 
-void expectBadInput(const std::string& args, const std::string& expected, const path& out)
+/// Exit code 2, one line holding every `expected` text in order, and no
+/// output folder.
+void expectBadInput(const std::string& args, const std::vector<std::string>& expected, const path& out)
 {
 	const Result r = tfservoRun(args + " --out " + quote(out.string()));
 	EXPECT_EQ(r.exit_code, 2) << args << "\n"
 							  << r.err;
-	EXPECT_NE(r.err.find(expected), std::string::npos)
-		<< args << "\nexpected: " << expected << "\ngot: " << r.err;
+	std::size_t at = 0;
+	for (const std::string& e : expected)
+	{
+		at = r.err.find(e, at);
+		EXPECT_NE(at, std::string::npos) << args << "\nexpected: " << e << "\ngot: " << r.err;
+	}
 	EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
 	EXPECT_FALSE(test::fs::exists(out)) << "output folder created for " << args;
+}
+
+void expectBadInput(const std::string& args, const std::string& expected, const path& out)
+{
+	expectBadInput(args, std::vector<std::string>{expected}, out);
 }
 }  // namespace
 
@@ -61,12 +76,11 @@ TEST(RunCli, BadIniFilesAreRejectedWithExitCode2)
 		SCOPED_TRACE(file);
 		const path ini = dir / file;
 		ASSERT_TRUE(test::fs::exists(ini));
-		// The message names the file and then the section and key.
-		expectBadInput(quote(ini.string()), ini.string() + ": ", test::scratch("bad_" + file));
-		expectBadInput(quote(ini.string()), expected, test::scratch("bad_" + file));
+		// The message names the file, then the section and key.
+		expectBadInput(quote(ini.string()), {ini.string() + ": ", expected}, test::scratch("bad_" + file));
 		++cases;
 	}
-	EXPECT_GE(cases, 20);
+	EXPECT_GE(cases, 49);
 }
 
 TEST(RunCli, MissingUnreadableAndBadOverridesAreRejected)
@@ -87,6 +101,16 @@ TEST(RunCli, MissingUnreadableAndBadOverridesAreRejected)
 	expectBadInput(good + " --set controller.lamda=0.3", "(--set controller.lamda=0.3): [controller] lamda", test::scratch("bad_set2"));
 	expectBadInput(good + " --set robot.servo=fast", "(--set robot.servo=fast): [robot] servo = 'fast': expected one of ideal | dynamic", test::scratch("bad_set3"));
 	expectBadInput(good + " --verbosity LOUD", "--verbosity: 'LOUD': expected DEBUG | INFO | WARN | ERROR", test::scratch("bad_verbosity"));
+	// An unknown section of an override blames the override, not the file.
+	expectBadInput(good + " --set foo.bar=1", "table1_thresholds.ini (--set foo.bar=1): [foo]: expected a known section", test::scratch("bad_set4"));
+	// A value goes into effective.ini: one line of literal UTF-8 text.
+	expectBadInput(
+		good + " --set " + quote("experiment.description=two\nlines"),
+		"--set: 'experiment.description=two\\nlines': expected one line of text without control characters", test::scratch("bad_set5"));
+	expectBadInput(good + " --set " + quote("experiment.description=caf\xe9"), "--set: 'experiment.description=caf\\xE9': expected UTF-8 text", test::scratch("bad_set6"));
+	expectBadInput(
+		good + " --set 'experiment.name=${HOME}'", "--set: 'experiment.name=${HOME}': expected a literal value, not MRPT's ${...} substitution",
+		test::scratch("bad_set7"));
 	const Result unknown = tfservoRun(good + " --frobnicate");
 	EXPECT_EQ(unknown.exit_code, 2);
 	EXPECT_EQ(tfservoRun("--help").exit_code, 0);
@@ -179,6 +203,33 @@ TEST(RunCli, KilledRunLeavesEveryCompleteFrameReadable)
 	}
 }
 
+TEST(RunCli, InterruptedRunEndsWithACompleteSummary)
+{
+	const path out = test::scratch("interrupted_run");
+	const pid_t child = fork();
+	ASSERT_GE(child, 0);
+	if (child == 0)
+	{
+		const std::string ini = test::paperIni("table1_position");
+		execl(TFSERVO_RUN_EXE, TFSERVO_RUN_EXE, ini.c_str(), "--quiet", "--no-images", "--out", out.c_str(), static_cast<char*>(nullptr));
+		_exit(127);
+	}
+	const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
+	while (std::chrono::steady_clock::now() < deadline)
+	{
+		std::this_thread::sleep_for(std::chrono::milliseconds(50));
+		if (test::fs::exists(out / "trace.csv") && record::TraceReader((out / "trace.csv").string()).rows() > 20) break;
+	}
+	kill(child, SIGTERM);
+	int status = 0;
+	waitpid(child, &status, 0);
+	ASSERT_TRUE(WIFEXITED(status));
+	EXPECT_EQ(WEXITSTATUS(status), 0);
+	const auto j = nlohmann::json::parse(test::readFile(out / "summary.json"));
+	EXPECT_EQ(j["status"], "interrupted");
+	EXPECT_EQ(j["frames"].get<std::size_t>(), record::TraceReader((out / "trace.csv").string()).rows());
+}
+
 TEST(RunCli, ShippedExperimentsRunByNameFromAnyFolder)
 {
 	const path out = test::scratch("by_name");
@@ -188,4 +239,152 @@ TEST(RunCli, ShippedExperimentsRunByNameFromAnyFolder)
 		quote(out.string()));
 	EXPECT_EQ(r.exit_code, 0) << r.err;
 	EXPECT_EQ(nlohmann::json::parse(test::readFile(out / "summary.json"))["status"], "joint_limit");
+}
+
+TEST(RunCli, ByteOrderMarkedFileRuns)
+{
+	const path ini = test::scratch("bom.ini");
+	std::ofstream(ini) << "\xEF\xBB\xBF[experiment]\nname = bom\nmax_frames = 2\n[features]\nsource = projection\n";
+	const path out = test::scratch("bom_run");
+	const Result r = tfservoRun(quote(ini.string()) + " --quiet --out " + quote(out.string()));
+	EXPECT_EQ(r.exit_code, 0) << r.err;
+	EXPECT_EQ(nlohmann::json::parse(test::readFile(out / "summary.json"))["frames"], 2);
+}
+
+TEST(RunCli, BadOutputFoldersAreRejectedBeforeAnythingIsCreated)
+{
+	const std::string good = quote(test::paperIni("table1_thresholds"));
+	const auto reject = [&](const path& out, const std::string& expected) {
+		const Result r = tfservoRun(good + " --quiet --out " + quote(out.string()));
+		EXPECT_EQ(r.exit_code, 2) << out << "\n"
+								  << r.err;
+		EXPECT_EQ(r.err, "tfservo-run: --out: '" + out.string() + "': expected " + expected + "\n");
+	};
+	const path file = test::scratch("a_file");
+	std::ofstream(file) << "x";
+	reject(file, "a folder (it is a file)");
+	reject(file / "sub", "a path through folders (" + file.string() + " is a file)");
+	const path dangling = test::scratch("dangling");
+	test::fs::create_symlink(test::scratch("nothing_here"), dangling);
+	reject(dangling, "a folder (it is a symlink to nothing: " + test::scratch("nothing_here").string() + ")");
+	EXPECT_FALSE(test::fs::exists(test::scratch("nothing_here")));
+	const path long_name = test::scratch(std::string(300, 'n'));
+	reject(long_name, "names of at most 255 bytes (one has 300)");
+
+	// A place this user cannot write: a read-only mount (root writes any
+	// folder), else a folder without write permission.
+	test::SmallDisk read_only(test::scratch("read_only"), 64 * 1024, true);
+	const path locked = test::scratch("locked");
+	if (!read_only.mounted())
+	{
+		test::fs::create_directories(locked);
+		test::fs::permissions(locked, test::fs::perms::owner_read | test::fs::perms::owner_exec);
+	}
+	const path place = read_only.mounted() ? read_only.path() : locked;
+	reject(place / "run", "a place this user can write (" + place.string() + ": " + (read_only.mounted() ? "Read-only file system" : "Permission denied") + ")");
+	reject(place, "a place this user can write (" + place.string() + ": " + (read_only.mounted() ? "Read-only file system" : "Permission denied") + ")");
+	EXPECT_TRUE(test::fs::is_empty(place));
+}
+
+TEST(RunCli, AReusedFolderHoldsOnlyThisRunsFilesAndNoLinkIsFollowed)
+{
+	const std::string ini = quote(test::paperIni("table1_thresholds"));
+	const std::string fast = " --quiet --set features.source=projection --set experiment.max_frames=5";
+	const path out = test::scratch("reused");
+	ASSERT_EQ(tfservoRun(ini + fast + " --set experiment.name=old --set output.images=external --out " + quote(out.string())).exit_code, 0);
+	ASSERT_TRUE(test::fs::exists(out / "old.rawlog"));
+	// A user's file, and trace.csv made a link to a file elsewhere.
+	std::ofstream(out / "notes.txt") << "mine";
+	const path victim = test::scratch("victim.txt");
+	std::ofstream(victim) << "keep";
+	for (const char* f : {"trace.csv", "summary.json"})
+	{
+		test::fs::remove(out / f);
+		test::fs::create_symlink(victim, out / f);
+	}
+
+	const Result r = tfservoRun(ini + fast + " --set experiment.name=new --set output.rawlog=false --out " + quote(out.string()));
+	ASSERT_EQ(r.exit_code, 0) << r.err;
+	EXPECT_EQ(test::readFile(victim), "keep");
+	EXPECT_FALSE(test::fs::is_symlink(out / "trace.csv"));
+	EXPECT_FALSE(test::fs::is_symlink(out / "summary.json"));
+	EXPECT_EQ(record::TraceReader((out / "trace.csv").string()).rows(), 5u);
+	// The earlier run's files are gone, the user's file is kept.
+	EXPECT_FALSE(test::fs::exists(out / "old.rawlog"));
+	EXPECT_FALSE(test::fs::exists(out / "old_Images"));
+	EXPECT_EQ(test::readFile(out / "notes.txt"), "mine");
+	EXPECT_EQ(nlohmann::json::parse(test::readFile(out / "summary.json"))["name"], "new");
+}
+
+namespace
+{
+/// One line on stderr, exit code 1, and a summary.json with status error
+/// whose error holds `expected`.
+void expectFailedRun(const Result& r, const path& out, const std::string& expected)
+{
+	EXPECT_EQ(r.exit_code, 1) << r.err;
+	EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+	EXPECT_NE(r.err.find("tfservo-run: error: "), std::string::npos) << r.err;
+	EXPECT_NE(r.err.find(expected), std::string::npos) << r.err;
+	ASSERT_TRUE(test::fs::exists(out / "summary.json"));
+	const auto j = nlohmann::json::parse(test::readFile(out / "summary.json"));
+	EXPECT_EQ(j["status"], "error");
+	EXPECT_NE(j["error"].get<std::string>().find(expected), std::string::npos) << j["error"];
+	EXPECT_GT(j["frames"].get<int>(), 0);
+}
+}  // namespace
+
+TEST(RunCli, AFailedWriteEndsTheRunWithStatusError)
+{
+	const std::string ini = quote(test::paperIni("table1_thresholds")) + " --quiet --set features.source=projection";
+	// Files may not grow past 64 kB: trace.csv does within the run (about
+	// 600 bytes a frame); then the rawlog (images none).
+	{
+		const path out = test::scratch("limited_trace");
+		const test::FileSizeLimit limit(64 * 1024);
+		const Result r = tfservoRun(ini + " --set output.rawlog=false --out " + quote(out.string()));
+		expectFailedRun(r, out, (out / "trace.csv").string() + ": write error (File too large)");
+	}
+	{
+		const path out = test::scratch("limited_rawlog");
+		const test::FileSizeLimit limit(64 * 1024);
+		const Result r = tfservoRun(ini + " --set output.csv=false --set output.images=none --out " + quote(out.string()));
+		expectFailedRun(r, out, (out / "table1_thresholds.rawlog").string() + ": write error (File too large)");
+	}
+}
+
+TEST(RunCli, AFullDiskIsAFailedRunNeverAComplete)
+{
+	// The disk fills while the run records (a rendered image is 300 kB):
+	// whatever write meets it, the run fails and says which file.
+	{
+		test::SmallDisk disk(test::scratch("full_disk"), 1024 * 1024);
+		if (!disk.mounted()) GTEST_SKIP() << "mounting a tmpfs needs root";
+		const path out = disk.path() / "run";
+		const Result r = tfservoRun(quote(test::paperIni("table1_thresholds")) + " --quiet --out " + quote(out.string()));
+		EXPECT_EQ(r.exit_code, 1) << r.err;
+		EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+		EXPECT_NE(r.err.find(out.string() + "/"), std::string::npos) << r.err;
+		EXPECT_NE(r.err.find(": write error (No space left on device)"), std::string::npos) << r.err;
+		if (test::fs::exists(out / "summary.json"))
+		{
+			EXPECT_EQ(nlohmann::json::parse(test::readFile(out / "summary.json"))["status"], "error");
+		}
+	}
+	// The disk fills exactly at summary.json: the run recorded every frame
+	// but did not complete (before: "converged", exit code 0).
+	const std::string ini =
+		quote(test::paperIni("table1_thresholds")) + " --quiet --set features.source=projection --set output.rawlog=false --set experiment.max_frames=5";
+	const path sized = test::scratch("sized_run");
+	ASSERT_EQ(tfservoRun(ini + " --out " + quote(sized.string())).exit_code, 0);
+	const auto pages = [](const path& p) { return (test::fs::file_size(p) + 4095) / 4096; };
+	const std::size_t needed = pages(sized / "effective.ini") + pages(sized / "trace.csv");
+	test::SmallDisk disk(test::scratch("just_full"), needed * 4096);
+	const path out = disk.path() / "run";
+	const Result r = tfservoRun(ini + " --out " + quote(out.string()));
+	EXPECT_EQ(r.exit_code, 1) << r.err;
+	EXPECT_EQ(r.err, "tfservo-run: error: " + (out / "summary.json").string() + ": write error (No space left on device)\n");
+	EXPECT_EQ(record::TraceReader((out / "trace.csv").string()).rows(), 5u);
+	EXPECT_FALSE(test::fs::exists(out / "summary.json"));
+	EXPECT_FALSE(test::fs::exists(out / "summary.json.tmp"));
 }

@@ -2,7 +2,9 @@
 /// labels, values), a writer killed with SIGKILL leaves every complete frame
 /// readable, the trace is exact to the last bit; summary.json keeps its
 /// layout, reads back through nlohmann, is valid UTF-8 whatever its strings
-/// hold, and a failed write is an error naming the file.
+/// hold, and a failed write (a file-size limit, a full disk) is an error
+/// naming the file that leaves no partial file; symlinks at the paths
+/// written are replaced or refused, never written through.
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -23,8 +25,11 @@
 #include <filesystem>
 #include <fstream>
 #include <limits>
+#include <random>
 #include <sstream>
 #include <thread>
+
+#include "../faults.h"
 
 using namespace tfservo;
 using namespace tfservo::record;
@@ -280,6 +285,31 @@ TEST(Json, AnyBytesGiveValidUtf8)
 	for (const unsigned char c : text) EXPECT_TRUE(c >= 0x20 || c == '\n') << int(c);
 }
 
+namespace
+{
+std::string fileText(const fs::path& p)
+{
+	std::stringstream t;
+	t << std::ifstream(p, std::ios::binary).rdbuf();
+	return t.str();
+}
+
+/// `write` must throw std::runtime_error whose message holds `expected`.
+template <class F>
+void expectWriteError(F&& write, const std::string& expected)
+{
+	try
+	{
+		write();
+		ADD_FAILURE() << "no error, expected " << expected;
+	}
+	catch (const std::runtime_error& e)
+	{
+		EXPECT_NE(std::string(e.what()).find(expected), std::string::npos) << e.what();
+	}
+}
+}  // namespace
+
 TEST(Json, WritesAtomicallyAndChecksTheWrite)
 {
 	ordered_json o;
@@ -304,20 +334,112 @@ TEST(Json, WritesAtomicallyAndChecksTheWrite)
 		EXPECT_NE(std::string(e.what()).find(nowhere), std::string::npos) << e.what();
 	}
 
-	// A full disk: the temporary file is /dev/full, where open succeeds and
-	// the data fails at flush. The old file stays as it was.
-	const fs::path full = scratch("full.json");
-	writeJsonFile(o, full.string());
-	fs::create_symlink("/dev/full", full.string() + ".tmp");
-	o["frames"] = 4;
-	try
+	// A symlink left at PATH.tmp is removed, not written through (here it
+	// points at /dev/full, where every write fails); a symlink at PATH is
+	// replaced by the file, its target untouched.
+	const fs::path linked = scratch("linked.json"), target = scratch("target.txt");
+	fs::create_symlink("/dev/full", linked.string() + ".tmp");
+	writeJsonFile(o, linked.string());
+	EXPECT_EQ(nlohmann::json::parse(std::ifstream(linked))["frames"], 3);
+	std::ofstream(target) << "keep";
+	fs::remove(linked);
+	fs::create_symlink(target, linked);
+	writeJsonFile(o, linked.string());
+	EXPECT_FALSE(fs::is_symlink(linked));
+	EXPECT_EQ(fileText(target), "keep");
+}
+
+TEST(Json, AFailedWriteLeavesTheOldFile)
+{
+	ordered_json o;
+	o["frames"] = 3;
+	const fs::path path = scratch("limited.json");
+	writeJsonFile(o, path.string());
+	o["description"] = std::string(4000, 'x');
 	{
-		writeJsonFile(o, full.string());
-		ADD_FAILURE() << "no error";
+		// Files may not grow past 1000 bytes: the write fails (EFBIG).
+		test::FileSizeLimit limit(1000);
+		expectWriteError([&] { writeJsonFile(o, path.string()); }, path.string() + ": write error (File too large)");
 	}
-	catch (const std::runtime_error& e)
+	EXPECT_EQ(fileText(path), "{\n  \"frames\": 3\n}\n");
+	EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
+}
+
+TEST(Json, AFullDiskIsAnErrorNamingTheFile)
+{
+	test::SmallDisk disk(scratch("full_disk"), 64 * 1024);
+	if (!disk.mounted()) GTEST_SKIP() << "mounting a tmpfs needs root";
+	ordered_json o;
+	o["frames"] = 3;
+	const fs::path path = disk.path() / "summary.json";
+	writeJsonFile(o, path.string());
+	disk.fill();
+	o["description"] = std::string(8000, 'x');
+	expectWriteError([&] { writeJsonFile(o, path.string()); }, path.string() + ": write error (No space left on device)");
+	EXPECT_EQ(nlohmann::json::parse(fileText(path))["frames"], 3);
+	EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
+}
+
+TEST(Trace, WriteErrorsNameTheFileAndLinksAreRefused)
+{
+	const fs::path path = scratch("limited_trace.csv");
+	const double s[2] = {0.1, 0.2};
+	TraceRow row;
+	row.s = row.sd = s;
 	{
-		EXPECT_NE(std::string(e.what()).find(full.string() + ": write error"), std::string::npos) << e.what();
+		test::FileSizeLimit limit(2000);
+		TraceWriter w(path.string(), 2);
+		expectWriteError(
+			[&] {
+				for (int k = 0; k < 100; ++k) w.write(row);
+			},
+			path.string() + ": write error (File too large)");
 	}
-	EXPECT_EQ(nlohmann::json::parse(std::ifstream(full))["frames"], 3);
+	// A symlink at the trace's path is an error, its target untouched.
+	const fs::path link = scratch("link_trace.csv"), target = scratch("trace_target.txt");
+	std::ofstream(target) << "keep";
+	fs::create_symlink(target, link);
+	expectWriteError([&] { TraceWriter(link.string(), 2); }, link.string() + ": cannot open for writing");
+	EXPECT_EQ(fileText(target), "keep");
+}
+
+TEST(Rawlog, WriteErrorsNameTheFile)
+{
+	// Noise: 3 kB a frame that gzip cannot shrink.
+	mrpt::img::CImage image(64, 48, mrpt::img::CH_GRAY);
+	std::mt19937 rng(3);
+	for (int v = 0; v < 48; ++v)
+		for (int u = 0; u < 64; ++u) *image(u, v) = static_cast<uint8_t>(rng());
+	// The rawlog itself grows past the limit.
+	const fs::path path = scratch("limited.rawlog");
+	{
+		test::FileSizeLimit limit(20000);
+		RawlogWriter w(path.string(), ImageStorage::Inline, camera());
+		expectWriteError(
+			[&] {
+				for (int k = 0; k < 100; ++k) w.writeFrame(k, frame(k, &image));
+			},
+			path.string() + ": write error");
+	}
+	// An external PNG that cannot be written (before: a PNG of 0 bytes and
+	// no error) is an error naming it.
+	const fs::path ext = scratch("limited_ext.rawlog");
+	{
+		RawlogWriter w(ext.string(), ImageStorage::External, camera());
+		test::FileSizeLimit limit(100);
+		expectWriteError([&] { w.writeFrame(3, frame(3, &image)); }, "img_CAMERA_000003.png: write error (File too large)");
+	}
+	EXPECT_FALSE(fs::exists(scratch("limited_ext_Images") / "img_CAMERA_000003.png"));
+	// A symlink at the rawlog's path or at its images folder is refused.
+	const fs::path target = scratch("rawlog_target");
+	fs::create_directories(target);
+	fs::create_symlink(target, scratch("linked_Images"));
+	expectWriteError(
+		[&] { RawlogWriter(scratch("linked.rawlog").string(), ImageStorage::External, camera()); },
+		"linked_Images: a symlink");
+	fs::create_symlink(target / "victim", scratch("linked2.rawlog"));
+	expectWriteError(
+		[&] { RawlogWriter(scratch("linked2.rawlog").string(), ImageStorage::None, camera()); },
+		"linked2.rawlog: cannot open for writing");
+	EXPECT_TRUE(fs::is_empty(target));
 }

@@ -1,4 +1,5 @@
 #include <tfservo/apps/CampaignApp.h>
+#include <tfservo/apps/OutputFolder.h>
 #include <tfservo/apps/cli.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/paths.h>
@@ -36,6 +37,7 @@ void CampaignApp::initialize(int argc, const char** argv)
 	plan_ = CampaignPlan::load(config::resolveIniFile(ini.getValue()).string());
 	options_.out_dir = out.isSet() ? out.getValue()
 								   : (std::filesystem::path("out") / plan_->name).string();
+	checkOutputFolder(options_.out_dir, "--out");
 	options_.jobs = jobs.getValue();
 	options_.resume = resume.getValue();
 	options_.quiet = quiet.getValue();

@@ -4,6 +4,7 @@
 #include <tfservo/config/readers.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cstdio>
 #include <filesystem>
 #include <map>
@@ -101,7 +102,7 @@ const config::Schema<CampaignSection>& campaignSchema()
 	static const config::Schema<CampaignSection> schema = [] {
 		using C = CampaignSection;
 		config::Schema<C> s("campaign");
-		s.text("name", config::field(&C::name), "names the output folder");
+		s.text("name", config::field(&C::name), "names the output folder", isValidName, validNameExpected());
 		s.require("name", "a campaign file with [campaign] name = ...");
 		s.text("description", config::field(&C::description), "one line, copied to the report");
 		addList(s, "experiments", &C::experiments, "experiment files, relative to this file", "existing experiment files", anyWord);
@@ -144,18 +145,37 @@ std::string baseFile(const config::ConfigText& text, const std::string& section,
 	return path;
 }
 
+/// The run's folder name: the experiment's name, or (when the file has no
+/// valid one: that run will fail with the file's error) the file's stem
+/// made a valid name, so that every run folder stays inside the campaign's.
 std::string experimentName(const std::string& ini)
 {
 	try
 	{
 		const auto text = config::ConfigText::fromFile(ini);
-		if (const auto name = config::rawValue(text, "experiment", "name")) return *name;
+		if (const auto name = config::rawValue(text, "experiment", "name"); name && isValidName(*name)) return *name;
 	}
 	catch (const ConfigError&)
 	{
-		// The run will fail with that error; the file name still names it.
+		// As a file without a valid name.
 	}
-	return fs::path(ini).stem().string();
+	std::string stem = fs::path(ini).stem().string().substr(0, kMaxNameLength);
+	for (char& c : stem)
+		if (!std::isalnum(static_cast<unsigned char>(c)) && c != '_' && c != '-' && c != '.') c = '_';
+	return isValidName(stem) ? stem : "run";
+}
+
+/// NAME of [sweep.NAME] or [random.NAME]: it names the runs' folders.
+std::string sectionLabel(const config::ConfigText& text, const std::string& section, std::size_t prefix)
+{
+	const std::string label = section.substr(prefix);
+	// Room for the run number, "-0001".
+	if (!isValidName(label) || label.size() > kMaxNameLength - 5)
+		throw ConfigError(
+			text.name(), section, "", "",
+			"[" + section.substr(0, prefix) + "NAME] with NAME of 1 to " + std::to_string(kMaxNameLength - 5) +
+				" letters, digits, '_', '-' or '.' (it names the runs' folders)");
+	return label;
 }
 
 std::string numbered(const std::string& prefix, std::size_t i, std::size_t n)
@@ -197,7 +217,7 @@ void addSweep(
 
 	std::size_t total = 1;
 	for (const auto& a : axes) total *= a.second.size();
-	const std::string label = section.substr(std::string("sweep.").size());
+	const std::string label = sectionLabel(text, section, std::string("sweep.").size());
 	for (std::size_t i = 0; i < total; ++i)
 	{
 		PlannedRun run;
@@ -234,7 +254,7 @@ void addRandom(
 	base_overrides.insert(base_overrides.end(), fixed.begin(), fixed.end());
 	const JointLimits limits = ExperimentConfig::load(base, base_overrides).robot.limits;
 	std::mt19937 rng(static_cast<unsigned>(v.seed));
-	const std::string label = section.substr(std::string("random.").size());
+	const std::string label = sectionLabel(text, section, std::string("random.").size());
 	for (int i = 0; i < count; ++i)
 	{
 		Vector6d q;

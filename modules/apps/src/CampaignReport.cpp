@@ -61,7 +61,7 @@ void writeCsv(
 		  << fmt(r.min_limit_margin, "%.17g") << ',' << fmt(r.wall_time_s, "%.17g") << ','
 		  << csvField(r.error) << '\n';
 	}
-	record::writeFileAtomically(path.string(), f.str());
+	record::writeFileAtomically(path.string(), f.str(), record::Durability::Synced);
 }
 
 /// q in the paper's units, as table cells.

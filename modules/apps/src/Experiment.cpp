@@ -1,16 +1,18 @@
 #include <mrpt/img/CImage.h>
 #include <nlohmann/json.hpp>
 #include <tfservo/apps/Experiment.h>
+#include <tfservo/apps/OutputFolder.h>
 #include <tfservo/control/TaskFunctionController.h>
 #include <tfservo/record/JsonWriter.h>
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceWriter.h>
+#include <tfservo/record/atomic_file.h>
 #include <tfservo/robot/Gantry.h>
+#include <tfservo/core/text.h>
 #include <tfservo/vision/FeatureExtractor.h>
 
 #include <chrono>
 #include <filesystem>
-#include <fstream>
 #include <memory>
 
 namespace tfservo::apps
@@ -151,6 +153,13 @@ class Recorder
 		}
 	}
 
+	/// Closes the files, checked: the summary is written after them.
+	void close()
+	{
+		if (trace_) trace_->close();
+		if (rawlog_) rawlog_->close();
+	}
+
    private:
 	const ExperimentConfig& config_;
 	mrpt::Clock::time_point start_;
@@ -208,9 +217,8 @@ struct ExperimentSession::Impl
 
 	bool prepareOutDir()
 	{
-		fs::create_directories(out_dir);
-		std::ofstream ini(fs::path(out_dir) / "effective.ini");
-		ini << c.effectiveIni();
+		prepareRunFolder(out_dir, c.experiment.name);
+		record::writeFileAtomically((fs::path(out_dir) / "effective.ini").string(), c.effectiveIni());
 		return true;
 	}
 
@@ -307,6 +315,7 @@ struct ExperimentSession::Impl
 		summary.wall_time_s = std::chrono::duration<double>(
 								  std::chrono::steady_clock::now() - wall_start)
 								  .count();
+		recorder.close();
 		writeSummary(summary, c, (fs::path(out_dir) / "summary.json").string());
 		return summary;
 	}
@@ -338,11 +347,37 @@ RunSummary Experiment::run(
 	const std::string& out_dir, const std::atomic<bool>* stop,
 	mrpt::system::COutputLogger& log)
 {
-	ExperimentSession session(config_, out_dir, stop, log);
-	while (session.step())
+	std::unique_ptr<ExperimentSession> session;
+	try
 	{
+		session = std::make_unique<ExperimentSession>(config_, out_dir, stop, log);
+		while (session->step())
+		{
+		}
+		return session->finish();
 	}
-	return session.finish();
+	catch (const std::exception& e)
+	{
+		// The run failed (a write error, the model's own error): its summary
+		// says so and why, when the folder can still take it.
+		RunSummary s = session ? session->summary() : RunSummary{};
+		s.name = config_.experiment.name;
+		s.q_init = config_.robot.q_init;
+		s.status = RunStatus::Error;
+		s.error = oneLine(e.what());
+		s.final_err_px = s.mean_err_moving_px = std::nan("");
+		s.q_final.setConstant(std::nan(""));
+		std::string message = s.error;
+		try
+		{
+			if (fs::is_directory(out_dir)) writeSummary(s, config_, (fs::path(out_dir) / "summary.json").string());
+		}
+		catch (const std::exception& w)
+		{
+			if (oneLine(w.what()) != message) message += "; " + oneLine(w.what());
+		}
+		throw RunError(message);
+	}
 }
 
 void writeSummary(
@@ -369,6 +404,7 @@ void writeSummary(
 	o["feature_source"] = vision::toString(c.features.source);
 	o["secondary"] = control::toString(c.controller.secondary.joint);
 	o["wall_time_s"] = s.wall_time_s;
+	if (s.status == RunStatus::Error) o["error"] = s.error;
 	record::writeJsonFile(o, path);
 }
 

@@ -4,6 +4,7 @@
 #include <tfservo/apps/Experiment.h>
 #include <tfservo/apps/LocalExecutor.h>
 #include <tfservo/apps/Plots.h>
+#include <tfservo/core/text.h>
 #include <unistd.h>
 
 #include <algorithm>
@@ -63,7 +64,7 @@ void stopRun(int) { g_run_stop = true; }
 	}
 	catch (const std::exception& e)
 	{
-		std::fprintf(stderr, "error: %s\n", e.what());
+		std::fprintf(stderr, "error: %s\n", oneLine(e.what()).c_str());
 		std::fflush(nullptr);
 		_exit(1);
 	}
@@ -214,11 +215,13 @@ CampaignResult runLocal(
 		const std::size_t i = it->second;
 		running.erase(it);
 		const fs::path dir = out / plan.runs[i].name;
-		RunRecord r;
-		if (WIFEXITED(status) && WEXITSTATUS(status) == 0 && fs::exists(dir / "summary.json"))
-			r = readRunRecord(dir / "summary.json");
-		else
+		const bool summarized = WIFEXITED(status) && fs::exists(dir / "summary.json");
+		RunRecord r = summarized ? readRunRecord(dir / "summary.json") : RunRecord{};
+		// A run that failed has written why (status error); a crash, or a
+		// failure without a summary, is told by how the child ended.
+		if (!summarized || (WEXITSTATUS(status) != 0 && r.status != RunStatus::Error))
 		{
+			r = RunRecord{};
 			r.error = WIFSIGNALED(status)
 						  ? std::string("crashed: ") + strsignal(WTERMSIG(status))
 						  : "failed: " + lastLine(dir / "run.log");

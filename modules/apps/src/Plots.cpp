@@ -3,13 +3,13 @@
 #include <tfservo/apps/Plots.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/record/TraceReader.h>
+#include <tfservo/record/atomic_file.h>
 #include <unistd.h>
 
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <sstream>
 
 namespace tfservo::apps
@@ -190,10 +190,16 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 	}
 
 	const fs::path plots = dir / "plots";
+	if (fs::is_symlink(plots)) throw PlotError(plots.string() + ": a symlink, expected the run's own figures folder");
 	fs::create_directories(plots);
+	try
 	{
-		std::ofstream f(plots / "figures.gp");
-		f << script(figures, data);
+		record::writeFileAtomically((plots / "figures.gp").string(), script(figures, data));
+	}
+	catch (const std::runtime_error& e)
+	{
+		// The figures only: the run's own files are complete.
+		throw PlotError(e.what());
 	}
 	const std::string log = (plots / "gnuplot.log").string();
 	const std::string command = "cd " + shellQuote(plots.string()) + " && " +

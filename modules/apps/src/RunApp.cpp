@@ -1,3 +1,4 @@
+#include <tfservo/apps/OutputFolder.h>
 #include <tfservo/apps/Plots.h>
 #include <tfservo/apps/RunApp.h>
 #include <tfservo/config/ConfigError.h>
@@ -23,13 +24,18 @@ void RunApp::initialize(int argc, const char** argv)
 	TCLAP::CmdLine cmd(
 		"Run one tfservo visual-servoing experiment described by an MRPT INI "
 		"file; records trace.csv, summary.json, effective.ini and an MRPT "
-		"rawlog.",
+		"rawlog. Exit code 0: the run completed (whatever its status); 1: it "
+		"failed (summary.json says why, status error); 2: bad input (nothing "
+		"created).",
 		' ', version());
 	TCLAP::UnlabeledValueArg<std::string> ini(
 		"experiment", "experiment INI file (a relative path not found here is looked up in the shipped ini/ folder, e.g. paper/table1_thresholds.ini)", false, "", "EXPERIMENT.ini", cmd);
 	TCLAP::ValueArg<std::string> out(
-		"o", "out", "output folder (default ./out/<experiment name>)", false, "",
-		"DIR", cmd);
+		"o", "out",
+		"output folder (default ./out/<experiment name>); it may hold an earlier run: the files a run writes (effective.ini, trace.csv, "
+		"summary.json, <name>.rawlog, <name>_Images/, plots/) are removed first, symlinks included (never followed), any other file "
+		"is kept",
+		false, "", "DIR", cmd);
 	TCLAP::MultiArg<std::string> set(
 		"s", "set", "override one key, e.g. --set controller.lambda=0.3", false,
 		"section.key=value", cmd);
@@ -87,6 +93,7 @@ void RunApp::initialize(int argc, const char** argv)
 	out_dir_ = out.isSet() ? out.getValue()
 						   : (std::filesystem::path("out") / config_->experiment.name)
 								 .string();
+	checkOutputFolder(out_dir_, "--out");
 }
 
 int RunApp::run()

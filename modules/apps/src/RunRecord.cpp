@@ -84,6 +84,13 @@ std::optional<RunRecord> completedRecord(const PlannedRun& run, const fs::path& 
 	if (!fs::exists(dir / "summary.json") || !fs::exists(dir / "effective.ini") ||
 		configHash(readText(dir / "effective.ini")) != configHash(run.config->effectiveIni()))
 		return std::nullopt;
+	// Every file the run records, or it is done again.
+	const ExperimentConfig& c = *run.config;
+	const std::string& name = c.experiment.name;
+	if ((c.output.csv && !fs::exists(dir / "trace.csv")) || (c.output.rawlog && !fs::exists(dir / (name + ".rawlog"))) ||
+		(c.output.rawlog && c.output.images == record::ImageStorage::External && !fs::is_directory(dir / (name + "_Images"))) ||
+		(c.output.plots && !fs::exists(dir / "plots" / "figures.gp")))
+		return std::nullopt;
 	RunRecord r = readRunRecord(dir / "summary.json");
 	if (!isFinal(r.status)) return std::nullopt;
 	r.reused = true;

@@ -1,6 +1,10 @@
+#include <fcntl.h>
 #include <tfservo/record/FlushingGzStream.h>
+#include <tfservo/record/atomic_file.h>
+#include <unistd.h>
 #include <zlib.h>
 
+#include <cerrno>
 #include <stdexcept>
 
 namespace tfservo::record
@@ -9,23 +13,41 @@ FlushingGzStream::FlushingGzStream(const std::string& path, int compression_leve
 	: path_(path)
 {
 	const std::string mode = "wb" + std::to_string(compression_level);
-	gz_ = gzopen(path.c_str(), mode.c_str());
-	if (!gz_) throw std::runtime_error(path + ": cannot open for writing");
+	// O_NOFOLLOW: a symlink left at `path` is an error, never written through.
+	const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0666);
+	if (fd < 0 || !(gz_ = gzdopen(fd, mode.c_str())))
+	{
+		const std::string why = systemError();
+		if (fd >= 0) ::close(fd);
+		throw std::runtime_error(path + ": cannot open for writing (" + why + ")");
+	}
 }
 
-FlushingGzStream::~FlushingGzStream() { close(); }
+FlushingGzStream::~FlushingGzStream()
+{
+	// Not checked here: a destructor runs when the run has already failed.
+	if (gz_) gzclose(static_cast<gzFile>(gz_));
+}
+
+void FlushingGzStream::fail() const
+{
+	int code = Z_OK;
+	const char* what = gz_ ? gzerror(static_cast<gzFile>(gz_), &code) : "";
+	throw std::runtime_error(
+		path_ + ": write error (" + (code == Z_ERRNO || !gz_ ? systemError() : std::string(what)) + ")");
+}
 
 void FlushingGzStream::flush()
 {
-	if (gz_ && gzflush(static_cast<gzFile>(gz_), Z_SYNC_FLUSH) != Z_OK)
-		throw std::runtime_error(path_ + ": write error");
+	if (gz_ && gzflush(static_cast<gzFile>(gz_), Z_SYNC_FLUSH) != Z_OK) fail();
 }
 
 void FlushingGzStream::close()
 {
 	if (!gz_) return;
-	gzclose(static_cast<gzFile>(gz_));
+	const int result = gzclose(static_cast<gzFile>(gz_));
 	gz_ = nullptr;
+	if (result != Z_OK) fail();
 }
 
 size_t FlushingGzStream::Write(const void* buffer, size_t count)
@@ -33,7 +55,7 @@ size_t FlushingGzStream::Write(const void* buffer, size_t count)
 	if (!gz_) throw std::runtime_error(path_ + ": stream closed");
 	const int n = gzwrite(
 		static_cast<gzFile>(gz_), buffer, static_cast<unsigned>(count));
-	if (n <= 0 && count > 0) throw std::runtime_error(path_ + ": write error");
+	if (n <= 0 && count > 0) fail();
 	written_ += static_cast<uint64_t>(n);
 	return static_cast<size_t>(n);
 }

@@ -72,7 +72,7 @@ std::string jsonText(const ordered_json& document)
 
 void writeJsonFile(const ordered_json& document, const std::string& path)
 {
-	writeFileAtomically(path, jsonText(document) + "\n");
+	writeFileAtomically(path, jsonText(document) + "\n", Durability::Synced);
 }
 
 }  // namespace tfservo::record

@@ -5,9 +5,11 @@
 #include <mrpt/obs/CObservationRobotPose.h>
 #include <mrpt/serialization/CArchive.h>
 #include <tfservo/record/RawlogWriter.h>
+#include <tfservo/record/atomic_file.h>
 
 #include <cstdio>
 #include <filesystem>
+#include <opencv2/imgcodecs.hpp>
 
 namespace tfservo::record
 {
@@ -51,6 +53,9 @@ RawlogWriter::RawlogWriter(
 	{
 		const fs::path p(rawlog_path);
 		images_dir_ = (p.parent_path() / (p.stem().string() + "_Images")).string();
+		// The images go into a folder of the run's own, not through a link.
+		if (fs::is_symlink(images_dir_))
+			throw std::runtime_error(images_dir_ + ": a symlink, expected the run's own images folder");
 		fs::create_directories(images_dir_);
 	}
 }
@@ -87,8 +92,11 @@ void RawlogWriter::writeFrame(int frame_index, const RawlogFrame& f)
 			char name[64];
 			std::snprintf(name, sizeof(name), "img_CAMERA_%06d.png", frame_index);
 			const std::string path = (fs::path(images_dir_) / name).string();
-			if (!f.image->saveToFile(path))
-				throw std::runtime_error(path + ": cannot write image");
+			// Encoded in memory, written checked (imwrite does not check its
+			// close: a full disk left empty PNGs).
+			std::vector<uchar> png;
+			if (!cv::imencode(".png", f.image->asCvMatRef(), png)) throw std::runtime_error(path + ": cannot encode the image as PNG");
+			writeFileAtomically(path, std::string(png.begin(), png.end()));
 			obs.image.setExternalStorage(name);
 		}
 		else

@@ -1,4 +1,7 @@
+#include <fcntl.h>
 #include <tfservo/record/TraceWriter.h>
+#include <tfservo/record/atomic_file.h>
+#include <unistd.h>
 
 #include <stdexcept>
 
@@ -26,13 +29,28 @@ std::string TraceWriter::header(int feature_count)
 TraceWriter::TraceWriter(const std::string& path, int feature_count)
 	: path_(path), feature_count_(feature_count)
 {
-	file_ = std::fopen(path.c_str(), "w");
-	if (!file_) throw std::runtime_error(path + ": cannot open for writing");
+	// O_NOFOLLOW: a symlink left at `path` is an error, never written through.
+	const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0666);
+	if (fd < 0 || !(file_ = fdopen(fd, "w")))
+	{
+		const std::string why = systemError();
+		if (fd >= 0) ::close(fd);
+		throw std::runtime_error(path + ": cannot open for writing (" + why + ")");
+	}
 	std::fprintf(file_, "%s\n", header(feature_count).c_str());
-	std::fflush(file_);
+	flush();
 }
 
-TraceWriter::~TraceWriter() { close(); }
+TraceWriter::~TraceWriter()
+{
+	// Not checked here: a destructor runs when the run has already failed.
+	if (file_) std::fclose(file_);
+}
+
+void TraceWriter::flush()
+{
+	if (std::ferror(file_) || std::fflush(file_) != 0) throw std::runtime_error(path_ + ": write error (" + systemError() + ")");
+}
 
 void TraceWriter::write(const TraceRow& r)
 {
@@ -48,13 +66,16 @@ void TraceWriter::write(const TraceRow& r)
 	for (int i = 0; i < feature_count_; ++i) column(file_, r.s[i]);
 	for (int i = 0; i < feature_count_; ++i) column(file_, r.sd[i]);
 	std::fputc('\n', file_);
-	if (std::fflush(file_) != 0) throw std::runtime_error(path_ + ": write error");
+	flush();
 }
 
 void TraceWriter::close()
 {
-	if (file_) std::fclose(file_);
+	if (!file_) return;
+	std::FILE* f = file_;
 	file_ = nullptr;
+	const bool failed = std::ferror(f);
+	if (std::fclose(f) != 0 || failed) throw std::runtime_error(path_ + ": write error (" + systemError() + ")");
 }
 
 }  // namespace tfservo::record

@@ -24,6 +24,7 @@
 
 #include <atomic>
 #include <memory>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -43,6 +44,15 @@ struct RunSummary
 	/// Mean err_px over the frames where the target moves (NaN if static).
 	double mean_err_moving_px = 0;
 	double wall_time_s = 0;
+	std::string error;	///< why, for status error
+};
+
+/// A run that failed once started (a write error, the model's own error);
+/// its summary.json says so (status error, the message) when it could be
+/// written. The message is one line.
+struct RunError : std::runtime_error
+{
+	using std::runtime_error::runtime_error;
 };
 
 /// One experiment as a steppable session, for callers that drive the loop
@@ -79,9 +89,11 @@ class Experiment
    public:
 	explicit Experiment(ExperimentConfig config);
 
-	/// Runs into `out_dir` (created): effective.ini, trace.csv,
-	/// <name>.rawlog, summary.json. `stop` (may be null) is polled once per
-	/// frame. Every frame is on disk as soon as it is recorded.
+	/// Runs into `out_dir` (created, and cleared of an earlier run's files:
+	/// prepareRunFolder): effective.ini, trace.csv, <name>.rawlog,
+	/// summary.json. `stop` (may be null) is polled once per frame. Every
+	/// frame is on disk as soon as it is recorded. A failure throws RunError
+	/// after writing summary.json with status error and the message.
 	RunSummary run(
 		const std::string& out_dir, const std::atomic<bool>* stop,
 		mrpt::system::COutputLogger& log);

@@ -19,7 +19,7 @@
 
 namespace tfservo::apps
 {
-/// gnuplot is missing or failed.
+/// gnuplot is missing or failed, or its script could not be written.
 class PlotError : public std::runtime_error
 {
 	using std::runtime_error::runtime_error;
@@ -27,7 +27,8 @@ class PlotError : public std::runtime_error
 
 /// Draws the figures; returns the files written. Throws config::ConfigError
 /// for a folder that is not a run (no effective.ini / trace.csv), PlotError
-/// when gnuplot cannot be run.
+/// when gnuplot cannot be run or plots/figures.gp cannot be written (a
+/// symlink for plots/ included).
 std::vector<std::string> plotRun(
 	const std::string& run_dir, const std::string& gnuplot = "gnuplot");
 

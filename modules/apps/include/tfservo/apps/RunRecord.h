@@ -70,8 +70,10 @@ void writeErrorSummary(
 
 /// The record of `run` (which has a configuration) when its folder `dir`
 /// already holds a final summary for the same effective configuration (the
-/// same configHash of its effective.ini), so that --resume need not run it
-/// again; nullopt otherwise.
+/// same configHash of its effective.ini) and every file the run records
+/// (trace.csv, the rawlog, its images folder, the figures' script, as its
+/// [output] says), so that --resume need not run it again; nullopt
+/// otherwise.
 std::optional<RunRecord> completedRecord(const PlannedRun& run, const std::filesystem::path& dir);
 
 /// Hash of an effective configuration (FNV-1a, 64 bits, hex).

@@ -23,8 +23,9 @@ const char* version();
 void parseCommandLine(TCLAP::CmdLine& cmd, int argc, const char** argv);
 
 /// Runs `body` and returns its exit code; an ExitRequest gives its code, a
-/// config::ConfigError one line "<program>: <message>" on stderr and 2, any
-/// other exception one line and 1.
+/// config::ConfigError (bad input: nothing was created) one line
+/// "<program>: <message>" on stderr and 2, any other exception (a run that
+/// failed, e.g. a write error) one line "<program>: error: <message>" and 1.
 int guardedMain(const char* program, const std::function<int()>& body);
 
 }  // namespace tfservo::apps

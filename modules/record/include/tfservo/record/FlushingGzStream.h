@@ -13,13 +13,15 @@ namespace tfservo::record
 class FlushingGzStream : public mrpt::io::CStream
 {
    public:
-	/// Opens (truncates) `path`; throws std::runtime_error naming it on failure.
+	/// Opens (truncates) `path`; throws std::runtime_error naming it on
+	/// failure, a symlink at `path` included.
 	explicit FlushingGzStream(const std::string& path, int compression_level = 1);
 	~FlushingGzStream() override;
 	FlushingGzStream(const FlushingGzStream&) = delete;
 	FlushingGzStream& operator=(const FlushingGzStream&) = delete;
 
-	/// Everything written so far becomes decodable on disk.
+	/// Everything written so far becomes decodable on disk. Every write,
+	/// flush and close is checked: a failure throws "PATH: write error (why)".
 	void flush();
 	void close();
 
@@ -31,6 +33,8 @@ class FlushingGzStream : public mrpt::io::CStream
 	std::string getStreamDescription() const override;
 
    private:
+	[[noreturn]] void fail() const;
+
 	void* gz_ = nullptr;  // gzFile, kept opaque so users need no zlib.h
 	std::string path_;
 	uint64_t written_ = 0;

@@ -17,7 +17,8 @@ namespace tfservo::record
 /// The document as text, without a final newline.
 std::string jsonText(const nlohmann::ordered_json& document);
 
-/// jsonText and a newline, written atomically (writeFileAtomically).
+/// jsonText and a newline, written atomically and fsync'd
+/// (writeFileAtomically, Durability::Synced): a JSON file is a run's result.
 void writeJsonFile(const nlohmann::ordered_json& document, const std::string& path);
 
 }  // namespace tfservo::record

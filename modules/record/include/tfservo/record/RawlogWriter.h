@@ -63,8 +63,10 @@ class RawlogWriter
 	/// A CObservationComment, e.g. the effective INI (MRPT does not store a
 	/// comment's sensor label).
 	void writeComment(const std::string& text, mrpt::Clock::time_point stamp);
-	/// Writes the frame's observations and flushes them to disk.
+	/// Writes the frame's observations and flushes them to disk; a write
+	/// error (of the rawlog or of an external image) throws, naming the file.
 	void writeFrame(int frame_index, const RawlogFrame& frame);
+	/// Closes the rawlog, checked.
 	void close();
 
 	std::size_t observationsWritten() const { return observations_; }

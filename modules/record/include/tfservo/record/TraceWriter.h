@@ -29,19 +29,23 @@ struct TraceRow
 class TraceWriter
 {
    public:
-	/// Creates `path` and writes the header; throws std::runtime_error
-	/// naming the file on failure.
+	/// Creates `path` (a symlink there is an error) and writes the header;
+	/// throws std::runtime_error naming the file on failure.
 	TraceWriter(const std::string& path, int feature_count);
 	~TraceWriter();
 	TraceWriter(const TraceWriter&) = delete;
 	TraceWriter& operator=(const TraceWriter&) = delete;
 
+	/// Writes and flushes one row; a write error throws, naming the file.
 	void write(const TraceRow& row);
+	/// Closes the file, checked: a write error throws, naming the file.
 	void close();
 
 	static std::string header(int feature_count);
 
    private:
+	void flush();
+
 	std::FILE* file_ = nullptr;
 	std::string path_;
 	int feature_count_;

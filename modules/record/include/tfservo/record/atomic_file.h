@@ -1,14 +1,30 @@
 #pragma once
-/// Files that a reader never sees half written: summary.json, campaign.csv
-/// and report.md go to PATH.tmp, then are renamed to PATH.
+/// Files that a reader never sees half written (summary.json, campaign.csv,
+/// report.md, effective.ini, PNG images, the figures' data): the text goes
+/// to PATH.tmp, then PATH.tmp is renamed to PATH. The rename replaces a
+/// symlink at PATH, never writes through it.
 
 #include <string>
 
 namespace tfservo::record
 {
-/// Writes `text` to `path` through `path`.tmp and a rename; the write is
-/// checked through flush and close, and a failure throws
-/// std::runtime_error naming `path` (the old file, if any, is left as it was).
-void writeFileAtomically(const std::string& path, const std::string& text);
+/// How far a write goes before writeFileAtomically returns.
+enum class Durability
+{
+	Written,  ///< checked through close: the system has the whole text
+	/// also fsync'd, file and folder: on disk even if the machine stops
+	/// next; for the files that are a run's result (summary.json,
+	/// campaign.csv)
+	Synced
+};
+
+/// Writes `text` to `path` through `path`.tmp and a rename; every step is
+/// checked (write, fsync, close, rename) and a failure throws
+/// std::runtime_error "PATH: write error (why)", leaving the old file, if
+/// any, as it was and no temporary file behind.
+void writeFileAtomically(const std::string& path, const std::string& text, Durability durability = Durability::Written);
+
+/// The one-line reason of the last failed system call (strerror(errno)).
+std::string systemError();
 
 }  // namespace tfservo::record
