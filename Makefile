@@ -5,11 +5,19 @@
 #   make bench    build and run the Google Benchmark suite, 5 repetitions,
 #                 medians in build/bench.json (docs/performance.md)
 #   make bench-ci a short run of every benchmark (what ctest's "bench" runs)
+#   make test-sanitize  AddressSanitizer + UndefinedBehaviorSanitizer build
+#                 (float-cast-overflow included) of the libraries, commands and
+#                 unit tests in build-sanitize/, then the unit tests and every
+#                 ini/paper experiment once (tests/sanitize/run.sh)
+#   make fuzz     the libFuzzer target over INI text -> configuration, built
+#                 with clang in build-fuzz/, run FUZZ_SECONDS (60) seconds
+#                 (tests/fuzz/run.sh; docs/reliability.md: longer runs)
+#   make check    everything CI runs: test, test-sanitize and fuzz
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
 
-.PHONY: all configure build run test test-slow bench bench-ci clean
+.PHONY: all configure build run test test-slow bench bench-ci test-sanitize fuzz check clean
 
 all: build
 
@@ -38,5 +46,32 @@ bench: build
 bench-ci: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L bench
 
+SANITIZE_DIR ?= build-sanitize
+SANITIZERS := -fsanitize=address,undefined,float-cast-overflow -fno-sanitize-recover=all
+SANITIZE_FLAGS := -O1 -g -DNDEBUG -fno-omit-frame-pointer $(SANITIZERS)
+
+# Only what the sanitized tests run (the unit tests, tfservo-run and what they
+# need): no benchmarks, no ViSP cross-checks, no viewer, no package. ccache as
+# in the main build (SANITIZE_CMAKE_FLAGS to change it).
+test-sanitize:
+	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release \
+		"-DCMAKE_CXX_FLAGS_RELEASE=$(SANITIZE_FLAGS)" "-DCMAKE_C_FLAGS_RELEASE=$(SANITIZE_FLAGS)" \
+		"-DCMAKE_EXE_LINKER_FLAGS=$(SANITIZERS)" -DTFSERVO_BUILD_BENCHMARKS=OFF \
+		-DCMAKE_DISABLE_FIND_PACKAGE_VISP=ON -DCMAKE_CXX_COMPILER_LAUNCHER=ccache \
+		-DCMAKE_C_COMPILER_LAUNCHER=ccache $(SANITIZE_CMAKE_FLAGS)
+	cmake --build $(SANITIZE_DIR) -j$(JOBS) --target tfservo_unit_tests tfservo-run
+	bash tests/sanitize/run.sh $(SANITIZE_DIR) $(JOBS)
+
+FUZZ_DIR ?= build-fuzz
+FUZZ_SECONDS ?= 60
+FUZZ_CXX ?= clang++-14
+
+fuzz:
+	cmake -S tests/fuzz -B $(FUZZ_DIR) -DCMAKE_CXX_COMPILER=$(FUZZ_CXX)
+	cmake --build $(FUZZ_DIR) -j$(JOBS)
+	bash tests/fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+
+check: test test-sanitize fuzz
+
 clean:
-	rm -rf $(BUILD_DIR)
+	rm -rf $(BUILD_DIR) $(SANITIZE_DIR) $(FUZZ_DIR)

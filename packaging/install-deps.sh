@@ -1,7 +1,8 @@
 #!/usr/bin/env bash
 # Installs every Debian (bookworm) package tfservo needs to build, test and run,
 # package it (debhelper, help2man, lintian) and test the rawlogs in RawLogViewer
-# under Xvfb (xvfb, xauth, xdotool, xclip, imagemagick).
+# under Xvfb (xvfb, xauth, xdotool, xclip, imagemagick); clang and its
+# runtime (libFuzzer) for `make fuzz`.
 # Idempotent: when everything is present it installs nothing.
 set -euo pipefail
 
@@ -18,6 +19,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev
   gnuplot-nox
   libvisp-dev
+  clang-14 libclang-rt-14-dev
   debhelper dpkg-dev fakeroot help2man lintian
   xvfb xauth xdotool xclip imagemagick
 )

@@ -1,6 +1,10 @@
 find_package(GTest REQUIRED)
 include(GoogleTest)
 
+# Every "unit" test executable, so that `make test-sanitize` builds only
+# those (and tfservo-run), not the benchmarks, the viewer or the package.
+add_custom_target(tfservo_unit_tests)
+
 # tfservo_add_test(<name> SOURCES ... LIBS ... [LABELS <label>])
 # One GoogleTest executable; each TEST is its own ctest entry with one label:
 # "unit" by default, "visp" for the ViSP cross-checks, "slow" for long runs
@@ -16,6 +20,9 @@ function(tfservo_add_test name)
     message(FATAL_ERROR "tfservo_add_test(${name}): one label only, got ${T_LABELS}")
   endif()
   add_executable(${name} ${T_SOURCES})
+  if(T_LABELS STREQUAL "unit")
+    add_dependencies(tfservo_unit_tests ${name})
+  endif()
   target_link_libraries(${name} PRIVATE ${T_LIBS} GTest::gtest_main tfservo_warnings)
   target_compile_definitions(${name} PRIVATE
     TFSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
@@ -26,12 +33,15 @@ function(tfservo_add_test name)
 endfunction()
 
 # tests/<topic>/CMakeLists.txt, one folder per module (bench/ is the
-# Google Benchmark suite, not part of ctest).
+# Google Benchmark suite, not part of ctest; fuzz/ is the libFuzzer target,
+# a clang project of its own: `make fuzz`).
 file(GLOB test_dirs LIST_DIRECTORIES true ${CMAKE_CURRENT_SOURCE_DIR}/*)
 foreach(dir IN LISTS test_dirs)
   get_filename_component(topic ${dir} NAME)
   if(IS_DIRECTORY ${dir} AND EXISTS ${dir}/CMakeLists.txt)
-    if(topic STREQUAL "bench")
+    if(topic STREQUAL "fuzz")
+      continue()
+    elseif(topic STREQUAL "bench")
       if(TFSERVO_BUILD_BENCHMARKS)
         add_subdirectory(${dir})
       endif()

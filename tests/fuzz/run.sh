@@ -1,0 +1,29 @@
+#!/usr/bin/env bash
+# Runs the libFuzzer target tfservo-fuzz-config for SECONDS seconds (CI: 60)
+# from the seed corpus: every INI file of ini/ and tests/data/bad-ini/, and
+# tests/fuzz/seeds/ (INI text with --set overrides after NUL bytes), with a
+# dictionary of the shipped files' sections and keys. Any crash, hang
+# (over 10 s on one input), leak or sanitizer report fails: exit code
+# non-zero, the input saved in BUILD_DIR/artifacts/. New inputs that reach
+# new code are kept in BUILD_DIR/corpus/, so a later run starts from them.
+#
+#   run.sh BUILD_DIR SECONDS [libFuzzer options, e.g. -jobs=2 -workers=2]
+set -euo pipefail
+build=$1 seconds=$2
+shift 2
+src=$(cd "$(dirname "$0")/../.." && pwd)
+seeds=$build/seeds
+mkdir -p "$build/corpus" "$build/artifacts" "$seeds"
+find "$src/ini" "$src/tests/data/bad-ini" -name '*.ini' | while read -r f; do
+  cp "$f" "$seeds/$(echo "${f#"$src"/}" | tr / _)"
+done
+cp "$src"/tests/fuzz/seeds/* "$seeds/"
+{
+  grep -rhoE '^\[[a-z_.]+\]' "$src/ini"
+  grep -rhoE '^[a-z_0-9.]+ *=' "$src/ini" | sed 's/ *=$//'
+  printf '%s\n' '=' '[' ']' ';' '#' '//' '${' '$env{' '$eval{' 'e308' 'nan' 'inf' '1e-300'
+} | sort -u | sed 's/\\/\\\\/g; s/"/\\"/g; s/.*/"&"/' > "$build/ini.dict"
+printf '"\\xEF\\xBB\\xBF"\n"\\x00"\n' >> "$build/ini.dict"
+exec "$build/tfservo-fuzz-config" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  -print_final_stats=1 -dict="$build/ini.dict" -artifact_prefix="$build/artifacts/" "$@" \
+  "$build/corpus" "$seeds"
