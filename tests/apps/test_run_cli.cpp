@@ -100,6 +100,10 @@ TEST(RunCli, MissingUnreadableAndBadOverridesAreRejected)
 	expectBadInput(good + " --set controllerlambda=3", "--set: 'controllerlambda=3': expected section.key=value", test::scratch("bad_set1"));
 	expectBadInput(good + " --set controller.lamda=0.3", "(--set controller.lamda=0.3): [controller] lamda", test::scratch("bad_set2"));
 	expectBadInput(good + " --set robot.servo=fast", "(--set robot.servo=fast): [robot] servo = 'fast': expected one of ideal | dynamic", test::scratch("bad_set3"));
+	// The last --set of a key is the one in effect, and the one blamed.
+	expectBadInput(
+		good + " --set experiment.max_frames=3 --set experiment.max_frames=1e12",
+		"(--set experiment.max_frames=1e12): [experiment] max_frames = '1e12'", test::scratch("bad_set_last"));
 	expectBadInput(good + " --verbosity LOUD", "--verbosity: 'LOUD': expected DEBUG | INFO | WARN | ERROR", test::scratch("bad_verbosity"));
 	// An unknown section of an override blames the override, not the file.
 	expectBadInput(good + " --set foo.bar=1", "table1_thresholds.ini (--set foo.bar=1): [foo]: expected a known section", test::scratch("bad_set4"));

@@ -47,12 +47,12 @@ ExperimentConfig withOverrides(
 	catch (const ConfigError& e)
 	{
 		// Say so when the offending value (or section) came from the
-		// command line.
+		// command line: the last --set of a key is the one in effect.
 		const std::string prefix = e.section() + "." + (e.key().empty() ? "" : e.key() + "=");
-		for (const auto& o : overrides)
-			if (o.rfind(prefix, 0) == 0)
+		for (auto o = overrides.rbegin(); o != overrides.rend(); ++o)
+			if (o->rfind(prefix, 0) == 0)
 				throw ConfigError(
-					e.file() + " (--set " + o + ")", e.section(), e.key(),
+					e.file() + " (--set " + *o + ")", e.section(), e.key(),
 					e.found(), e.expected());
 		throw;
 	}
