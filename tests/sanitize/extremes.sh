@@ -54,7 +54,7 @@ while IFS= read -r line; do
     for v in "${values[@]}"; do
       rest=("${elements[@]:1}")
       try "$section.$key" "[$v ${rest[*]}]" "${extra[@]}"
-      all=$(printf "$v %.0s" "${elements[@]}")
+      all=$(printf -- "$v %.0s" "${elements[@]}")
       try "$section.$key" "[${all% }]" "${extra[@]}"
     done
   elif [[ $default =~ ^-?[0-9.e+-]+$ ]]; then
