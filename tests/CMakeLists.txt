@@ -1,5 +1,8 @@
-find_package(GTest REQUIRED)
-include(GoogleTest)
+# GoogleTest only for the test suite (benchmarks alone do not need it).
+if(TFSERVO_BUILD_TESTS)
+  find_package(GTest REQUIRED)
+  include(GoogleTest)
+endif()
 
 # Every "unit" test executable, so that `make test-sanitize` builds only
 # those (and tfservo-run), not the benchmarks, the viewer or the package.

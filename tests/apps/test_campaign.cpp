@@ -224,11 +224,19 @@ TEST(Campaign, BadCampaignFileRunsNothing)
 			 {"experimnts = [a.ini]\n", "did you mean 'experiments'"},
 			 {"[sweep.x]\ncontroller.rho = 0.1\n", "[sweep.x] base: missing"},
 			 {"[sweep.x]\nbase = " + base("table1_thresholds") + "\nrho = 0.1\n", "[sweep.x] rho = '0.1': expected base, set, or a swept section.key"},
-			 {"[swept]\nbase = a.ini\n", "[swept]: expected [campaign], [sweep.NAME] or [random.NAME]"},
+			 {"[swept]\nbase = a.ini\n", "[swept]: expected [campaign], [sweep.NAME], [random.NAME] or [reference.RUN]"},
 			 // NAME names the runs' folders: nothing outside the campaign's.
 			 {"[sweep.../up]\nbase = " + base("table1_thresholds") + "\ncontroller.rho = 0.1\n",
 			  "[sweep.../up]: expected [sweep.NAME] with NAME of 1 to 243 letters, digits, '_', '-' or '.' (it names the runs' folders)"},
 			 {"[random./tmp/x]\nbase = " + base("table1_thresholds") + "\ncount = 1\n", "[random./tmp/x]: expected [random.NAME] with NAME of 1 to 243"},
+			 {"experiments = [" + base("table1_none") + "]\n[reference.nope]\nsource = T\nfinal = [0 0 0 0 0 0]\n",
+			  "[reference.nope]: expected the name of a run of this campaign"},
+			 {"experiments = [" + base("table1_none") + "]\n[reference.table1_none]\nfinal = [0 0 0 0 0 0]\n",
+			  "[reference.table1_none] source: missing"},
+			 {"experiments = [" + base("table1_none") + "]\n[reference.table1_none]\nsource = T\nfinal = [0 0 0 0 0 0]\nexcluded = [7]\n",
+			  "[reference.table1_none] excluded = '[7]': expected joint numbers 1 to 6"},
+			 {"experiments = [" + base("table1_none") + "]\n[reference.table1_none]\nsource = T\nfinal = [0 0 0 0 0 0]\nfitted = [controller.nosuch]\n",
+			  "[reference.table1_none] fitted = 'controller.nosuch': expected keys of the run's experiment"},
 			 {"", "expected at least one run"}})
 	{
 		const path file = campaignFile("bad", body);
@@ -280,6 +288,37 @@ TEST(Campaign, JobsWithoutASpaceAndResumeRedoesARunWhoseFilesAreGone)
 	EXPECT_EQ(test::readFile(out / "r-002" / "summary.json"), kept);
 }
 
+TEST(Campaign, ReportComparesARunWithItsPublishedResult)
+{
+	// One frame: the run ends where it starts, so its final position is the
+	// start, q_init = (740 mm, -241 mm, -495 mm, 22, 3, -45 deg), and the
+	// published one below differs by -15 mm on q1 and +10 deg on q6.
+	const path file = campaignFile(
+		"published",
+		"set = [features.source=projection output.rawlog=false experiment.max_frames=1 controller.beta=0.35]\n"
+		"experiments = [" +
+			base("table1_none") +
+			"]\n"
+			"[reference.table1_none]\nsource = Table 9, final position\n"
+			"final = [0.755 -0.241 -0.495 22 3 -35]\nexcluded = [6]\n"
+			"fitted = [controller.beta experiment.frame_period_s]\nfigures = Figure 9\nnote = q6 misprinted\n");
+	const path out = test::scratch("out_published");
+	const auto r = campaign(file, out);
+	ASSERT_EQ(r.exit_code, 0) << r.err;
+	const std::string report = test::readFile(out / "report.md");
+	for (const char* text :
+		 {"| **Table 9, final position** | 755 | -241 | -495 | 22 | 3 | -35 | |",
+		  "| table1_none (max_frames, 1 frames) | 740 | -241 | -495 | 22 | 3 | -45 | |",
+		  // (15 / 30)^2, q6 left out (in brackets); q6 beyond its tolerance (bold).
+		  "| difference | -15 | +0 | +0 | +0 | +0 | (**-10**) | 0.25 |",
+		  "residual 0.25 (without q6), 5 of 6 joints within tolerance (30 30 30 5 5 5 mm/deg).",
+		  "Fitted: `controller.beta = 0.35`, `experiment.frame_period_s = 0.04`.",
+		  "Figures (paper: Figure 9): not drawn (output.plots = false).",
+		  "\n  q6 misprinted"})
+		EXPECT_NE(report.find(text), std::string::npos) << text << "\n"
+														<< report;
+}
+
 TEST(Plots, EveryFigureIsAPngOfTheExpectedSize)
 {
 	for (const std::string experiment : {"table1_thresholds", "line_thresholds"})
@@ -295,7 +334,7 @@ TEST(Plots, EveryFigureIsAPngOfTheExpectedSize)
 			EXPECT_EQ(pngSize(out / "plots" / (figure + ".png")), std::make_pair(900, 600)) << figure;
 			EXPECT_NE(test::readFile(out / "plots" / (figure + ".svg")).find("<svg"), std::string::npos);
 		}
-		EXPECT_EQ(apps::figureNames(line).size(), line ? 5u : 6u);
+		EXPECT_EQ(apps::figureNames(line).size(), line ? 6u : 7u);
 		// tfservo-plot redraws them from the folder.
 		const auto plot = test::shell(std::string(TFSERVO_PLOT_EXE) + " " + quote(out.string()));
 		EXPECT_EQ(plot.exit_code, 0) << plot.err;
@@ -314,6 +353,38 @@ TEST(Plots, MissingGnuplotIsAClearMessage)
 	const auto not_a_run = test::shell(std::string(TFSERVO_PLOT_EXE) + " /tmp");
 	EXPECT_EQ(not_a_run.exit_code, 2);
 	EXPECT_NE(not_a_run.err.find("expected a tfservo run folder"), std::string::npos);
+}
+
+TEST(Plots, TemplatesComeFromTheSharedFolder)
+{
+	// A copy of the shipped templates, one of them edited, found through
+	// TFSERVO_SHARE_DIR as the shipped ones are.
+	const path out = test::scratch("plot_templates");
+	ASSERT_EQ(test::shell(std::string(TFSERVO_RUN_EXE) + " " + quote(base("table1_none")) + " --quiet --no-images --out " + quote(out.string())).exit_code, 0);
+	const path share = test::scratch("share_copy");
+	test::fs::create_directories(share);
+	test::fs::copy(path(TFSERVO_SOURCE_DIR) / "share" / "tfservo" / "gnuplot", share / "gnuplot");
+	const auto plot = [&] {
+		return test::shell("TFSERVO_SHARE_DIR=" + quote(share.string()) + " " + TFSERVO_PLOT_EXE + " " + quote(out.string()));
+	};
+	auto cost = test::readFile(share / "gnuplot" / "cost.gp");
+	const std::string title = "@TITLE@: secondary cost function h_s";
+	ASSERT_NE(cost.find(title), std::string::npos);
+	std::ofstream(share / "gnuplot" / "cost.gp") << cost.replace(cost.find(title), title.size(), "@TITLE@: edited title");
+	ASSERT_EQ(plot().exit_code, 0);
+	const std::string script = test::readFile(out / "plots" / "figures.gp");
+	EXPECT_NE(script.find("set title 'table1_none: edited title' noenhanced"), std::string::npos);
+	// The "##" comments of the templates stay out of the script.
+	EXPECT_EQ(script.find("##"), std::string::npos);
+
+	std::ofstream(share / "gnuplot" / "cost.gp", std::ios::app) << "set label '@NO_SUCH_FIELD@'\n";
+	auto r = plot();
+	EXPECT_EQ(r.exit_code, 1);
+	EXPECT_NE(r.err.find("gnuplot template cost.gp: unknown field @NO_SUCH_FIELD@"), std::string::npos) << r.err;
+	test::fs::remove(share / "gnuplot" / "page.gp");
+	r = plot();
+	EXPECT_EQ(r.exit_code, 1);
+	EXPECT_NE(r.err.find("gnuplot template " + (share / "gnuplot" / "page.gp").string() + " not found"), std::string::npos) << r.err;
 }
 
 TEST(Campaign, PaperCampaignReproducesTheTablesAndFigures)
@@ -345,6 +416,14 @@ TEST(Campaign, PaperCampaignReproducesTheTablesAndFigures)
 		  "| Act. threshold max (rho = 0.1) | 601 | 501 | 400 | 129 | 126 | 72 |",
 		  "| Final position: table1_thresholds (thresholds, converged,",
 		  "| Final position: table2_thresholds_singularity (thresholds, converged,",
-		  "[error](table1_position/plots/error.png)"})
+		  "[error](table1_position/plots/error.png)",
+		  // Against the paper's printed rows (ini/campaigns/paper.ini), in
+		  // the paper's order, with its figure numbers.
+		  "| **Table 1, final position (position spec.)** | 244 | -110 | -90 | 0 | 19 | -41 | |",
+		  "| **Table 2, final position (thresholds and singularity avoidance)** | 601 | 501 | 171 | -121 | 101 | 52 | |",
+		  "Figures (paper: Figure 6: (a) error, (b) joints): [error](table2_none/plots/error.png)",
+		  "Figures (paper: Figure 7: (a) error, (b) h_s, (c) joints, (d) q5): [error](table2_thresholds_singularity/plots/error.png)"})
 		EXPECT_NE(report.find(row), std::string::npos) << row;
+	EXPECT_LT(report.find("| **Table 1, final position (position spec.)**"), report.find("| **Table 1, final position (velocity spec.)**"));
+	EXPECT_LT(report.find("| **Table 1, final position (velocity spec.)**"), report.find("| **Table 1, final position (activation thresholds)**"));
 }

@@ -115,6 +115,14 @@ TEST(RunCli, MissingUnreadableAndBadOverridesAreRejected)
 	expectBadInput(
 		good + " --set 'experiment.name=${HOME}'", "--set: 'experiment.name=${HOME}': expected a literal value, not MRPT's ${...} substitution",
 		test::scratch("bad_set7"));
+	expectBadInput(good + " --gui --gui-speed -1", "--gui-speed: '-1': expected a speed >= 0", test::scratch("bad_gui_speed"));
+	// --gui without a display: refused before anything is created.
+	const path no_display = test::scratch("bad_gui_display");
+	const Result gui = shell(
+		"env -u DISPLAY " + std::string(TFSERVO_RUN_EXE) + " " + good + " --gui --out " + quote(no_display.string()));
+	EXPECT_EQ(gui.exit_code, 2) << gui.err;
+	EXPECT_NE(gui.err.find("--gui: expected a display (DISPLAY is not set"), std::string::npos) << gui.err;
+	EXPECT_FALSE(test::fs::exists(no_display));
 	const Result unknown = tfservoRun(good + " --frobnicate");
 	EXPECT_EQ(unknown.exit_code, 2);
 	EXPECT_EQ(tfservoRun("--help").exit_code, 0);
@@ -297,6 +305,7 @@ TEST(RunCli, AReusedFolderHoldsOnlyThisRunsFilesAndNoLinkIsFollowed)
 	const path out = test::scratch("reused");
 	ASSERT_EQ(tfservoRun(ini + fast + " --set experiment.name=old --set output.images=external --out " + quote(out.string())).exit_code, 0);
 	ASSERT_TRUE(test::fs::exists(out / "old.rawlog"));
+	ASSERT_TRUE(test::fs::exists(out / "old.3Dscene"));
 	// A user's file, and trace.csv made a link to a file elsewhere.
 	std::ofstream(out / "notes.txt") << "mine";
 	const path victim = test::scratch("victim.txt");
@@ -316,6 +325,7 @@ TEST(RunCli, AReusedFolderHoldsOnlyThisRunsFilesAndNoLinkIsFollowed)
 	// The earlier run's files are gone, the user's file is kept.
 	EXPECT_FALSE(test::fs::exists(out / "old.rawlog"));
 	EXPECT_FALSE(test::fs::exists(out / "old_Images"));
+	EXPECT_FALSE(test::fs::exists(out / "old.3Dscene"));
 	EXPECT_EQ(test::readFile(out / "notes.txt"), "mine");
 	EXPECT_EQ(nlohmann::json::parse(test::readFile(out / "summary.json"))["name"], "new");
 }
@@ -376,9 +386,11 @@ TEST(RunCli, AFullDiskIsAFailedRunNeverAComplete)
 		}
 	}
 	// The disk fills exactly at summary.json: the run recorded every frame
-	// but did not complete (before: "converged", exit code 0).
-	const std::string ini =
-		quote(test::paperIni("table1_thresholds")) + " --quiet --set features.source=projection --set output.rawlog=false --set experiment.max_frames=5";
+	// but did not complete (before: "converged", exit code 0). No 3D scene:
+	// it is written just before the summary.
+	const std::string ini = quote(test::paperIni("table1_thresholds")) +
+							" --quiet --set features.source=projection --set output.rawlog=false --set output.scene3d=false "
+							"--set experiment.max_frames=5";
 	const path sized = test::scratch("sized_run");
 	ASSERT_EQ(tfservoRun(ini + " --out " + quote(sized.string())).exit_code, 0);
 	const auto pages = [](const path& p) { return (test::fs::file_size(p) + 4095) / 4096; };

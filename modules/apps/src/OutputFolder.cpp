@@ -43,7 +43,7 @@ void checkOutputFolder(const std::string& dir, const std::string& option)
 
 std::vector<std::string> runOutputs(const std::string& name)
 {
-	return {"effective.ini", "effective.ini.tmp", "trace.csv", "summary.json", "summary.json.tmp", name + ".rawlog", name + "_Images", "plots"};
+	return {"effective.ini", "effective.ini.tmp", "trace.csv", "summary.json", "summary.json.tmp", name + ".rawlog", name + "_Images", name + ".3Dscene", name + ".3Dscene.tmp", "plots"};
 }
 
 void prepareRunFolder(const std::string& dir, const std::string& name)

@@ -19,7 +19,8 @@ namespace tfservo::apps
 void checkOutputFolder(const std::string& dir, const std::string& option);
 
 /// The entries a run named `name` writes in its folder: effective.ini,
-/// trace.csv, summary.json, <name>.rawlog, <name>_Images/, plots/ and the
+/// trace.csv, summary.json, <name>.rawlog, <name>_Images/, <name>.3Dscene,
+/// plots/ and the
 /// temporary files of their atomic writes.
 std::vector<std::string> runOutputs(const std::string& name);
 
