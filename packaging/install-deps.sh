@@ -4,8 +4,9 @@
 # the 3D scenes in SceneViewer3D and tfservo-run --gui under Xvfb (xvfb, xauth,
 # xdotool, xclip, imagemagick; libgl1-mesa-dri: the OpenGL software renderer);
 # the printable targets' test rasterizes and parses them (librsvg2-bin,
-# poppler-utils, libxml2-utils), and run the campaign cluster test on a
-# single-node Slurm (slurm-wlm, munge).
+# poppler-utils, libxml2-utils), run the campaign cluster test on a
+# single-node Slurm (slurm-wlm, munge); clang and its runtime (libFuzzer) for
+# `make fuzz`.
 # Idempotent: when everything is present it installs nothing.
 set -euo pipefail
 
@@ -22,6 +23,7 @@ packages=(
   googletest libgtest-dev libbenchmark-dev
   gnuplot-nox
   libvisp-dev
+  clang-14 libclang-rt-14-dev
   debhelper dpkg-dev fakeroot help2man lintian
   xvfb xauth xdotool xclip imagemagick libgl1-mesa-dri
   librsvg2-bin poppler-utils libxml2-utils

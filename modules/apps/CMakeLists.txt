@@ -6,6 +6,7 @@ tfservo_add_module(apps
     src/RunRecord.cpp src/SignalStop.cpp src/Progress.cpp src/LocalExecutor.cpp
     src/WorkerPool.cpp src/CampaignStatistics.cpp src/SlurmExecutor.cpp
     src/CampaignReport.cpp src/Campaign.cpp src/CampaignApp.cpp src/cli.cpp
+    src/OutputFolder.cpp
   PUBLIC tfservo::robot_config tfservo::control_config tfservo::vision_config
     tfservo::record tfservo::viz tfservo::config mrpt::system
   PRIVATE nlohmann_json::nlohmann_json

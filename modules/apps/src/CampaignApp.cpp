@@ -1,4 +1,5 @@
 #include <tfservo/apps/CampaignApp.h>
+#include <tfservo/apps/OutputFolder.h>
 #include <tfservo/apps/cli.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/paths.h>
@@ -95,6 +96,7 @@ void CampaignApp::initialize(int argc, const char** argv)
 	plan_ = CampaignPlan::load(config::resolveIniFile(ini.getValue()).string(), set.getValue());
 	options_.out_dir = out.isSet() ? out.getValue()
 								   : (std::filesystem::path("out") / plan_->name).string();
+	checkOutputFolder(options_.out_dir, "--out");
 	options_.resume = resume.getValue();
 }
 

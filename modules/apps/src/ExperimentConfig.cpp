@@ -49,18 +49,25 @@ ExperimentConfig parse(const ConfigText& text)
 	ExperimentConfig c;
 	ExperimentConfig::forEachSection(c, [&](auto& options, const auto& schema) { schema.load(options, text); });
 	checkFeaturesForTarget(c, text);
+	// The rule over several sections, once they are all read.
+	if (const auto expected = vision::desiredFeatureOutsideImage(c.features, c.target.type, c.camera.intrinsics))
+		throw ConfigError(
+			text.name(), "features", "desired",
+			config::rawValue(text, "features", "desired").value_or(config::formatVector<2>(c.features.desired) + " (default)"),
+			*expected);
 	return c;
 }
 
 /// `e`, naming the override it came from when there is one.
 [[noreturn]] void rethrowNamingOverride(const ConfigError& e, const std::vector<std::string>& overrides)
 {
-	// Say so when the offending value came from the command line.
-	const std::string prefix = e.section() + "." + e.key() + "=";
-	for (const auto& o : overrides)
-		if (o.rfind(prefix, 0) == 0)
+	// Say so when the offending value (or section) came from the command
+	// line: the last --set of a key is the one in effect.
+	const std::string prefix = e.section() + "." + (e.key().empty() ? "" : e.key() + "=");
+	for (auto o = overrides.rbegin(); o != overrides.rend(); ++o)
+		if (o->rfind(prefix, 0) == 0)
 			throw ConfigError(
-				e.file() + " (--set " + o + ")", e.section(), e.key(),
+				e.file() + " (--set " + *o + ")", e.section(), e.key(),
 				e.found(), e.expected());
 	throw e;
 }

@@ -148,8 +148,17 @@ std::vector<std::string> drawFigures(
 			script += fill(page, {{"FIGURE", f.commands}, {"TERMINAL", terminal}, {"OUTPUT", f.name + "." + ext}}, "page.gp");
 
 	const fs::path plots(dir);
+	if (fs::is_symlink(plots)) throw PlotError(plots.string() + ": a symlink, expected the figures' own folder");
 	fs::create_directories(plots);
-	record::writeFileAtomically((plots / "figures.gp").string(), script);
+	try
+	{
+		record::writeFileAtomically((plots / "figures.gp").string(), script);
+	}
+	catch (const std::runtime_error& e)
+	{
+		// The figures only: the run's own files are complete.
+		throw PlotError(e.what());
+	}
 	const std::string log = (plots / "gnuplot.log").string();
 	const std::string command = "cd " + shellWord(plots.string()) + " && " + shellWord(gnuplot_path) +
 								" figures.gp > " + shellWord(log) + " 2>&1";

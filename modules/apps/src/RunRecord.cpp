@@ -113,6 +113,16 @@ std::optional<RunRecord> completedRecord(const PlannedRun& run, const fs::path& 
 {
 	auto r = folderRecord(run, dir);
 	if (!r || !isFinal(r->status)) return std::nullopt;
+	// Every file the run records, or it is done again.
+	if (run.config)
+	{
+		const ExperimentConfig& c = *run.config;
+		const std::string& name = c.experiment.name;
+		if ((c.output.csv && !fs::exists(dir / "trace.csv")) || (c.output.rawlog && !fs::exists(dir / (name + ".rawlog"))) ||
+			(c.output.rawlog && c.output.images == record::ImageStorage::External && !fs::is_directory(dir / (name + "_Images"))) ||
+			(c.output.plots && !fs::exists(dir / "plots" / "figures.gp")))
+			return std::nullopt;
+	}
 	r->reused = true;
 	return r;
 }

@@ -91,8 +91,10 @@ void writeErrorSummary(
 /// otherwise.
 std::optional<RunRecord> folderRecord(const PlannedRun& run, const std::filesystem::path& dir);
 
-/// folderRecord with a final status, marked reused, so that --resume need
-/// not run it again; nullopt otherwise.
+/// folderRecord with a final status, marked reused, when the folder also
+/// holds every file the run records (trace.csv, the rawlog, its images
+/// folder, the figures' script, as its [output] says), so that --resume
+/// need not run it again; nullopt otherwise.
 std::optional<RunRecord> completedRecord(const PlannedRun& run, const std::filesystem::path& dir);
 
 /// Hash of an effective configuration (FNV-1a, 64 bits, hex).

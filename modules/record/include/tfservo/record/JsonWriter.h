@@ -22,7 +22,8 @@ std::string jsonText(const nlohmann::ordered_json& document);
 /// newline, nlohmann escapes it).
 std::string jsonLine(const nlohmann::ordered_json& document);
 
-/// jsonText and a newline, written atomically (writeFileAtomically).
+/// jsonText and a newline, written atomically and fsync'd
+/// (writeFileAtomically, Durability::Synced): a JSON file is a run's result.
 void writeJsonFile(const nlohmann::ordered_json& document, const std::string& path);
 
 }  // namespace tfservo::record
