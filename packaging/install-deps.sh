@@ -11,7 +11,7 @@
 set -euo pipefail
 
 packages=(
-  build-essential cmake pkg-config
+  build-essential cmake pkg-config ccache
   libmrpt-config-dev libmrpt-obs-dev libmrpt-io-dev libmrpt-img-dev
   libmrpt-poses-dev libmrpt-math-dev libmrpt-system-dev libmrpt-opengl-dev
   libmrpt-gui-dev libmrpt-tclap-dev mrpt-apps

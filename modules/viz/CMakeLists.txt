@@ -22,3 +22,14 @@ if(TFSERVO_SOURCE_TREE_FALLBACK)
   target_compile_definitions(tfservo_viz PRIVATE
     TFSERVO_GUI_MODULE_BUILD="$<TARGET_FILE:tfservo_gui>")
 endif()
+
+# MRPT's opengl classes inherit their shader bases (CRenderizableShader*)
+# virtually, and GCC places such a base at an offset that is not a multiple
+# of its 32-byte alignment: UBSan's alignment check fires in MRPT's own
+# inline setters on every CFrustum, CBox, ... (three lines with
+# CFrustum::Create show it, no tfservo code involved). The sanitizer build
+# (make test-sanitize) leaves that one check out where those objects are
+# used; the flag does nothing in a build without sanitizers.
+set(TFSERVO_MRPT_OPENGL_NO_ALIGNMENT_CHECK -fno-sanitize=alignment CACHE INTERNAL "")
+target_compile_options(tfservo_viz PRIVATE ${TFSERVO_MRPT_OPENGL_NO_ALIGNMENT_CHECK})
+target_compile_options(tfservo_gui PRIVATE ${TFSERVO_MRPT_OPENGL_NO_ALIGNMENT_CHECK})

@@ -37,6 +37,7 @@ add_executable(tfservo-fuzz-config
   ${modules}/vision/src/TargetOptions.cpp
   ${modules}/vision/src/FeatureOptions.cpp
   ${modules}/vision/src/line_convention.cpp
+  ${modules}/vision/src/projection.cpp
   ${modules}/apps/src/ExperimentOptions.cpp
   ${modules}/apps/src/ExperimentConfig.cpp
   ${modules}/record/src/JsonWriter.cpp

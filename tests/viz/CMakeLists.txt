@@ -8,3 +8,5 @@ tfservo_add_test(test_overlay
 tfservo_add_test(test_run_views
   SOURCES test_run_views.cpp
   LIBS tfservo::apps tfservo::viz)
+# The scene's MRPT objects: see modules/viz/CMakeLists.txt.
+target_compile_options(test_run_views PRIVATE ${TFSERVO_MRPT_OPENGL_NO_ALIGNMENT_CHECK})

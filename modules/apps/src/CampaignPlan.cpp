@@ -352,7 +352,6 @@ void addRandom(
 
 	const Grid grid(text, section);
 	const std::size_t points = grid.points();
-	const std::string label = section.substr(std::string("random.").size());
 	for (std::size_t p = 0; p < points; ++p)
 	{
 		const auto point = grid.point(p);

@@ -51,10 +51,13 @@ ExperimentConfig parse(const ConfigText& text)
 	checkFeaturesForTarget(c, text);
 	// The rule over several sections, once they are all read.
 	if (const auto expected = vision::desiredFeatureOutsideImage(c.features, c.target.type, c.camera.intrinsics))
+	{
+		std::string value;
+		for (const double v : c.features.desired) value += (value.empty() ? "[" : " ") + config::formatDouble(v);
 		throw ConfigError(
 			text.name(), "features", "desired",
-			config::rawValue(text, "features", "desired").value_or(config::formatVector<2>(c.features.desired) + " (default)"),
-			*expected);
+			config::rawValue(text, "features", "desired").value_or(value + "] (default)"), *expected);
+	}
 	return c;
 }
 
