@@ -41,7 +41,12 @@ JsonLinesWriter::JsonLinesWriter(const std::string& path, bool truncate) : path_
 		::close(fd_);
 		throw e;
 	}
+	// Until the thread is parked on wake_, its start-up may hold the
+	// allocator's locks (AddressSanitizer's has no fork handler): a fork
+	// then would leave the child waiting on them forever.
+	std::unique_lock<std::mutex> lock(mutex_);
 	sync_ = std::thread([this] { syncLoop(); });
+	wake_.wait(lock, [this] { return waiting_; });
 }
 
 JsonLinesWriter::~JsonLinesWriter()
@@ -60,7 +65,7 @@ void JsonLinesWriter::append(const std::string& line)
 	const ssize_t n = ::write(fd_, text.data(), text.size());
 	if (n != static_cast<ssize_t>(text.size())) throw failure(path_, "write error");
 	++written_;
-	wake_.notify_one();
+	wake_.notify_all();
 }
 
 void JsonLinesWriter::close()
@@ -75,6 +80,8 @@ void JsonLinesWriter::close()
 void JsonLinesWriter::syncLoop()
 {
 	std::unique_lock<std::mutex> lock(mutex_);
+	waiting_ = true;
+	wake_.notify_all();
 	while (true)
 	{
 		wake_.wait(lock, [this] { return closing_ || written_ > synced_; });
@@ -96,7 +103,7 @@ void JsonLinesWriter::stopSync()
 		std::lock_guard<std::mutex> lock(mutex_);
 		closing_ = true;
 	}
-	wake_.notify_one();
+	wake_.notify_all();
 	sync_.join();
 }
 

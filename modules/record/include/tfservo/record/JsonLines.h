@@ -28,7 +28,9 @@ class JsonLinesWriter
 	/// Opens `path` for appending, creating it; `truncate` empties it first.
 	/// A torn last line (no final newline, from a kill) is cut off, so that
 	/// the next line starts a line of its own. Throws std::runtime_error
-	/// naming `path` when it cannot be opened.
+	/// naming `path` when it cannot be opened. Returns once the fsync thread
+	/// waits for its first line, so that a fork() after it (a campaign's
+	/// workers) never copies a lock the starting thread holds.
 	JsonLinesWriter(const std::string& path, bool truncate);
 	/// Closes without throwing (call close() to learn of a failure).
 	~JsonLinesWriter();
@@ -56,6 +58,7 @@ class JsonLinesWriter
 	std::uint64_t written_ = 0;	 ///< lines written
 	std::uint64_t synced_ = 0;	///< lines known to be on the disk
 	bool closing_ = false;
+	bool waiting_ = false;	///< the sync thread has started and waits
 	std::string error_;	 ///< the first failure of the sync thread
 	std::thread sync_;
 };
