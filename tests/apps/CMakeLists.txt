@@ -52,6 +52,9 @@ add_test(NAME bash_completion
   COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/completion_test.sh
           ${PROJECT_SOURCE_DIR}/share/bash-completion/completions/tfservo ${command_files})
 set_tests_properties(bash_completion PROPERTIES LABELS unit)
+# A unit test of every command: they are built with the unit tests
+# (make test-sanitize builds those alone).
+add_dependencies(tfservo_unit_tests ${commands})
 # Campaigns at scale: paired starts, summary-only workers, resume from
 # runs.jsonl, crashes, the Slurm slices by hand; and the statistics.
 tfservo_add_test(test_campaign_scale
