@@ -2,13 +2,15 @@
 /// a point task (2 x 6) and a point + line task (4 x 6), and ViSP's vpServo
 /// on identical inputs; the same step with the strategies after the paper
 /// (large projection operator, Marey's joint-limit avoidance, SNS) next to
-/// ViSP's calls for the first two.
+/// ViSP's calls for the first two, and for a 7-joint robot
+/// (tests/control/seven_joints.h: J 6 x 7, TaskFunctionControllerTpl<7>).
 
 #include <benchmark/benchmark.h>
 #include <tfservo/control/TaskFunctionController.h>
 #include <tfservo/robot/GantryOptions.h>
 #include <tfservo/robot/afma6_closed_form.h>
 
+#include "../control/seven_joints.h"
 #include "alloc_counter.h"
 
 #ifdef TFSERVO_HAVE_VISP
@@ -20,12 +22,13 @@ using namespace tfservo::control;
 
 namespace
 {
+template <int N = kJoints>
 struct Inputs
 {
 	Task task;
-	RobotState robot;
-	ControllerParams params;
-	JointLimits limits;
+	RobotStateTpl<N> robot;
+	ControllerParamsTpl<N> params;
+	JointLimitsTpl<N> limits;
 };
 
 /// The strategies after the paper: projection, secondary cost, limits.
@@ -36,15 +39,22 @@ struct Strategy
 	LimitMode limits = LimitMode::Soft;
 };
 
-Inputs makeInputs(bool with_line, bool kalman, Strategy s = {})
+/// The gantry at its start, or the 7-joint robot there with its 7th joint
+/// at 0.3 rad.
+template <int N = kJoints>
+Inputs<N> makeInputs(bool with_line, bool kalman, Strategy s = {})
 {
-	Inputs in;
+	Inputs<N> in;
 	const robot::GantryOptions ro;
-	in.limits = ro.limits;
-	in.robot.q = ro.q_init;
-	in.robot.J = robot::afma6::cameraJacobian(ro.geometry(), in.robot.q);
-	in.robot.det_J = robot::afma6::jacobianDeterminant(in.robot.q);
-	in.robot.ddet_dq = Vector6d::Unit(4) * -std::sin(in.robot.q[4]);
+	if constexpr (N == kJoints)
+		in.limits = ro.limits;
+	else
+		in.limits = control::test::limitsOf<N>();
+	in.robot.q.setConstant(0.3);
+	in.robot.q.template head<6>() = ro.q_init;
+	in.robot.J = control::test::cameraJacobian<N>(in.robot.q);
+	in.robot.det_J = robot::afma6::jacobianDeterminant(in.robot.q.template head<6>());
+	in.robot.ddet_dq = JointVector<N>::Unit(4) * -std::sin(in.robot.q[4]);
 	in.task.add(Feature::point({0.2, -0.1}, {0, 0}, 1.0, 1.0));
 	if (with_line)
 		in.task.add(Feature::line(
@@ -62,7 +72,8 @@ Inputs makeInputs(bool with_line, bool kalman, Strategy s = {})
 
 /// Times c.step on the same inputs, counting its allocations; returns the
 /// last step's report.
-const StepReport& timeSteps(benchmark::State& st, TaskFunctionController& c, Inputs& in)
+template <int N>
+const StepReportTpl<N>& timeSteps(benchmark::State& st, TaskFunctionControllerTpl<N>& c, Inputs<N>& in)
 {
 	c.reset(in.robot.q, 0.0);
 	double t = 0;
@@ -71,7 +82,7 @@ const StepReport& timeSteps(benchmark::State& st, TaskFunctionController& c, Inp
 	for (auto _ : st)
 	{
 		benchmark::DoNotOptimize(in.robot);
-		const StepReport& r = c.step(in.task, in.robot, t += 0.04);
+		const auto& r = c.step(in.task, in.robot, t += 0.04);
 		benchmark::DoNotOptimize(r.qdot);
 	}
 	allocs.stop();
@@ -80,7 +91,7 @@ const StepReport& timeSteps(benchmark::State& st, TaskFunctionController& c, Inp
 
 void BM_ControllerStep(benchmark::State& st, bool with_line, bool kalman)
 {
-	Inputs in = makeInputs(with_line, kalman);
+	Inputs<> in = makeInputs(with_line, kalman);
 	TaskFunctionController c(in.params, in.limits);
 	timeSteps(st, c, in);
 }
@@ -93,17 +104,18 @@ BENCHMARK_CAPTURE(BM_ControllerStep, point_line_kalman, true, true);
 /// bounds every axis (tiny: SNS saturates joints until A W loses rank and
 /// scales the task, its worst case). Counters: sigma of the large
 /// operator, SNS's task scale and the saturated joints of its answer.
+template <int N = kJoints>
 void BM_StrategyStep(benchmark::State& st, bool with_line, Strategy s, double dq_max)
 {
-	Inputs in = makeInputs(with_line, false, s);
-	MotionBounds bounds;
+	Inputs<N> in = makeInputs<N>(with_line, false, s);
+	MotionBoundsTpl<N> bounds;
 	bounds.dq_max.setConstant(dq_max);
-	TaskFunctionController c(in.params, in.limits, {}, bounds);
-	const StepReport& r = timeSteps(st, c, in);
+	TaskFunctionControllerTpl<N> c(in.params, in.limits, {}, bounds);
+	const auto& r = timeSteps(st, c, in);
 	st.counters["sigma"] = r.sigma;
 	st.counters["task_scale"] = r.task_scale;
 	int saturated = 0;
-	for (int i = 0; i < kJoints; ++i) saturated += (r.saturated >> i) & 1;
+	for (int i = 0; i < N; ++i) saturated += (r.saturated >> i) & 1;
 	st.counters["saturated"] = saturated;
 	// SNS stops early only when a saturation set makes the task exact: a
 	// scale below 1 means it saturated joints until A W lost rank.
@@ -121,6 +133,17 @@ BENCHMARK_CAPTURE(
 BENCHMARK_CAPTURE(
 	BM_StrategyStep, point_line_sns_saturate_all, true,
 	Strategy{Projection::Classic, JointCost::Thresholds, LimitMode::Sns}, 1e-4);
+// 7 joints: the paper's law, then the strategies.
+void BM_SevenJointStep(benchmark::State& st, bool with_line, Strategy s, double dq_max)
+{
+	BM_StrategyStep<7>(st, with_line, s, dq_max);
+}
+BENCHMARK_CAPTURE(BM_SevenJointStep, point, false, Strategy{}, kFree);
+BENCHMARK_CAPTURE(BM_SevenJointStep, point_line, true, Strategy{}, kFree);
+BENCHMARK_CAPTURE(BM_SevenJointStep, point_line_marey, true, Strategy{Projection::Large, JointCost::Marey}, kFree);
+BENCHMARK_CAPTURE(
+	BM_SevenJointStep, point_line_sns_saturate_all, true,
+	Strategy{Projection::Classic, JointCost::Thresholds, LimitMode::Sns}, 1e-4);
 
 #ifdef TFSERVO_HAVE_VISP
 /// vpServo with the same H (cVe = I, eJe = J), the same L (current, true
@@ -129,7 +152,7 @@ BENCHMARK_CAPTURE(
 /// caller would have to.
 void BM_ViSPServoStep(benchmark::State& st, bool with_line)
 {
-	Inputs in = makeInputs(with_line, false);
+	Inputs<> in = makeInputs(with_line, false);
 	const SecondaryTask sec(in.params.secondary, in.limits);
 	const vpMatrix eJe = control::test::toVisp(in.robot.J);
 	control::test::ViSPServo peer(in.task, in.params, in.robot.J);
@@ -163,7 +186,7 @@ BENCHMARK_CAPTURE(BM_ViSPServoStep, point_line, true);
 /// lambda_tune) with dq the primary velocity, as ViSP's examples).
 void BM_ViSPStrategyStep(benchmark::State& st, bool with_line, JointCost joint)
 {
-	Inputs in = makeInputs(with_line, false, {Projection::Large, joint});
+	Inputs<> in = makeInputs(with_line, false, {Projection::Large, joint});
 	const SecondaryTask sec(in.params.secondary, in.limits);
 	const vpMatrix eJe = control::test::toVisp(in.robot.J);
 	control::test::ViSPServo peer(in.task, in.params, in.robot.J);

@@ -1,6 +1,6 @@
 #pragma once
 /// Shared fixtures of the control tests: the paper's Table 1 limits, random
-/// draws with fixed seeds and the Afma6 closed-form Jacobian as a realistic J.
+/// draws with fixed seeds.
 
 #include <tfservo/control/TaskFunctionController.h>
 #include <tfservo/core/joints.h>
@@ -36,10 +36,11 @@ class Random
 	{
 		return std::normal_distribution<double>(0.0, sigma)(gen_);
 	}
-	Vector6d jointsWithin(const JointLimits& l, double margin = 0.0)
+	template <int N>
+	JointVector<N> jointsWithin(const JointLimitsTpl<N>& l, double margin = 0.0)
 	{
-		Vector6d q;
-		for (int i = 0; i < kJoints; ++i)
+		JointVector<N> q;
+		for (int i = 0; i < N; ++i)
 		{
 			const double r = l.q_max[i] - l.q_min[i];
 			q[i] = uniform(l.q_min[i] + margin * r, l.q_max[i] - margin * r);

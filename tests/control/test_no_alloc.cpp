@@ -11,6 +11,7 @@
 #include <new>
 
 #include "helpers.h"
+#include "seven_joints.h"
 
 namespace
 {
@@ -65,11 +66,11 @@ struct Strategy
 };
 
 /// Returns how many steps SNS had to limit (saturate or scale).
+template <int N = kJoints>
 int expectNoAllocation(const Task& task, InteractionMode mode, Strategy s = {})
 {
 	const robot::GantryOptions ro;
-	const robot::GantryGeometry geo = ro.geometry();
-	ControllerParams p;
+	ControllerParamsTpl<N> p;
 	p.interaction = mode;
 	p.secondary.joint = s.joint;
 	p.secondary.singularity_K = 0.0005;
@@ -77,21 +78,21 @@ int expectNoAllocation(const Task& task, InteractionMode mode, Strategy s = {})
 	p.projection = s.projection;
 	p.limits = s.limits;
 	// Tight speed limits: SNS saturates and scales.
-	MotionBounds bounds;
+	MotionBoundsTpl<N> bounds;
 	bounds.dq_max.setConstant(0.02);
-	TaskFunctionController c(p, test::paperLimits(), {}, bounds);
+	TaskFunctionControllerTpl<N> c(p, test::limitsOf<N>(), {}, bounds);
 	int limited = 0;
-	RobotState robot;
-	robot.q = ro.q_init;
+	RobotStateTpl<N> robot;
+	robot.q.template head<6>() = ro.q_init;
 	c.reset(robot.q, 0.0);
 	Task t = task;
 	for (int k = 0; k < 20; ++k)
 	{
-		robot.J = robot::afma6::cameraJacobian(geo, robot.q);
-		robot.det_J = robot::afma6::jacobianDeterminant(robot.q);
-		robot.ddet_dq = Vector6d::Unit(4) * -std::sin(robot.q[4]);
+		robot.J = test::cameraJacobian<N>(robot.q);
+		robot.det_J = robot::afma6::jacobianDeterminant(robot.q.template head<6>());
+		robot.ddet_dq = JointVector<N>::Unit(4) * -std::sin(robot.q[4]);
 		const long before = g_allocations.load();
-		const StepReport& r = c.step(t, robot, 0.04 * k);
+		const auto& r = c.step(t, robot, 0.04 * k);
 		const long after = g_allocations.load();
 		EXPECT_EQ(after - before, 0) << "step " << k;
 		limited += r.saturated != 0 || r.task_scale < 1;
@@ -161,5 +162,23 @@ TEST(NoAllocation, EveryStrategyStep)
 		expectNoAllocation(*t, InteractionMode::Current, {JointCost::Marey, Projection::Classic});
 		for (JointCost joint : {JointCost::None, JointCost::Thresholds, JointCost::Velocity})
 			EXPECT_GT(expectNoAllocation(*t, InteractionMode::Current, {joint, Projection::Classic, LimitMode::Sns}), 5);
+	}
+}
+
+TEST(NoAllocation, SevenJointStepsOfEveryStrategy)
+{
+	Task point, point_line, corners;
+	point.add(Feature::point({0.2, -0.1}, {0, 0}, 1.0, 1.0));
+	point_line.add(Feature::point({0.2, -0.1}, {0, 0}, 1.0, 1.0));
+	point_line.add(Feature::line({0.1, 0.3}, {0, M_PI / 2}, {0, 0.2, 1, -1}, {0, 0, 1, -1}));
+	const double h = 0.04;
+	const Eigen::Vector2d square[4] = {{-h, h}, {h, h}, {h, -h}, {-h, -h}};
+	for (const auto& k : square) corners.add(Feature::point(k + Eigen::Vector2d(0.2, -0.1), k, 1.0, 0.8));
+	for (const Task* t : {&point, &point_line, &corners})
+	{
+		expectNoAllocation<7>(*t, InteractionMode::Desired);
+		expectNoAllocation<7>(*t, InteractionMode::Current, {JointCost::Marey, Projection::Large});
+		expectNoAllocation<7>(*t, InteractionMode::Mean, {JointCost::Velocity, Projection::Classic});
+		EXPECT_GT(expectNoAllocation<7>(*t, InteractionMode::Current, {JointCost::Thresholds, Projection::Classic, LimitMode::Sns}), 5);
 	}
 }

@@ -8,7 +8,7 @@
 ///   (each joint free, at its min or at its max: 3^6 candidates; for each,
 ///   the min-norm solution of the free joints at the largest scale that
 ///   keeps them within their bounds): how often SNS finds the best scale,
-///   and the worst ratio, printed.
+///   and the worst ratio, printed; the same for 7 joints (3^7 sets).
 
 #include <gtest/gtest.h>
 #include <tfservo/control/sns.h>
@@ -53,17 +53,19 @@ double bestScale(const Eigen::VectorXd& a, const Eigen::VectorXd& b, const Eigen
 	return smin <= smax + 1e-12 ? smax : 0.0;
 }
 
-/// Brute force over the 3^6 saturation sets.
-double bruteForceScale(const Eigen::MatrixXd& H, const Eigen::VectorXd& xdot, const VelocityBox& box)
+/// Brute force over the 3^N saturation sets.
+template <int N>
+double bruteForceScale(const Eigen::MatrixXd& H, const Eigen::VectorXd& xdot, const VelocityBoxTpl<N>& box)
 {
 	const int m = static_cast<int>(H.rows());
 	double best = 0.0;
-	for (int code = 0; code < 729; ++code)
+	const int sets = static_cast<int>(std::pow(3, N));
+	for (int code = 0; code < sets; ++code)
 	{
 		int c = code;
 		std::vector<int> freeJoints;
-		Eigen::VectorXd qs = Eigen::VectorXd::Zero(6);
-		for (int j = 0; j < 6; ++j, c /= 3)
+		Eigen::VectorXd qs = Eigen::VectorXd::Zero(N);
+		for (int j = 0; j < N; ++j, c /= 3)
 		{
 			if (c % 3 == 0)
 				freeJoints.push_back(j);
@@ -89,21 +91,24 @@ double bruteForceScale(const Eigen::MatrixXd& H, const Eigen::VectorXd& xdot, co
 	return best;
 }
 
+/// A task of m rows for N joints.
+template <int N = kJoints>
 struct RandomProblem
 {
 	Eigen::MatrixXd H;
 	Eigen::VectorXd xdot;
-	VelocityBox box;
-	Vector6d qdot2 = Vector6d::Zero();
+	VelocityBoxTpl<N> box;
+	JointVector<N> qdot2 = JointVector<N>::Zero();
 };
 
-RandomProblem randomProblem(test::Random& rnd, int m, double demand, bool secondary)
+template <int N = kJoints>
+RandomProblem<N> randomProblem(test::Random& rnd, int m, double demand, bool secondary)
 {
-	RandomProblem p;
-	p.H = Eigen::MatrixXd(m, 6);
+	RandomProblem<N> p;
+	p.H = Eigen::MatrixXd(m, N);
 	for (int i = 0; i < m; ++i)
-		for (int j = 0; j < 6; ++j) p.H(i, j) = rnd.uniform(-1, 1);
-	for (int j = 0; j < 6; ++j)
+		for (int j = 0; j < N; ++j) p.H(i, j) = rnd.uniform(-1, 1);
+	for (int j = 0; j < N; ++j)
 	{
 		p.box.lo[j] = -rnd.uniform(0.05, 1.0);
 		p.box.hi[j] = rnd.uniform(0.05, 1.0);
@@ -114,14 +119,15 @@ RandomProblem randomProblem(test::Random& rnd, int m, double demand, bool second
 	const Eigen::VectorXd q = pinv(p.H) * x;
 	p.xdot = x * (demand / q.cwiseAbs().maxCoeff());
 	if (secondary)
-		for (int j = 0; j < 6; ++j) p.qdot2[j] = rnd.normal(0.5);
+		for (int j = 0; j < N; ++j) p.qdot2[j] = rnd.normal(0.5);
 	return p;
 }
 
-SnsResult solve(SnsSolver& sns, const RandomProblem& p)
+template <int N>
+SnsResultTpl<N> solve(SnsSolverTpl<N>& sns, const RandomProblem<N>& p)
 {
-	const RowMatrix A = p.H;
-	const RowVector y = p.xdot;
+	const typename SnsSolverTpl<N>::RowMatrix A = p.H;
+	const typename SnsSolverTpl<N>::RowVector y = p.xdot;
 	return sns.solve(A, y, p.qdot2, p.box);
 }
 }  // namespace
@@ -188,19 +194,22 @@ TEST(Sns, VelocityBoxHoldsThePositionVelocityAndAccelerationBounds)
 	}
 }
 
-TEST(Sns, RandomTasksKeepEveryBoundAndTheTaskDirectionAgainstBruteForce)
+namespace
 {
-	test::Random rnd(82);
-	SnsSolver sns;
-	int cases = 0, unconstrained = 0, scaled = 0, best_found = 0, saturated_all = 0;
+/// `cases` random tasks of 2 and 4 rows for N joints against brute force.
+template <int N>
+void randomTasksAgainstBruteForce(unsigned seed, int cases)
+{
+	test::Random rnd(seed);
+	SnsSolverTpl<N> sns;
+	int unconstrained = 0, scaled = 0, best_found = 0, saturated_all = 0;
 	double worst_ratio = 1.0, worst_bound = 0.0, worst_task = 0.0;
-	for (int k = 0; k < 1200; ++k)
+	for (int k = 0; k < cases; ++k)
 	{
 		const int m = k % 3 == 0 ? 4 : 2;
 		const double demand = std::pow(10.0, rnd.uniform(-1.0, 1.0));
-		const RandomProblem p = randomProblem(rnd, m, demand, false);
-		const SnsResult r = solve(sns, p);
-		++cases;
+		const RandomProblem<N> p = randomProblem<N>(rnd, m, demand, false);
+		const SnsResultTpl<N> r = solve(sns, p);
 		ASSERT_TRUE(r.feasible) << k;  // 0 is in every box
 		// Every bound.
 		const double over = std::max((p.box.lo - r.qdot).maxCoeff(), (r.qdot - p.box.hi).maxCoeff());
@@ -222,7 +231,7 @@ TEST(Sns, RandomTasksKeepEveryBoundAndTheTaskDirectionAgainstBruteForce)
 			EXPECT_EQ(r.task_scale, 1.0);
 		}
 		scaled += r.task_scale < 1.0;
-		saturated_all += __builtin_popcount(r.saturated) == 6 - m;
+		saturated_all += __builtin_popcount(r.saturated) == N - m;
 		// Against brute force.
 		const double best = bruteForceScale(p.H, p.xdot, p.box);
 		EXPECT_LE(r.task_scale, best + 1e-9) << k;	// a scale above the best cannot be exact and feasible
@@ -230,15 +239,26 @@ TEST(Sns, RandomTasksKeepEveryBoundAndTheTaskDirectionAgainstBruteForce)
 		worst_ratio = std::min(worst_ratio, ratio);
 		best_found += ratio >= 1.0 - 1e-9;
 	}
-	EXPECT_GT(unconstrained, 100);
-	EXPECT_GT(scaled, 300);
-	EXPECT_GT(saturated_all, 100);
+	EXPECT_GT(unconstrained, cases / 12);
+	EXPECT_GT(scaled, cases / 4);
+	EXPECT_GT(saturated_all, cases / 12);
 	std::printf(
-		"sns: %d random cases (H 2x6 and 4x6), %d unconstrained feasible, %d scaled, %d with every free joint "
-		"saturated; worst bound excess %.3g, worst |H qdot - s xdot| %.3g; best scale (brute force, 3^6 sets) "
+		"sns: %d random cases (H 2x%d and 4x%d), %d unconstrained feasible, %d scaled, %d with every free joint "
+		"saturated; worst bound excess %.3g, worst |H qdot - s xdot| %.3g; best scale (brute force, 3^%d sets) "
 		"found in %d of %d (%.1f %%), worst ratio s / s_best = %.4f\n",
-		cases, unconstrained, scaled, saturated_all, worst_bound, worst_task, best_found, cases, 100.0 * best_found / cases,
-		worst_ratio);
+		cases, N, N, unconstrained, scaled, saturated_all, worst_bound, worst_task, N, best_found, cases,
+		100.0 * best_found / cases, worst_ratio);
+}
+}  // namespace
+
+TEST(Sns, RandomTasksKeepEveryBoundAndTheTaskDirectionAgainstBruteForce)
+{
+	randomTasksAgainstBruteForce<6>(82, 1200);
+}
+
+TEST(Sns, SevenJointsKeepEveryBoundAndTheTaskDirectionAgainstBruteForce)
+{
+	randomTasksAgainstBruteForce<7>(84, 400);
 }
 
 TEST(Sns, SecondaryMotionKeepsTheTaskAndTheBounds)
@@ -249,7 +269,7 @@ TEST(Sns, SecondaryMotionKeepsTheTaskAndTheBounds)
 	for (int k = 0; k < 1000; ++k)
 	{
 		const int m = k % 2 == 0 ? 2 : 4;
-		const RandomProblem p = randomProblem(rnd, m, std::pow(10.0, rnd.uniform(-1.0, 0.7)), true);
+		const RandomProblem<> p = randomProblem(rnd, m, std::pow(10.0, rnd.uniform(-1.0, 0.7)), true);
 		const SnsResult r = solve(sns, p);
 		ASSERT_TRUE(r.feasible);
 		EXPECT_LE(std::max((p.box.lo - r.qdot).maxCoeff(), (r.qdot - p.box.hi).maxCoeff()), 1e-12) << k;
@@ -259,7 +279,7 @@ TEST(Sns, SecondaryMotionKeepsTheTaskAndTheBounds)
 		// The secondary motion is of lower priority: the task keeps the scale
 		// it has alone, unless the unconstrained solution with the secondary
 		// motion is within the box (returned unchanged, s = 1).
-		RandomProblem alone = p;
+		RandomProblem<> alone = p;
 		alone.qdot2.setZero();
 		if (solve(sns, alone).task_scale != r.task_scale)
 		{

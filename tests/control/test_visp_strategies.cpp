@@ -7,6 +7,7 @@
 /// - secondary = marey: q2 against vpServo::secondaryTaskJointLimitAvoidance
 ///   with joints in every zone (safe, between the inner and outer
 ///   thresholds, beyond the outer ones, on both sides).
+/// Both for the gantry and for a 7-joint robot (seven_joints.h).
 /// ViSP's switching thresholds are fixed at 0.1 and 0.7: the defaults.
 
 #include <gtest/gtest.h>
@@ -15,6 +16,7 @@
 #include <tfservo/robot/afma6_closed_form.h>
 
 #include "helpers.h"
+#include "seven_joints.h"
 #include "visp_peer.h"
 
 using namespace tfservo;
@@ -26,18 +28,20 @@ namespace
 {
 /// A random controller set-up, task and robot state, with the task error's
 /// norm in `zone` (0: below e0, 1: between e0 and e1, 2: above e1).
+template <int N = kJoints>
 struct Case
 {
-	ControllerParams p;
+	ControllerParamsTpl<N> p;
 	Task task;
-	RobotState robot;
+	RobotStateTpl<N> robot;
 	double t = 0;
-	Vector6d q0;
+	JointVector<N> q0;
 };
 
-Case randomCase(test::Random& rnd, bool with_line, InteractionMode mode, int zone, const JointLimits& lim)
+template <int N>
+Case<N> randomCase(test::Random& rnd, bool with_line, InteractionMode mode, int zone, const JointLimitsTpl<N>& lim)
 {
-	Case c;
+	Case<N> c;
 	c.p.interaction = mode;
 	c.p.depth_source = rnd.integer(0, 1) ? DepthSource::True : DepthSource::Config;
 	c.p.depth_m = rnd.uniform(0.5, 3);
@@ -72,17 +76,20 @@ Case randomCase(test::Random& rnd, bool with_line, InteractionMode mode, int zon
 		c.task.add(Feature::line(ld + e.tail<2>(), ld, rnd.plane(), rnd.plane()));
 	}
 
-	const robot::GantryGeometry geo = robot::GantryOptions{}.geometry();
 	c.robot.q = rnd.jointsWithin(lim);
-	c.robot.J = robot::afma6::cameraJacobian(geo, c.robot.q);
-	c.robot.det_J = robot::afma6::jacobianDeterminant(c.robot.q);
-	c.robot.ddet_dq = Vector6d::Unit(4) * -std::sin(c.robot.q[4]);
+	c.robot.J = test::cameraJacobian<N>(c.robot.q);
+	c.robot.det_J = robot::afma6::jacobianDeterminant(c.robot.q.template head<6>());
+	c.robot.ddet_dq = JointVector<N>::Unit(4) * -std::sin(c.robot.q[4]);
 	c.t = rnd.uniform(0, 5);
 	c.q0 = rnd.jointsWithin(lim);
 	return c;
 }
 
-double maxAbs(const Matrix6d& m) { return m.cwiseAbs().maxCoeff(); }
+template <int N>
+double maxAbs(const JointMatrix<N>& m)
+{
+	return m.cwiseAbs().maxCoeff();
+}
 
 struct LargeOutcome
 {
@@ -91,34 +98,50 @@ struct LargeOutcome
 	double orthogonality = 0;  ///< largest |e^T H P| / (|e| |H|)
 };
 
+template <int N = kJoints>
 void compareLarge(bool with_line, InteractionMode mode, unsigned seed, LargeOutcome& o)
 {
 	test::Random rnd(seed);
-	const JointLimits lim = test::paperLimits();
+	const JointLimitsTpl<N> lim = test::limitsOf<N>();
 	for (int k = 0; k < 120; ++k)
 	{
-		const Case c = randomCase(rnd, with_line, mode, k % 3, lim);
-		TaskFunctionController ctl(c.p, lim);
+		const Case<N> c = randomCase(rnd, with_line, mode, k % 3, lim);
+		TaskFunctionControllerTpl<N> ctl(c.p, lim);
 		ctl.reset(c.q0, 0.0);
-		const StepReport& r = ctl.step(c.task, c.robot, c.t);
+		const auto& r = ctl.step(c.task, c.robot, c.t);
 		(r.sigma == 0 ? o.zero : r.sigma == 1 ? o.one
 											  : o.between)++;
 
 		test::ViSPServo peer(c.task, c.p, c.robot.J);
 		vpColVector v = peer.servo.computeControlLaw();
-		v += peer.servo.secondaryTask(toVisp(r.cost.g), toVisp(Vector6d(-r.cost.dg_dt)), true);
-		const Matrix6d P = fromVisp(peer.servo.getLargeP());
-		o.p_diff = std::max(o.p_diff, maxAbs(P - r.P));
+		v += peer.servo.secondaryTask(toVisp(r.cost.g), toVisp(JointVector<N>(-r.cost.dg_dt)), true);
+		const JointMatrix<N> P = fromVisp<N>(peer.servo.getLargeP());
+		o.p_diff = std::max(o.p_diff, maxAbs<N>(P - r.P));
 		const double scale = std::max(1.0, r.qdot.cwiseAbs().maxCoeff());
-		o.qdot_diff = std::max(o.qdot_diff, (fromVisp(v) - r.qdot).cwiseAbs().maxCoeff() / scale);
-		EXPECT_LE(maxAbs(P - r.P), 1e-9) << "case " << k << " sigma " << r.sigma;
-		EXPECT_LE((fromVisp(v) - r.qdot).cwiseAbs().maxCoeff(), 1e-9 * scale) << "case " << k;
+		o.qdot_diff = std::max(o.qdot_diff, (fromVisp<N>(v) - r.qdot).cwiseAbs().maxCoeff() / scale);
+		EXPECT_LE(maxAbs<N>(P - r.P), 1e-9) << "case " << k << " sigma " << r.sigma;
+		EXPECT_LE((fromVisp<N>(v) - r.qdot).cwiseAbs().maxCoeff(), 1e-9 * scale) << "case " << k;
 
 		// The secondary motion leaves |e| unchanged to first order.
 		const double orth = (r.error.transpose() * r.H * r.P).norm() / (r.error.norm() * r.H.norm());
 		o.orthogonality = std::max(o.orthogonality, orth);
 		EXPECT_LE(orth, 1e-12) << "case " << k;
 	}
+}
+}  // namespace
+
+namespace
+{
+/// A third of the cases in each zone of sigma; the agreement, printed.
+void reportLarge(const LargeOutcome& o, int joints, int cases)
+{
+	EXPECT_EQ(o.zero, cases / 3);
+	EXPECT_EQ(o.one, cases / 3);
+	EXPECT_EQ(o.between, cases / 3);
+	std::printf(
+		"large vs ViSP, %d joints, %d cases (sigma = 0: %d, in (0, 1): %d, = 1: %d): max |P - P_visp| = %.3g, "
+		"max |qdot - qdot_visp| / max(1, |qdot|) = %.3g, max |e^T H P| / (|e| |H|) = %.3g\n",
+		joints, cases, o.zero, o.between, o.one, o.p_diff, o.qdot_diff, o.orthogonality);
 }
 }  // namespace
 
@@ -130,20 +153,22 @@ TEST(ViSPLargeProjection, PAndJointVelocityMatchVpServoInEveryZoneOfSigma)
 	compareLarge(false, InteractionMode::Current, 61, o);
 	compareLarge(true, InteractionMode::Desired, 62, o);
 	compareLarge(true, InteractionMode::Current, 63, o);
-	EXPECT_EQ(o.zero, 160);
-	EXPECT_EQ(o.one, 160);
-	EXPECT_EQ(o.between, 160);
-	std::printf(
-		"large vs ViSP, 480 cases (sigma = 0: %d, in (0, 1): %d, = 1: %d): max |P - P_visp| = %.3g, "
-		"max |qdot - qdot_visp| / max(1, |qdot|) = %.3g, max |e^T H P| / (|e| |H|) = %.3g\n",
-		o.zero, o.between, o.one, o.p_diff, o.qdot_diff, o.orthogonality);
+	reportLarge(o, 6, 480);
+}
+
+TEST(ViSPLargeProjection, SevenJointsPAndJointVelocityMatchVpServo)
+{
+	LargeOutcome o;
+	compareLarge<7>(false, InteractionMode::Current, 65, o);
+	compareLarge<7>(true, InteractionMode::Desired, 66, o);
+	reportLarge(o, 7, 240);
 }
 
 TEST(ViSPLargeProjection, FiniteAtZeroErrorWhereViSPIsNaN)
 {
 	const JointLimits lim = test::paperLimits();
 	test::Random rnd(64);
-	Case c = randomCase(rnd, true, InteractionMode::Current, 0, lim);
+	Case<> c = randomCase(rnd, true, InteractionMode::Current, 0, lim);
 	for (int i = 0; i < c.task.size(); ++i) c.task[i].s = c.task[i].s_star;
 	TaskFunctionController ctl(c.p, lim);
 	ctl.reset(c.q0, 0.0);
@@ -164,10 +189,11 @@ namespace
 {
 /// Joint positions in given zones: 0 safe, 1 (2) between the inner and the
 /// outer threshold (beyond the outer) below, 3 (4) the same above.
-Vector6d jointsInZones(test::Random& rnd, const JointLimits& lim, const MareyParams& m, int zones[6])
+template <int N>
+JointVector<N> jointsInZones(test::Random& rnd, const JointLimitsTpl<N>& lim, const MareyParams& m, int zones[N])
 {
-	Vector6d q;
-	for (int i = 0; i < 6; ++i)
+	JointVector<N> q;
+	for (int i = 0; i < N; ++i)
 	{
 		const double r = lim.q_max[i] - lim.q_min[i];
 		const double l0_min = lim.q_min[i] + m.rho * r, l0_max = lim.q_max[i] - m.rho * r;
@@ -180,63 +206,67 @@ Vector6d jointsInZones(test::Random& rnd, const JointLimits& lim, const MareyPar
 	return q;
 }
 
-vpColVector limitsOf(const Vector6d& v) { return toVisp(v); }
-}  // namespace
-
-TEST(ViSPMarey, JointLimitAvoidanceMatchesVpServoInEveryZone)
+struct MareyOutcome
 {
-	const JointLimits lim = test::paperLimits();
-	const robot::GantryGeometry geo = robot::GantryOptions{}.geometry();
-	test::Random rnd(70);
 	int zone_count[5] = {0, 0, 0, 0, 0}, active = 0, whole_equal = 0, carried = 0;
 	double diff = 0, qdot_diff = 0;
-	const int cases = 480;
+};
+
+/// q2 and the joint velocity of `cases` random steps with secondary = marey
+/// against ViSP.
+template <int N>
+MareyOutcome compareMarey(unsigned seed, int cases)
+{
+	const JointLimitsTpl<N> lim = test::limitsOf<N>();
+	test::Random rnd(seed);
+	MareyOutcome o;
+	auto& [zone_count, active, whole_equal, carried, diff, qdot_diff] = o;
 	for (int k = 0; k < cases; ++k)
 	{
-		Case c = randomCase(rnd, k % 2 == 1, k % 4 < 2 ? InteractionMode::Desired : InteractionMode::Current, k % 3, lim);
+		Case<N> c = randomCase(rnd, k % 2 == 1, k % 4 < 2 ? InteractionMode::Desired : InteractionMode::Current, k % 3, lim);
 		c.p.secondary.joint = JointCost::Marey;
 		c.p.secondary.singularity_K = 0;
 		c.p.marey.rho = rnd.uniform(0.05, 0.3);
 		c.p.marey.rho1 = rnd.uniform(0.1, 1.0);
 		c.p.marey.lambda_tune = rnd.uniform(0, 1);
-		int zones[6];
-		c.robot.q = jointsInZones(rnd, lim, c.p.marey, zones);
+		int zones[N];
+		c.robot.q = jointsInZones<N>(rnd, lim, c.p.marey, zones);
 		for (int z : zones) ++zone_count[z];
-		c.robot.J = robot::afma6::cameraJacobian(geo, c.robot.q);
+		c.robot.J = test::cameraJacobian<N>(c.robot.q);
 
-		TaskFunctionController ctl(c.p, lim);
+		TaskFunctionControllerTpl<N> ctl(c.p, lim);
 		ctl.reset(c.q0, 0.0);
-		const StepReport& r = ctl.step(c.task, c.robot, c.t);
+		const auto& r = ctl.step(c.task, c.robot, c.t);
 
 		test::ViSPServo peer(c.task, c.p, c.robot.J);
 		const vpColVector v = peer.servo.computeControlLaw();  // dq: the primary task
-		const vpColVector qmin = limitsOf(lim.q_min), qmax = limitsOf(lim.q_max), q = toVisp(c.robot.q);
+		const vpColVector qmin = toVisp(lim.q_min), qmax = toVisp(lim.q_max), q = toVisp(c.robot.q);
 		const auto& m = c.p.marey;
 		// ViSP reuses the last active joint's term for a joint in a zone with
 		// b >= 1 (q2_i is not reset): one joint in its zones per call gives
 		// each joint's own term, summed here.
-		Vector6d reference = Vector6d::Zero();
-		for (int i = 0; i < 6; ++i)
+		JointVector<N> reference = JointVector<N>::Zero();
+		for (int i = 0; i < N; ++i)
 		{
 			vpColVector lo = q, hi = q;
-			for (int j = 0; j < 6; ++j)
+			for (int j = 0; j < N; ++j)
 			{
 				lo[j] = j == i ? qmin[j] : q[j] - 1e3;
 				hi[j] = j == i ? qmax[j] : q[j] + 1e3;
 			}
-			const Vector6d term = fromVisp(peer.servo.secondaryTaskJointLimitAvoidance(q, v, lo, hi, m.rho, m.rho1, m.lambda_tune));
+			const JointVector<N> term = fromVisp<N>(peer.servo.secondaryTaskJointLimitAvoidance(q, v, lo, hi, m.rho, m.rho1, m.lambda_tune));
 			active += term.squaredNorm() > 0;
 			reference += term;
 		}
-		const Vector6d whole = fromVisp(peer.servo.secondaryTaskJointLimitAvoidance(q, v, qmin, qmax, m.rho, m.rho1, m.lambda_tune));
+		const JointVector<N> whole = fromVisp<N>(peer.servo.secondaryTaskJointLimitAvoidance(q, v, qmin, qmax, m.rho, m.rho1, m.lambda_tune));
 		const bool same = (whole - reference).cwiseAbs().maxCoeff() <= 1e-12 * std::max(1.0, reference.norm());
 		whole_equal += same;
 		if (!same)
 		{
 			// Only ViSP's carry-over: some joint in a zone with b >= 1.
-			const Matrix6d P = fromVisp(peer.servo.getLargeP());
+			const JointMatrix<N> P = fromVisp<N>(peer.servo.getLargeP());
 			bool carry = false;
-			for (int i = 0; i < 6; ++i)
+			for (int i = 0; i < N; ++i)
 				carry |= zones[i] != 0 && !(std::abs(v[i]) / std::abs(P(i, i)) < 1.0);
 			EXPECT_TRUE(carry) << "case " << k;
 			carried += carry;
@@ -246,11 +276,20 @@ TEST(ViSPMarey, JointLimitAvoidanceMatchesVpServoInEveryZone)
 		diff = std::max(diff, (r.q2 - reference).cwiseAbs().maxCoeff() / scale);
 		EXPECT_LE((r.q2 - reference).cwiseAbs().maxCoeff(), 1e-9 * scale) << "case " << k;
 		// The whole step: ViSP's v + q2 (its cost part is zero: K = 0).
-		const Vector6d visp_qdot = fromVisp(v) + reference;
+		const JointVector<N> visp_qdot = fromVisp<N>(v) + reference;
 		const double qscale = std::max(1.0, visp_qdot.cwiseAbs().maxCoeff());
 		qdot_diff = std::max(qdot_diff, (r.qdot - visp_qdot).cwiseAbs().maxCoeff() / qscale);
 		EXPECT_LE((r.qdot - visp_qdot).cwiseAbs().maxCoeff(), 1e-9 * qscale) << "case " << k;
 	}
+	return o;
+}
+}  // namespace
+
+TEST(ViSPMarey, JointLimitAvoidanceMatchesVpServoInEveryZone)
+{
+	const int cases = 480;
+	const MareyOutcome o = compareMarey<6>(70, cases);
+	const auto& [zone_count, active, whole_equal, carried, diff, qdot_diff] = o;
 	for (int z = 0; z < 5; ++z) EXPECT_GT(zone_count[z], 400) << "zone " << z;
 	EXPECT_GT(active, 800);	 // joints whose term is not zero
 	std::printf(
@@ -259,4 +298,14 @@ TEST(ViSPMarey, JointLimitAvoidanceMatchesVpServoInEveryZone)
 		"ViSP's whole call equal to its per-joint sum in %d cases, %d differ by its carry-over\n",
 		cases, zone_count[0], zone_count[1], zone_count[2], zone_count[3], zone_count[4], active, diff, qdot_diff, whole_equal,
 		carried);
+}
+
+TEST(ViSPMarey, SevenJointsJointLimitAvoidanceMatchesVpServo)
+{
+	const MareyOutcome o = compareMarey<7>(71, 240);
+	for (int z = 0; z < 5; ++z) EXPECT_GT(o.zone_count[z], 200) << "zone " << z;
+	EXPECT_GT(o.active, 400);
+	std::printf(
+		"marey vs ViSP, 7 joints, 240 cases, %d active terms: max |q2 - q2_visp| rel = %.3g, max |qdot - qdot_visp| rel = %.3g\n",
+		o.active, o.diff, o.qdot_diff);
 }

@@ -14,33 +14,37 @@
 
 namespace tfservo::control::test
 {
-inline vpMatrix toVisp(const Matrix6d& m)
+template <int R, int C>
+vpMatrix toVisp(const Eigen::Matrix<double, R, C>& m)
 {
-	vpMatrix r(6, 6);
-	for (int i = 0; i < 6; ++i)
-		for (int j = 0; j < 6; ++j) r[i][j] = m(i, j);
+	vpMatrix r(R, C);
+	for (int i = 0; i < R; ++i)
+		for (int j = 0; j < C; ++j) r[i][j] = m(i, j);
 	return r;
 }
 
-inline vpColVector toVisp(const Vector6d& v)
+template <int R>
+vpColVector toVisp(const Eigen::Matrix<double, R, 1>& v)
 {
-	vpColVector r(6);
-	for (int i = 0; i < 6; ++i) r[i] = v[i];
+	vpColVector r(R);
+	for (int i = 0; i < R; ++i) r[i] = v[i];
 	return r;
 }
 
-inline Vector6d fromVisp(const vpColVector& v)
+template <int R = kJoints>
+JointVector<R> fromVisp(const vpColVector& v)
 {
-	Vector6d r;
-	for (int i = 0; i < 6; ++i) r[i] = v[i];
+	JointVector<R> r;
+	for (int i = 0; i < R; ++i) r[i] = v[i];
 	return r;
 }
 
-inline Matrix6d fromVisp(const vpMatrix& m)
+template <int R = kJoints>
+JointMatrix<R> fromVisp(const vpMatrix& m)
 {
-	Matrix6d r;
-	for (int i = 0; i < 6; ++i)
-		for (int j = 0; j < 6; ++j) r(i, j) = m[i][j];
+	JointMatrix<R> r;
+	for (int i = 0; i < R; ++i)
+		for (int j = 0; j < R; ++j) r(i, j) = m[i][j];
 	return r;
 }
 
@@ -53,7 +57,9 @@ struct ViSPServo
 	std::array<vpFeaturePoint, kMaxFeatures> points, points_star;
 	std::array<vpFeatureLine, kMaxFeatures> lines, lines_star;
 
-	ViSPServo(const Task& task, const ControllerParams& p, const Matrix6d& J)
+	/// J: the camera Jacobian, 6 x N.
+	template <int N>
+	ViSPServo(const Task& task, const ControllerParamsTpl<N>& p, const Eigen::Matrix<double, 6, N>& J)
 	{
 		const bool use_true = p.depth_source == DepthSource::True;
 		const Eigen::Vector4d cfg_plane(0, 0, 1, -p.depth_m);

@@ -4,17 +4,19 @@
 
 namespace tfservo::control
 {
-double ControllerParams::gainFor(const Vector6d& primary) const
+template <int N>
+double ControllerParamsTpl<N>::gainFor(const JointVector<N>& primary) const
 {
 	if (gain == GainMode::Constant) return lambda;
 	const double a = lambda_at_zero - lambda_at_infinity;
 	if (a == 0.0) return lambda_at_infinity;
 	const double b = lambda_slope_at_zero / a;
-	return a * std::exp(-b * primary.lpNorm<Eigen::Infinity>()) +
+	return a * std::exp(-b * primary.template lpNorm<Eigen::Infinity>()) +
 		   lambda_at_infinity;
 }
 
-std::string strategyName(const ControllerParams& p)
+template <int N>
+std::string strategyName(const ControllerParamsTpl<N>& p)
 {
 	std::string s = toString(p.secondary.joint);
 	if (p.projection == Projection::Large) s += " + large";
@@ -22,9 +24,10 @@ std::string strategyName(const ControllerParams& p)
 	return s;
 }
 
-TaskFunctionController::TaskFunctionController(
-	const ControllerParams& params, const JointLimits& limits,
-	const KalmanParams& kalman, const MotionBounds& bounds)
+template <int N>
+TaskFunctionControllerTpl<N>::TaskFunctionControllerTpl(
+	const Params& params, const Limits& limits,
+	const KalmanParams& kalman, const Bounds& bounds)
 	: p_(params),
 	  limits_(limits),
 	  bounds_(bounds),
@@ -36,16 +39,18 @@ TaskFunctionController::TaskFunctionController(
 	reset(limits.middle(), 0.0);
 }
 
-void TaskFunctionController::reset(const Vector6d& q0, double t0)
+template <int N>
+void TaskFunctionControllerTpl<N>::reset(const Vector& q0, double t0)
 {
 	secondary_.reset(q0, t0);
 	kalman_.reset();
 	has_previous_ = false;
 	qdot_prev_.setZero();
-	r_ = StepReport{};
+	r_ = Report{};
 }
 
-void TaskFunctionController::interaction(const Task& task, TaskMatrix& L) const
+template <int N>
+void TaskFunctionControllerTpl<N>::interaction(const Task& task, TaskMatrix& L) const
 {
 	L.resize(task.rows(), 6);
 	const bool use_true = p_.depth_source == DepthSource::True;
@@ -81,28 +86,29 @@ void TaskFunctionController::interaction(const Task& task, TaskMatrix& L) const
 
 namespace
 {
-/// The usual case without an SVD. Householder QR of the 6 x M matrix
-/// H^T = Q [R; 0] (R upper triangular, M x M), so that H = R^T Q_M^T. When
+/// The usual case without an SVD. Householder QR of the N x M matrix
+/// H^T = Q [R; 0] (M <= N) (R upper triangular, M x M), so that H = R^T Q_M^T. When
 /// |R|_F |R^-1|_F, an upper bound on the condition number s_max / s_min of
 /// H (= that of R), stays below 1 / (2 rank_threshold), every singular
 /// value exceeds rank_threshold s_max with a margin: the rank is M, Q's
 /// columns are an orthogonal basis whose first M span the row space of H,
 /// and H+ = Q_M R^-T. Returns false (nothing decided) otherwise, including
 /// for non-finite input.
-template <int M>
+template <int M, int N>
 bool fullRowRank(
-	const TaskMatrix& H, double rank_threshold, Matrix6d& Q,
-	Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxRows>& Hpinv)
+	const TaskJacobian<N>& H, double rank_threshold, JointMatrix<N>& Q,
+	Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, kMaxRows>& Hpinv)
 {
-	Eigen::Matrix<double, 6, M> A = H.transpose();
-	Eigen::Matrix<double, 6, M> v;	// Householder vectors, v(j, j) = 1
+	static_assert(M <= N);
+	Eigen::Matrix<double, N, M> A = H.transpose();
+	Eigen::Matrix<double, N, M> v;	// Householder vectors, v(j, j) = 1
 	Eigen::Matrix<double, M, 1> tau;
 	for (int j = 0; j < M; ++j)
 	{
-		// LAPACK's dlarfg: (I - tau v v^T) A(j:6, j) = (beta, 0, ...).
+		// LAPACK's dlarfg: (I - tau v v^T) A(j:N, j) = (beta, 0, ...).
 		const double x0 = A(j, j);
 		double tail2 = 0;
-		for (int i = j + 1; i < 6; ++i) tail2 += A(i, j) * A(i, j);
+		for (int i = j + 1; i < N; ++i) tail2 += A(i, j) * A(i, j);
 		v.col(j).setZero();
 		v(j, j) = 1;
 		if (tail2 == 0)
@@ -113,14 +119,14 @@ bool fullRowRank(
 		const double beta = -std::copysign(std::sqrt(x0 * x0 + tail2), x0);
 		tau[j] = (beta - x0) / beta;
 		const double scale = 1.0 / (x0 - beta);
-		for (int i = j + 1; i < 6; ++i) v(i, j) = A(i, j) * scale;
+		for (int i = j + 1; i < N; ++i) v(i, j) = A(i, j) * scale;
 		A(j, j) = beta;
 		for (int k = j + 1; k < M; ++k)
 		{
 			double d = 0;
-			for (int i = j; i < 6; ++i) d += v(i, j) * A(i, k);
+			for (int i = j; i < N; ++i) d += v(i, j) * A(i, k);
 			d *= tau[j];
-			for (int i = j; i < 6; ++i) A(i, k) -= d * v(i, j);
+			for (int i = j; i < N; ++i) A(i, k) -= d * v(i, j);
 		}
 	}
 	const Eigen::Matrix<double, M, M> R =
@@ -136,27 +142,28 @@ bool fullRowRank(
 	// Q = (I - tau_0 v_0 v_0^T) ... (I - tau_{M-1} v_{M-1} v_{M-1}^T).
 	Q.setIdentity();
 	for (int j = M - 1; j >= 0; --j)
-		for (int k = j; k < 6; ++k)
+		for (int k = j; k < N; ++k)
 		{
 			double d = 0;
-			for (int i = j; i < 6; ++i) d += v(i, j) * Q(i, k);
+			for (int i = j; i < N; ++i) d += v(i, j) * Q(i, k);
 			d *= tau[j];
-			for (int i = j; i < 6; ++i) Q(i, k) -= d * v(i, j);
+			for (int i = j; i < N; ++i) Q(i, k) -= d * v(i, j);
 		}
-	Hpinv.resize(6, M);
+	Hpinv.resize(N, M);
 	Hpinv.noalias() = Q.template leftCols<M>() * Rinv.transpose();
 	return true;
 }
 }  // namespace
 
-const StepReport& TaskFunctionController::step(
-	const Task& task, const RobotState& robot, double t)
+template <int N>
+const StepReportTpl<N>& TaskFunctionControllerTpl<N>::step(
+	const Task& task, const Robot& robot, double t)
 {
 	const int m = task.rows();
 	r_.rows = m;
 	r_.error.resize(m);
 	for (int i = 0; i < task.size(); ++i)
-		r_.error.segment<2>(2 * i) = task[i].error();
+		r_.error.template segment<2>(2 * i) = task[i].error();
 
 	// Eq. (3).
 	interaction(task, r_.L);
@@ -168,13 +175,13 @@ const StepReport& TaskFunctionController::step(
 	switch (m)
 	{
 		case 2:
-			full_rank = fullRowRank<2>(r_.H, p_.rank_threshold, basis_, Hpinv_);
+			full_rank = fullRowRank<2, N>(r_.H, p_.rank_threshold, basis_, Hpinv_);
 			break;
 		case 4:
-			full_rank = fullRowRank<4>(r_.H, p_.rank_threshold, basis_, Hpinv_);
+			full_rank = fullRowRank<4, N>(r_.H, p_.rank_threshold, basis_, Hpinv_);
 			break;
 		case 6:
-			full_rank = fullRowRank<6>(r_.H, p_.rank_threshold, basis_, Hpinv_);
+			full_rank = fullRowRank<6, N>(r_.H, p_.rank_threshold, basis_, Hpinv_);
 			break;
 		default:
 			break;
@@ -192,7 +199,7 @@ const StepReport& TaskFunctionController::step(
 		// H+ = V_r S_r^-1 U_r^T.
 		const auto& U = svd_.matrixU();
 		basis_ = svd_.matrixV();
-		Hpinv_.setZero(6, m);
+		Hpinv_.setZero(N, m);
 		for (int k = 0; k < rank; ++k)
 			Hpinv_.noalias() += (basis_.col(k) / sv[k]) * U.col(k).transpose();
 	}
@@ -203,7 +210,7 @@ const StepReport& TaskFunctionController::step(
 	r_.primary.noalias() = Hpinv_ * r_.error;
 	r_.e1.resize(rank);
 	r_.e1.noalias() = V.leftCols(rank).transpose() * r_.primary;
-	if (rank == 6)
+	if (rank == N)
 	{
 		// Eq. (5) note: W = I, no secondary task at all.
 		r_.WpW.setIdentity();
@@ -213,7 +220,7 @@ const StepReport& TaskFunctionController::step(
 	{
 		r_.WpW.noalias() = V.leftCols(rank) * V.leftCols(rank).transpose();
 		r_.I_WpW.noalias() =
-			V.rightCols(6 - rank) * V.rightCols(6 - rank).transpose();
+			V.rightCols(N - rank) * V.rightCols(N - rank).transpose();
 	}
 
 	r_.sigma = projector_.compute(r_.H, r_.error, r_.I_WpW, r_.P);
@@ -254,9 +261,9 @@ const StepReport& TaskFunctionController::step(
 	if (p_.secondary.joint == JointCost::Marey)
 	{
 		// dq1: the primary task's joint velocity of this step.
-		Vector6d dq1 = -r_.lambda * r_.primary;
+		Vector dq1 = -r_.lambda * r_.primary;
 		dq1.noalias() -= Hpinv_ * r_.target_motion;
-		r_.q2 = mareyJointLimitAvoidance(limits_, p_.marey, r_.P, robot.q, dq1);
+		r_.q2 = mareyJointLimitAvoidance<N>(limits_, p_.marey, r_.P, robot.q, dq1);
 		r_.qdot += r_.q2;
 	}
 	if (p_.limits == LimitMode::Sns) limitBySns(robot);
@@ -269,26 +276,35 @@ const StepReport& TaskFunctionController::step(
 	return r_;
 }
 
-void TaskFunctionController::limitBySns(const RobotState& robot)
+template <int N>
+void TaskFunctionControllerTpl<N>::limitBySns(const Robot& robot)
 {
 	r_.task_scale = r_.secondary_scale = 1.0;
 	r_.saturated = 0;
-	r_.bounds = velocityBox(limits_, robot.q, robot.qdot, bounds_.dq_max, p_.sns, bounds_.period_s);
+	r_.bounds = velocityBox<N>(limits_, robot.q, robot.qdot, bounds_.dq_max, p_.sns, bounds_.period_s);
 	if (r_.bounds.contains(r_.qdot)) return;  // the law as it is
 	// The task in the row space of H: W qdot = W qdot1, W = V_r^T with
 	// orthonormal rows (full row rank even when H is not), qdot1 the primary
 	// joint velocity; the secondary motion unprojected, SNS projects it.
 	const int rank = r_.rank;
 	sns_A_ = basis_.leftCols(rank).transpose();
-	Vector6d qdot1 = -r_.lambda * r_.primary;
+	Vector qdot1 = -r_.lambda * r_.primary;
 	qdot1.noalias() -= Hpinv_ * r_.target_motion;
 	sns_y_.noalias() = sns_A_ * qdot1;
-	Vector6d qdot2 = -r_.lambda * r_.cost.g - r_.cost.dg_dt;
-	const SnsResult& s = sns_.solve(sns_A_, sns_y_, qdot2, r_.bounds);
+	Vector qdot2 = -r_.lambda * r_.cost.g - r_.cost.dg_dt;
+	const SnsResultTpl<N>& s = sns_.solve(sns_A_, sns_y_, qdot2, r_.bounds);
 	r_.qdot = s.qdot;
 	r_.task_scale = s.task_scale;
 	r_.secondary_scale = s.secondary_scale;
 	r_.saturated = s.saturated;
 }
+
+// The gantry's 6 joints and a 7-joint arm.
+template struct ControllerParamsTpl<6>;
+template struct ControllerParamsTpl<7>;
+template std::string strategyName(const ControllerParamsTpl<6>&);
+template std::string strategyName(const ControllerParamsTpl<7>&);
+template class TaskFunctionControllerTpl<6>;
+template class TaskFunctionControllerTpl<7>;
 
 }  // namespace tfservo::control

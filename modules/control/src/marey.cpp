@@ -4,12 +4,13 @@
 
 namespace tfservo::control
 {
-Vector6d mareyJointLimitAvoidance(
-	const JointLimits& lim, const MareyParams& p, const Matrix6d& P,
-	const Vector6d& q, const Vector6d& dq1)
+template <int N>
+JointVector<N> mareyJointLimitAvoidance(
+	const JointLimitsTpl<N>& lim, const MareyParams& p, const JointMatrix<N>& P,
+	const typename JointLimitsTpl<N>::Vector& q, const typename JointLimitsTpl<N>::Vector& dq1)
 {
-	Vector6d q2 = Vector6d::Zero();
-	for (int i = 0; i < kJoints; ++i)
+	JointVector<N> q2 = JointVector<N>::Zero();
+	for (int i = 0; i < N; ++i)
 	{
 		const double r = lim.q_max[i] - lim.q_min[i];
 		const double l0_min = lim.q_min[i] + p.rho * r;
@@ -37,5 +38,9 @@ Vector6d mareyJointLimitAvoidance(
 	}
 	return q2;
 }
+
+// The gantry's 6 joints and a 7-joint arm (TaskFunctionControllerTpl).
+template JointVector<6> mareyJointLimitAvoidance(const JointLimitsTpl<6>&, const MareyParams&, const JointMatrix<6>&, const JointVector<6>&, const JointVector<6>&);
+template JointVector<7> mareyJointLimitAvoidance(const JointLimitsTpl<7>&, const MareyParams&, const JointMatrix<7>&, const JointVector<7>&, const JointVector<7>&);
 
 }  // namespace tfservo::control

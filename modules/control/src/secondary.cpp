@@ -4,7 +4,8 @@
 
 namespace tfservo::control
 {
-CostValue& CostValue::operator+=(const CostValue& o)
+template <int N>
+CostValueTpl<N>& CostValueTpl<N>::operator+=(const CostValueTpl& o)
 {
 	h += o.h;
 	g += o.g;
@@ -12,20 +13,22 @@ CostValue& CostValue::operator+=(const CostValue& o)
 	return *this;
 }
 
-CostValue operator*(double k, const CostValue& c)
+template <int N>
+CostValueTpl<N> operator*(double k, const CostValueTpl<N>& c)
 {
-	CostValue r;
+	CostValueTpl<N> r;
 	r.h = k * c.h;
 	r.g = k * c.g;
 	r.dg_dt = k * c.dg_dt;
 	return r;
 }
 
-CostValue positionCost(const JointLimits& lim, double beta, const Vector6d& q)
+template <int N>
+CostValueTpl<N> positionCost(const JointLimitsTpl<N>& lim, double beta, const JointsOf<N>& q)
 {
-	const Vector6d d = q - lim.middle();  // q_end of eq. (7)
-	const Vector6d r = lim.range();
-	CostValue c;
+	const JointVector<N> d = q - lim.middle();	// q_end of eq. (7)
+	const JointVector<N> r = lim.range();
+	CostValueTpl<N> c;
 	// Eq. (8).
 	c.h = 0.5 * beta * (d.array().square() / r.array()).sum();
 	// Eq. (9): g in [-beta/2, beta/2] inside the limits, static.
@@ -33,25 +36,27 @@ CostValue positionCost(const JointLimits& lim, double beta, const Vector6d& q)
 	return c;
 }
 
-Vector6d velocityReference(
-	const JointLimits& lim, double alpha, const Vector6d& q0, double t0,
+template <int N>
+JointVector<N> velocityReference(
+	const JointLimitsTpl<N>& lim, double alpha, const JointsOf<N>& q0, double t0,
 	double t)
 {
-	const Vector6d q_end = lim.middle();
+	const JointVector<N> q_end = lim.middle();
 	// Eq. (11) as corrected (docs/paper-corrections.md C1): the printed exponent carries a
 	// stray "+ q_end" in its denominator.
-	const Eigen::Array<double, 6, 1> decay =
+	const Eigen::Array<double, N, 1> decay =
 		(-alpha * (t - t0) / lim.range().array()).exp();
 	return ((q0 - q_end).array() * decay).matrix() + q_end;
 }
 
-CostValue velocityCost(
-	const JointLimits& lim, double alpha, double beta, const Vector6d& q0,
-	double t0, const Vector6d& q, double t)
+template <int N>
+CostValueTpl<N> velocityCost(
+	const JointLimitsTpl<N>& lim, double alpha, double beta, const JointsOf<N>& q0,
+	double t0, const JointsOf<N>& q, double t)
 {
-	const Vector6d q_star = velocityReference(lim, alpha, q0, t0, t);
-	const Vector6d d = q - q_star;
-	CostValue c;
+	const JointVector<N> q_star = velocityReference(lim, alpha, q0, t0, t);
+	const JointVector<N> d = q - q_star;
+	CostValueTpl<N> c;
 	c.h = 0.5 * beta * d.squaredNorm();	 // eq. (12)
 	c.g = beta * d;	 // eq. (13)
 	// Eq. (14) corrected (docs/paper-corrections.md C2): d(g)/dt = -beta dq*/dt and, by
@@ -62,14 +67,15 @@ CostValue velocityCost(
 	return c;
 }
 
-CostValue thresholdCost(
-	const JointLimits& lim, double beta, double rho, const Vector6d& q)
+template <int N>
+CostValueTpl<N> thresholdCost(
+	const JointLimitsTpl<N>& lim, double beta, double rho, const JointsOf<N>& q)
 {
 	// Eq. (15).
-	const Vector6d lo = lim.activationMin(rho), hi = lim.activationMax(rho);
-	const Vector6d r = lim.range();
-	CostValue c;
-	for (int i = 0; i < kJoints; ++i)
+	const JointVector<N> lo = lim.activationMin(rho), hi = lim.activationMax(rho);
+	const JointVector<N> r = lim.range();
+	CostValueTpl<N> c;
+	for (int i = 0; i < N; ++i)
 	{
 		// Eq. (17).
 		const double s = q[i] > hi[i]	? q[i] - hi[i]
@@ -81,12 +87,13 @@ CostValue thresholdCost(
 	return c;
 }
 
-CostValue singularityCost(double det, const Vector6d& ddet_dq, double epsilon)
+template <int N>
+CostValueTpl<N> singularityCost(double det, const JointVector<N>& ddet_dq, double epsilon)
 {
 	// Eq. (21) with a deterministic sign at det = 0 (docs/paper-corrections.md C4).
 	const double sign = det < 0 ? -1.0 : 1.0;
 	const double det_sat = std::abs(det) >= epsilon ? det : sign * epsilon;
-	CostValue c;
+	CostValueTpl<N> c;
 	// Eq. (19) on |det_sat| (docs/paper-corrections.md C3): 1/det is unbounded below for
 	// det < 0 and would attract the robot into the singularity.
 	c.h = 1.0 / std::abs(det_sat);
@@ -96,10 +103,11 @@ CostValue singularityCost(double det, const Vector6d& ddet_dq, double epsilon)
 	return c;
 }
 
-CostValue SecondaryTask::evaluate(
-	const Vector6d& q, double t, double det, const Vector6d& ddet_dq) const
+template <int N>
+CostValueTpl<N> SecondaryTaskTpl<N>::evaluate(
+	const Vector& q, double t, double det, const Vector& ddet_dq) const
 {
-	CostValue c;
+	CostValueTpl<N> c;
 	switch (p_.joint)
 	{
 		case JointCost::None:
@@ -118,8 +126,22 @@ CostValue SecondaryTask::evaluate(
 	// Eq. (22).
 	if (p_.singularity_K != 0.0)
 		c += p_.singularity_K *
-			 singularityCost(det, ddet_dq, p_.singularity_epsilon);
+			 singularityCost<N>(det, ddet_dq, p_.singularity_epsilon);
 	return c;
 }
+
+// The gantry's 6 joints and a 7-joint arm (TaskFunctionControllerTpl).
+#define TFSERVO_INSTANTIATE_SECONDARY(N)                                                                                                     \
+	template struct CostValueTpl<N>;                                                                                                         \
+	template CostValueTpl<N> operator*(double, const CostValueTpl<N>&);                                                                      \
+	template CostValueTpl<N> positionCost(const JointLimitsTpl<N>&, double, const JointsOf<N>&);                                             \
+	template CostValueTpl<N> velocityCost(const JointLimitsTpl<N>&, double, double, const JointsOf<N>&, double, const JointsOf<N>&, double); \
+	template JointVector<N> velocityReference(const JointLimitsTpl<N>&, double, const JointsOf<N>&, double, double);                         \
+	template CostValueTpl<N> thresholdCost(const JointLimitsTpl<N>&, double, double, const JointsOf<N>&);                                    \
+	template CostValueTpl<N> singularityCost(double, const JointVector<N>&, double);                                                         \
+	template class SecondaryTaskTpl<N>;
+TFSERVO_INSTANTIATE_SECONDARY(6)
+TFSERVO_INSTANTIATE_SECONDARY(7)
+#undef TFSERVO_INSTANTIATE_SECONDARY
 
 }  // namespace tfservo::control

@@ -18,12 +18,13 @@ double brakingSpeed(double d, double A, double T)
 	return (d / T + 0.5 * A * T * n * (n - 1.0)) / n;
 }
 
-VelocityBox velocityBox(
-	const JointLimits& lim, const Vector6d& q, const Vector6d& qdot_prev,
-	const Vector6d& dq_max, const SnsParams& p, double T)
+template <int N>
+VelocityBoxTpl<N> velocityBox(
+	const JointLimitsTpl<N>& lim, const JointVector<N>& q, const JointVector<N>& qdot_prev,
+	const JointVector<N>& dq_max, const SnsParamsTpl<N>& p, double T)
 {
-	VelocityBox box;
-	for (int i = 0; i < kJoints; ++i)
+	VelocityBoxTpl<N> box;
+	for (int i = 0; i < N; ++i)
 	{
 		const double keep = p.margin * (lim.q_max[i] - lim.q_min[i]);
 		const double A = p.ddq_max[i];
@@ -38,13 +39,14 @@ VelocityBox velocityBox(
 	return box;
 }
 
-bool SnsSolver::factor(std::uint8_t free)
+template <int N>
+bool SnsSolverTpl<N>::factor(std::uint8_t free)
 {
 	free_ = free;
 	// Fewer free joints than rows: A W has lost rank, no QR needed to see it.
 	if (__builtin_popcount(free) < A_->rows()) return false;
 	AW_ = *A_;
-	for (int j = 0; j < kJoints; ++j)
+	for (int j = 0; j < N; ++j)
 		if (!(free & (1u << j))) AW_.col(j).setZero();
 	// (A W)^T = Q [R; 0], so that (A W)# = Q_r R^-T (accurate to cond(A W)
 	// eps, where the normal equations would square it).
@@ -74,14 +76,16 @@ bool SnsSolver::factor(std::uint8_t free)
 	return std::sqrt(r_norm2) * Rinv_.norm() * rank_threshold_ < 0.5;  // NaN too
 }
 
-void SnsSolver::saveFactors()
+template <int N>
+void SnsSolverTpl<N>::saveFactors()
 {
 	saved_AW_ = AW_;
 	saved_qr_ = qr_;
 	saved_Rinv_ = Rinv_;
 }
 
-void SnsSolver::restoreFactors(std::uint8_t free)
+template <int N>
+void SnsSolverTpl<N>::restoreFactors(std::uint8_t free)
 {
 	free_ = free;
 	AW_ = saved_AW_;
@@ -89,25 +93,28 @@ void SnsSolver::restoreFactors(std::uint8_t free)
 	Rinv_ = saved_Rinv_;
 }
 
-Vector6d SnsSolver::solveFree(const RowVector& v) const
+template <int N>
+JointVector<N> SnsSolverTpl<N>::solveFree(const RowVector& v) const
 {
 	// Q [R^-T v; 0].
-	Vector6d z = Vector6d::Zero();
+	Vector z = Vector::Zero();
 	z.head(v.size()).noalias() = Rinv_.transpose() * v;
 	return qr_.householderQ() * z;
 }
 
-Vector6d SnsSolver::taskSolution(double s) const
+template <int N>
+JointVector<N> SnsSolverTpl<N>::taskSolution(double s) const
 {
 	const RowVector rhs = s * (*y_) - (*A_) * qN_;
 	return qN_ + solveFree(rhs);
 }
 
-Vector6d SnsSolver::nullMotion(const Vector6d& qdot_2) const
+template <int N>
+JointVector<N> SnsSolverTpl<N>::nullMotion(const Vector& qdot_2) const
 {
 	// W qdot_2 - (A W)# (A W) W qdot_2.
-	Vector6d w = qdot_2;
-	for (int j = 0; j < kJoints; ++j)
+	Vector w = qdot_2;
+	for (int j = 0; j < N; ++j)
 		if (!(free_ & (1u << j))) w[j] = 0.0;
 	const RowVector Aw = AW_ * w;
 	return w - solveFree(Aw);
@@ -125,14 +132,15 @@ struct Scaling
 /// each free joint allows s in [lower_i, upper_i]; the scale is the
 /// largest s <= 1 in their intersection; the most critical joint is the
 /// violated one (at s = 1) that allows the smallest upper_i.
+template <int N>
 Scaling scalingFactor(
-	const Vector6d& a, const Vector6d& b, std::uint8_t free,
-	const VelocityBox& box)
+	const JointVector<N>& a, const JointVector<N>& b, std::uint8_t free,
+	const VelocityBoxTpl<N>& box)
 {
 	constexpr double inf = std::numeric_limits<double>::infinity();
 	double smin = -inf, smax = inf, critical = inf;
 	Scaling r;
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < N; ++i)
 	{
 		if (!(free & (1u << i))) continue;
 		double lower, upper;
@@ -169,34 +177,36 @@ Scaling scalingFactor(
 	return r;
 }
 
-Vector6d clampInto(const Vector6d& v, const VelocityBox& box)
+template <int N>
+JointVector<N> clampInto(const JointVector<N>& v, const VelocityBoxTpl<N>& box)
 {
 	return v.cwiseMax(box.lo).cwiseMin(box.hi);
 }
 }  // namespace
 
-const SnsResult& SnsSolver::solve(
-	const RowMatrix& A, const RowVector& y, const Vector6d& qdot_2,
-	const VelocityBox& box)
+template <int N>
+const SnsResultTpl<N>& SnsSolverTpl<N>::solve(
+	const RowMatrix& A, const RowVector& y, const Vector& qdot_2,
+	const Box& box)
 {
 	A_ = &A;
 	y_ = &y;
-	result_ = SnsResult{};
+	result_ = Result{};
 	qN_.setZero();
-	constexpr std::uint8_t all = (1u << kJoints) - 1;
+	constexpr std::uint8_t all = (1u << N) - 1;
 	std::uint8_t free = all;
-	auto infeasible = [&](const Vector6d& best_effort) -> const SnsResult& {
+	auto infeasible = [&](const Vector& best_effort) -> const Result& {
 		result_.qdot = clampInto(best_effort, box);
 		result_.task_scale = result_.secondary_scale = 0.0;
 		result_.saturated = static_cast<std::uint8_t>(~free & all);
 		result_.feasible = false;
 		return result_;
 	};
-	if (!factor(free)) return infeasible(Vector6d::Zero());	 // A rank deficient: no task
+	if (!factor(free)) return infeasible(Vector::Zero());  // A rank deficient: no task
 
 	const bool secondary = qdot_2.squaredNorm() > 0.0;
-	Vector6d q = taskSolution(1.0);
-	const Vector6d unconstrained = secondary ? Vector6d(q + nullMotion(qdot_2)) : q;
+	Vector q = taskSolution(1.0);
+	const Vector unconstrained = secondary ? Vector(q + nullMotion(qdot_2)) : q;
 	if (box.contains(unconstrained))
 	{
 		result_.qdot = unconstrained;
@@ -206,11 +216,11 @@ const SnsResult& SnsSolver::solve(
 	// Algorithm 1: the task, scale s.
 	double s = 1.0, best_s = 0.0;
 	std::uint8_t best_free = all;
-	Vector6d best_qN = Vector6d::Zero(), best_q = Vector6d::Zero();
+	Vector best_qN = Vector::Zero(), best_q = Vector::Zero();
 	while (!box.contains(q))
 	{
-		const Vector6d a = solveFree(y);
-		const Vector6d b = q - a;
+		const Vector a = solveFree(y);
+		const Vector b = q - a;
 		const Scaling sc = scalingFactor(a, b, free, box);
 		if (sc.s > best_s)
 		{
@@ -247,12 +257,12 @@ const SnsResult& SnsSolver::solve(
 	{
 		s2 = 0.0;
 		std::uint8_t best2_free = free;
-		Vector6d best2_q = q;
+		Vector best2_q = q;
 		for (;;)
 		{
-			const Vector6d a = nullMotion(qdot_2);
-			const Vector6d b = taskSolution(s);
-			const Vector6d candidate = a + b;
+			const Vector a = nullMotion(qdot_2);
+			const Vector b = taskSolution(s);
+			const Vector candidate = a + b;
 			if (box.contains(candidate))
 			{
 				s2 = 1.0;
@@ -288,5 +298,11 @@ const SnsResult& SnsSolver::solve(
 	result_.saturated = static_cast<std::uint8_t>(~free & all);
 	return result_;
 }
+
+// The gantry's 6 joints and a 7-joint arm (TaskFunctionControllerTpl).
+template VelocityBoxTpl<6> velocityBox(const JointLimitsTpl<6>&, const JointVector<6>&, const JointVector<6>&, const JointVector<6>&, const SnsParamsTpl<6>&, double);
+template VelocityBoxTpl<7> velocityBox(const JointLimitsTpl<7>&, const JointVector<7>&, const JointVector<7>&, const JointVector<7>&, const SnsParamsTpl<7>&, double);
+template class SnsSolverTpl<6>;
+template class SnsSolverTpl<7>;
 
 }  // namespace tfservo::control

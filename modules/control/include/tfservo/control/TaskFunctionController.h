@@ -5,15 +5,22 @@
 ///   e1 = C (P - Pd),  C = W H+                eq. (4)
 ///   e = W+ e1 + (I - W+W) g_s                 eq. (5)
 ///   qdot = -lambda e - W+ d(e1)/dt_hat - (I - W+W) d(g_s)/dt   eq. (6)
-/// W is an r x 6 matrix with orthonormal rows spanning the row space of H
+/// W is an r x N matrix (N joints) with orthonormal rows spanning the row space of H
 /// (r = rank, relative threshold), so that Ker W = Ker H, W+ = W^T, W+W is
 /// the orthogonal projector onto the row space of H and W+ e1 = H+ (P - Pd).
 /// When H certainly has full row rank m (a cheap bound on its condition
 /// number, the usual case), W = Q_m^T from the Householder QR of
 /// H^T = Q [R; 0] and H+ = Q_m R^-T; otherwise W = V_r^T, the right singular
 /// vectors of H for its r non-zero singular values (SVD). When the task
-/// constrains all 6 joints, I - W+W = 0 exactly and the secondary task has
+/// constrains all N joints, I - W+W = 0 exactly and the secondary task has
 /// no effect.
+///
+/// The joint count N is a template parameter (TaskFunctionControllerTpl<N>,
+/// N = 6 or 7: the library instantiates both), so that every joint-space
+/// vector and matrix stays fixed-size; TaskFunctionController is the
+/// gantry's N = 6. The camera Jacobian J is 6 x N; the task has at most 6
+/// independent rows whatever N, so a 7-joint arm always keeps at least one
+/// DOF for the secondary task.
 ///
 /// Redundancy strategies after the paper, composed from the options once
 /// (docs/control.md):
@@ -31,8 +38,8 @@
 ///   -(lambda g_s + d(g_s)/dt) at lower priority; the law above, when it is
 ///   within the bounds, unchanged.
 ///
-/// A step allocates nothing: every matrix is fixed-size (at most 8 rows)
-/// and lives in the controller's workspace (the StepReport).
+/// A step allocates nothing: every matrix is fixed-size (at most 8 rows, N
+/// columns) and lives in the controller's workspace (the StepReport).
 
 #include <tfservo/core/enum_names.h>
 #include <tfservo/control/TargetMotionKalman.h>
@@ -86,7 +93,8 @@ enum class TargetMotion
 constexpr std::array<EnumName<TargetMotion>, 2> enumNames(TargetMotion) { return {{{TargetMotion::None, "none"}, {TargetMotion::Kalman, "kalman"}}}; }
 using tfservo::toString;
 
-struct ControllerParams
+template <int N>
+struct ControllerParamsTpl
 {
 	GainMode gain = GainMode::Constant;
 	double lambda = 0.5;  ///< 1/s
@@ -105,113 +113,142 @@ struct ControllerParams
 	LargeProjectionParams large;
 	MareyParams marey;	///< secondary.joint = marey
 	LimitMode limits = LimitMode::Soft;
-	SnsParams sns;	///< limits = sns
+	SnsParamsTpl<N> sns;  ///< limits = sns
 
 	/// The gain for a primary-task correction W+ e1.
-	double gainFor(const Vector6d& primary) const;
+	double gainFor(const JointVector<N>& primary) const;
 };
+using ControllerParams = ControllerParamsTpl<kJoints>;
 
 /// The redundancy strategy in words: the secondary word, then "+ large"
 /// and "+ sns" when set (e.g. "thresholds", "marey + large", "none + sns").
-std::string strategyName(const ControllerParams& p);
+template <int N>
+std::string strategyName(const ControllerParamsTpl<N>& p);
 
 /// The robot's speed limits and the control period, for limits = sns.
-struct MotionBounds
+template <int N>
+struct MotionBoundsTpl
 {
-	Vector6d dq_max = Vector6d::Constant(std::numeric_limits<double>::infinity());
+	JointVector<N> dq_max = JointVector<N>::Constant(std::numeric_limits<double>::infinity());
 	double period_s = 0.04;	 ///< T: the command holds for one period
 };
+using MotionBounds = MotionBoundsTpl<kJoints>;
 
 /// What the robot model supplies at each step.
-struct RobotState
+template <int N>
+struct RobotStateTpl
 {
-	Vector6d q = Vector6d::Zero();
+	using Vector = JointVector<N>;
+	Vector q = Vector::Zero();
 	/// The joint velocity the robot executed over the last period (the last
 	/// command as applied; 0 at rest): limits = sns bounds the change.
-	Vector6d qdot = Vector6d::Zero();
-	Matrix6d J = Matrix6d::Identity();	///< camera Jacobian, twist (v, omega)
-	double det_J = 1.0;	 ///< det J(q)
-	Vector6d ddet_dq = Vector6d::Zero();  ///< d(det J)/dq
+	Vector qdot = Vector::Zero();
+	/// Camera Jacobian, 6 x N: the camera twist (v, omega) in the camera
+	/// frame per joint velocity.
+	Eigen::Matrix<double, 6, N> J = Eigen::Matrix<double, 6, N>::Identity();
+	/// det J(q) and d(det J)/dq, for the singularity cost (secondary.h, for
+	/// N != 6 a measure of the user's choice).
+	double det_J = 1.0;
+	Vector ddet_dq = Vector::Zero();
 };
+using RobotState = RobotStateTpl<kJoints>;
 
 /// Everything one step computed.
-struct StepReport
+template <int N>
+struct StepReportTpl
 {
+	using Vector = JointVector<N>;
+	using Matrix = JointMatrix<N>;
+
 	int rows = 0;
 	int rank = 0;
 	TaskVector error;  ///< P - Pd (theta wrapped)
 	TaskMatrix L;  ///< interaction matrix used, eq. (1), (23)
-	TaskMatrix H;  ///< L J, eq. (3)
+	TaskJacobian<N> H;	///< L J, eq. (3)
 	TaskVector e1;	///< C (P - Pd) = W H+ (P - Pd), rank rows, eq. (4)
-	Vector6d primary = Vector6d::Zero();  ///< W+ e1 = H+ (P - Pd)
-	Matrix6d WpW = Matrix6d::Zero();  ///< projector onto the row space of H
-	Matrix6d I_WpW = Matrix6d::Identity();	///< I - W+W, onto Ker H
+	Vector primary = Vector::Zero();  ///< W+ e1 = H+ (P - Pd)
+	Matrix WpW = Matrix::Zero();  ///< projector onto the row space of H
+	Matrix I_WpW = Matrix::Identity();	///< I - W+W, onto Ker H
 	/// The projector of the secondary terms: I - W+W, or the large operator
 	/// (sigma its switch, 0 when P = I - W+W).
-	Matrix6d P = Matrix6d::Identity();
+	Matrix P = Matrix::Identity();
 	double sigma = 0.0;
-	CostValue cost;	 ///< h_s, g_s, d(g_s)/dt
-	Vector6d e = Vector6d::Zero();	///< eq. (5)
+	CostValueTpl<N> cost;  ///< h_s, g_s, d(g_s)/dt
+	Vector e = Vector::Zero();	///< eq. (5)
 	TaskVector target_motion;  ///< d(P - Pd)/dt not caused by the robot
 	double lambda = 0.0;
-	Vector6d q2 = Vector6d::Zero();	 ///< secondary = marey: Marey's term
+	Vector q2 = Vector::Zero();	 ///< secondary = marey: Marey's term
 	/// limits = sns: the frame's box and the SNS outcome (task_scale = 1
 	/// otherwise).
-	VelocityBox bounds;
+	VelocityBoxTpl<N> bounds;
 	double task_scale = 1.0;
 	double secondary_scale = 1.0;
-	std::uint8_t saturated = 0;
-	Vector6d qdot = Vector6d::Zero();  ///< eq. (6), with the strategies above
+	std::uint8_t saturated = 0;	 ///< bit i: joint i at an SNS bound
+	Vector qdot = Vector::Zero();  ///< eq. (6), with the strategies above
 };
+using StepReport = StepReportTpl<kJoints>;
 
-class TaskFunctionController
+template <int N>
+class TaskFunctionControllerTpl
 {
+	static_assert(N == 6 || N == 7, "the controller is built for 6 or 7 joints (TaskFunctionController.cpp)");
+
    public:
-	TaskFunctionController(
-		const ControllerParams& params, const JointLimits& limits,
-		const KalmanParams& kalman = {}, const MotionBounds& bounds = {});
+	using Vector = JointVector<N>;
+	using Matrix = JointMatrix<N>;
+	using Params = ControllerParamsTpl<N>;
+	using Limits = JointLimitsTpl<N>;
+	using Bounds = MotionBoundsTpl<N>;
+	using Robot = RobotStateTpl<N>;
+	using Report = StepReportTpl<N>;
+
+	TaskFunctionControllerTpl(
+		const Params& params, const Limits& limits,
+		const KalmanParams& kalman = {}, const Bounds& bounds = {});
 
 	/// Start of a run: the velocity specification's (q0, t0) and a fresh
 	/// target-motion filter.
-	void reset(const Vector6d& q0, double t0);
+	void reset(const Vector& q0, double t0);
 
 	/// One control iteration at time t (s).
-	const StepReport& step(const Task& task, const RobotState& robot, double t);
+	const Report& step(const Task& task, const Robot& robot, double t);
 
-	const StepReport& report() const { return r_; }
-	const ControllerParams& params() const { return p_; }
+	const Report& report() const { return r_; }
+	const Params& params() const { return p_; }
 
 	/// The interaction matrix of `task` as this controller evaluates it.
 	void interaction(const Task& task, TaskMatrix& L) const;
 
    private:
 	/// limits = sns: r_.qdot within this frame's bounds (r_.bounds).
-	void limitBySns(const RobotState& robot);
+	void limitBySns(const Robot& robot);
 
-	ControllerParams p_;
-	JointLimits limits_;
-	MotionBounds bounds_;
-	SecondaryTask secondary_;
+	Params p_;
+	Limits limits_;
+	Bounds bounds_;
+	SecondaryTaskTpl<N> secondary_;
 	SecondaryProjector projector_;
-	SnsSolver sns_;
+	SnsSolverTpl<N> sns_;
 	TargetMotionKalman kalman_;
-	StepReport r_;
+	Report r_;
 
 	// Workspace. basis_ is orthogonal, its first rank columns span the row
 	// space of H (W = their transpose), the others Ker H.
-	Eigen::JacobiSVD<TaskMatrix> svd_;
-	Matrix6d basis_ = Matrix6d::Identity();
-	Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxRows> Hpinv_;
+	Eigen::JacobiSVD<TaskJacobian<N>> svd_;
+	Matrix basis_ = Matrix::Identity();
+	Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, kMaxRows> Hpinv_;
 	TaskVector measurement_;
-	SnsSolver::RowMatrix sns_A_;
-	SnsSolver::RowVector sns_y_;
+	typename SnsSolverTpl<N>::RowMatrix sns_A_;
+	typename SnsSolverTpl<N>::RowVector sns_y_;
 
 	// The previous step, for the target-motion measurement.
 	bool has_previous_ = false;
 	double t_prev_ = 0.0;
 	TaskVector error_prev_;
-	TaskMatrix H_prev_;
-	Vector6d qdot_prev_ = Vector6d::Zero();
+	TaskJacobian<N> H_prev_;
+	Vector qdot_prev_ = Vector::Zero();
 };
+/// The gantry's controller.
+using TaskFunctionController = TaskFunctionControllerTpl<kJoints>;
 
 }  // namespace tfservo::control

@@ -24,6 +24,9 @@ using Matrix26d = Eigen::Matrix<double, 2, 6>;
 /// m x 6 with m <= 8: fixed capacity, no heap allocation.
 using TaskMatrix = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, kMaxRows, 6>;
 using TaskVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxRows, 1>;
+/// H = L J, m x N for a robot with N joints (TaskMatrix when N = 6).
+template <int N>
+using TaskJacobian = Eigen::Matrix<double, Eigen::Dynamic, N, 0, kMaxRows, N>;
 
 /// Wraps an angle to (-pi, pi].
 double wrapAngle(double a);

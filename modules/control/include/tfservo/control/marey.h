@@ -37,8 +37,9 @@ struct MareyParams
 
 /// q2 for joint positions q and primary joint velocity dq1, with the
 /// projector P of the secondary terms.
-Vector6d mareyJointLimitAvoidance(
-	const JointLimits& lim, const MareyParams& p, const Matrix6d& P,
-	const Vector6d& q, const Vector6d& dq1);
+template <int N>
+JointVector<N> mareyJointLimitAvoidance(
+	const JointLimitsTpl<N>& lim, const MareyParams& p, const JointMatrix<N>& P,
+	const typename JointLimitsTpl<N>::Vector& q, const typename JointLimitsTpl<N>::Vector& dq1);
 
 }  // namespace tfservo::control

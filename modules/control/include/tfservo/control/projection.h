@@ -4,11 +4,11 @@
 /// large projection operator for the redundancy framework", ICRA 2010.
 ///
 /// I - W+W keeps the secondary motion out of the whole task: with a task of
-/// rank r it leaves 6 - r DOF, none when the task uses all six. The large
+/// rank r it leaves N - r DOF (N joints), none when the task uses them all. The large
 /// operator only keeps the norm of the error: with u = H^T e,
 ///   P_|e| = I - u u^T / (u^T u)
 ///         = I - H^T e e^T H / (e^T H H^T e)            (ICRA 2010, P_|e|)
-/// projects onto the 5 DOF orthogonal to u, and e^T H P_|e| = 0: the
+/// projects onto the N - 1 DOF orthogonal to u, and e^T H P_|e| = 0: the
 /// secondary motion does not change |e| to first order. Since |e| is a single
 /// constraint, the convergence of e is no longer exponential per component;
 /// the operators are blended by the error norm, so that the classic one
@@ -43,13 +43,15 @@ double largeProjectionSwitch(double norm_e, const LargeProjectionParams& p);
 
 /// P_|e| = I - u u^T / (u^T u), u = H^T e; false (P untouched) when u^T u
 /// is zero or not finite (e = 0, or e in the left kernel of H).
-bool normProjector(const TaskMatrix& H, const TaskVector& e, Matrix6d& P);
+template <int N>
+bool normProjector(const TaskJacobian<N>& H, const TaskVector& e, JointMatrix<N>& P);
 
 /// P of eq. (24); returns sigma. Where sigma = 0, or P_|e| does not exist,
 /// P = I - W+W exactly (and 0 is returned in the second case too).
+template <int N>
 double largeProjector(
-	const TaskMatrix& H, const TaskVector& e, const Matrix6d& I_WpW,
-	const LargeProjectionParams& p, Matrix6d& P);
+	const TaskJacobian<N>& H, const TaskVector& e, const JointMatrix<N>& I_WpW,
+	const LargeProjectionParams& p, JointMatrix<N>& P);
 
 /// The controller's projector, chosen once from the options.
 class SecondaryProjector
@@ -62,16 +64,17 @@ class SecondaryProjector
 	}
 
 	/// P from this step's H, error and I - W+W; returns sigma (0 for classic).
+	template <int N>
 	double compute(
-		const TaskMatrix& H, const TaskVector& e, const Matrix6d& I_WpW,
-		Matrix6d& P) const
+		const TaskJacobian<N>& H, const TaskVector& e, const JointMatrix<N>& I_WpW,
+		JointMatrix<N>& P) const
 	{
 		if (kind_ == Projection::Classic)
 		{
 			P = I_WpW;
 			return 0.0;
 		}
-		return largeProjector(H, e, I_WpW, large_, P);
+		return largeProjector<N>(H, e, I_WpW, large_, P);
 	}
 
    private:

@@ -8,39 +8,52 @@
 
 namespace tfservo::control
 {
-struct CostValue
+/// h_s, g_s and d(g_s)/dt for a robot with N joints.
+template <int N>
+struct CostValueTpl
 {
 	double h = 0.0;
-	Vector6d g = Vector6d::Zero();
-	Vector6d dg_dt = Vector6d::Zero();
+	JointVector<N> g = JointVector<N>::Zero();
+	JointVector<N> dg_dt = JointVector<N>::Zero();
 
-	CostValue& operator+=(const CostValue& o);
+	CostValueTpl& operator+=(const CostValueTpl& o);
 };
-CostValue operator*(double k, const CostValue& c);
+using CostValue = CostValueTpl<kJoints>;
+template <int N>
+CostValueTpl<N> operator*(double k, const CostValueTpl<N>& c);
+
+/// The joint vectors of a robot with the limits' N joints (N deduced from
+/// the limits alone, so that Eigen expressions convert).
+template <int N>
+using JointsOf = typename JointLimitsTpl<N>::Vector;
 
 /// Eq. (7)-(9), joint position specification:
 /// h = beta/2 sum (q_i - q_end_i)^2 / (q_max_i - q_min_i).
-CostValue positionCost(const JointLimits& lim, double beta, const Vector6d& q);
+template <int N>
+CostValueTpl<N> positionCost(const JointLimitsTpl<N>& lim, double beta, const JointsOf<N>& q);
 
 /// Eq. (10)-(14), joint velocity specification, corrected
 /// (docs/paper-corrections.md C1-C2):
 /// q*(t) = (q0 - q_end) exp(-alpha (t - t0) / (q_max - q_min)) + q_end,
 /// h = beta/2 sum (q - q*(t))^2, g = beta (q - q*),
 /// d(g)/dt = -beta dq*/dt = +alpha beta (q* - q_end) / (q_max - q_min).
-CostValue velocityCost(
-	const JointLimits& lim, double alpha, double beta, const Vector6d& q0,
-	double t0, const Vector6d& q, double t);
+template <int N>
+CostValueTpl<N> velocityCost(
+	const JointLimitsTpl<N>& lim, double alpha, double beta, const JointsOf<N>& q0,
+	double t0, const JointsOf<N>& q, double t);
 
 /// q*(t) of the corrected eq. (11).
-Vector6d velocityReference(
-	const JointLimits& lim, double alpha, const Vector6d& q0, double t0,
+template <int N>
+JointVector<N> velocityReference(
+	const JointLimitsTpl<N>& lim, double alpha, const JointsOf<N>& q0, double t0,
 	double t);
 
 /// Eq. (15)-(18), activation thresholds, 0 < rho < 1/2:
 /// h = beta/2 sum s_i^2 / (q_max - q_min), s_i the overshoot past the
 /// thresholds of eq. (15) (zero between them).
-CostValue thresholdCost(
-	const JointLimits& lim, double beta, double rho, const Vector6d& q);
+template <int N>
+CostValueTpl<N> thresholdCost(
+	const JointLimitsTpl<N>& lim, double beta, double rho, const JointsOf<N>& q);
 
 /// Eq. (19)-(21), singularity avoidance, corrected
 /// (docs/paper-corrections.md C3-C4):
@@ -49,7 +62,10 @@ CostValue thresholdCost(
 /// sign(0) := +1 so that a robot exactly in the singularity gets a
 /// deterministic push. Inside |det| < epsilon, h is flat but g keeps the
 /// true derivative of det (over epsilon^2), so the robot is still driven out.
-CostValue singularityCost(double det, const Vector6d& ddet_dq, double epsilon);
+/// For a robot with N != 6 joints J is not square: det is then the measure
+/// of the user's choice (e.g. sqrt(det(J J^T))) with its gradient.
+template <int N>
+CostValueTpl<N> singularityCost(double det, const JointVector<N>& ddet_dq, double epsilon);
 
 /// Which joint-limit avoidance is used: a cost of section 3.1, or Marey &
 /// Chaumette's velocity term (marey.h), which has no cost (h = 0 here).
@@ -76,32 +92,36 @@ struct SecondaryParams
 
 /// Eq. (22): h_s = h_joint + K h_sing. Holds the start (q0, t0) that the
 /// velocity specification needs.
-class SecondaryTask
+template <int N>
+class SecondaryTaskTpl
 {
    public:
-	SecondaryTask() = default;
-	SecondaryTask(const SecondaryParams& p, const JointLimits& lim)
+	using Vector = JointVector<N>;
+
+	SecondaryTaskTpl() = default;
+	SecondaryTaskTpl(const SecondaryParams& p, const JointLimitsTpl<N>& lim)
 		: p_(p), lim_(lim)
 	{
 	}
 
-	void reset(const Vector6d& q0, double t0)
+	void reset(const Vector& q0, double t0)
 	{
 		q0_ = q0;
 		t0_ = t0;
 	}
 
-	CostValue evaluate(
-		const Vector6d& q, double t, double det, const Vector6d& ddet_dq) const;
+	CostValueTpl<N> evaluate(
+		const Vector& q, double t, double det, const Vector& ddet_dq) const;
 
 	const SecondaryParams& params() const { return p_; }
-	const JointLimits& limits() const { return lim_; }
+	const JointLimitsTpl<N>& limits() const { return lim_; }
 
    private:
 	SecondaryParams p_;
-	JointLimits lim_;
-	Vector6d q0_ = Vector6d::Zero();
+	JointLimitsTpl<N> lim_;
+	Vector q0_ = Vector::Zero();
 	double t0_ = 0.0;
 };
+using SecondaryTask = SecondaryTaskTpl<kJoints>;
 
 }  // namespace tfservo::control

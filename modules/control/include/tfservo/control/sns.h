@@ -8,7 +8,7 @@
 /// (T-RO section III.A, with the braking distance made exact for a
 /// zero-order hold, velocityBox()).
 ///
-/// Task. A r x 6 matrix A of full row rank and a task velocity y: the joint
+/// Task. A r x N matrix A (N joints) of full row rank and a task velocity y: the joint
 /// velocity must satisfy A qdot = s y with the task scale s in (0, 1] as
 /// large as possible (1: the task exact). Algorithm 1 of the paper: start
 /// with every joint free; while the solution
@@ -56,29 +56,45 @@ enum class LimitMode
 constexpr std::array<EnumName<LimitMode>, 2> enumNames(LimitMode) { return {{{LimitMode::Soft, "soft"}, {LimitMode::Sns, "sns"}}}; }
 using tfservo::toString;
 
-struct SnsParams
+/// The default joint acceleration bound: for the gantry (N = 6) 1 m/s^2 on
+/// its prismatic axes and pi rad/s^2 on its revolute ones, pi rad/s^2 on
+/// every joint of another robot.
+template <int N>
+JointVector<N> defaultAccelerationBound()
+{
+	JointVector<N> a;
+	for (int i = 0; i < N; ++i) a[i] = N == kJoints && isPrismatic(i) ? 1.0 : M_PI;
+	return a;
+}
+
+template <int N>
+struct SnsParamsTpl
 {
 	/// Joint acceleration bound (m/s^2, rad/s^2): the velocity changes by at
 	/// most ddq_max T per frame, and an axis must be able to brake before its
 	/// limit.
-	Vector6d ddq_max = (Vector6d() << 1, 1, 1, M_PI, M_PI, M_PI).finished();
+	JointVector<N> ddq_max = defaultAccelerationBound<N>();
 	/// Kept free at both ends of each axis, as a fraction of its range, so
 	/// that an axis riding its bound stays strictly inside its hard stops.
 	double margin = 1e-6;
 };
+using SnsParams = SnsParamsTpl<kJoints>;
 
 /// lo <= qdot <= hi.
-struct VelocityBox
+template <int N>
+struct VelocityBoxTpl
 {
-	Vector6d lo = Vector6d::Constant(-std::numeric_limits<double>::infinity());
-	Vector6d hi = Vector6d::Constant(std::numeric_limits<double>::infinity());
+	using Vector = JointVector<N>;
+	Vector lo = Vector::Constant(-std::numeric_limits<double>::infinity());
+	Vector hi = Vector::Constant(std::numeric_limits<double>::infinity());
 
-	bool contains(const Vector6d& qdot, double tolerance = 0.0) const
+	bool contains(const Vector& qdot, double tolerance = 0.0) const
 	{
 		return ((qdot - lo).array() >= -tolerance).all() &&
 			   ((hi - qdot).array() >= -tolerance).all();
 	}
 };
+using VelocityBox = VelocityBoxTpl<kJoints>;
 
 /// The largest speed v >= 0 from which an axis at distance d >= 0 from its
 /// limit can stop before it, commanding a velocity held over each period T
@@ -97,41 +113,51 @@ double brakingSpeed(double d, double A, double T);
 /// V = brakingSpeed. The acceleration bound is relaxed on an axis where it
 /// contradicts the others (only after a command that did not respect the
 /// previous box): the position limits come first.
-VelocityBox velocityBox(
-	const JointLimits& lim, const Vector6d& q, const Vector6d& qdot_prev,
-	const Vector6d& dq_max, const SnsParams& p, double T);
+template <int N>
+VelocityBoxTpl<N> velocityBox(
+	const JointLimitsTpl<N>& lim, const JointVector<N>& q, const JointVector<N>& qdot_prev,
+	const JointVector<N>& dq_max, const SnsParamsTpl<N>& p, double T);
 
-struct SnsResult
+template <int N>
+struct SnsResultTpl
 {
-	Vector6d qdot = Vector6d::Zero();
+	JointVector<N> qdot = JointVector<N>::Zero();
 	double task_scale = 1.0;  ///< s
 	double secondary_scale = 1.0;  ///< s_2
 	std::uint8_t saturated = 0;	 ///< bit i: joint i at a bound (not free)
 	bool feasible = true;  ///< qdot is within the box with s > 0
 };
+using SnsResult = SnsResultTpl<kJoints>;
 
-class SnsSolver
+/// SNS for a robot with N <= 8 joints (the saturation set is a byte).
+template <int N>
+class SnsSolverTpl
 {
+	static_assert(N >= 1 && N <= 8, "a saturation set is one bit per joint in a byte");
+
    public:
-	/// Row-space matrices of the task: r x 6, r <= 6.
-	using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, 6, 0, 6, 6>;
-	using RowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, 6, 1>;
+	using Vector = JointVector<N>;
+	using Box = VelocityBoxTpl<N>;
+	using Result = SnsResultTpl<N>;
+	/// Row-space matrices of the task: r x N, r <= N.
+	using RowMatrix = Eigen::Matrix<double, Eigen::Dynamic, N, 0, N, N>;
+	using RowVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, N, 1>;
 
 	/// `rank_threshold`: A W counts as rank deficient when an upper bound on
 	/// its condition number, |R|_F |R^-1|_F of its QR factors, reaches
 	/// 1 / (2 rank_threshold) (the controller's rule for H).
-	explicit SnsSolver(double rank_threshold = 1e-6)
+	explicit SnsSolverTpl(double rank_threshold = 1e-6)
 		: rank_threshold_(rank_threshold)
 	{
 	}
 
-	/// A: r x 6 of full row rank, y: r; qdot_2: the secondary motion (zero
+	/// A: r x N of full row rank, y: r; qdot_2: the secondary motion (zero
 	/// for none).
-	const SnsResult& solve(
-		const RowMatrix& A, const RowVector& y, const Vector6d& qdot_2,
-		const VelocityBox& box);
+	const Result& solve(
+		const RowMatrix& A, const RowVector& y, const Vector& qdot_2,
+		const Box& box);
 
-	const SnsResult& result() const { return result_; }
+	const Result& result() const { return result_; }
 
    private:
 	/// (A W)# for the free set: false when A W has lost rank.
@@ -141,28 +167,30 @@ class SnsSolver
 	void saveFactors();
 	void restoreFactors(std::uint8_t free);
 	/// (A W)# v.
-	Vector6d solveFree(const RowVector& v) const;
+	Vector solveFree(const RowVector& v) const;
 	/// The task at scale s with the current saturations: qN + (AW)#(s y - A qN).
-	Vector6d taskSolution(double s) const;
+	Vector taskSolution(double s) const;
 	/// The secondary motion N qdot_2 of the current free set.
-	Vector6d nullMotion(const Vector6d& qdot_2) const;
+	Vector nullMotion(const Vector& qdot_2) const;
 
-	using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, 6, 6>;
+	using Gram = Eigen::Matrix<double, Eigen::Dynamic, Eigen::Dynamic, 0, N, N>;
+	using Factors = Eigen::HouseholderQR<Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, N>>;
 
 	double rank_threshold_;
-	SnsResult result_;
+	Result result_;
 	// The current problem and saturation set: A W, the QR factors of its
 	// transpose (R^-1 explicit), the saturated joints' values qN_.
 	const RowMatrix* A_ = nullptr;
 	const RowVector* y_ = nullptr;
 	std::uint8_t free_ = 0;
 	RowMatrix AW_;
-	Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>> qr_;
+	Factors qr_;
 	Gram Rinv_;
-	Vector6d qN_ = Vector6d::Zero();
+	Vector qN_ = Vector::Zero();
 	RowMatrix saved_AW_;
-	Eigen::HouseholderQR<Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, 6>> saved_qr_;
+	Factors saved_qr_;
 	Gram saved_Rinv_;
 };
+using SnsSolver = SnsSolverTpl<kJoints>;
 
 }  // namespace tfservo::control

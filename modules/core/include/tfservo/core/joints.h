@@ -11,6 +11,11 @@ namespace tfservo
 constexpr int kJoints = 6;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
+/// Joint-space vectors and matrices of a robot with N joints.
+template <int N>
+using JointVector = Eigen::Matrix<double, N, 1>;
+template <int N>
+using JointMatrix = Eigen::Matrix<double, N, N>;
 
 /// Axes 0..2 are prismatic, 3..5 revolute.
 constexpr bool isPrismatic(int axis) { return axis < 3; }
@@ -27,17 +32,21 @@ inline Vector6d toDisplayUnits(const Vector6d& q)
 	return d;
 }
 
-/// Joint limits [q_min, q_max] of each axis (SI).
-struct JointLimits
+/// Joint limits [q_min, q_max] of each axis (SI), for N joints: the
+/// gantry's 6 (JointLimits), or a robot of the user's own
+/// (control::TaskFunctionControllerTpl<N>).
+template <int N>
+struct JointLimitsTpl
 {
-	Vector6d q_min = Vector6d::Zero();
-	Vector6d q_max = Vector6d::Zero();
+	using Vector = JointVector<N>;
+	Vector q_min = Vector::Zero();
+	Vector q_max = Vector::Zero();
 
 	/// q_end of eq. (7): the middle of each axis range.
-	Vector6d middle() const { return 0.5 * (q_max + q_min); }
-	Vector6d range() const { return q_max - q_min; }
+	Vector middle() const { return 0.5 * (q_max + q_min); }
+	Vector range() const { return q_max - q_min; }
 
-	bool contains(const Vector6d& q) const
+	bool contains(const Vector& q) const
 	{
 		return (q.array() >= q_min.array()).all() &&
 			   (q.array() <= q_max.array()).all();
@@ -45,22 +54,23 @@ struct JointLimits
 
 	/// Activation thresholds of eq. (15), 0 < rho < 1/2:
 	/// q~_min = q_min + rho (q_max - q_min), q~_max = q_max - rho (q_max - q_min).
-	Vector6d activationMin(double rho) const { return q_min + rho * range(); }
-	Vector6d activationMax(double rho) const { return q_max - rho * range(); }
+	Vector activationMin(double rho) const { return q_min + rho * range(); }
+	Vector activationMax(double rho) const { return q_max - rho * range(); }
 
 	/// The figures' normalized position (q - q_end) / (q_max - q_end), in [-1, 1].
-	Vector6d normalized(const Vector6d& q) const
+	Vector normalized(const Vector& q) const
 	{
 		return ((q - middle()).array() / (q_max - middle()).array()).matrix();
 	}
 
 	/// Distance to the nearest limit over the range, per axis (0 at a limit,
 	/// 0.5 in the middle).
-	Vector6d margin(const Vector6d& q) const
+	Vector margin(const Vector& q) const
 	{
 		return ((q - q_min).cwiseMin(q_max - q).array() / range().array())
 			.matrix();
 	}
 };
+using JointLimits = JointLimitsTpl<kJoints>;
 
 }  // namespace tfservo
