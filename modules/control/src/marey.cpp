@@ -7,7 +7,7 @@ namespace tfservo::control
 template <int N>
 JointVector<N> mareyJointLimitAvoidance(
 	const JointLimitsTpl<N>& lim, const MareyParams& p, const JointMatrix<N>& P,
-	const typename JointLimitsTpl<N>::Vector& q, const typename JointLimitsTpl<N>::Vector& dq1)
+	const JointsOf<N>& q, const JointsOf<N>& dq1)
 {
 	JointVector<N> q2 = JointVector<N>::Zero();
 	for (int i = 0; i < N; ++i)

@@ -40,6 +40,6 @@ struct MareyParams
 template <int N>
 JointVector<N> mareyJointLimitAvoidance(
 	const JointLimitsTpl<N>& lim, const MareyParams& p, const JointMatrix<N>& P,
-	const typename JointLimitsTpl<N>::Vector& q, const typename JointLimitsTpl<N>::Vector& dq1);
+	const JointsOf<N>& q, const JointsOf<N>& dq1);
 
 }  // namespace tfservo::control

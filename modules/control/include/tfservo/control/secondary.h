@@ -22,11 +22,6 @@ using CostValue = CostValueTpl<kJoints>;
 template <int N>
 CostValueTpl<N> operator*(double k, const CostValueTpl<N>& c);
 
-/// The joint vectors of a robot with the limits' N joints (N deduced from
-/// the limits alone, so that Eigen expressions convert).
-template <int N>
-using JointsOf = typename JointLimitsTpl<N>::Vector;
-
 /// Eq. (7)-(9), joint position specification:
 /// h = beta/2 sum (q_i - q_end_i)^2 / (q_max_i - q_min_i).
 template <int N>

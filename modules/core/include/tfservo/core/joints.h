@@ -1,7 +1,8 @@
 #pragma once
 /// Joint-space vocabulary of the 6-axis gantry: q1..q3 prismatic (m),
-/// q4..q6 revolute (rad). SI everywhere; mm/deg only through the display
-/// helpers below, at the edges (INI files, tables, plots).
+/// q4..q6 revolute (rad), and of a robot with N joints for the controller
+/// (JointVector<N>, JointLimitsTpl<N>). SI everywhere; mm/deg only through
+/// the display helpers below, at the edges (INI files, tables, plots).
 
 #include <Eigen/Core>
 #include <cmath>
@@ -72,5 +73,11 @@ struct JointLimitsTpl
 	}
 };
 using JointLimits = JointLimitsTpl<kJoints>;
+
+/// The joint vectors of a robot with the limits' N joints, in a parameter
+/// list where N is deduced from the limits alone (so that Eigen expressions
+/// convert).
+template <int N>
+using JointsOf = typename JointLimitsTpl<N>::Vector;
 
 }  // namespace tfservo
