@@ -1,5 +1,5 @@
 /// ConfigText: the INI syntax MRPT would accept silently or differently
-/// (duplicate keys and sections, continued lines, substitutions, bytes that
+/// (duplicate keys and sections, continued lines, substitutions and @define, bytes that
 /// are no UTF-8), the byte-order mark, the `--set` text, one-line messages
 /// whatever the bytes, and integer keys whose messages name the real limits.
 
@@ -78,6 +78,13 @@ TEST(ConfigText, ValuesAreLiteralUtf8TextOnOneLine)
 	EXPECT_NE(parseError("[a]\nk = $eval{1+2}\n").find("$eval{...}"), std::string::npos);
 	// A '$' alone is text.
 	EXPECT_EQ(parseError("[a]\nk = 5$\n"), "<no error>");
+	// MRPT ends a value at an "@define" anywhere in it (found by the fuzzer:
+	// a description read back shorter from effective.ini).
+	EXPECT_EQ(mrpt::config::CConfigFileMemory("[a]\nk = x @define y\n").read_string("a", "k", ""), "x");
+	EXPECT_EQ(
+		parseError("[a]\nk = x @define y\n"),
+		"f.ini: [a] 'k = x @define y': expected literal values, not MRPT's @define directive (line 2)");
+	EXPECT_EQ(parseError("[a]\nk = x @defin y\n"), "<no error>");
 }
 
 TEST(ConfigText, OverridesAreOneLineOfLiteralText)
@@ -89,6 +96,7 @@ TEST(ConfigText, OverridesAreOneLineOfLiteralText)
 	EXPECT_EQ(set(std::string("a.k=x\0y", 7)), "--set: 'a.k=x\\x00y': expected one line of text without control characters");
 	EXPECT_EQ(set("a.k=\xFF"), "--set: 'a.k=\\xFF': expected UTF-8 text");
 	EXPECT_EQ(set("a.k=${X}"), "--set: 'a.k=${X}': expected a literal value, not MRPT's ${...} substitution");
+	EXPECT_EQ(set("a.k=x@define y"), "--set: 'a.k=x@define y': expected a literal value, not MRPT's @define directive");
 	EXPECT_EQ(set("a.k=caf\xC3\xA9 2"), "<no error>");
 	EXPECT_EQ(t.read_string("a", "k", ""), "caf\xC3\xA9 2");
 }

@@ -21,7 +21,7 @@ cp "$src"/tests/fuzz/seeds/* "$seeds/"
 {
   grep -rhoE '^\[[a-z_.]+\]' "$src/ini"
   grep -rhoE '^[a-z_0-9.]+ *=' "$src/ini" | sed 's/ *=$//'
-  printf '%s\n' '=' '[' ']' ';' '#' '//' '${' '$env{' '$eval{' 'e308' 'nan' 'inf' '1e-300'
+  printf '%s\n' '=' '[' ']' ';' '#' '//' '${' '$env{' '$eval{' '@define' 'e308' 'nan' 'inf' '1e-300'
 } | sort -u | sed 's/\\/\\\\/g; s/"/\\"/g; s/.*/"&"/' > "$build/ini.dict"
 printf '"\\xEF\\xBB\\xBF"\n"\\x00"\n' >> "$build/ini.dict"
 exec "$build/tfservo-fuzz-config" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \

@@ -41,12 +41,15 @@ std::string folded(std::string s)
 	return s;
 }
 
-/// MRPT's parser would replace these (or fail on an unknown variable): a
-/// run's values are the file's text, as effective.ini writes them back.
-std::optional<std::string> substitution(const std::string& text)
+/// MRPT's parser would replace these (or fail on an unknown variable), and
+/// would read a value up to an "@define" anywhere in it as that value's end
+/// and a variable definition: a run's values are the file's text, as
+/// effective.ini writes them back. Names what it found.
+std::optional<std::string> mrptPreprocessing(const std::string& text)
 {
 	for (const char* s : {"${", "$env{", "$eval{"})
-		if (text.find(s) != std::string::npos) return std::string(s) + "...}";
+		if (text.find(s) != std::string::npos) return std::string(s) + "...} substitution";
+	if (text.find("@define") != std::string::npos) return std::string("@define directive");
 	return std::nullopt;
 }
 
@@ -72,10 +75,8 @@ void checkSyntax(const std::string& text, const std::string& name)
 		if (line.back() == '\\')
 			throw ConfigError(
 				name, section, "", line, "one line per value (" + onLine(number) + " ends in '\\', a line continuation)");
-		if (const auto s = substitution(line))
-			throw ConfigError(
-				name, section, "", line,
-				"literal values, not MRPT's " + *s + " substitution (" + onLine(number) + ")");
+		if (const auto s = mrptPreprocessing(line))
+			throw ConfigError(name, section, "", line, "literal values, not MRPT's " + *s + " (" + onLine(number) + ")");
 		if (line.front() == '[')
 		{
 			if (line.back() != ']' || line.size() < 3)
@@ -155,8 +156,8 @@ void ConfigText::applyOverride(const std::string& assignment)
 			throw ConfigError("--set", "", "", assignment, "one line of text without control characters");
 	if (firstInvalidUtf8(assignment) != std::string::npos)
 		throw ConfigError("--set", "", "", assignment, "UTF-8 text");
-	if (const auto s = substitution(assignment))
-		throw ConfigError("--set", "", "", assignment, "a literal value, not MRPT's " + *s + " substitution");
+	if (const auto s = mrptPreprocessing(assignment))
+		throw ConfigError("--set", "", "", assignment, "a literal value, not MRPT's " + *s);
 	const auto eq = assignment.find('=');
 	const std::string lhs = trim(assignment.substr(0, eq));
 	const auto dot = lhs.find('.');

@@ -18,8 +18,9 @@ class ConfigText : public mrpt::config::CConfigFileMemory
 	/// `key = value` nor a comment; a section or a key of a section given
 	/// twice (MRPT would keep the last one silently) names both lines; so do
 	/// values that are not UTF-8, continued on the next line ('\' at the end)
-	/// or use MRPT's ${VAR}, $env{VAR} or $eval{...} substitutions (a value
-	/// is the file's text, as effective.ini writes it back). A UTF-8
+	/// or use MRPT's ${VAR}, $env{VAR} or $eval{...} substitutions or its
+	/// @define directive (a value is the file's text, as effective.ini writes
+	/// it back). A UTF-8
 	/// byte-order mark at the start is skipped.
 	static ConfigText fromFile(const std::string& path);
 	/// The same checks on text already in memory; `name` stands for its file.
@@ -29,7 +30,7 @@ class ConfigText : public mrpt::config::CConfigFileMemory
 
 	/// Applies "section.key=value" (the `--set` syntax); throws ConfigError
 	/// (file "--set") when the text is not of that form, or not one line of
-	/// UTF-8 text without control characters and substitutions.
+	/// UTF-8 text without control characters, substitutions and @define.
 	void applyOverride(const std::string& assignment);
 
 	std::vector<std::string> sections() const;
