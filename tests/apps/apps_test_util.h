@@ -4,7 +4,9 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <chrono>
 #include <cstdlib>
+#include <thread>
 
 #include <filesystem>
 #include <fstream>
@@ -15,6 +17,20 @@
 namespace tfservo::test
 {
 namespace fs = std::filesystem;
+
+/// Polls `ready` every `period` until it holds or `timeout` has passed (the
+/// test then finds out what did not happen); returns whether it held.
+template <class Ready>
+bool waitUntil(Ready ready, std::chrono::milliseconds timeout, std::chrono::milliseconds period)
+{
+	const auto deadline = std::chrono::steady_clock::now() + timeout;
+	while (!ready())
+	{
+		if (std::chrono::steady_clock::now() >= deadline) return false;
+		std::this_thread::sleep_for(period);
+	}
+	return true;
+}
 
 /// A per-process scratch folder, removed when the tests end.
 inline fs::path scratch(const std::string& name)

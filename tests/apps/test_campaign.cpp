@@ -158,15 +158,13 @@ TEST_P(CampaignKill, ResumeEndsWithEveryRunOnceAndKeepsFinishedOnes)
 	const pid_t pid = test::startCampaign(file, out);
 	ASSERT_GE(pid, 0);
 	// Kill once at least one run is complete and others are under way.
-	const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
 	auto complete = [&] {
 		int n = 0;
 		for (int i = 1; i <= 6; ++i)
 			n += test::fs::exists(out / ("k-00" + std::to_string(i)) / "summary.json");
 		return n;
 	};
-	while (complete() < 1 && std::chrono::steady_clock::now() < deadline)
-		std::this_thread::sleep_for(std::chrono::milliseconds(20));
+	test::waitUntil([&] { return complete() >= 1; }, std::chrono::seconds(60), std::chrono::milliseconds(20));
 	std::this_thread::sleep_for(std::chrono::milliseconds(100));
 	kill(pid, signal);
 	int status = 0;

@@ -198,9 +198,7 @@ TEST(CampaignScale, KilledCampaignResumesWithEveryRunOnce)
 	const path out = test::scratch("out_killed");
 	const pid_t pid = test::startCampaign(file, out);
 	ASSERT_GE(pid, 0);
-	const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-	while (lines(out / "runs.jsonl").size() < 2 && std::chrono::steady_clock::now() < deadline)
-		std::this_thread::sleep_for(std::chrono::milliseconds(5));
+	test::waitUntil([&] { return lines(out / "runs.jsonl").size() >= 2; }, std::chrono::seconds(60), std::chrono::milliseconds(5));
 	kill(pid, SIGKILL);
 	waitpid(pid, nullptr, 0);
 	const auto kept = lines(out / "runs.jsonl");
@@ -252,9 +250,7 @@ TEST(CampaignScale, SigtermStopsTheWorkers)
 	const pid_t pid = test::startCampaign(file, out);
 	ASSERT_GE(pid, 0);
 	// runs.jsonl exists once the campaign handles signals and its workers start.
-	const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(60);
-	while (!test::fs::exists(out / "runs.jsonl") && std::chrono::steady_clock::now() < deadline)
-		std::this_thread::sleep_for(std::chrono::milliseconds(5));
+	test::waitUntil([&] { return test::fs::exists(out / "runs.jsonl"); }, std::chrono::seconds(60), std::chrono::milliseconds(5));
 	std::this_thread::sleep_for(std::chrono::milliseconds(500));
 	kill(pid, SIGTERM);
 	int status = 0;

@@ -190,12 +190,9 @@ TEST(RunCli, KilledRunLeavesEveryCompleteFrameReadable)
 		_exit(127);
 	}
 	// Let it record a few dozen frames, then kill it without warning.
-	const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-	while (std::chrono::steady_clock::now() < deadline)
-	{
-		std::this_thread::sleep_for(std::chrono::milliseconds(50));
-		if (test::fs::exists(out / "trace.csv") && record::TraceReader((out / "trace.csv").string()).rows() > 40) break;
-	}
+	test::waitUntil(
+		[&] { return test::fs::exists(out / "trace.csv") && record::TraceReader((out / "trace.csv").string()).rows() > 40; },
+		std::chrono::seconds(30), std::chrono::milliseconds(50));
 	kill(child, SIGKILL);
 	int status = 0;
 	waitpid(child, &status, 0);
@@ -226,12 +223,9 @@ TEST(RunCli, InterruptedRunEndsWithACompleteSummary)
 		execl(TFSERVO_RUN_EXE, TFSERVO_RUN_EXE, ini.c_str(), "--quiet", "--no-images", "--out", out.c_str(), static_cast<char*>(nullptr));
 		_exit(127);
 	}
-	const auto deadline = std::chrono::steady_clock::now() + std::chrono::seconds(30);
-	while (std::chrono::steady_clock::now() < deadline)
-	{
-		std::this_thread::sleep_for(std::chrono::milliseconds(50));
-		if (test::fs::exists(out / "trace.csv") && record::TraceReader((out / "trace.csv").string()).rows() > 20) break;
-	}
+	test::waitUntil(
+		[&] { return test::fs::exists(out / "trace.csv") && record::TraceReader((out / "trace.csv").string()).rows() > 20; },
+		std::chrono::seconds(30), std::chrono::milliseconds(50));
 	kill(child, SIGTERM);
 	int status = 0;
 	waitpid(child, &status, 0);
