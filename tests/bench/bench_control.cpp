@@ -3,7 +3,8 @@
 /// on identical inputs; the same step with the strategies after the paper
 /// (large projection operator, Marey's joint-limit avoidance, SNS) next to
 /// ViSP's calls for the first two, and for a 7-joint robot
-/// (tests/control/seven_joints.h: J 6 x 7, TaskFunctionControllerTpl<7>).
+/// (tests/control/seven_joints.h: J 6 x 7, TaskFunctionControllerTpl<7>);
+/// the input check that begins every step, alone.
 
 #include <tfservo/control/TaskFunctionController.h>
 #include <tfservo/robot/GantryOptions.h>
@@ -98,6 +99,21 @@ BENCHMARK_CAPTURE(BM_ControllerStep, point, false, false);
 BENCHMARK_CAPTURE(BM_ControllerStep, point_line, true, false);
 BENCHMARK_CAPTURE(BM_ControllerStep, point_kalman, false, true);
 BENCHMARK_CAPTURE(BM_ControllerStep, point_line_kalman, true, true);
+
+/// The input check that every step above begins with (docs/control.md,
+/// "What step() guarantees"): its share of BM_ControllerStep.
+void BM_StepInputCheck(benchmark::State& st, bool with_line)
+{
+	Inputs<> in = makeInputs(with_line, false);
+	const TaskFunctionController c(in.params, in.limits);
+	for (auto _ : st)
+	{
+		benchmark::DoNotOptimize(in.robot);
+		benchmark::DoNotOptimize(c.invalidInput(in.task, in.robot, 0.04));
+	}
+}
+BENCHMARK_CAPTURE(BM_StepInputCheck, point, false);
+BENCHMARK_CAPTURE(BM_StepInputCheck, point_line, true);
 
 /// The step with a strategy after the paper; for limits = sns, `dq_max`
 /// bounds every axis (tiny: SNS saturates joints until A W loses rank and

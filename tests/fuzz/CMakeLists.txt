@@ -1,9 +1,10 @@
-# The libFuzzer target (tests/fuzz/fuzz_config.cpp), a project of its own
+# The libFuzzer targets (tests/fuzz/fuzz_config.cpp, fuzz_controller.cpp), a project of its own
 # built with clang (Debian's clang-14 and libclang-rt-14-dev), not part of
 # the main build: `make fuzz`, or
 #   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14
 #   cmake --build build-fuzz && tests/fuzz/run.sh build-fuzz 60
-# Only the sources of the INI -> configuration path are compiled in,
+# Only the sources of the INI -> configuration path (tfservo-fuzz-config)
+# and of the controller (tfservo-fuzz-controller) are compiled in,
 # instrumented, with AddressSanitizer and UndefinedBehaviorSanitizer; the
 # MRPT, AprilTag and OpenCV libraries they call are Debian's.
 cmake_minimum_required(VERSION 3.25)
@@ -24,30 +25,38 @@ find_package(apriltag REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
 
 set(modules ${CMAKE_CURRENT_SOURCE_DIR}/../../modules)
-add_executable(tfservo-fuzz-config
-  fuzz_config.cpp
-  ${modules}/config/src/ConfigError.cpp
-  ${modules}/config/src/ConfigText.cpp
-  ${modules}/config/src/readers.cpp
-  ${modules}/robot/src/GantryOptions.cpp
-  ${modules}/robot/src/GantryGeometry.cpp
-  ${modules}/robot/src/GantrySchema.cpp
-  ${modules}/control/src/ControllerSchema.cpp
-  ${modules}/vision/src/VisionSchema.cpp
-  ${modules}/vision/src/TargetOptions.cpp
-  ${modules}/vision/src/FeatureOptions.cpp
-  ${modules}/vision/src/line_convention.cpp
-  ${modules}/vision/src/projection.cpp
-  ${modules}/experiment/src/ExperimentOptions.cpp
-  ${modules}/experiment/src/ExperimentConfig.cpp
-  ${modules}/record/src/JsonWriter.cpp
-  ${modules}/record/src/atomic_file.cpp)
-foreach(m core config robot control vision record experiment)
-  target_include_directories(tfservo-fuzz-config PRIVATE ${modules}/${m}/include)
-endforeach()
+set(sanitizers -fsanitize=fuzzer,address,undefined,float-cast-overflow -fno-sanitize-recover=all)
+
+# A fuzz target: its entry file, the module sources it compiles (paths
+# under modules/), the modules whose headers it includes.
+function(tfservo_fuzz_target name entry)
+  cmake_parse_arguments(arg "" "" "SOURCES;MODULES" ${ARGN})
+  list(TRANSFORM arg_SOURCES PREPEND ${modules}/)
+  add_executable(${name} ${entry} ${arg_SOURCES})
+  foreach(m IN LISTS arg_MODULES)
+    target_include_directories(${name} PRIVATE ${modules}/${m}/include)
+  endforeach()
+  target_compile_options(${name} PRIVATE -O1 -g -fno-omit-frame-pointer ${sanitizers})
+  target_link_options(${name} PRIVATE ${sanitizers})
+endfunction()
+
+tfservo_fuzz_target(tfservo-fuzz-config fuzz_config.cpp
+  SOURCES config/src/ConfigError.cpp config/src/ConfigText.cpp config/src/readers.cpp
+    robot/src/GantryOptions.cpp robot/src/GantryGeometry.cpp robot/src/GantrySchema.cpp
+    control/src/ControllerSchema.cpp vision/src/VisionSchema.cpp vision/src/TargetOptions.cpp
+    vision/src/FeatureOptions.cpp vision/src/line_convention.cpp vision/src/projection.cpp
+    experiment/src/ExperimentOptions.cpp experiment/src/ExperimentConfig.cpp
+    record/src/JsonWriter.cpp record/src/atomic_file.cpp
+  MODULES core config robot control vision record experiment)
 target_link_libraries(tfservo-fuzz-config PRIVATE
   Eigen3::Eigen mrpt::config mrpt::obs mrpt::img mrpt::poses opencv_core apriltag::apriltag
   nlohmann_json::nlohmann_json)
-set(sanitizers -fsanitize=fuzzer,address,undefined,float-cast-overflow -fno-sanitize-recover=all)
-target_compile_options(tfservo-fuzz-config PRIVATE -O1 -g -fno-omit-frame-pointer ${sanitizers})
-target_link_options(tfservo-fuzz-config PRIVATE ${sanitizers})
+
+tfservo_fuzz_target(tfservo-fuzz-controller fuzz_controller.cpp
+  SOURCES control/src/features.cpp control/src/secondary.cpp control/src/TargetMotionKalman.cpp
+    control/src/TaskFunctionController.cpp control/src/projection.cpp control/src/marey.cpp
+    control/src/sns.cpp
+  MODULES core control)
+# hostile.h, shared with the property test.
+target_include_directories(tfservo-fuzz-controller PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../control)
+target_link_libraries(tfservo-fuzz-controller PRIVATE Eigen3::Eigen)

@@ -1,11 +1,13 @@
 #!/usr/bin/env bash
-# Runs the libFuzzer target tfservo-fuzz-config for SECONDS seconds (CI: 60)
-# from the seed corpus: every INI file of ini/ and tests/data/bad-ini/, and
+# Runs the libFuzzer targets for SECONDS seconds each (CI: 60).
+# tfservo-fuzz-config starts from the seed corpus: every INI file of ini/ and tests/data/bad-ini/, and
 # tests/fuzz/seeds/ (INI text with --set overrides after NUL bytes), with a
 # dictionary of the shipped files' sections and keys. Any crash, hang
 # (over 10 s on one input), leak or sanitizer report fails: exit code
 # non-zero, the input saved in BUILD_DIR/artifacts/. New inputs that reach
 # new code are kept in BUILD_DIR/corpus/, so a later run starts from them.
+# tfservo-fuzz-controller starts from its own corpus, BUILD_DIR/corpus-controller/
+# (random bytes decode to every strategy, so it needs no seeds).
 #
 #   run.sh BUILD_DIR SECONDS [libFuzzer options, e.g. -jobs=2 -workers=2]
 set -euo pipefail
@@ -24,6 +26,10 @@ cp "$src"/tests/fuzz/seeds/* "$seeds/"
   printf '%s\n' '=' '[' ']' ';' '#' '//' '${' '$env{' '$eval{' '@define' 'e308' 'nan' 'inf' '1e-300'
 } | sort -u | sed 's/\\/\\\\/g; s/"/\\"/g; s/.*/"&"/' > "$build/ini.dict"
 printf '"\\xEF\\xBB\\xBF"\n"\\x00"\n' >> "$build/ini.dict"
-exec "$build/tfservo-fuzz-config" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+"$build/tfservo-fuzz-config" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
   -print_final_stats=1 -dict="$build/ini.dict" -artifact_prefix="$build/artifacts/" "$@" \
   "$build/corpus" "$seeds"
+mkdir -p "$build/corpus-controller"
+exec "$build/tfservo-fuzz-controller" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  -max_len=1024 -print_final_stats=1 -artifact_prefix="$build/artifacts/controller-" "$@" \
+  "$build/corpus-controller"

@@ -1,6 +1,8 @@
 #include "tfservo/control/TaskFunctionController.h"
 
 #include <cmath>
+#include <cstdio>
+#include <stdexcept>
 
 namespace tfservo::control
 {
@@ -23,6 +25,89 @@ std::string strategyName(const ControllerParamsTpl<N>& p)
 	return s;
 }
 
+namespace
+{
+/// A parameter's range: lo < v (or <=) and v < hi (or <=), v finite.
+struct Interval
+{
+	double lo, hi;
+	bool lo_open, hi_open;
+
+	static Interval positive() { return {0.0, INFINITY, true, true}; }
+	static Interval nonNegative() { return {0.0, INFINITY, false, true}; }
+
+	bool contains(double v) const
+	{
+		return std::isfinite(v) && (lo_open ? v > lo : v >= lo) && (hi_open ? v < hi : v <= hi);
+	}
+};
+
+std::string shortNumber(double v)
+{
+	char text[32];
+	std::snprintf(text, sizeof text, "%.9g", v);
+	return text;
+}
+
+void require(const std::string& name, double value, const Interval& range)
+{
+	if (range.contains(value)) return;
+	const std::string hi = std::isinf(range.hi) ? "inf" : shortNumber(range.hi);
+	throw std::invalid_argument(
+		"controller parameter " + name + " = " + shortNumber(value) + ", expected a finite value in " +
+		(range.lo_open ? "(" : "[") + shortNumber(range.lo) + ", " + hi + (range.hi_open ? ")" : "]"));
+}
+
+template <int N>
+void requireEach(const std::string& name, const JointVector<N>& values, const Interval& range)
+{
+	for (int i = 0; i < N; ++i) require(name + "[" + std::to_string(i) + "]", values[i], range);
+}
+}  // namespace
+
+template <int N>
+void validateController(
+	const ControllerParamsTpl<N>& p, const JointLimitsTpl<N>& limits, const KalmanParams& kalman,
+	const MotionBoundsTpl<N>& bounds)
+{
+	require("lambda", p.lambda, Interval::positive());
+	require("lambda_at_infinity", p.lambda_at_infinity, Interval::positive());
+	require("lambda_at_zero", p.lambda_at_zero, {p.lambda_at_infinity, INFINITY, false, true});
+	require("lambda_slope_at_zero", p.lambda_slope_at_zero, Interval::positive());
+	require("depth_m", p.depth_m, Interval::positive());
+	require("rank_threshold", p.rank_threshold, {0.0, 1.0, true, true});
+	require("beta", p.secondary.beta, Interval::nonNegative());
+	require("alpha", p.secondary.alpha, Interval::positive());
+	require("rho", p.secondary.rho, {0.0, 0.5, true, true});
+	require("singularity_K", p.secondary.singularity_K, Interval::nonNegative());
+	require("singularity_epsilon", p.secondary.singularity_epsilon, Interval::positive());
+	require("large_e0", p.large.e0, Interval::nonNegative());
+	require("large_e1", p.large.e1, {p.large.e0, INFINITY, true, true});
+	require("marey_rho", p.marey.rho, {0.0, 0.5, true, true});
+	require("marey_rho1", p.marey.rho1, {0.0, 1.0, true, false});
+	require("marey_lambda_tune", p.marey.lambda_tune, {0.0, 1.0, false, false});
+	requireEach<N>("sns_ddq_max", p.sns.ddq_max, Interval::positive());
+	require("sns_margin", p.sns.margin, {0.0, 0.5, false, true});
+	if (p.limits == LimitMode::Sns && (p.projection != Projection::Classic || p.secondary.joint == JointCost::Marey))
+		throw std::invalid_argument(
+			"controller parameter limits = sns needs projection = classic and a secondary cost other than marey");
+	require("markov_time_s", kalman.markov_time_s, Interval::positive());
+	require("process_noise", kalman.process_noise, Interval::nonNegative());
+	require("measurement_noise", kalman.measurement_noise, Interval::positive());
+	require("initial_acceleration_std", kalman.initial_acceleration_std, Interval::nonNegative());
+	requireEach<N>("q_min", limits.q_min, {-INFINITY, INFINITY, true, true});
+	requireEach<N>("q_max", limits.q_max, {-INFINITY, INFINITY, true, true});
+	for (int i = 0; i < N; ++i)
+		require(
+			"q_max[" + std::to_string(i) + "] - q_min[" + std::to_string(i) + "]", limits.q_max[i] - limits.q_min[i],
+			Interval::positive());
+	// An infinite rate limit is no limit, except for SNS, which brakes with it.
+	for (int i = 0; i < N; ++i)
+		if (p.limits == LimitMode::Sns || !std::isinf(bounds.dq_max[i]) || bounds.dq_max[i] < 0)
+			require("dq_max[" + std::to_string(i) + "]", bounds.dq_max[i], Interval::positive());
+	require("period_s", bounds.period_s, Interval::positive());
+}
+
 template <int N>
 TaskFunctionControllerTpl<N>::TaskFunctionControllerTpl(
 	const Params& params, const Limits& limits, const KalmanParams& kalman, const Bounds& bounds)
@@ -34,6 +119,7 @@ TaskFunctionControllerTpl<N>::TaskFunctionControllerTpl(
 	  sns_(params.rank_threshold),
 	  kalman_(kalman)
 {
+	validateController(params, limits, kalman, bounds);
 	reset(limits.middle(), 0.0);
 }
 
@@ -141,8 +227,62 @@ bool fullRowRank(
 }  // namespace
 
 template <int N>
+const char* TaskFunctionControllerTpl<N>::invalidInput(const Task& task, const Robot& robot, double t) const
+{
+	if (!std::isfinite(t)) return "t (time)";
+	if (!robot.q.allFinite()) return "q (joint positions)";
+	if (!robot.qdot.allFinite()) return "qdot (executed joint velocity)";
+	if (!robot.J.allFinite()) return "J (camera Jacobian)";
+	if (!std::isfinite(robot.det_J) || !robot.ddet_dq.allFinite()) return "det J or its gradient";
+	const bool use_true = p_.depth_source == DepthSource::True;
+	for (int i = 0; i < task.size(); ++i)
+	{
+		const Feature& f = task[i];
+		if (!f.s.allFinite()) return "s (features)";
+		if (!f.s_star.allFinite()) return "s* (desired features)";
+		if (!use_true) continue;
+		if (f.kind == FeatureKind::Point && !(f.Z > 0.0 && f.Z < INFINITY && f.Z_star > 0.0 && f.Z_star < INFINITY))
+			return "Z, Z* (point depths: finite, > 0, in front of the camera)";
+		if (f.kind == FeatureKind::Line &&
+			!(f.plane.allFinite() && f.plane_star.allFinite() && f.plane[3] != 0.0 && f.plane_star[3] != 0.0))
+			return "plane, plane* (a line's plane: finite, not through the optical centre)";
+	}
+	return nullptr;
+}
+
+template <int N>
+const StepReportTpl<N>& TaskFunctionControllerTpl<N>::fail(StepStatus status, const char* what)
+{
+	r_.status = status;
+	r_.failure = what;
+	r_.qdot.setZero();
+	r_.rate_scale = 1.0;
+	has_previous_ = false;
+	qdot_prev_.setZero();
+	return r_;
+}
+
+template <int N>
+const char* TaskFunctionControllerTpl<N>::boundRates()
+{
+	r_.rate_scale = 1.0;
+	if (!r_.qdot.allFinite()) return "qdot (not finite)";
+	for (int i = 0; i < N; ++i)
+	{
+		const double rate = std::abs(r_.qdot[i]);
+		if (std::isinf(bounds_.dq_max[i]) && rate > kMaxJointRate) return "qdot (beyond kMaxJointRate)";
+		if (rate > bounds_.dq_max[i]) r_.rate_scale = std::min(r_.rate_scale, bounds_.dq_max[i] / rate);
+	}
+	if (r_.rate_scale < 1.0) r_.qdot *= r_.rate_scale;
+	return nullptr;
+}
+
+template <int N>
 const StepReportTpl<N>& TaskFunctionControllerTpl<N>::step(const Task& task, const Robot& robot, double t)
 {
+	r_.status = StepStatus::Ok;
+	r_.failure = "";
+	if (const char* what = invalidInput(task, robot, t)) return fail(StepStatus::InvalidInput, what);
 	const int m = task.rows();
 	r_.rows = m;
 	r_.error.resize(m);
@@ -151,6 +291,9 @@ const StepReportTpl<N>& TaskFunctionControllerTpl<N>::step(const Task& task, con
 	// Eq. (3).
 	interaction(task, r_.L);
 	r_.H.noalias() = r_.L * robot.J;
+	// Finite inputs can still overflow L; the factorizations below would
+	// leave their outputs as they were on a non-finite H.
+	if (!r_.H.allFinite()) return fail(StepStatus::NumericalFailure, "H (interaction matrix times J)");
 
 	// Rank, H+ and an orthogonal basis_ whose first rank columns span the
 	// row space of H (W = their transpose) and the others Ker H.
@@ -169,9 +312,12 @@ const StepReportTpl<N>& TaskFunctionControllerTpl<N>::step(const Task& task, con
 		// full V also spans Ker H.
 		svd_.compute(r_.H, Eigen::ComputeFullU | Eigen::ComputeFullV);
 		const auto& sv = svd_.singularValues();
+		// min(m, N) of them: 8 rows (4 corners) on 6 or 7 joints have fewer
+		// singular values than rows.
+		const int values = static_cast<int>(sv.size());
 		rank = 0;
-		if (m > 0 && sv[0] > 0.0)
-			while (rank < m && sv[rank] > p_.rank_threshold * sv[0]) ++rank;
+		if (values > 0 && sv[0] > 0.0)
+			while (rank < values && sv[rank] > p_.rank_threshold * sv[0]) ++rank;
 		// H+ = V_r S_r^-1 U_r^T.
 		const auto& U = svd_.matrixU();
 		basis_ = svd_.matrixV();
@@ -240,6 +386,7 @@ const StepReportTpl<N>& TaskFunctionControllerTpl<N>::step(const Task& task, con
 		r_.qdot += r_.q2;
 	}
 	if (p_.limits == LimitMode::Sns) limitBySns(robot);
+	if (const char* what = boundRates()) return fail(StepStatus::NumericalFailure, what);
 
 	has_previous_ = true;
 	t_prev_ = t;
@@ -277,6 +424,10 @@ template struct ControllerParamsTpl<6>;
 template struct ControllerParamsTpl<7>;
 template std::string strategyName(const ControllerParamsTpl<6>&);
 template std::string strategyName(const ControllerParamsTpl<7>&);
+template void validateController(
+	const ControllerParamsTpl<6>&, const JointLimitsTpl<6>&, const KalmanParams&, const MotionBoundsTpl<6>&);
+template void validateController(
+	const ControllerParamsTpl<7>&, const JointLimitsTpl<7>&, const KalmanParams&, const MotionBoundsTpl<7>&);
 template class TaskFunctionControllerTpl<6>;
 template class TaskFunctionControllerTpl<7>;
 

@@ -237,7 +237,10 @@ const SnsResultTpl<N>& SnsSolverTpl<N>::solve(
 			best_q = sc.s * a + b;
 			saveFactors();
 		}
-		bool done = sc.joint < 0;  // no violated free joint: rounding only
+		// No violated free joint: rounding only. Each pass that goes on
+		// saturates one of the free joints (the only ones scalingFactor
+		// names), so there are at most N passes; the same below.
+		bool done = sc.joint < 0;
 		if (!done)
 		{
 			qN_[sc.joint] = q[sc.joint] > box.hi[sc.joint] ? box.hi[sc.joint] : box.lo[sc.joint];

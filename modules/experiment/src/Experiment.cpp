@@ -266,11 +266,14 @@ struct ExperimentSession::Impl
 			f.h_s = rep.cost.h;
 			f.task_scale = rep.task_scale;
 			setImageError(c, f);
+			if (rep.status != control::StepStatus::Ok)
+				summary.error = "frame " + std::to_string(k) + ": the controller's step failed (" +
+								toString(rep.status) + ": " + rep.failure + "), the robot stopped";
 		}
 		else
 			++f.lost_frames;
 		f.halted = gantry.halted();
-		f.status = stop_rule.status(f, stop && stop->load());
+		f.status = summary.error.empty() ? stop_rule.status(f, stop && stop->load()) : RunStatus::Error;
 		if (f.halted)
 		{
 			f.qdot.setZero();

@@ -40,6 +40,14 @@
 ///
 /// A step allocates nothing: every matrix is fixed-size (at most 8 rows, N
 /// columns) and lives in the controller's workspace (the StepReport).
+///
+/// The contract (docs/control.md, "What step() guarantees"): the
+/// constructor throws std::invalid_argument for a parameter out of its
+/// range; step() checks its inputs and its result, and on a bad input or a
+/// non-finite or unbounded result returns qdot = 0 with a status saying why,
+/// never a previous step's value. A result beyond the robot's rate limits
+/// (MotionBounds::dq_max, when finite) is scaled down whole, as the robot
+/// would; with no rate limit given, a rate beyond kMaxJointRate is a failure.
 
 #include <tfservo/control/TargetMotionKalman.h>
 #include <tfservo/control/features.h>
@@ -108,6 +116,25 @@ constexpr EnumTable<TargetMotion, 2> enumNames(TargetMotion)
 	return {{{TargetMotion::None, "none"}, {TargetMotion::Kalman, "kalman"}}};
 }
 using tfservo::toString;
+
+/// How a step ended: only with ok is qdot the control law's.
+enum class StepStatus
+{
+	Ok,
+	InvalidInput,  ///< an input of step() is not finite or makes no sense
+	NumericalFailure  ///< the inputs were valid, a result is not finite or unbounded
+};
+constexpr EnumTable<StepStatus, 3> enumNames(StepStatus)
+{
+	return {
+		{{StepStatus::Ok, "ok"},
+		 {StepStatus::InvalidInput, "invalid_input"},
+		 {StepStatus::NumericalFailure, "numerical_failure"}}};
+}
+
+/// A joint rate (m/s or rad/s) that no robot commands: with no rate limit
+/// known, a result beyond it is a numerical failure, not a command.
+constexpr double kMaxJointRate = 1e6;
 
 template <int N>
 struct ControllerParamsTpl
@@ -201,8 +228,22 @@ struct StepReportTpl
 	double secondary_scale = 1.0;
 	std::uint8_t saturated = 0;	 ///< bit i: joint i at an SNS bound
 	Vector qdot = Vector::Zero();  ///< eq. (6), with the strategies above
+	/// The factor that brought qdot within the rate limits (1: it was).
+	double rate_scale = 1.0;
+	/// Not ok: qdot is zero, `failure` names the offending quantity (a
+	/// static string) and the fields above are those of the failed step.
+	StepStatus status = StepStatus::Ok;
+	const char* failure = "";
 };
 using StepReport = StepReportTpl<kJoints>;
+
+/// Throws std::invalid_argument naming the first parameter out of its range
+/// (the ranges of the [controller] and [kalman] sections, limits finite with
+/// q_min < q_max, dq_max > 0 and finite for limits = sns, period > 0).
+template <int N>
+void validateController(
+	const ControllerParamsTpl<N>& params, const JointLimitsTpl<N>& limits, const KalmanParams& kalman,
+	const MotionBoundsTpl<N>& bounds);
 
 template <int N>
 class TaskFunctionControllerTpl
@@ -225,8 +266,12 @@ class TaskFunctionControllerTpl
 	/// target-motion filter.
 	void reset(const Vector& q0, double t0);
 
-	/// One control iteration at time t (s).
+	/// One control iteration at time t (s). Never throws.
 	const Report& step(const Task& task, const Robot& robot, double t);
+
+	/// What is wrong with the inputs of step(), or nullptr: the check that
+	/// step() runs first (public for its benchmark).
+	const char* invalidInput(const Task& task, const Robot& robot, double t) const;
 
 	const Report& report() const { return r_; }
 	const Params& params() const { return p_; }
@@ -237,6 +282,11 @@ class TaskFunctionControllerTpl
    private:
 	/// limits = sns: r_.qdot within this frame's bounds (r_.bounds).
 	void limitBySns(const Robot& robot);
+	/// r_.qdot within the rate limits; the failure, or nullptr.
+	const char* boundRates();
+	/// The failed step's report: zero rates, and no previous step for the
+	/// target-motion measurement.
+	const Report& fail(StepStatus status, const char* what);
 
 	Params p_;
 	Limits limits_;
