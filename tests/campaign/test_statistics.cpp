@@ -181,3 +181,33 @@ TEST(Statistics, AFailuresCommandRerunsIt)
 	EXPECT_NE(summary.find("\"status\": \"joint_limit\""), std::string::npos) << summary;
 	EXPECT_NE(summary.find("it's \\\"quoted\\\""), std::string::npos) << summary;
 }
+
+TEST(Statistics, ManySectionsOfTheSameStartsArePairedUpToTheCap)
+{
+	// 2,000 sections of the same one start: 1,999,000 pairs; the first 1,000
+	// compared, the rest counted. A second set of starts pairs apart.
+	campaign::CampaignPlan plan;
+	std::vector<experiment::RunSummary> records;
+	for (int k = 0; k < 2000; ++k)
+	{
+		plan.runs.push_back(run("random.s" + std::to_string(k), "", 0));
+		records.push_back(makeRecord(k % 2 ? RunStatus::Converged : RunStatus::MaxFrames, 10, 0.2));
+	}
+	for (int k = 0; k < 2; ++k)
+	{
+		plan.runs.push_back(run("random.t" + std::to_string(k), "", 1));
+		records.push_back(makeRecord(RunStatus::Converged, 10, 0.2));
+	}
+	const auto stats = campaign::campaignStatistics(plan, records, 20, 1000);
+	EXPECT_EQ(stats.groups.size(), 2002u);
+	ASSERT_EQ(stats.pairs.size(), 1000u);
+	EXPECT_EQ(stats.pairs_left_out, 2000u * 1999u / 2 + 1 - 1000u);
+	for (const auto& p : stats.pairs)
+	{
+		EXPECT_LT(p.a, p.b);
+		EXPECT_EQ(p.starts, 1);
+		// Odd sections solve the start, even ones do not.
+		EXPECT_EQ(p.a_not_b, static_cast<int>(p.a % 2 == 1 && p.b % 2 == 0));
+		EXPECT_EQ(p.b_not_a, static_cast<int>(p.b % 2 == 1 && p.a % 2 == 0));
+	}
+}

@@ -358,7 +358,11 @@ TEST(RunCli, BadOutputFoldersAreRejectedBeforeAnythingIsCreated)
 	const auto reject = [&](const path& out, const std::string& expected) {
 		const Result r = tfservoRun(good + " --quiet --out " + quote(out.string()));
 		EXPECT_EQ(r.exit_code, 2) << out << "\n" << r.err;
-		EXPECT_EQ(r.err, "tfservo-run: --out: '" + out.string() + "': expected " + expected + "\n");
+		// A value past 200 bytes is quoted by its first 200 and its size.
+		const std::string& p = out.string();
+		const std::string shown =
+			p.size() <= 200 ? p : p.substr(0, 200) + "... (" + std::to_string(p.size()) + " bytes)";
+		EXPECT_EQ(r.err, "tfservo-run: --out: '" + shown + "': expected " + expected + "\n");
 	};
 	const path file = test::scratch("a_file");
 	std::ofstream(file) << "x";

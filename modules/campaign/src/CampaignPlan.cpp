@@ -62,6 +62,7 @@ struct CampaignSection
 	std::string name, description;
 	std::vector<std::string> experiments, set;
 	RunOutputs run_outputs = RunOutputs::Full;
+	int max_runs = kDefaultMaxRuns;
 };
 
 /// [random.NAME] and [sweep.NAME] (base and set only); their other keys
@@ -117,6 +118,10 @@ const config::Schema<CampaignSection>& campaignSchema()
 		s.choice(
 			"run_outputs", config::field(&C::run_outputs),
 			"full: a folder per run with its files; summary: one line per run in runs.jsonl, no folder (fast workers)");
+		s.integer(
+			"max_runs", config::field(&C::max_runs),
+			"the most runs the campaign may plan: a larger grid is refused before anything runs",
+			config::Range{1.0, 1e9});
 		return s;
 	}();
 	return schema;
@@ -241,6 +246,28 @@ std::string sectionLabel(const config::ConfigText& text, const std::string& sect
 	return label;
 }
 
+/// a * b, or SIZE_MAX when it overflows.
+std::size_t checkedProduct(std::size_t a, std::size_t b)
+{
+	return b != 0 && a > std::numeric_limits<std::size_t>::max() / b ? std::numeric_limits<std::size_t>::max() : a * b;
+}
+
+/// The runs a section adds to `planned`, those of the sections before it;
+/// over max_runs in all (an overflow counts as over) is refused.
+void checkRunCount(
+	const config::ConfigText& text, const std::string& section, const std::string& key, std::size_t runs,
+	std::size_t& planned, int max_runs)
+{
+	const auto limit = static_cast<std::size_t>(max_runs);
+	if (runs > limit || planned > limit - runs)
+		throw ConfigError(
+			text.name(), section, key,
+			runs == std::numeric_limits<std::size_t>::max() ? "more than 2^64 runs" : std::to_string(runs) + " runs",
+			"at most " + std::to_string(max_runs) + " runs in all ([campaign] max_runs; " + std::to_string(planned) +
+				" before this section)");
+	planned += runs;
+}
+
 std::string numbered(const std::string& prefix, std::size_t i, std::size_t n)
 {
 	char buf[16];
@@ -269,10 +296,11 @@ class Grid
 	}
 
 	bool empty() const { return axes_.empty(); }
+	/// The product of the axes' sizes; SIZE_MAX when it overflows.
 	std::size_t points() const
 	{
 		std::size_t total = 1;
-		for (const auto& a : axes_) total *= a.second.size();
+		for (const auto& a : axes_) total = checkedProduct(total, a.second.size());
 		return total;
 	}
 	/// Point i's overrides: the grid product, the last key varying fastest.
@@ -297,7 +325,7 @@ bool isSweptKey(const std::string& key) { return key.find('.') != std::string::n
 
 void addSweep(
 	CampaignPlan& plan, const config::ConfigText& text, const std::string& section, const fs::path& dir,
-	const std::vector<std::string>& common)
+	const std::vector<std::string>& common, std::size_t& planned, int max_runs)
 {
 	const auto& schema = variedSchema(false);
 	std::vector<std::string> keys;
@@ -316,6 +344,7 @@ void addSweep(
 	if (grid.empty()) throw ConfigError(text.name(), section, "", "", "at least one swept section.key");
 
 	const std::size_t total = grid.points();
+	checkRunCount(text, section, "", total, planned, max_runs);
 	const std::string label = sectionLabel(text, section, std::string("sweep.").size());
 	for (std::size_t i = 0; i < total; ++i)
 	{
@@ -333,10 +362,13 @@ void addSweep(
 
 void addRandom(
 	CampaignPlan& plan, const config::ConfigText& text, const std::string& section, const fs::path& dir,
-	const std::vector<std::string>& common)
+	const std::vector<std::string>& common, std::size_t& planned, int max_runs)
 {
 	VariedSection v;
 	variedSchema(true).load(v, text, section, isSweptKey);
+	const Grid grid(text, section);
+	const std::size_t points = grid.points();
+	checkRunCount(text, section, "count", checkedProduct(points, static_cast<std::size_t>(v.count)), planned, max_runs);
 	const std::string base = baseFile(text, section, v, dir);
 	const int count = v.count;
 	const double margin = v.margin;
@@ -364,8 +396,6 @@ void addRandom(
 		starts.push_back("robot.q_init=" + config::formatVector<6>(q));
 	}
 
-	const Grid grid(text, section);
-	const std::size_t points = grid.points();
 	for (std::size_t p = 0; p < points; ++p)
 	{
 		const auto point = grid.point(p);
@@ -432,6 +462,8 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 	plan.description = c.description;
 	plan.run_outputs = c.run_outputs;
 	const std::vector<std::string>& common = c.set;
+	std::size_t planned = 0;
+	checkRunCount(text, "campaign", "experiments", c.experiments.size(), planned, c.max_runs);
 
 	for (const auto& file : c.experiments)
 	{
@@ -448,9 +480,9 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 	{
 		if (section == "campaign") continue;
 		if (section.rfind("sweep.", 0) == 0 && section.size() > 6)
-			addSweep(plan, text, section, dir, common);
+			addSweep(plan, text, section, dir, common, planned, c.max_runs);
 		else if (section.rfind("random.", 0) == 0 && section.size() > 7)
-			addRandom(plan, text, section, dir, common);
+			addRandom(plan, text, section, dir, common, planned, c.max_runs);
 		else if (section.rfind("reference.", 0) == 0 && section.size() > 10)
 			plan.references.push_back(readReference(text, section));
 		else
@@ -465,7 +497,18 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 	// Unique folder names, then each run's validated configuration.
 	std::map<std::string, int> seen;
 	for (auto& run : plan.runs)
+	{
 		if (seen[run.name]++) run.name += "-" + std::to_string(seen[run.name]);
+		// NAME and the run numbers, "-001-0001", or a "-2" of a repeated name.
+		if (run.name.size() > kMaxNameLength)
+		{
+			const bool listed = run.group == "experiments";
+			throw ConfigError(
+				text.name(), listed ? "campaign" : run.group, listed ? "experiments" : "", "",
+				"names whose runs' names have at most " + std::to_string(kMaxNameLength) + " bytes (run '" +
+					run.name.substr(0, 40) + "...' has " + std::to_string(run.name.size()) + ")");
+		}
+	}
 	// The random starts of one grid point differ by their q_init and name
 	// only: each point's file is read once (ExperimentVariants).
 	std::map<std::string, ExperimentVariants> variants;

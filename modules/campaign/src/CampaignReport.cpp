@@ -367,6 +367,7 @@ std::string statisticsSection(const CampaignPlan& plan, const std::vector<RunSum
 		for (const auto& p : stats.pairs)
 			md += "| " + stats.groups[p.a].label + " | " + stats.groups[p.b].label + " | " + std::to_string(p.starts) +
 				  " | " + std::to_string(p.a_not_b) + " | " + std::to_string(p.b_not_a) + " |\n";
+		if (stats.pairs_left_out > 0) md += "\n" + std::to_string(stats.pairs_left_out) + " more pairs are left out.\n";
 	}
 
 	bool failures = false;

@@ -5,6 +5,7 @@
 #include <algorithm>
 #include <cmath>
 #include <map>
+#include <tuple>
 
 namespace tfservo::campaign
 {
@@ -43,7 +44,7 @@ double quantile(std::vector<double> values, double p)
 bool solved(const RunSummary& r) { return r.status == RunStatus::Converged && r.min_limit_margin > 0; }
 
 CampaignStatistics campaignStatistics(
-	const CampaignPlan& plan, const std::vector<RunSummary>& records, std::size_t max_failures)
+	const CampaignPlan& plan, const std::vector<RunSummary>& records, std::size_t max_failures, std::size_t max_pairs)
 {
 	CampaignStatistics stats;
 	std::map<std::string, std::size_t> index;
@@ -93,36 +94,51 @@ CampaignStatistics campaignStatistics(
 		g.task_scale_median = quantile(scales, 0.5);
 	}
 
-	// Groups of random runs with the same starts, start by start.
-	std::vector<std::vector<std::string>> starts(stats.groups.size());
+	// Groups of random runs with the same starts, start by start: the
+	// groups of one set of starts found through a map, not group by group,
+	// and at most max_pairs pairs compared (100,000 sections of the same
+	// seed would make billions).
+	std::map<std::vector<std::string>, std::vector<std::size_t>> same_starts;
 	for (std::size_t k = 0; k < stats.groups.size(); ++k)
+	{
+		std::vector<std::string> starts;
 		for (const std::size_t i : stats.groups[k].runs)
 		{
 			if (plan.runs[i].start < 0)
 			{
-				starts[k].clear();
+				starts.clear();
 				break;
 			}
-			starts[k].push_back(startText(plan.runs[i]));
+			starts.push_back(startText(plan.runs[i]));
 		}
-	for (std::size_t a = 0; a < stats.groups.size(); ++a)
-		for (std::size_t b = a + 1; b < stats.groups.size(); ++b)
-		{
-			if (starts[a].empty() || starts[a] != starts[b]) continue;
-			PairedComparison c;
-			c.a = a;
-			c.b = b;
-			for (std::size_t s = 0; s < starts[a].size(); ++s)
+		if (!starts.empty()) same_starts[std::move(starts)].push_back(k);
+	}
+	for (const auto& [starts, groups] : same_starts)
+		for (std::size_t x = 0; x < groups.size(); ++x)
+			for (std::size_t y = x + 1; y < groups.size(); ++y)
 			{
-				const RunSummary& ra = records[stats.groups[a].runs[s]];
-				const RunSummary& rb = records[stats.groups[b].runs[s]];
-				if (!isFinal(ra.status) || !isFinal(rb.status)) continue;
-				++c.starts;
-				c.a_not_b += solved(ra) && !solved(rb);
-				c.b_not_a += solved(rb) && !solved(ra);
+				if (stats.pairs.size() == max_pairs)
+				{
+					stats.pairs_left_out += groups.size() - y;
+					break;
+				}
+				PairedComparison c;
+				c.a = groups[x];
+				c.b = groups[y];
+				for (std::size_t s = 0; s < starts.size(); ++s)
+				{
+					const RunSummary& ra = records[stats.groups[c.a].runs[s]];
+					const RunSummary& rb = records[stats.groups[c.b].runs[s]];
+					if (!isFinal(ra.status) || !isFinal(rb.status)) continue;
+					++c.starts;
+					c.a_not_b += solved(ra) && !solved(rb);
+					c.b_not_a += solved(rb) && !solved(ra);
+				}
+				stats.pairs.push_back(c);
 			}
-			stats.pairs.push_back(c);
-		}
+	std::sort(stats.pairs.begin(), stats.pairs.end(), [](const auto& p, const auto& q) {
+		return std::tie(p.a, p.b) < std::tie(q.a, q.b);
+	});
 	return stats;
 }
 

@@ -14,7 +14,7 @@
 /// - paired groups, those with the same random starts (same q_init at each
 ///   start index: the grid points of a [random.NAME], or sections with the
 ///   same seed, count, margin and limits): per pair, the starts one solves
-///   and the other does not.
+///   and the other does not; the first max_pairs pairs only.
 /// Quantiles interpolate linearly between order statistics (Hyndman and
 /// Fan's type 7, the default of R and NumPy).
 
@@ -73,11 +73,13 @@ struct PairedComparison
 struct CampaignStatistics
 {
 	std::vector<GroupStatistics> groups;  ///< in order of first appearance
-	std::vector<PairedComparison> pairs;  ///< a < b
+	std::vector<PairedComparison> pairs;  ///< a < b, by a then b
+	std::size_t pairs_left_out = 0;	 ///< paired groups past max_pairs
 };
 
 CampaignStatistics campaignStatistics(
-	const CampaignPlan& plan, const std::vector<RunSummary>& records, std::size_t max_failures = 20);
+	const CampaignPlan& plan, const std::vector<RunSummary>& records, std::size_t max_failures = 20,
+	std::size_t max_pairs = 1000);
 
 /// The tfservo-run command line that runs `run` again on its own, into
 /// out/<run name>/ with every file of a run (effective.ini, trace.csv,
