@@ -1,7 +1,8 @@
 # Many runs in processes (modules/executors): campaigns through
 # tfservo-campaign (the process pool, resume, signals), at scale (paired
 # starts, summary-only workers, resume from runs.jsonl, crashes injected
-# through CampaignOptions::before_run, the Slurm slices by hand).
+# through CampaignOptions::before_run, the Slurm slices by hand), resume
+# that checks what it reuses and the bounds on a campaign's sizes.
 tfservo_add_test(test_campaign.cpp LIBS tfservo::executors nlohmann_json::nlohmann_json)
 target_compile_definitions(test_executors_campaign PRIVATE
   TFSERVO_CAMPAIGN_EXE="$<TARGET_FILE:tfservo-campaign>"
@@ -12,3 +13,7 @@ tfservo_add_test(test_campaign_scale.cpp LIBS tfservo::executors nlohmann_json::
 target_compile_definitions(test_executors_campaign_scale PRIVATE
   TFSERVO_CAMPAIGN_EXE="$<TARGET_FILE:tfservo-campaign>")
 add_dependencies(test_executors_campaign_scale tfservo-campaign)
+tfservo_add_test(test_campaign_resume.cpp LIBS tfservo::executors nlohmann_json::nlohmann_json)
+target_compile_definitions(test_executors_campaign_resume PRIVATE
+  TFSERVO_CAMPAIGN_EXE="$<TARGET_FILE:tfservo-campaign>")
+add_dependencies(test_executors_campaign_resume tfservo-campaign)

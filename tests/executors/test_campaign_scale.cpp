@@ -30,45 +30,10 @@ using test::quote;
 using test::runCampaignCommand;
 using test::fs::path;
 
-namespace
-{
-/// Random starts need a target placed in each start's camera frame, as
-/// ini/paper-guessed's (ini/campaigns/random_starts.ini says why).
-std::string base(const std::string& experiment)
-{
-	return std::string(TFSERVO_SOURCE_DIR) + "/ini/paper-guessed/" + experiment + ".ini";
-}
-
-/// campaign.csv without its wall_time_s column, by run name.
-std::map<std::string, std::vector<std::string>> results(const path& csv)
-{
-	std::map<std::string, std::vector<std::string>> rows;
-	for (auto cells : test::csvRows(csv))
-	{
-		EXPECT_EQ(cells.size(), 9u);
-		cells.erase(cells.begin() + 7);
-		const std::string name = cells.at(0);
-		EXPECT_FALSE(rows.count(name)) << "duplicate row " << name;
-		rows[name] = cells;
-	}
-	return rows;
-}
-
-std::vector<std::string> lines(const path& file)
-{
-	std::vector<std::string> v;
-	std::ifstream in(file);
-	for (std::string line; std::getline(in, line);) v.push_back(line);
-	return v;
-}
-
-/// Two methods x 4 paired starts, exact projection.
-std::string pairedBody(const std::string& outputs, const std::string& set = "features.source=projection")
-{
-	return "run_outputs = " + outputs + "\n[random.m]\nbase = " + base("table1_thresholds") +
-		   "\ncount = 4\nseed = 2\nset = [" + set + "]\ncontroller.secondary = none thresholds\n";
-}
-}  // namespace
+using test::base;
+using test::lines;
+using test::pairedBody;
+using test::results;
 
 TEST(CampaignScale, PairedStartsAreTheSameAtEveryGridPoint)
 {
@@ -136,11 +101,13 @@ TEST(CampaignScale, SummaryRunsRecordWhatFullRunsDo)
 	const auto r = runCampaignCommand(campaignFile("summary8", pairedBody("summary")), summary, "-j 2");
 	ASSERT_EQ(r.exit_code, 0) << r.err;
 	EXPECT_EQ(results(summary / "campaign.csv"), results(full / "campaign.csv"));
-	// No folder per run: the tables, the log, the figures and the folder's
-	// lock file (one writer at a time) only.
+	// No folder per run: the tables, the log, the figures, the folder's
+	// lock file (one writer at a time) and its plan record only.
 	std::set<std::string> entries;
 	for (const auto& e : test::fs::directory_iterator(summary)) entries.insert(e.path().filename());
-	EXPECT_EQ(entries, (std::set<std::string>{".tfservo.lock", "campaign.csv", "plots", "report.md", "runs.jsonl"}));
+	EXPECT_EQ(
+		entries, (std::set<std::string>{
+					 ".tfservo-plan.json", ".tfservo.lock", "campaign.csv", "plots", "report.md", "runs.jsonl"}));
 	const auto log = lines(summary / "runs.jsonl");
 	ASSERT_EQ(log.size(), 8u);
 	for (const auto& line : log)
@@ -187,12 +154,13 @@ TEST(CampaignScale, ResumeKeepsTheLinesAndRedoesATornOne)
 	ASSERT_EQ(after.size(), 8u);
 	for (int i = 0; i < 5; ++i) EXPECT_EQ(after[i], log[i]) << "line " << i << " was rewritten";
 	for (const auto& line : after) EXPECT_TRUE(nlohmann::json::parse(line, nullptr, false).is_object()) << line;
-	// A changed configuration is no record of a run: all done again.
+	// A changed configuration is no record of a run: all done again, each
+	// once, when asked for (CampaignResume tests the refusal).
 	const auto changed = runCampaignCommand(
 		campaignFile("torn", pairedBody("summary", "features.source=projection controller.lambda=0.4")), out,
-		"--resume --quiet");
+		"--resume-changed --quiet");
 	ASSERT_EQ(changed.exit_code, 0);
-	EXPECT_EQ(lines(out / "runs.jsonl").size(), 16u);
+	EXPECT_EQ(lines(out / "runs.jsonl").size(), 8u);
 }
 
 TEST(CampaignScale, KilledCampaignResumesWithEveryRunOnce)
@@ -263,15 +231,9 @@ TEST(CampaignScale, SigtermStopsTheWorkers)
 		"stopped",
 		pairedBody("summary", "output.images=none experiment.max_frames=100000 experiment.stop_error_px=1e-9"));
 	const path out = test::scratch("out_stopped");
-	const pid_t pid = test::startCampaign(file, out);
-	ASSERT_GE(pid, 0);
 	// runs.jsonl exists once the campaign handles signals and its workers start.
-	test::waitUntil(
-		[&] { return test::fs::exists(out / "runs.jsonl"); }, std::chrono::seconds(60), std::chrono::milliseconds(5));
-	std::this_thread::sleep_for(std::chrono::milliseconds(500));
-	kill(pid, SIGTERM);
-	int status = 0;
-	waitpid(pid, &status, 0);
+	const int status = test::signalledCampaign(
+		file, out, [&] { return test::fs::exists(out / "runs.jsonl"); }, SIGTERM, std::chrono::milliseconds(500));
 	ASSERT_TRUE(WIFEXITED(status));
 	EXPECT_EQ(WEXITSTATUS(status), 130);
 	std::map<std::string, int> counts;

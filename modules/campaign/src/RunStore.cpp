@@ -3,6 +3,7 @@
 #include <tfservo/campaign/CampaignResult.h>
 #include <tfservo/record/JsonLines.h>
 #include <tfservo/record/JsonWriter.h>
+#include <tfservo/record/atomic_file.h>
 
 #include <nlohmann/json.hpp>
 
@@ -11,6 +12,8 @@
 #include <fstream>
 #include <map>
 #include <sstream>
+#include <string_view>
+#include <unordered_map>
 
 namespace tfservo::campaign
 {
@@ -101,7 +104,75 @@ RunSummary recordFromRunsLine(const std::string& line)
 	return r;
 }
 
-RunStore::RunStore(const fs::path& out_dir) : dir_(out_dir) {}
+std::string recordProblem(const nlohmann::json& json)
+{
+	const auto number = [&](const char* key) {
+		const auto it = json.find(key);
+		return it != json.end() && it->is_number() ? it->get<double>() : std::nan("");
+	};
+	const auto outside = [&](const char* key, double lo, double hi) {
+		const double v = number(key);
+		return json.contains(key) && !json[key].is_null() && !(v >= lo && v <= hi);
+	};
+	const std::string status = json.value("status", std::string());
+	if (!fromString<RunStatus>(status)) return "status '" + status + "' is no run status";
+	if (!json.contains("frames") || !json["frames"].is_number_integer() || json["frames"].get<long long>() < 0)
+		return "frames is no count >= 0";
+	// A margin is a fraction of the joint's range: 0.5 at its middle; a
+	// joint past its stop is below 0, but never by more than its range.
+	if (outside("min_limit_margin", -1.0, 0.5)) return "min_limit_margin outside [-1, 0.5]";
+	if (outside("final_err_px", 0.0, 1e9)) return "final_err_px outside [0, 1e9]";
+	if (outside("task_scale_min", 0.0, 1.0)) return "task_scale_min outside [0, 1]";
+	if (outside("wall_time_s", 0.0, 1e9)) return "wall_time_s outside [0, 1e9] s";
+	if (const auto it = json.find("joints_at_limit"); it != json.end())
+	{
+		if (!it->is_array()) return "joints_at_limit is no list";
+		for (const auto& j : *it)
+			if (!j.is_number_integer() || j.get<int>() < 1 || j.get<int>() > kJoints)
+				return "joints_at_limit holds no joint number 1 to 6";
+	}
+	return "";
+}
+
+std::vector<std::string> planChanges(const nlohmann::json& recorded, const CampaignPlan& plan)
+{
+	std::vector<std::string> changes;
+	const auto runs = recorded.value("runs", nlohmann::json::object());
+	const auto groups = recorded.value("groups", nlohmann::json::object());
+	std::map<std::string, std::size_t> planned;
+	for (const auto& run : plan.runs) ++planned[run.group];
+	for (const auto& [group, n] : groups.items())
+		if (!planned.count(group)) changes.push_back("[" + group + "] removed");
+	// Per section: runs of its own that are new, gone or configured anew.
+	std::map<std::string, std::size_t> added, changed;
+	for (const auto& run : plan.runs)
+	{
+		const auto it = runs.find(run.name);
+		if (it == runs.end())
+			++added[run.group];
+		else if (!it->is_string() || it->get<std::string>() != runConfigHash(run))
+			++changed[run.group];
+	}
+	for (const auto& [group, n] : planned)
+	{
+		const auto was = groups.find(group);
+		if (was == groups.end())
+		{
+			changes.push_back("[" + group + "] added");
+			continue;
+		}
+		const auto before = was->is_number_unsigned() ? was->get<std::size_t>() : 0;
+		if (before != n)
+			changes.push_back("[" + group + "] " + std::to_string(before) + " -> " + std::to_string(n) + " runs");
+		if (changed[group] > 0)
+			changes.push_back("[" + group + "] " + std::to_string(changed[group]) + " runs with another configuration");
+		else if (added[group] > 0 && before == n)
+			changes.push_back("[" + group + "] " + std::to_string(added[group]) + " runs renamed");
+	}
+	return changes;
+}
+
+RunStore::RunStore(const fs::path& out_dir, Warn warn) : dir_(out_dir), warn_(std::move(warn)) {}
 
 fs::path RunStore::folder(const PlannedRun& run) const { return dir_ / run.name; }
 
@@ -113,7 +184,11 @@ std::optional<RunSummary> RunStore::folderRecord(const PlannedRun& run) const
 	if (run.config && (!fs::exists(dir / "effective.ini") ||
 					   configHash(readText(dir / "effective.ini")) != configHash(run.config->effectiveIni())))
 		return std::nullopt;
-	return experiment::readSummary(dir / "summary.json");
+	const auto json = nlohmann::json::parse(readText(dir / "summary.json"), nullptr, false);
+	const std::string problem = json.is_object() ? recordProblem(json) : "not a JSON object";
+	if (problem.empty()) return experiment::summaryFromJson(json);
+	if (warn_) warn_((dir / "summary.json").string() + ": " + problem + "; the run is done again");
+	return std::nullopt;
 }
 
 std::optional<RunSummary> RunStore::completedRecord(const PlannedRun& run) const
@@ -126,8 +201,12 @@ std::optional<RunSummary> RunStore::completedRecord(const PlannedRun& run) const
 		const experiment::ExperimentConfig& c = *run.config;
 		const std::string& name = c.experiment.name;
 		const fs::path dir = folder(run);
-		if ((c.output.csv && !fs::exists(dir / "trace.csv")) ||
-			(c.output.rawlog && !fs::exists(dir / (name + ".rawlog"))) ||
+		// A row per frame after the header: a trace cut short is no result.
+		const auto traced = [&] {
+			return fs::exists(dir / "trace.csv") && record::readCompleteLines((dir / "trace.csv").string()).size() ==
+														static_cast<std::size_t>(r->frames) + 1;
+		};
+		if ((c.output.csv && !traced()) || (c.output.rawlog && !fs::exists(dir / (name + ".rawlog"))) ||
 			(c.output.rawlog && c.output.images == record::ImageStorage::External &&
 			 !fs::is_directory(dir / (name + "_Images"))) ||
 			(c.output.plots && !fs::exists(dir / "plots" / "figures.gp")))
@@ -167,10 +246,66 @@ std::vector<std::optional<RunSummary>> RunStore::loggedRecords(
 			const std::size_t i = it->second;
 			if (!hashes[i]) hashes[i] = runConfigHash(plan.runs[i]);
 			if (json.value("config", std::string("?")) != *hashes[i]) continue;
+			if (const std::string problem = recordProblem(json); !problem.empty())
+			{
+				if (warn_) warn_(file.string() + ": " + plan.runs[i].name + ": " + problem + "; the run is done again");
+				continue;
+			}
 			records[i] = experiment::summaryFromJson(json);
 			if (lines) (*lines)[i] = line;
 		}
 	return records;
+}
+
+void RunStore::compactLog(const std::vector<std::string>& lines) const
+{
+	// The lines kept stay where they are, in runs.jsonl's order, so that the
+	// records already there are the same bytes; those from elsewhere (a Slurm
+	// task's file) follow in plan order.
+	std::unordered_map<std::string_view, bool> kept;
+	for (const auto& line : lines)
+		if (!line.empty()) kept.emplace(line, false);
+	std::string text;
+	const fs::path log = dir_ / "runs.jsonl";
+	if (fs::is_regular_file(log))
+		for (const auto& line : record::readCompleteLines(log.string()))
+			if (const auto it = kept.find(line); it != kept.end() && !it->second)
+			{
+				it->second = true;
+				text += line + "\n";
+			}
+	for (const auto& line : lines)
+		if (const auto it = kept.find(line); it != kept.end() && !it->second)
+		{
+			it->second = true;
+			text += line + "\n";
+		}
+	record::writeFileAtomically(log.string(), text, record::Durability::Synced);
+}
+
+void RunStore::writePlanRecord(const CampaignPlan& plan) const
+{
+	// std::map-backed: a campaign of millions of runs inserts in log time.
+	nlohmann::json runs = nlohmann::json::object(), groups = nlohmann::json::object();
+	for (const auto& run : plan.runs)
+	{
+		runs[run.name] = runConfigHash(run);
+		groups[run.group] = groups.value(run.group, std::size_t{0}) + 1;
+	}
+	nlohmann::json o;
+	o["file"] = plan.file;
+	o["overrides"] = plan.overrides;
+	o["groups"] = groups;
+	o["runs"] = runs;
+	record::writeFileAtomically(planRecordFile().string(), o.dump() + "\n", record::Durability::Synced);
+}
+
+std::optional<nlohmann::json> RunStore::readPlanRecord() const
+{
+	if (!fs::is_regular_file(planRecordFile())) return std::nullopt;
+	auto json = nlohmann::json::parse(readText(planRecordFile()), nullptr, false);
+	if (!json.is_object()) json = nlohmann::json::object();	 // unreadable: every run counts as changed
+	return json;
 }
 
 }  // namespace tfservo::campaign

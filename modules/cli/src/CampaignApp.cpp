@@ -6,6 +6,8 @@
 #include <tfservo/executors/Campaign.h>
 #include <tfservo/experiment/OutputFolder.h>
 
+#include <climits>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <thread>
@@ -36,6 +38,11 @@ void CampaignApp::initialize(int argc, const char** argv)
 		"j", "jobs", "runs at a time (default: the number of cores)", false,
 		static_cast<int>(std::max(1u, std::thread::hardware_concurrency())), "N", cmd);
 	TCLAP::SwitchArg resume("r", "resume", "skip the runs already complete for the same effective configuration", cmd);
+	TCLAP::SwitchArg resume_changed(
+		"", "resume-changed",
+		"--resume a campaign whose file changed since it started: redo the changed runs, drop the records of runs no "
+		"longer planned (--resume alone refuses)",
+		cmd);
 	TCLAP::SwitchArg quiet("q", "quiet", "no progress output", cmd);
 	TCLAP::MultiArg<std::string> set(
 		"s", "set", "override a key of the campaign file, e.g. --set random.starts.count=10000", false,
@@ -66,7 +73,13 @@ void CampaignApp::initialize(int argc, const char** argv)
 
 	if (jobs.getValue() < 1)
 		throw config::ConfigError("-j", "", "", std::to_string(jobs.getValue()), "a number of runs >= 1");
-	options_.jobs = jobs.getValue();
+	// More processes than this only share the cores, at the memory of each.
+	const int max_jobs = 4 * static_cast<int>(std::max(1u, std::thread::hardware_concurrency()));
+	options_.jobs = std::min(jobs.getValue(), max_jobs);
+	if (jobs.getValue() > max_jobs)
+		std::fprintf(
+			stderr, "tfservo-campaign: warning: -j %d: at most 4 runs per core at a time, -j %d\n", jobs.getValue(),
+			max_jobs);
 	options_.quiet = quiet.getValue();
 	if (quiet.getValue()) setMinLoggingLevel(mrpt::system::LVL_ERROR);
 	if (collect.isSet() || slurm_task.isSet())
@@ -106,7 +119,26 @@ void CampaignApp::initialize(int argc, const char** argv)
 	plan_ = campaign::CampaignPlan::load(config::resolveIniFile(ini.getValue()).string(), set.getValue());
 	options_.out_dir = out.isSet() ? out.getValue() : (std::filesystem::path("out") / plan_->name).string();
 	experiment::checkOutputFolder(options_.out_dir, "--out");
-	options_.resume = resume.getValue();
+	checkRunPaths();
+	options_.resume = resume.getValue() || resume_changed.getValue();
+	options_.resume_changed = resume_changed.getValue();
+}
+
+void CampaignApp::checkRunPaths() const
+{
+	// A run's longest path: DIR/<run>/<run>_Images/img_CAMERA_NNNNNN.png
+	// (and its .tmp while written).
+	constexpr std::size_t kImageName = 32;
+	std::size_t longest = 0;
+	for (const auto& run : plan_->runs) longest = std::max(longest, run.name.size());
+	const std::size_t dir = std::filesystem::absolute(options_.out_dir).lexically_normal().string().size();
+	const std::size_t path = dir + 1 + longest + 1 + longest + 8 + kImageName;
+	if (path >= PATH_MAX)
+		throw config::ConfigError(
+			"--out", "", "", options_.out_dir,
+			"a folder whose runs' paths fit in " + std::to_string(PATH_MAX) + " bytes: at most " +
+				std::to_string(PATH_MAX - 1 - (path - dir)) + " bytes as an absolute path for runs named up to " +
+				std::to_string(longest) + " bytes (it has " + std::to_string(dir) + ")");
 }
 
 int CampaignApp::run()

@@ -89,7 +89,7 @@ std::string lastLine(const fs::path& p)
 
 CampaignResult runLocal(const CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop)
 {
-	const RunStore store(options.out_dir);
+	const RunStore store(options.out_dir, warnOfRecord);
 	fs::create_directories(store.dir());
 
 	std::vector<RunSummary> records(plan.runs.size());

@@ -5,6 +5,7 @@
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/core/text.h>
 #include <tfservo/core/version.h>
+#include <tfservo/executors/Campaign.h>
 #include <tfservo/executors/LocalExecutor.h>
 #include <tfservo/executors/Progress.h>
 #include <tfservo/executors/WorkerPool.h>
@@ -384,6 +385,7 @@ int runSlurm(
 	const CampaignPlan& plan, const CampaignOptions& options, const SlurmOptions& slurm,
 	mrpt::system::COutputLogger& log)
 {
+	startCampaignFolder(plan, options);
 	SlurmSubmission s = prepareSlurm(plan, options, slurm);
 	if (s.todo.empty())
 	{

@@ -34,7 +34,8 @@ std::string runLine(
 {
 	RunSummary r;
 	r.name = run.name;
-	std::string hash;
+	// Every line, an error's too, names the configuration it is a record of.
+	const std::string hash = campaign::runConfigHash(run);
 	if (!run.config)
 		r.error = run.config_error;
 	else
@@ -42,7 +43,6 @@ std::string runLine(
 		{
 			if (options.before_run) options.before_run(run);
 			r = experiment::Experiment(*run.config).run("", &stop.flag(), log);
-			hash = campaign::runConfigHash(run);
 		}
 		catch (const std::exception& e)
 		{
@@ -66,6 +66,8 @@ std::string runLine(
 	std::uint32_t i = 0;
 	while (readAll(commands, reinterpret_cast<char*>(&i), sizeof(i)) && i < plan.runs.size())
 	{
+		// Stopped before this run began: it ends without a line (not_run).
+		if (stop.requested()) _exit(0);
 		const std::string line = runLine(plan.runs[i], options, stop, log) + "\n";
 		if (!writeAll(results, line.data(), line.size())) _exit(1);
 		// A signal to this worker alone ends it after its run; the campaign
@@ -198,11 +200,22 @@ std::size_t runWorkers(
 			if (w.commands >= 0) ::close(w.commands);
 			if (w.current)
 			{
+				const PlannedRun& run = plan.runs[*w.current];
 				RunSummary r;
-				r.name = plan.runs[*w.current].name;
-				r.error =
-					endReason(status, "the worker process exited with code " + std::to_string(WEXITSTATUS(status)));
-				record(*w.current, r, campaign::runsLine(plan.runs[*w.current], r, ""));
+				r.name = run.name;
+				// A worker ends on its own (code 0) only before its run begins.
+				if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+				{
+					r.status = RunStatus::NotRun;
+					records[*w.current] = r;
+					progress.finished(run.name, r);
+				}
+				else
+				{
+					r.error =
+						endReason(status, "the worker process exited with code " + std::to_string(WEXITSTATUS(status)));
+					record(*w.current, r, campaign::runsLine(run, r, campaign::runConfigHash(run)));
+				}
 			}
 			workers.erase(workers.begin() + static_cast<std::ptrdiff_t>(k));
 			if (!stopping && next < todo.size())
@@ -220,7 +233,7 @@ std::size_t runWorkers(
 CampaignResult runLocalSummary(
 	const CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop)
 {
-	const campaign::RunStore store(options.out_dir);
+	const campaign::RunStore store(options.out_dir, warnOfRecord);
 	fs::create_directories(store.dir());
 	std::vector<RunSummary> records(plan.runs.size());
 	Progress progress(plan.runs.size(), options.quiet, false);
@@ -243,6 +256,14 @@ CampaignResult runLocalSummary(
 	runWorkers(plan, todo, options, stop, log, progress, records);
 	progress.end();
 	log.close();
+	if (options.resume)
+	{
+		// Each planned run once: its last line; superseded, torn, garbage
+		// lines and those of runs no longer planned go.
+		std::vector<std::string> lines;
+		campaign::RunStore(store.dir()).loggedRecords(plan, &lines);  // warned of already
+		store.compactLog(lines);
+	}
 	return {std::move(records), stop.requested(), progress.elapsed()};
 }
 

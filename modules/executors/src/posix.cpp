@@ -87,4 +87,6 @@ std::string endReason(int status, const std::string& failure)
 	return "failed: " + failure;
 }
 
+void warnOfRecord(const std::string& why) { std::fprintf(stderr, "tfservo-campaign: warning: %s\n", why.c_str()); }
+
 }  // namespace tfservo::executors

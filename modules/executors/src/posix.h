@@ -39,4 +39,7 @@ pid_t forkChecked();
 /// so that a killed campaign leaves no orphan run.
 void dieWithParent();
 
+/// A record found unusable by --resume (RunStore's warning), on stderr.
+void warnOfRecord(const std::string& why);
+
 }  // namespace tfservo::executors

@@ -14,7 +14,10 @@
 #include <tfservo/campaign/CampaignPlan.h>
 #include <tfservo/experiment/RunSummary.h>
 
+#include <nlohmann/json_fwd.hpp>
+
 #include <filesystem>
+#include <functional>
 #include <optional>
 #include <string>
 #include <vector>
@@ -39,10 +42,23 @@ std::string runsLine(const PlannedRun& run, const RunSummary& record, const std:
 /// The record a runs.jsonl line holds; status error if it is unreadable.
 RunSummary recordFromRunsLine(const std::string& line);
 
+/// Why a record read back (a summary.json, a runs.jsonl line) is no result
+/// a campaign can keep: a status that is no status word, frames < 0, an
+/// error or margin or time out of its range; "" for a sane record.
+std::string recordProblem(const nlohmann::json& json);
+
+/// What --resume finds changed between the plan recorded in the output
+/// folder (RunStore::writePlanRecord) and `plan`: one phrase per change
+/// (sections added or removed, runs per section added, removed or with
+/// another configuration); empty when the plans are the same.
+std::vector<std::string> planChanges(const nlohmann::json& recorded, const CampaignPlan& plan);
+
 class RunStore
 {
    public:
-	explicit RunStore(const std::filesystem::path& out_dir);
+	/// `warn` is told of each record found unusable, which is then redone.
+	using Warn = std::function<void(const std::string&)>;
+	explicit RunStore(const std::filesystem::path& out_dir, Warn warn = {});
 	const std::filesystem::path& dir() const { return dir_; }
 
 	/// Full outputs: the run's folder, DIR/<run name>.
@@ -53,9 +69,9 @@ class RunStore
 	/// otherwise.
 	std::optional<RunSummary> folderRecord(const PlannedRun& run) const;
 	/// folderRecord with a final status, when the folder also holds every
-	/// file the run records (trace.csv, the rawlog, its images folder, the
-	/// figures' script, as its [output] says), so that --resume need not
-	/// run it again; nullopt otherwise.
+	/// file the run records (trace.csv with a row per frame, the rawlog, its
+	/// images folder, the figures' script, as its [output] says), so that
+	/// --resume need not run it again; nullopt otherwise.
 	std::optional<RunSummary> completedRecord(const PlannedRun& run) const;
 
 	/// Summary-only outputs: the JSON Lines files, runs.jsonl, then the
@@ -63,14 +79,29 @@ class RunStore
 	std::vector<std::filesystem::path> logFiles() const;
 	/// The record each planned run has in logFiles(): its last line whose
 	/// config hash is the run's configuration's now (a line of an edited
-	/// campaign is no record of it); nullopt for a run without one. Lines of
-	/// other names, torn or unreadable lines are skipped. With `lines`, each
-	/// record's line too ("" for none).
+	/// campaign is no record of it) and whose record is sane (recordProblem,
+	/// else a warning); nullopt for a run without one. Lines of other names,
+	/// torn or unreadable lines are skipped. With `lines`, each record's line
+	/// too ("" for none).
 	std::vector<std::optional<RunSummary>> loggedRecords(
 		const CampaignPlan& plan, std::vector<std::string>* lines = nullptr) const;
 
+	/// Rewrites runs.jsonl with `lines` (one per planned run, "" for none)
+	/// alone, each once, in the order runs.jsonl has them: through a
+	/// temporary file in DIR, fsync'd, and a rename, so that a reader sees
+	/// the old log or the new one.
+	void compactLog(const std::vector<std::string>& lines) const;
+
+	/// DIR/.tfservo-plan.json: the hash of each planned run's configuration by name,
+	/// and the runs per section; written through a rename when a campaign
+	/// starts, read back by --resume (planChanges). nullopt: no such file.
+	std::filesystem::path planRecordFile() const { return dir_ / ".tfservo-plan.json"; }
+	void writePlanRecord(const CampaignPlan& plan) const;
+	std::optional<nlohmann::json> readPlanRecord() const;
+
    private:
 	std::filesystem::path dir_;
+	Warn warn_;
 };
 
 }  // namespace tfservo::campaign

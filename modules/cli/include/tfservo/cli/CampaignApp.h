@@ -38,6 +38,10 @@ class CampaignApp : public mrpt::system::COutputLogger
 	int run();
 
    private:
+	/// --out: every run's files fit in PATH_MAX (config::ConfigError, before
+	/// anything is created).
+	void checkRunPaths() const;
+
 	enum class Mode
 	{
 		Campaign,

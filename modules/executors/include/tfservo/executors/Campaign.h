@@ -12,7 +12,14 @@
 
 namespace tfservo::executors
 {
-/// Runs the plan on this machine (the process pool, or the workers for a
+/// Before any run: records the plan in options.out_dir (RunStore's plan
+/// record). With resume, a plan that differs from the one recorded there is
+/// refused (config::ConfigError naming what changed: exit 2, nothing
+/// written) unless resume_changed, which drops the run folders of runs no
+/// longer planned.
+void startCampaignFolder(const campaign::CampaignPlan& plan, const CampaignOptions& options);
+
+/// startCampaignFolder, then runs the plan on this machine (the process pool, or the workers for a
 /// summary-only campaign), then writes campaign.csv and report.md. A
 /// SIGINT/SIGTERM stops the campaign (result.interrupted): running runs end
 /// as interrupted, the tables are still written.

@@ -14,6 +14,10 @@ struct CampaignOptions
 	std::string out_dir;
 	int jobs = 1;  ///< runs at a time
 	bool resume = false;
+	/// With resume: a plan changed since the folder was started is resumed
+	/// (its changed runs redone, the records of runs no longer planned
+	/// dropped) rather than refused.
+	bool resume_changed = false;
 	bool quiet = false;
 	/// Called in the run's own process (a forked child or a worker) just
 	/// before each run starts, e.g. by a test to make chosen runs crash; a
