@@ -332,6 +332,76 @@ TEST(RunCli, InterruptedRunEndsWithACompleteSummary)
 	EXPECT_EQ(j["frames"].get<std::size_t>(), record::TraceReader((out / "trace.csv").string()).rows());
 }
 
+/// tfservo-run of table1_position with frames of several seconds each (an
+/// 8000 x 6000 noisy image searched whole for its tag, no image recorded),
+/// into `out`, started in the background; its pid once its first frame is
+/// recorded (the second is under way), -1 if it never is.
+pid_t startSlowRun(const path& out)
+{
+	const pid_t child = fork();
+	if (child == 0)
+	{
+		const std::string ini = test::paperIni("table1_position");
+		execl(
+			TFSERVO_RUN_EXE, TFSERVO_RUN_EXE, ini.c_str(), "--quiet", "--no-images", "--set",
+			"camera.resolution=[8000 6000]", "--set", "camera.fx=10000", "--set", "camera.fy=10000", "--set",
+			"camera.cx=4000", "--set", "camera.cy=3000", "--set", "camera.noise_std=2", "--set",
+			"features.roi_margin_px=0", "--out", out.c_str(), static_cast<char*>(nullptr));
+		_exit(127);
+	}
+	const bool started = test::waitUntil(
+		[&] {
+			return test::fs::exists(out / "trace.csv") && record::TraceReader((out / "trace.csv").string()).rows() >= 1;
+		},
+		std::chrono::seconds(120), std::chrono::milliseconds(10));
+	if (!started)
+	{
+		kill(child, SIGKILL);
+		waitpid(child, nullptr, 0);
+		return -1;
+	}
+	return child;
+}
+
+/// The signals `signals` to `pid`, 50 ms apart; the seconds from the first
+/// until the process has ended, and its exit code (-1: killed by a signal).
+std::pair<double, int> stopAndTime(pid_t pid, int signals)
+{
+	const auto start = std::chrono::steady_clock::now();
+	for (int i = 0; i < signals; ++i)
+	{
+		if (i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+		kill(pid, SIGTERM);
+	}
+	int status = 0;
+	waitpid(pid, &status, 0);
+	const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+	return {seconds, WIFEXITED(status) ? WEXITSTATUS(status) : -1};
+}
+
+TEST(RunCli, AStopEndsEvenASlowFrameWithinASecond)
+{
+	// Before: the stop flag was read between frames only, and a frame here
+	// takes seconds. Now a stop not answered within 0.5 s, or a second
+	// signal at once, ends the run with the summary of its complete frames.
+	for (const int signals : {1, 2})
+	{
+		const path out = test::scratch("slow_run" + std::to_string(signals));
+		const pid_t child = startSlowRun(out);
+		ASSERT_GT(child, 0) << "the slow run never recorded a frame";
+		const auto [seconds, code] = stopAndTime(child, signals);
+		EXPECT_LT(seconds, signals == 1 ? 1.5 : 0.5) << signals << " signal(s)";
+		EXPECT_EQ(code, 0);
+		const auto j = nlohmann::json::parse(test::readFile(out / "summary.json"));
+		EXPECT_EQ(j["status"], "interrupted");
+		EXPECT_EQ(j["name"], "table1_position");
+		const std::size_t rows = record::TraceReader((out / "trace.csv").string()).rows();
+		EXPECT_GE(j["frames"].get<std::size_t>(), 1u);
+		EXPECT_LE(j["frames"].get<std::size_t>(), rows);
+		EXPECT_FALSE(test::fs::exists(out / "summary.json.tmp"));
+	}
+}
+
 TEST(RunCli, ShippedExperimentsRunByNameFromAnyFolder)
 {
 	const path out = test::scratch("by_name");

@@ -240,6 +240,58 @@ TEST(Campaign, ASecondCampaignIntoTheSameFolderIsRefused)
 	for (const auto& [name, status] : rows) EXPECT_TRUE(status == "interrupted" || status == "not_run") << name;
 }
 
+TEST(Campaign, AStopEndsRunsInSlowFramesWithinASecond)
+{
+	// Two runs whose frames take seconds (an 8000 x 6000 noisy image
+	// searched whole): before, the campaign waited for the frames under
+	// way; now it ends within a second of SIGTERM, both records kept as
+	// interrupted. The resolution is a vector: in the base file, not `set`.
+	std::string slow = test::readFile(base("table1_position"));
+	const std::string resolution = "resolution = [640 480]";
+	ASSERT_NE(slow.find(resolution), std::string::npos);
+	slow.replace(slow.find(resolution), resolution.size(), "resolution = [8000 6000]");
+	const path slow_ini = test::scratch("slow_position.ini");
+	std::ofstream(slow_ini) << slow;
+	const path file = campaignFile(
+		"slow",
+		"set = [output.images=none camera.fx=10000 camera.fy=10000 camera.cx=4000 camera.cy=3000 camera.noise_std=2 "
+		"features.roi_margin_px=0]\n[sweep.k]\nbase = " +
+			slow_ini.string() + "\ncontroller.rho = 0.1 0.12\n");
+	const path out = test::scratch("out_slow");
+	const pid_t pid = fork();
+	ASSERT_GE(pid, 0);
+	if (pid == 0)
+	{
+		execl(
+			TFSERVO_CAMPAIGN_EXE, TFSERVO_CAMPAIGN_EXE, file.c_str(), "--out", out.c_str(), "-j", "2", "--quiet",
+			static_cast<char*>(nullptr));
+		_exit(127);
+	}
+	const auto recording = [&](const char* run) {
+		const path trace = out / run / "trace.csv";
+		return test::fs::exists(trace) && record::TraceReader(trace.string()).rows() >= 1;
+	};
+	const bool started = test::waitUntil(
+		[&] { return recording("k-001") && recording("k-002"); }, std::chrono::seconds(180),
+		std::chrono::milliseconds(10));
+	const auto start = std::chrono::steady_clock::now();
+	kill(pid, SIGTERM);
+	int status = 0;
+	waitpid(pid, &status, 0);
+	const double seconds = std::chrono::duration<double>(std::chrono::steady_clock::now() - start).count();
+	ASSERT_TRUE(started) << "the slow runs never recorded a frame";
+	EXPECT_LT(seconds, 1.5);
+	ASSERT_TRUE(WIFEXITED(status));
+	EXPECT_EQ(WEXITSTATUS(status), 130);
+	const auto rows = csvStatus(out / "campaign.csv");
+	ASSERT_EQ(rows.size(), 2u);
+	for (const auto& [name, status] : rows)
+	{
+		EXPECT_EQ(status, "interrupted") << name;
+		EXPECT_EQ(summaryStatus(out / name), "interrupted") << name;
+	}
+}
+
 TEST(Campaign, BadCampaignFileRunsNothing)
 {
 	for (const auto& [body, expected] : std::vector<std::pair<std::string, std::string>>{

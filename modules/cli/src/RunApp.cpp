@@ -119,7 +119,9 @@ void RunApp::initialize(int argc, const char** argv)
 int RunApp::run()
 {
 	// SIGINT/SIGTERM end the run after the current frame, with status
-	// interrupted and a complete summary; frames already recorded are on disk.
+	// interrupted and a complete summary; frames already recorded are on
+	// disk. A frame that takes too long, or a second signal, is cut short
+	// (StopDeadline).
 	experiment::SignalStop stop;
 	const experiment::OutputLock lock(out_dir_, "--out");
 	const ExperimentConfig& c = *config_;
@@ -130,7 +132,7 @@ int RunApp::run()
 
 	std::unique_ptr<viz::LiveView> view;
 	if (gui_) view = std::make_unique<viz::LiveView>(experiment::runSetup(c), gui_speed_);
-	const RunSummary s = view ? runWatched(*view, stop) : experiment::Experiment(c).run(out_dir_, &stop.flag(), *this);
+	const RunSummary s = view ? runWatched(*view, stop) : experiment::Experiment(c).run(out_dir_, stop, *this);
 
 	const Vector6d q = toDisplayUnits(s.q_final);
 	logFmt(
@@ -170,6 +172,8 @@ RunSummary RunApp::runWatched(viz::LiveView& view, experiment::SignalStop& stop)
 	// Experiment::run's loop, each frame shown: the window's close or ESC
 	// is one more stop request, so the next frame ends the run as SIGINT does.
 	experiment::ExperimentSession session(*config_, out_dir_, &stop.flag(), *this);
+	const experiment::StopDeadline deadline(
+		stop, [&] { session.writeInterrupted(); }, 0);
 	for (bool more = true; more;)
 	{
 		more = session.step();

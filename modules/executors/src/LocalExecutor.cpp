@@ -52,7 +52,7 @@ namespace
 		if (options.before_run) options.before_run(run);
 		mrpt::system::COutputLogger logger(run.name);
 		logger.setMinLoggingLevel(mrpt::system::LVL_INFO);
-		const RunSummary s = experiment::Experiment(*run.config).run(dir.string(), &stop.flag(), logger);
+		const RunSummary s = experiment::Experiment(*run.config).run(dir.string(), stop, logger);
 		std::fprintf(stderr, "%s: %s after %d frames\n", run.name.c_str(), toString(s.status), s.frames);
 		if (run.config->output.plots)
 		{
@@ -118,6 +118,8 @@ CampaignResult runLocal(const CampaignPlan& plan, const CampaignOptions& options
 
 	std::map<pid_t, std::size_t> running;
 	std::size_t next = 0;
+	// Once: a second signal would cut a run short (StopDeadline).
+	bool forwarded = false;
 	while ((next < queue.size() && !stop.requested()) || !running.empty())
 	{
 		while (!stop.requested() && next < queue.size() && static_cast<int>(running.size()) < std::max(1, options.jobs))
@@ -129,8 +131,11 @@ CampaignResult runLocal(const CampaignPlan& plan, const CampaignOptions& options
 			if (pid == 0) runChild(plan.runs[i], dir, options, stop);
 			running[pid] = i;
 		}
-		if (stop.requested())
+		if (stop.requested() && !forwarded)
+		{
 			for (const auto& [pid, i] : running) kill(pid, SIGTERM);
+			forwarded = true;
+		}
 
 		int status = 0;
 		const pid_t pid = waitpid(-1, &status, WNOHANG);

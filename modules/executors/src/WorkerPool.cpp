@@ -41,7 +41,7 @@ std::string runLine(
 		try
 		{
 			if (options.before_run) options.before_run(run);
-			r = experiment::Experiment(*run.config).run("", &stop.flag(), log);
+			r = experiment::Experiment(*run.config).run("", stop, log);
 			hash = campaign::runConfigHash(run);
 		}
 		catch (const std::exception& e)
@@ -200,8 +200,13 @@ std::size_t runWorkers(
 			{
 				RunSummary r;
 				r.name = plan.runs[*w.current].name;
-				r.error =
-					endReason(status, "the worker process exited with code " + std::to_string(WEXITSTATUS(status)));
+				// Code 0 without a line: its run was cut short by the stop
+				// (StopDeadline), an interrupted run.
+				if (stopping && WIFEXITED(status) && WEXITSTATUS(status) == 0)
+					r.status = RunStatus::Interrupted;
+				else
+					r.error =
+						endReason(status, "the worker process exited with code " + std::to_string(WEXITSTATUS(status)));
 				record(*w.current, r, campaign::runsLine(plan.runs[*w.current], r, ""));
 			}
 			workers.erase(workers.begin() + static_cast<std::ptrdiff_t>(k));

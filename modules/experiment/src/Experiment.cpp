@@ -18,6 +18,8 @@
 #include <chrono>
 #include <filesystem>
 #include <memory>
+#include <mutex>
+#include <optional>
 
 namespace tfservo::experiment
 {
@@ -172,6 +174,12 @@ struct ExperimentSession::Impl
 	control::RobotState robot_state;
 	int k = 0;	///< the next frame
 	bool ended = false;
+	/// What a StopDeadline writes from its thread while a frame is under
+	/// way: the summary as of the last complete frame, and whether
+	/// summary.json is written already.
+	std::mutex published_mutex;
+	RunSummary published;
+	bool summary_written = false;
 
 	Impl(
 		const ExperimentConfig& config, const std::string& dir, const std::atomic<bool>* stop_request,
@@ -184,6 +192,9 @@ struct ExperimentSession::Impl
 		summary.q_init = c.robot.q_init;
 		summary.min_limit_margin = 0.5;	 // the largest margin there is: the middle of every range
 		f.s_star = s_star;
+		f.q = c.robot.q_init;
+		f.err_px = std::nan("");
+		published = summarized();
 	}
 
 	/// s*: the one feature, or the 4 desired corners stacked.
@@ -289,6 +300,10 @@ struct ExperimentSession::Impl
 			moving_err_sum += f.err_px;
 			++moving_frames;
 		}
+		{
+			const std::lock_guard<std::mutex> lock(published_mutex);
+			published = summarized();
+		}
 		if (f.status != RunStatus::Running) return false;
 
 		robot_state.qdot = gantry.step(f.qdot, dt).qdot_applied;
@@ -297,20 +312,50 @@ struct ExperimentSession::Impl
 		return true;
 	}
 
-	RunSummary finish()
+	/// The summary as the run would end with the last frame.
+	RunSummary summarized() const
 	{
-		summary.status = f.status;
-		summary.final_err_px = f.err_px;
-		summary.q_final = f.q;
-		summary.joints_at_limit.clear();
+		RunSummary s = summary;
+		s.status = f.status;
+		s.final_err_px = f.err_px;
+		s.q_final = f.q;
+		s.joints_at_limit.clear();
 		for (int i = 0; i < kJoints; ++i)
 			if (f.q[i] <= c.robot.limits.q_min[i] || f.q[i] >= c.robot.limits.q_max[i])
-				summary.joints_at_limit.push_back(i + 1);
-		summary.mean_err_moving_px = moving_frames ? moving_err_sum / moving_frames : std::nan("");
-		summary.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+				s.joints_at_limit.push_back(i + 1);
+		s.mean_err_moving_px = moving_frames ? moving_err_sum / moving_frames : std::nan("");
+		s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+		return s;
+	}
+
+	/// Writes summary.json once, whoever comes first: the run's end or the
+	/// deadline's thread.
+	void writeOnce(const RunSummary& s)
+	{
+		const std::lock_guard<std::mutex> lock(published_mutex);
+		if (!out_dir_ready || summary_written) return;
+		writeSummary(s, c, (fs::path(out_dir) / "summary.json").string());
+		summary_written = true;
+	}
+
+	RunSummary finish()
+	{
+		summary = summarized();
 		recorder.close();
-		if (out_dir_ready) writeSummary(summary, c, (fs::path(out_dir) / "summary.json").string());
+		writeOnce(summary);
 		return summary;
+	}
+
+	void writeInterrupted()
+	{
+		RunSummary s;
+		{
+			const std::lock_guard<std::mutex> lock(published_mutex);
+			s = published;
+		}
+		s.status = RunStatus::Interrupted;
+		s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
+		writeOnce(s);
 	}
 };
 
@@ -330,6 +375,8 @@ bool ExperimentSession::step()
 }
 
 RunSummary ExperimentSession::finish() { return impl_->finish(); }
+
+void ExperimentSession::writeInterrupted() { impl_->writeInterrupted(); }
 
 const RunSummary& ExperimentSession::summary() const { return impl_->summary; }
 
@@ -353,10 +400,27 @@ Experiment::Experiment(ExperimentConfig config) : config_(std::move(config)) {}
 
 RunSummary Experiment::run(const std::string& out_dir, const std::atomic<bool>* stop, mrpt::system::COutputLogger& log)
 {
+	return run(out_dir, stop, nullptr, log);
+}
+
+RunSummary Experiment::run(const std::string& out_dir, const SignalStop& stop, mrpt::system::COutputLogger& log)
+{
+	return run(out_dir, &stop.flag(), &stop, log);
+}
+
+RunSummary Experiment::run(
+	const std::string& out_dir, const std::atomic<bool>* stop, const SignalStop* deadline_of,
+	mrpt::system::COutputLogger& log)
+{
 	std::unique_ptr<ExperimentSession> session;
 	try
 	{
 		session = std::make_unique<ExperimentSession>(config_, out_dir, stop, log);
+		std::optional<StopDeadline> deadline;
+		// An interrupted run ends as one that completed: exit code 0.
+		if (deadline_of)
+			deadline.emplace(
+				*deadline_of, [&] { session->writeInterrupted(); }, 0);
 		while (session->step())
 		{}
 		return session->finish();

@@ -1,20 +1,28 @@
 #include "tfservo/experiment/SignalStop.h"
 
+#include <unistd.h>
+
 #include <csignal>
 
 namespace tfservo::experiment
 {
 namespace
 {
-// Lock-free, so that a signal handler may set it.
+// Lock-free, so that a signal handler may set them.
 std::atomic<bool> g_stop{false};
-static_assert(std::atomic<bool>::is_always_lock_free);
-void requestStop(int) { g_stop = true; }
+std::atomic<int> g_signals{0};
+static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+void requestStop(int)
+{
+	g_stop = true;
+	++g_signals;
+}
 }  // namespace
 
 SignalStop::SignalStop()
 {
 	g_stop = false;
+	g_signals = 0;
 	previous_int_ = std::signal(SIGINT, requestStop);
 	previous_term_ = std::signal(SIGTERM, requestStop);
 }
@@ -30,5 +38,40 @@ bool SignalStop::requested() const { return g_stop; }
 const std::atomic<bool>& SignalStop::flag() const { return g_stop; }
 
 void SignalStop::request() { g_stop = true; }
+
+int SignalStop::signals() const { return g_signals; }
+
+StopDeadline::StopDeadline(
+	const SignalStop& stop, std::function<void()> last_words, int exit_code, std::chrono::milliseconds grace)
+{
+	thread_ = std::thread([this, &stop, last_words = std::move(last_words), exit_code, grace] {
+		// Polled: a signal handler cannot notify a condition variable.
+		constexpr std::chrono::milliseconds period{10};
+		std::chrono::steady_clock::time_point asked{};
+		for (; !done_; std::this_thread::sleep_for(period))
+		{
+			if (!stop.requested()) continue;
+			const auto now = std::chrono::steady_clock::now();
+			if (asked == std::chrono::steady_clock::time_point{}) asked = now;
+			if (stop.signals() < 2 && now - asked < grace) continue;
+			if (done_) return;
+			try
+			{
+				last_words();
+			}
+			catch (...)
+			{
+				// Nothing more can be written: the process ends all the same.
+			}
+			_exit(exit_code);
+		}
+	});
+}
+
+StopDeadline::~StopDeadline()
+{
+	done_ = true;
+	thread_.join();
+}
 
 }  // namespace tfservo::experiment

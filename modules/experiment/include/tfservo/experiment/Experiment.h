@@ -19,6 +19,7 @@
 
 #include <tfservo/experiment/ExperimentConfig.h>
 #include <tfservo/experiment/RunSummary.h>
+#include <tfservo/experiment/SignalStop.h>
 #include <tfservo/experiment/StopRule.h>
 #include <tfservo/viz/FrameView.h>
 
@@ -63,6 +64,10 @@ class ExperimentSession
 	bool step();
 	/// Completes the summary (final state, wall time) and writes summary.json.
 	RunSummary finish();
+	/// For a StopDeadline's thread, while a frame may be under way:
+	/// summary.json of the frames completed so far with status interrupted,
+	/// unless finish() wrote it already.
+	void writeInterrupted();
 	/// The summary so far (frames, margins).
 	const RunSummary& summary() const;
 	/// The frame the last step() ran, as the views draw it (the live window);
@@ -85,10 +90,19 @@ class Experiment
 	/// frame is on disk as soon as it is recorded. A failure throws RunError
 	/// after writing summary.json with status error and the message.
 	RunSummary run(const std::string& out_dir, const std::atomic<bool>* stop, mrpt::system::COutputLogger& log);
+	/// The run of a process that `stop` stops: a stop request the run has
+	/// not answered within StopDeadline::kGrace (a slow frame), or a second
+	/// signal, ends the process with exit code 0 and summary.json of the
+	/// frames so far, status interrupted (the frame under way is lost).
+	RunSummary run(const std::string& out_dir, const SignalStop& stop, mrpt::system::COutputLogger& log);
 
 	const ExperimentConfig& config() const { return config_; }
 
    private:
+	RunSummary run(
+		const std::string& out_dir, const std::atomic<bool>* stop, const SignalStop* deadline_of,
+		mrpt::system::COutputLogger& log);
+
 	ExperimentConfig config_;
 };
 

@@ -10,6 +10,9 @@
 /// that process's run.
 
 #include <atomic>
+#include <chrono>
+#include <functional>
+#include <thread>
 
 namespace tfservo::experiment
 {
@@ -27,10 +30,39 @@ class SignalStop
 	const std::atomic<bool>& flag() const;
 	/// A stop asked for otherwise (the live window closed).
 	void request();
+	/// How many SIGINT and SIGTERM arrived since construction.
+	int signals() const;
 
    private:
 	using Handler = void (*)(int);
 	Handler previous_int_, previous_term_;
+};
+
+/// Stop means stop, even in the middle of a slow frame: while a
+/// StopDeadline lives, a stop request that is still not answered after
+/// `grace`, or a second signal, ends the process from the deadline's own
+/// thread: `last_words()` (what can be written of the record, e.g. an
+/// interrupted summary of the frames so far), then _exit(`exit_code`). A
+/// thread rather than the signal handler: what is written allocates and
+/// does I/O, which a handler may not do, and the loop may be anywhere.
+class StopDeadline
+{
+   public:
+	/// A frame at video rate takes 40 ms; the rest of the second is for the
+	/// summary and a campaign's tables.
+	static constexpr std::chrono::milliseconds kGrace{500};
+
+	StopDeadline(
+		const SignalStop& stop, std::function<void()> last_words, int exit_code,
+		std::chrono::milliseconds grace = kGrace);
+	/// The process answered: the deadline is off.
+	~StopDeadline();
+	StopDeadline(const StopDeadline&) = delete;
+	StopDeadline& operator=(const StopDeadline&) = delete;
+
+   private:
+	std::atomic<bool> done_{false};
+	std::thread thread_;
 };
 
 }  // namespace tfservo::experiment
