@@ -1,5 +1,6 @@
 # The commands (modules/cli): tfservo-run end to end (CLI, rawlog,
-# reproducibility, bad input, faults), tfservo-target's printed targets
+# reproducibility, bad input, faults, stops), every command's bad command
+# line and tfservo-gantry's sections, tfservo-target's printed targets
 # decoded back (libapriltag) at their physical size, rasterized by
 # rsvg-convert and pdftoppm, and the bash completion of every command.
 tfservo_add_test(test_run.cpp LIBS tfservo::cli nlohmann_json::nlohmann_json)
@@ -8,6 +9,14 @@ add_dependencies(test_cli_run tfservo-run)
 tfservo_add_test(test_target.cpp LIBS apriltag::apriltag opencv_core opencv_imgcodecs)
 target_compile_definitions(test_cli_target PRIVATE TFSERVO_TARGET_EXE="$<TARGET_FILE:tfservo-target>")
 add_dependencies(test_cli_target tfservo-target)
+tfservo_add_test(test_commands.cpp)
+target_compile_definitions(test_cli_commands PRIVATE
+  TFSERVO_RUN_EXE="$<TARGET_FILE:tfservo-run>"
+  TFSERVO_CAMPAIGN_EXE="$<TARGET_FILE:tfservo-campaign>"
+  TFSERVO_PLOT_EXE="$<TARGET_FILE:tfservo-plot>"
+  TFSERVO_TARGET_EXE="$<TARGET_FILE:tfservo-target>"
+  TFSERVO_GANTRY_EXE="$<TARGET_FILE:tfservo-gantry>")
+add_dependencies(test_cli_commands tfservo-run tfservo-campaign tfservo-plot tfservo-target tfservo-gantry)
 get_property(commands GLOBAL PROPERTY TFSERVO_COMMANDS)
 set(command_files "")
 foreach(command IN LISTS commands)

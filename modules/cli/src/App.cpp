@@ -4,6 +4,7 @@
 #include <tfservo/core/text.h>
 
 #include <cstddef>
+#include <filesystem>
 #include <iostream>
 #include <string>
 #include <vector>
@@ -12,6 +13,26 @@
 
 namespace tfservo::cli
 {
+namespace
+{
+/// TCLAP's errors as every other bad input is told: one line, here with
+/// the --help hint, instead of its error, short usage and hint (5 lines).
+class OneLineErrors : public TCLAP::StdOutput
+{
+   public:
+	void failure(TCLAP::CmdLineInterface& cmd, TCLAP::ArgException& e) override
+	{
+		const std::string program = std::filesystem::path(cmd.getProgramName()).filename().string();
+		// what() is "<argument> -- <error>"; the argument is "undefined"
+		// for an error of the whole line (e.g. too many arguments).
+		const std::string what = e.what();
+		const std::string arg = what.substr(0, what.find(" -- "));
+		std::cerr << program << ": " << (arg == "undefined" ? "" : oneLine(arg) + ": ") << oneLine(e.error())
+				  << " (see " << program << " --help)\n";
+	}
+};
+}  // namespace
+
 void parseCommandLine(TCLAP::CmdLine& cmd, int argc, const char** argv)
 {
 	// TCLAP, with ' ' as its delimiter, takes `--name value` only: a GNU
@@ -45,6 +66,10 @@ void parseCommandLine(TCLAP::CmdLine& cmd, int argc, const char** argv)
 	// command line and for --help / --version.
 	std::vector<const char*> words;
 	for (const auto& a : args) words.push_back(a.c_str());
+	// The output the CmdLine made for itself, it deletes only while unset.
+	static OneLineErrors output;
+	if (cmd.getOutput() != &output) delete cmd.getOutput();
+	cmd.setOutput(&output);
 	if (cmd.parse(static_cast<int>(words.size()), words.data())) return;
 	for (int i = 1; i < argc; ++i)
 	{

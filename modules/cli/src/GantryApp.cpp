@@ -2,6 +2,7 @@
 
 #include <tfservo/config/ConfigText.h>
 #include <tfservo/core/version.h>
+#include <tfservo/experiment/ExperimentConfig.h>
 #include <tfservo/robot/Gantry.h>
 #include <tfservo/robot/GantrySchema.h>
 #include <tfservo/robot/afma6_closed_form.h>
@@ -28,6 +29,9 @@ void GantryApp::initialize(int argc, const char** argv)
 		ini.getValue().empty() ? config::ConfigText::fromText("", "--q") : config::ConfigText::fromFile(ini.getValue());
 	// --q goes through the same validation as q_init in a file.
 	if (q_arg.isSet()) file.applyOverride("robot.q_init=" + q_arg.getValue());
+	// An experiment file is welcome (its [robot] is read), a misspelt
+	// [robot] is not: it would give the defaults.
+	experiment::ExperimentConfig::checkSections(file);
 	robot::robotSchema().load(options_, file);
 }
 

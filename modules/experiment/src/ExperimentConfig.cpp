@@ -37,12 +37,7 @@ void checkFeaturesForTarget(const ExperimentConfig& c, const ConfigText& text)
 
 ExperimentConfig parse(const ConfigText& text)
 {
-	const auto& known = ExperimentConfig::sectionNames();
-	for (const auto& section : text.sections())
-		if (std::find(known.begin(), known.end(), section) == known.end())
-			throw ConfigError(
-				text.name(), section, "", "",
-				"a known section (did you mean [" + config::closestMatch(section, known) + "]?)");
+	ExperimentConfig::checkSections(text);
 	if (!text.keyExists("experiment", "name"))
 		throw ConfigError(
 			text.name(), "experiment", "name", "", "an experiment file with at least [experiment] name = ...");
@@ -98,6 +93,16 @@ std::string cell(const std::string& s)
 	return out;
 }
 }  // namespace
+
+void ExperimentConfig::checkSections(const ConfigText& text)
+{
+	const auto& known = sectionNames();
+	for (const auto& section : text.sections())
+		if (std::find(known.begin(), known.end(), section) == known.end())
+			throw ConfigError(
+				text.name(), section, "", "",
+				"a known section (did you mean [" + config::closestMatch(section, known) + "]?)");
+}
 
 const std::vector<std::string>& ExperimentConfig::sectionNames()
 {

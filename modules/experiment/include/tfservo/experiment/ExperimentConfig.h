@@ -55,6 +55,9 @@ struct ExperimentConfig
 
 	/// The section names of an experiment file, in file order.
 	static const std::vector<std::string>& sectionNames();
+	/// Throws config::ConfigError naming the file and the first section of
+	/// `text` that is none of these (a misspelt one would read as defaults).
+	static void checkSections(const config::ConfigText& text);
 
 	/// Every key of every section with its default, unit, accepted values
 	/// and doc: a text list (`tfservo-run --list-keys`) or the Markdown key
