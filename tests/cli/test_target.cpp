@@ -215,7 +215,16 @@ TEST(Target, BadOptionsAreOneLineAndWriteNothing)
 			 {"--type square", "[target] type = 'square': expected one of point | line"},
 			 {"--page a5", "--page = 'a5': expected one of a4 | letter | fit"},
 			 {"--size-m 0.3", "does not fit on the page (210 x 297 mm) (try --page fit)"},
-			 {"--line-length-m 0", "--line-length-m = '0': expected a length > 0 (m)"},
+			 {"--line-length-m 0", "--line-length-m = '0': expected a length in [0.01, 10] (m)"},
+			 // Once cut to 31 digits in the SVG's width, with exit code 0.
+			 {"--type line --page fit --line-length-m 1e300",
+			  "--line-length-m = '1e+300': expected a length in [0.01, 10] (m)"},
+			 // Once the hidden files adir/.svg and adir/.pdf.
+			 {"--out adir/", "--out = 'adir/': expected a file name prefix (PREFIX.svg, PREFIX.pdf), not a folder"},
+			 {"--out .", "--out = '.': expected a file name prefix"},
+			 // TCLAP's own errors: one line with the hint, exit code 2.
+			 {"--frobnicate", "--help"},
+			 {"--id", "--help"},
 			 {"--from no/such.ini", "no/such.ini"},
 		 })
 	{

@@ -9,6 +9,7 @@
 #include <tfservo/vision/VisionSchema.h>
 
 #include <cstdio>
+#include <filesystem>
 #include <iostream>
 
 #include "CommandLine.h"
@@ -67,9 +68,12 @@ void TargetApp::initialize(int argc, const char** argv)
 		throw config::ConfigError(
 			"command line", "", "--page", page.getValue(), "one of " + enumChoices<render::PageSize>());
 	print.page = *page_size;
-	if (!(length.getValue() > 0))
+	// A printable stripe: the drawing's numbers stay short and exact.
+	constexpr double kMinLength = 0.01, kMaxLength = 10;
+	if (!(length.getValue() >= kMinLength && length.getValue() <= kMaxLength))
 		throw config::ConfigError(
-			"command line", "", "--line-length-m", formatDouble(length.getValue()), "a length > 0 (m)");
+			"command line", "", "--line-length-m", formatDouble(length.getValue()),
+			"a length in [" + formatDouble(kMinLength) + ", " + formatDouble(kMaxLength) + "] (m)");
 	print.line_length_m = length.getValue();
 
 	try
@@ -89,6 +93,11 @@ void TargetApp::initialize(int argc, const char** argv)
 	};
 	const bool line = target_.type == vision::TargetType::Line;
 	prefix_ = out.getValue();
+	// "adir/" would write the hidden adir/.svg and adir/.pdf.
+	const std::string last = std::filesystem::path(prefix_).filename().string();
+	if (out.isSet() && (last.empty() || last == "." || last == ".."))
+		throw config::ConfigError(
+			"command line", "", "--out", prefix_, "a file name prefix (PREFIX.svg, PREFIX.pdf), not a folder");
 	if (prefix_.empty())
 		prefix_ = line ? "line-" + mm(target_.line_width_m)
 					   : target_.tag_family + "-" + std::to_string(target_.tag_id) + "-" + mm(target_.size_m);
