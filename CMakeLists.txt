@@ -35,6 +35,8 @@ find_package(mrpt-io REQUIRED)
 # The 3D scene of a run and the live window (modules/viz).
 find_package(mrpt-opengl REQUIRED)
 find_package(mrpt-gui REQUIRED)
+# Xlib: the live window's module asks whether the display opens.
+find_package(X11 REQUIRED)
 find_package(ZLIB REQUIRED)
 # Found here, at the top, so that their imported targets are visible to every
 # module and to the tests.

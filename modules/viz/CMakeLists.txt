@@ -11,7 +11,7 @@ tfservo_add_module(viz
 # never load those libraries otherwise.
 add_library(tfservo_gui MODULE src/gui_module.cpp)
 target_include_directories(tfservo_gui PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/include)
-target_link_libraries(tfservo_gui PRIVATE mrpt::gui mrpt::opengl tfservo_warnings)
+target_link_libraries(tfservo_gui PRIVATE mrpt::gui mrpt::opengl X11::X11 tfservo_warnings)
 set_target_properties(tfservo_gui PROPERTIES PREFIX "lib" CXX_VISIBILITY_PRESET hidden)
 add_dependencies(tfservo_viz tfservo_gui)
 install(TARGETS tfservo_gui LIBRARY DESTINATION ${CMAKE_INSTALL_LIBDIR}/tfservo)

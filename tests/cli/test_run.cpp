@@ -138,6 +138,20 @@ TEST(RunCli, MissingUnreadableAndBadOverridesAreRejected)
 	EXPECT_EQ(gui.exit_code, 2) << gui.err;
 	EXPECT_NE(gui.err.find("--gui: expected a display (DISPLAY is not set"), std::string::npos) << gui.err;
 	EXPECT_FALSE(test::fs::exists(no_display));
+	// A display no X server answers at (before: GTK's error, then a run
+	// with status interrupted and exit code 0).
+	if (!test::fs::exists("/tmp/.X11-unix/X4711"))
+	{
+		const Result unreachable = shell(
+			"DISPLAY=:4711 " + std::string(TFSERVO_RUN_EXE) + " " + good + " --gui --out " +
+			quote(no_display.string()));
+		EXPECT_EQ(unreachable.exit_code, 2) << unreachable.err;
+		EXPECT_EQ(
+			unreachable.err,
+			"tfservo-run: --gui: expected a display (DISPLAY=:4711 does not open: no X server "
+			"answers there or it refuses this user; headless use xvfb-run)\n");
+		EXPECT_FALSE(test::fs::exists(no_display));
+	}
 	const Result unknown = tfservoRun(good + " --frobnicate");
 	EXPECT_EQ(unknown.exit_code, 2);
 	EXPECT_EQ(tfservoRun("--help").exit_code, 0);

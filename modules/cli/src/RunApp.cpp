@@ -98,10 +98,10 @@ void RunApp::initialize(int argc, const char** argv)
 		throw config::ConfigError(
 			"--gui-speed", "", "", formatDouble(gui_speed.getValue()), "a speed >= 0 (0 = as fast as possible)");
 	gui_ = gui.getValue();
-	const char* display = std::getenv("DISPLAY");
-	if (gui_ && (!display || !*display))
-		throw config::ConfigError(
-			"--gui", "", "", "", "a display (DISPLAY is not set: log in with ssh -X, or run headless under xvfb-run)");
+	// Before anything is written: without a display the window never comes.
+	if (gui_)
+		if (const std::string problem = viz::LiveView::displayProblem(); !problem.empty())
+			throw config::ConfigError("--gui", "", "", "", "a display (" + problem + ")");
 	gui_speed_ = gui_speed.getValue();
 
 	std::vector<std::string> overrides = set.getValue();

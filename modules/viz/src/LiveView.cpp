@@ -29,21 +29,32 @@ const char* guiModulePath()
 	return TFSERVO_GUI_MODULE_INSTALL;
 }
 
-/// Loaded once per process and never unloaded (wxWidgets does not survive
-/// being unloaded).
-OpenLiveWindow openLiveWindow()
+/// The module's entry point `name`; the module is loaded once per process
+/// and never unloaded (wxWidgets does not survive being unloaded).
+template <class Entry>
+Entry guiEntry(const char* name)
 {
-	static const OpenLiveWindow open = [] {
+	static void* const module = [] {
 		const char* path = guiModulePath();
-		void* module = dlopen(path, RTLD_NOW | RTLD_LOCAL);
-		if (!module) throw std::runtime_error(std::string("--gui: cannot load ") + path + ": " + dlerror());
-		auto* entry = reinterpret_cast<OpenLiveWindow>(dlsym(module, "tfservo_open_live_window"));
-		if (!entry) throw std::runtime_error(std::string("--gui: ") + path + " has no tfservo_open_live_window");
-		return entry;
+		void* m = dlopen(path, RTLD_NOW | RTLD_LOCAL);
+		if (!m) throw std::runtime_error(std::string("--gui: cannot load ") + path + ": " + dlerror());
+		return m;
 	}();
-	return open;
+	auto* entry = reinterpret_cast<Entry>(dlsym(module, name));
+	if (!entry) throw std::runtime_error(std::string("--gui: ") + guiModulePath() + " has no " + name);
+	return entry;
 }
 }  // namespace
+
+std::string LiveView::displayProblem()
+{
+	const char* display = std::getenv("DISPLAY");
+	if (!display || !*display) return "DISPLAY is not set: under ssh use -X, headless use xvfb-run";
+	if (!guiEntry<DisplayOpens>("tfservo_display_opens")())
+		return std::string("DISPLAY=") + display +
+			   " does not open: no X server answers there or it refuses this user; headless use xvfb-run";
+	return "";
+}
 
 struct LiveView::Impl
 {
@@ -64,10 +75,10 @@ struct LiveView::Impl
 LiveView::LiveView(const RunSetup& setup, double speed) : impl_(std::make_unique<Impl>(setup, speed))
 {
 	// wxWidgets aborts the process without a display; say why instead.
-	const char* display = std::getenv("DISPLAY");
-	if (!display || !*display)
-		throw std::runtime_error("--gui needs a display (DISPLAY is not set; under ssh use -X, headless use xvfb-run)");
-	impl_->window.reset(openLiveWindow()(("tfservo-run: " + setup.name).c_str(), kWidth, kHeight));
+	if (const std::string problem = displayProblem(); !problem.empty())
+		throw std::runtime_error("--gui needs a display: " + problem);
+	impl_->window.reset(
+		guiEntry<OpenLiveWindow>("tfservo_open_live_window")(("tfservo-run: " + setup.name).c_str(), kWidth, kHeight));
 }
 
 LiveView::~LiveView() = default;

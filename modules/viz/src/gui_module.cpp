@@ -2,6 +2,7 @@
 
 #include <tfservo/viz/LiveWindow.h>
 
+#include <X11/Xlib.h>
 #include <mrpt/gui/CDisplayWindow3D.h>
 
 namespace
@@ -36,6 +37,13 @@ class MrptLiveWindow : public tfservo::viz::LiveWindow
 	bool closed_ = false;
 };
 }  // namespace
+
+extern "C" __attribute__((visibility("default"))) bool tfservo_display_opens()
+{
+	Display* display = XOpenDisplay(nullptr);
+	if (display) XCloseDisplay(display);
+	return display != nullptr;
+}
 
 extern "C" __attribute__((visibility("default"))) tfservo::viz::LiveWindow* tfservo_open_live_window(
 	const char* title, unsigned width, unsigned height)

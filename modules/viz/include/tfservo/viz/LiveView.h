@@ -10,12 +10,17 @@
 
 #include <chrono>
 #include <memory>
+#include <string>
 
 namespace tfservo::viz
 {
 class LiveView
 {
    public:
+	/// Why no window can be opened (DISPLAY unset, or its X server does not
+	/// let this process in); empty when one can. Loads the module.
+	static std::string displayProblem();
+
 	/// Opens the window; throws std::runtime_error without a display or
 	/// without the module.
 	LiveView(const RunSetup& setup, double speed);

@@ -29,5 +29,8 @@ class LiveWindow
 /// The module's entry point, `tfservo_open_live_window`: a new window of
 /// `width` x `height` pixels (the caller owns it).
 using OpenLiveWindow = LiveWindow* (*)(const char* title, unsigned width, unsigned height);
+/// Its `tfservo_display_opens`: whether the X display of DISPLAY opens
+/// (GTK, without one, prints its error and the window never comes).
+using DisplayOpens = bool (*)();
 
 }  // namespace tfservo::viz
