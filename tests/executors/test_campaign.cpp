@@ -292,6 +292,28 @@ TEST(Campaign, AStopEndsRunsInSlowFramesWithinASecond)
 	}
 }
 
+TEST(Campaign, SlurmWithoutItsControllerWritesNothing)
+{
+	// Before: exit code 1 and a slurm/ folder left. An empty slurm.conf:
+	// sinfo fails at once (a missing one, after a minute of retries).
+	const path file =
+		campaignFile("no_slurm", "[sweep.k]\nbase = " + base("table1_thresholds") + "\ncontroller.rho = 0.1\n");
+	const path conf = test::scratch("empty_slurm.conf");
+	std::ofstream{conf};
+	const path out = test::scratch("out_no_slurm");
+	const auto r = test::shell(
+		"SLURM_CONF=" + quote(conf.string()) + " " + TFSERVO_CAMPAIGN_EXE + " " + quote(file.string()) + " --out " +
+		quote(out.string()) + " --backend slurm --quiet");
+	EXPECT_EQ(r.exit_code, 2) << r.err;
+	EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+	EXPECT_NE(
+		r.err.find(
+			"tfservo-campaign: --backend: 'slurm': expected a Slurm cluster that answers (sinfo exited with code "),
+		std::string::npos)
+		<< r.err;
+	EXPECT_FALSE(test::fs::exists(out));
+}
+
 TEST(Campaign, BadCampaignFileRunsNothing)
 {
 	for (const auto& [body, expected] : std::vector<std::pair<std::string, std::string>>{

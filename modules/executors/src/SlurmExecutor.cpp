@@ -384,6 +384,17 @@ int runSlurm(
 	const CampaignPlan& plan, const CampaignOptions& options, const SlurmOptions& slurm,
 	mrpt::system::COutputLogger& log)
 {
+	// Before anything is written: without its controller Slurm takes no job.
+	const ProgramResult ping = runProgram({"sinfo", "-h", "-o", "%P"});
+	if (ping.exit_code != 0)
+	{
+		// Its last line says why (the lines before are its retries).
+		const std::string said = trimmed(ping.output);
+		throw config::ConfigError(
+			"--backend", "", "", "slurm",
+			"a Slurm cluster that answers (sinfo exited with code " + std::to_string(ping.exit_code) + ": " +
+				oneLine(said.substr(said.find_last_of('\n') + 1)) + ")");
+	}
 	SlurmSubmission s = prepareSlurm(plan, options, slurm);
 	if (s.todo.empty())
 	{

@@ -61,10 +61,12 @@ struct SlurmSubmission
 SlurmSubmission prepareSlurm(
 	const campaign::CampaignPlan& plan, const CampaignOptions& options, const SlurmOptions& slurm);
 
-/// tfservo-campaign --backend slurm: prepareSlurm, sbatch of the array and
-/// of the collect job, their ids printed; with wait, the progress of the
-/// runs until the collect job ends, and its exit code. Nothing to do
-/// (every run recorded): the tables are written at once (collect).
+/// tfservo-campaign --backend slurm: config::ConfigError, nothing written,
+/// when Slurm's controller does not answer (sinfo fails); then prepareSlurm,
+/// sbatch of the array and of the collect job, their ids printed; with
+/// wait, the progress of the runs until the collect job ends, and its exit
+/// code. Nothing to do (every run recorded): the tables are written at once
+/// (collect).
 int runSlurm(
 	const campaign::CampaignPlan& plan, const CampaignOptions& options, const SlurmOptions& slurm,
 	mrpt::system::COutputLogger& log);
