@@ -560,6 +560,18 @@ TEST(JsonLines, KilledWriterLosesNoAppendedLine)
 		EXPECT_EQ(nlohmann::json::parse(lines[i])["i"].get<std::size_t>(), i);
 }
 
+TEST(JsonLines, AShortWriteReportsTheRealError)
+{
+	// A line that crosses the size limit is written in part, without an
+	// errno: the error said "write error (Success)".
+	const fs::path path = scratch("short_write.jsonl");
+	JsonLinesWriter w(path.string(), true);
+	const test::FileSizeLimit limit(100);
+	expectWriteError(
+		[&] { w.append("{\"x\": \"" + std::string(300, 'x') + "\"}"); },
+		path.string() + ": write error (File too large)");
+}
+
 TEST(JsonLines, AFailedWriteNamesTheFile)
 {
 	const fs::path full = scratch("full.jsonl");

@@ -61,10 +61,16 @@ void JsonLinesWriter::append(const std::string& line)
 	const std::string text = line + "\n";
 	std::lock_guard<std::mutex> lock(mutex_);
 	if (!error_.empty()) throw std::runtime_error(error_);
-	// One write: O_APPEND puts it whole at the end; a short write (a full
-	// disk) is a failure, the rest of the line is not retried.
-	const ssize_t n = ::write(fd_, text.data(), text.size());
-	if (n != static_cast<ssize_t>(text.size())) throw failure(path_, "write error");
+	// O_APPEND puts it at the end. A short write (a full disk, a size
+	// limit) sets no errno: the rest is written again, which completes the
+	// line or fails with the real reason (a torn line is cut off on reopening).
+	for (std::size_t done = 0; done < text.size();)
+	{
+		const ssize_t n = ::write(fd_, text.data() + done, text.size() - done);
+		if (n < 0 && errno == EINTR) continue;
+		if (n <= 0) throw failure(path_, "write error");
+		done += static_cast<std::size_t>(n);
+	}
 	++written_;
 	wake_.notify_all();
 }

@@ -1,10 +1,11 @@
 #pragma once
 /// An append-only JSON Lines file (one document a line, such as a campaign's
 /// runs.jsonl) that a kill at any moment leaves readable: each line goes to
-/// the file whole, with one write() of the line and its newline, as soon as
-/// it is appended, so a killed process loses no line it appended (the
-/// kernel has it); at most the line being written when the machine itself
-/// stops is torn, and readers skip a last line without its newline.
+/// the file whole, with one write() of the line and its newline (another
+/// for its rest only after a short write, the disk full), as soon as it is
+/// appended, so a killed process loses no line it appended (the kernel has
+/// it); at most the line being written when the machine itself stops is
+/// torn, and readers skip a last line without its newline.
 ///
 /// Durability against a power cut comes from fsync, which costs milliseconds
 /// a call on a virtual disk (3.6 ms measured here, more than a summary-only
