@@ -472,6 +472,23 @@ TEST(RunCli, BadOutputFoldersAreRejectedBeforeAnythingIsCreated)
 		place, "a place this user can write (" + place.string() + ": " +
 				   (read_only.mounted() ? "Read-only file system" : "Permission denied") + ")");
 	EXPECT_TRUE(test::fs::is_empty(place));
+
+	// The kernel's own files: root passes the write probe there (before:
+	// exit code 1 once the run wrote); others cannot write them at all.
+	for (const path kernel : {"/proc/tfservo_run", "/sys/tfservo_run"})
+	{
+		const Result r = tfservoRun(good + " --quiet --out " + quote(kernel.string()));
+		EXPECT_EQ(r.exit_code, 2) << kernel << "\n" << r.err;
+		EXPECT_EQ(std::count(r.err.begin(), r.err.end(), '\n'), 1) << r.err;
+		const std::string fs = kernel.parent_path() == "/proc" ? "procfs" : "sysfs";
+		if (geteuid() == 0)
+		{
+			EXPECT_EQ(
+				r.err, "tfservo-run: --out: '" + kernel.string() + "': expected a folder on a disk (" +
+						   kernel.parent_path().string() + " is on " + fs + ")\n");
+		}
+		EXPECT_FALSE(test::fs::exists(kernel));
+	}
 }
 
 TEST(RunCli, AReusedFolderHoldsOnlyThisRunsFilesAndNoLinkIsFollowed)

@@ -5,6 +5,8 @@
 #include <tfservo/experiment/ExperimentOptions.h>
 
 #include <fcntl.h>
+#include <linux/magic.h>
+#include <sys/statfs.h>
 #include <unistd.h>
 
 #include <cerrno>
@@ -22,6 +24,13 @@ void checkOutputFolder(const std::string& dir, const std::string& option)
 	const auto writable = [&](const fs::path& p) {
 		if (access(p.c_str(), W_OK | X_OK) != 0)
 			bad("a place this user can write (" + p.string() + ": " + std::strerror(errno) + ")");
+		// Root passes access() there, and the kernel's own files refuse
+		// what a run writes only once it runs.
+		struct statfs fs_info = {};
+		if (statfs(p.c_str(), &fs_info) == 0)
+			for (const auto& [magic, name] : {std::pair{PROC_SUPER_MAGIC, "procfs"}, {SYSFS_MAGIC, "sysfs"}})
+				if (fs_info.f_type == static_cast<decltype(fs_info.f_type)>(magic))
+					bad("a folder on a disk (" + p.string() + " is on " + name + ")");
 	};
 	if (dir.empty()) bad("a folder");
 	if (dir.size() >= PATH_MAX) bad("a path shorter than " + std::to_string(PATH_MAX) + " bytes");
