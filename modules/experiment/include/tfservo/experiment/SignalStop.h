@@ -2,12 +2,12 @@
 /// SIGINT and SIGTERM as a stop request: the one signal handler of every
 /// tfservo process. While a SignalStop lives, these signals set its flag
 /// instead of ending the process; a run polls the flag once per frame (it
-/// ends with status interrupted and a complete summary), a campaign stops
-/// starting runs and stops those under way, and the reports are still
-/// written. One at a time; the destructor puts the previous handlers back.
-/// A process forked while it lives (a campaign's run or worker) inherits
-/// the handler and its own copy of the flag: a signal to that process stops
-/// that process's run.
+/// ends with status interrupted and a complete summary; StopDeadline cuts
+/// a frame that takes too long), a campaign stops starting runs and stops
+/// those under way, and the reports are still written. One at a time; the
+/// destructor puts the previous handlers back. A process forked while it
+/// lives (a campaign's run or worker) inherits the handler and its own copy
+/// of the flag: a signal to that process stops that process's run.
 
 #include <atomic>
 #include <chrono>
