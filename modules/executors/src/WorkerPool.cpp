@@ -27,6 +27,10 @@ using experiment::RunSummary;
 
 namespace
 {
+/// A worker's exit code when the stop's deadline cut its run short
+/// (StopDeadline): the run was interrupted, not never started.
+constexpr int kRunCutShort = 3;
+
 /// One run in the worker's memory: its record and runs.jsonl line.
 std::string runLine(
 	const PlannedRun& run, const CampaignOptions& options, const experiment::SignalStop& stop,
@@ -42,7 +46,7 @@ std::string runLine(
 		try
 		{
 			if (options.before_run) options.before_run(run);
-			r = experiment::Experiment(*run.config).run("", &stop.flag(), log);
+			r = experiment::Experiment(*run.config).run("", stop, log, kRunCutShort);
 		}
 		catch (const std::exception& e)
 		{
@@ -203,10 +207,11 @@ std::size_t runWorkers(
 				const PlannedRun& run = plan.runs[*w.current];
 				RunSummary r;
 				r.name = run.name;
-				// A worker ends on its own (code 0) only before its run begins.
-				if (WIFEXITED(status) && WEXITSTATUS(status) == 0)
+				// Code 0 without a line: the worker saw the stop before its
+				// run began; kRunCutShort: the stop's deadline cut the run.
+				if (WIFEXITED(status) && (WEXITSTATUS(status) == 0 || WEXITSTATUS(status) == kRunCutShort))
 				{
-					r.status = RunStatus::NotRun;
+					r.status = WEXITSTATUS(status) == 0 ? RunStatus::NotRun : RunStatus::Interrupted;
 					records[*w.current] = r;
 					progress.finished(run.name, r);
 				}
