@@ -14,7 +14,7 @@ packages=(
   build-essential cmake pkg-config ccache
   libmrpt-config-dev libmrpt-obs-dev libmrpt-io-dev libmrpt-img-dev
   libmrpt-poses-dev libmrpt-math-dev libmrpt-system-dev libmrpt-opengl-dev
-  libmrpt-gui-dev libmrpt-tclap-dev mrpt-apps
+  libmrpt-gui-dev libmrpt-tclap-dev mrpt-apps libx11-dev
   libsimbody-dev
   libopencv-dev
   libapriltag-dev
