@@ -273,7 +273,13 @@ const char* TaskFunctionControllerTpl<N>::boundRates()
 		if (std::isinf(bounds_.dq_max[i]) && rate > kMaxJointRate) return "qdot (beyond kMaxJointRate)";
 		if (rate > bounds_.dq_max[i]) r_.rate_scale = std::min(r_.rate_scale, bounds_.dq_max[i] / rate);
 	}
-	if (r_.rate_scale < 1.0) r_.qdot *= r_.rate_scale;
+	if (r_.rate_scale < 1.0)
+	{
+		r_.qdot *= r_.rate_scale;
+		// The limiting joint lands on its bound but for rounding, which
+		// tiny (subnormal) bounds make large.
+		r_.qdot = r_.qdot.cwiseMax(-bounds_.dq_max).cwiseMin(bounds_.dq_max);
+	}
 	return nullptr;
 }
 
