@@ -229,12 +229,29 @@ bool fullRowRank(
 template <int N>
 const char* TaskFunctionControllerTpl<N>::invalidInput(const Task& task, const Robot& robot, double t) const
 {
+	// The usual case in one vectorized sum, then no branch per value: 0 x is
+	// 0 for a finite x and NaN otherwise. Anything else is named below.
+	const bool use_true = p_.depth_source == DepthSource::True;
+	double poison = 0.0 * t + 0.0 * robot.det_J + (0.0 * robot.q.array()).sum() + (0.0 * robot.qdot.array()).sum() +
+					(0.0 * robot.J.array()).sum() + (0.0 * robot.ddet_dq.array()).sum();
+	bool depths_valid = true;
+	for (int i = 0; i < task.size(); ++i)
+	{
+		const Feature& f = task[i];
+		poison += 0.0 * (f.s[0] + f.s[1] + f.s_star[0] + f.s_star[1]);
+		if (use_true && f.kind == FeatureKind::Point)
+			depths_valid &= f.Z > 0.0 && f.Z < INFINITY && f.Z_star > 0.0 && f.Z_star < INFINITY;
+		else if (use_true)
+			depths_valid &=
+				f.plane.allFinite() && f.plane_star.allFinite() && f.plane[3] != 0.0 && f.plane_star[3] != 0.0;
+	}
+	if (poison == 0.0 && depths_valid) return nullptr;
+
 	if (!std::isfinite(t)) return "t (time)";
 	if (!robot.q.allFinite()) return "q (joint positions)";
 	if (!robot.qdot.allFinite()) return "qdot (executed joint velocity)";
 	if (!robot.J.allFinite()) return "J (camera Jacobian)";
 	if (!std::isfinite(robot.det_J) || !robot.ddet_dq.allFinite()) return "det J or its gradient";
-	const bool use_true = p_.depth_source == DepthSource::True;
 	for (int i = 0; i < task.size(); ++i)
 	{
 		const Feature& f = task[i];
@@ -266,6 +283,12 @@ template <int N>
 const char* TaskFunctionControllerTpl<N>::boundRates()
 {
 	r_.rate_scale = 1.0;
+	// The usual case: every rate finite (maxCoeff may skip a NaN) and
+	// within its limit (1/inf = 0).
+	if ((0.0 * r_.qdot.array()).sum() == 0.0 &&
+		(r_.qdot.array().abs() * bounds_.dq_max.array().inverse()).maxCoeff() <= 1.0 &&
+		r_.qdot.template lpNorm<Eigen::Infinity>() <= kMaxJointRate)
+		return nullptr;
 	if (!r_.qdot.allFinite()) return "qdot (not finite)";
 	for (int i = 0; i < N; ++i)
 	{
@@ -299,7 +322,8 @@ const StepReportTpl<N>& TaskFunctionControllerTpl<N>::step(const Task& task, con
 	r_.H.noalias() = r_.L * robot.J;
 	// Finite inputs can still overflow L; the factorizations below would
 	// leave their outputs as they were on a non-finite H.
-	if (!r_.H.allFinite()) return fail(StepStatus::NumericalFailure, "H (interaction matrix times J)");
+	if (!((0.0 * r_.H.array()).sum() == 0.0))
+		return fail(StepStatus::NumericalFailure, "H (interaction matrix times J)");
 
 	// Rank, H+ and an orthogonal basis_ whose first rank columns span the
 	// row space of H (W = their transpose) and the others Ker H.
