@@ -572,6 +572,22 @@ TEST(JsonLines, AShortWriteReportsTheRealError)
 		path.string() + ": write error (File too large)");
 }
 
+/// runs.jsonl was opened through a symlink, truncating its target outside
+/// the folder (on resume, or appending to it): a link is refused, its
+/// target untouched.
+TEST(JsonLines, ALinkAtItsPathIsRefusedAndItsTargetUntouched)
+{
+	const fs::path target = scratch("outside.txt"), link = scratch("runs-link.jsonl");
+	std::ofstream(target) << "someone else's file\n";
+	fs::create_symlink(target, link);
+	for (const bool truncate : {true, false})
+	{
+		EXPECT_THROW(JsonLinesWriter(link.string(), truncate), std::runtime_error) << truncate;
+		std::ifstream in(target);
+		EXPECT_EQ(std::string(std::istreambuf_iterator<char>(in), {}), "someone else's file\n") << truncate;
+	}
+}
+
 TEST(JsonLines, AFailedWriteNamesTheFile)
 {
 	const fs::path full = scratch("full.jsonl");
