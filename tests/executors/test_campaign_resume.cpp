@@ -126,7 +126,8 @@ TEST(CampaignResume, ImpossibleAndGarbageRecordsAreRedoneWithAWarning)
 	const auto r = runCampaignCommand(file, out, "-j 2 --resume");
 	ASSERT_EQ(r.exit_code, 0) << r.err;
 	EXPECT_NE(r.err.find("reused 5"), std::string::npos) << r.err;
-	EXPECT_EQ(count(r.err, "warning:"), 3u) << r.err;
+	EXPECT_EQ(count(r.err, "warning:"), 4u) << r.err;
+	EXPECT_NE(r.err.find("runs.jsonl: line 9 not a run's record"), std::string::npos) << r.err;
 	for (const auto& name : edited)
 		EXPECT_NE(r.err.find(name + ": "), std::string::npos) << name << " not warned of\n" << r.err;
 	EXPECT_NE(r.err.find("frames is no count >= 0"), std::string::npos) << r.err;

@@ -237,10 +237,17 @@ std::vector<std::optional<RunSummary>> RunStore::loggedRecords(
 	std::vector<std::optional<RunSummary>> records(plan.runs.size());
 	std::vector<std::optional<std::string>> hashes(plan.runs.size());  // computed once, when needed
 	for (const auto& file : logFiles())
+	{
+		std::size_t line_number = 0, garbage = 0, first_garbage = 0;
 		for (const auto& line : record::readCompleteLines(file.string()))
 		{
+			++line_number;
 			const auto json = nlohmann::json::parse(line, nullptr, false);
-			if (!json.is_object() || !json.contains("name") || !json["name"].is_string()) continue;
+			if (!json.is_object() || !json.contains("name") || !json["name"].is_string())
+			{
+				if (garbage++ == 0) first_garbage = line_number;
+				continue;
+			}
 			const auto it = index.find(json["name"].get<std::string>());
 			if (it == index.end()) continue;
 			const std::size_t i = it->second;
@@ -254,6 +261,12 @@ std::vector<std::optional<RunSummary>> RunStore::loggedRecords(
 			records[i] = experiment::summaryFromJson(json);
 			if (lines) (*lines)[i] = line;
 		}
+		if (garbage && warn_)
+			warn_(
+				file.string() + ": line " + std::to_string(first_garbage) +
+				(garbage > 1 ? " and " + std::to_string(garbage - 1) + " more" : std::string()) +
+				" not a run's record (no JSON object with a name); dropped");
+	}
 	return records;
 }
 
