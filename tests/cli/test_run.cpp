@@ -8,6 +8,7 @@
 /// limit, a full disk) is a failed run, exit code 1, status error.
 
 #include <tfservo/core/joints.h>
+#include <tfservo/experiment/SignalStop.h>
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceReader.h>
 #include <tfservo/test/faults.h>
@@ -377,14 +378,15 @@ pid_t startSlowRun(const path& out)
 	return child;
 }
 
-/// The signals `signals` to `pid`, 50 ms apart; the seconds from the first
+/// The signals `signals` to `pid`, 50 ms further apart than one stop; the seconds from the first
 /// until the process has ended, and its exit code (-1: killed by a signal).
 std::pair<double, int> stopAndTime(pid_t pid, int signals)
 {
 	const auto start = std::chrono::steady_clock::now();
 	for (int i = 0; i < signals; ++i)
 	{
-		if (i > 0) std::this_thread::sleep_for(std::chrono::milliseconds(50));
+		if (i > 0)
+			std::this_thread::sleep_for(tfservo::experiment::SignalStop::kSameStop + std::chrono::milliseconds(50));
 		kill(pid, SIGTERM);
 	}
 	int status = 0;

@@ -2,11 +2,14 @@
 /// precedence: joint_limit, then converged or target_lost, then
 /// interrupted, then max_frames.
 
+#include <tfservo/experiment/SignalStop.h>
 #include <tfservo/experiment/StopRule.h>
 
 #include <gtest/gtest.h>
 
+#include <csignal>
 #include <limits>
+#include <thread>
 
 using namespace tfservo;
 
@@ -167,4 +170,22 @@ TEST(StopRule, ConvergedAndTargetLostComeBeforeInterruptedAndMaxFrames)
 	f.stop_requested = true;
 	f.k = 99;
 	EXPECT_EQ(statusOf(r, f), RunStatus::Interrupted);
+}
+
+/// Ctrl-C reaches a campaign and its runs at once, and the campaign then
+/// forwards SIGTERM: the run must see one stop (ended after its frame), not
+/// two (cut at once). A signal later than SignalStop::kSameStop is a
+/// second stop.
+TEST(SignalStop, ASignalSoonAfterTheFirstIsTheSameStop)
+{
+	using namespace std::chrono_literals;
+	experiment::SignalStop stop;
+	EXPECT_EQ(stop.signals(), 0);
+	std::raise(SIGINT);
+	std::raise(SIGTERM);  // the forwarded one, at once
+	EXPECT_TRUE(stop.requested());
+	EXPECT_EQ(stop.signals(), 1);
+	std::this_thread::sleep_for(experiment::SignalStop::kSameStop + 50ms);
+	std::raise(SIGTERM);
+	EXPECT_EQ(stop.signals(), 2);
 }

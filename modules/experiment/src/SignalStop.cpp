@@ -1,5 +1,6 @@
 #include "tfservo/experiment/SignalStop.h"
 
+#include <time.h>
 #include <unistd.h>
 
 #include <csignal>
@@ -11,11 +12,29 @@ namespace
 // Lock-free, so that a signal handler may set them.
 std::atomic<bool> g_stop{false};
 std::atomic<int> g_signals{0};
-static_assert(std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free);
+std::atomic<long long> g_first_signal_ns{0};
+static_assert(
+	std::atomic<bool>::is_always_lock_free && std::atomic<int>::is_always_lock_free &&
+	std::atomic<long long>::is_always_lock_free);
+
+long long monotonicNs()
+{
+	timespec now{};
+	clock_gettime(CLOCK_MONOTONIC, &now);  // async-signal-safe
+	return now.tv_sec * 1000000000LL + now.tv_nsec;
+}
+
 void requestStop(int)
 {
 	g_stop = true;
-	++g_signals;
+	const long long now = monotonicNs();
+	if (g_signals == 0)
+	{
+		g_first_signal_ns = now;
+		g_signals = 1;
+	}
+	else if (now - g_first_signal_ns >= SignalStop::kSameStop.count() * 1000000LL)
+		++g_signals;
 }
 }  // namespace
 

@@ -30,7 +30,13 @@ class SignalStop
 	const std::atomic<bool>& flag() const;
 	/// A stop asked for otherwise (the live window closed).
 	void request();
-	/// How many SIGINT and SIGTERM arrived since construction.
+	/// Signals this close after the first are the same stop: Ctrl-C sends
+	/// SIGINT to a campaign and its runs at once, and the campaign forwards
+	/// SIGTERM to them within its 50 ms poll.
+	static constexpr std::chrono::milliseconds kSameStop{150};
+
+	/// How many stops by SIGINT or SIGTERM arrived since construction: a
+	/// signal within kSameStop of the first does not count.
 	int signals() const;
 
    private:
