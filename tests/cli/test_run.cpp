@@ -12,6 +12,7 @@
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceReader.h>
 #include <tfservo/test/faults.h>
+#include <tfservo/test/sanitized.h>
 #include <tfservo/test/scratch.h>
 
 #include <gtest/gtest.h>
@@ -22,6 +23,7 @@
 #include <mrpt/serialization/CArchive.h>
 #include <nlohmann/json.hpp>
 #include <signal.h>
+#include <sys/prctl.h>
 #include <sys/wait.h>
 
 #include <chrono>
@@ -356,6 +358,9 @@ pid_t startSlowRun(const path& out)
 	const pid_t child = fork();
 	if (child == 0)
 	{
+		// A test that ends early (a timeout) must not leave the run holding
+		// ctest's output pipe.
+		prctl(PR_SET_PDEATHSIG, SIGKILL);
 		const std::string ini = test::paperIni("table1_position");
 		execl(
 			TFSERVO_RUN_EXE, TFSERVO_RUN_EXE, ini.c_str(), "--quiet", "--no-images", "--set",
@@ -397,6 +402,7 @@ std::pair<double, int> stopAndTime(pid_t pid, int signals)
 
 TEST(RunCli, AStopEndsEvenASlowFrameWithinASecond)
 {
+	if (test::kSanitized) GTEST_SKIP() << "a wall-time bound: tested in the Release build";
 	// Before: the stop flag was read between frames only, and a frame here
 	// takes seconds. Now a stop not answered within 0.5 s, or a second
 	// signal at once, ends the run with the summary of its complete frames.

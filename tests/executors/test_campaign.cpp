@@ -8,6 +8,7 @@
 #include <tfservo/executors/Campaign.h>
 #include <tfservo/experiment/Plots.h>
 #include <tfservo/record/TraceReader.h>
+#include <tfservo/test/sanitized.h>
 
 #include <gtest/gtest.h>
 #include <nlohmann/json.hpp>
@@ -242,6 +243,7 @@ TEST(Campaign, ASecondCampaignIntoTheSameFolderIsRefused)
 
 TEST(Campaign, AStopEndsRunsInSlowFramesWithinASecond)
 {
+	if (test::kSanitized) GTEST_SKIP() << "a wall-time bound: tested in the Release build";
 	// Two runs whose frames take seconds (an 8000 x 6000 noisy image
 	// searched whole): before, the campaign waited for the frames under
 	// way; now it ends within a second of SIGTERM, both records kept as
