@@ -254,7 +254,7 @@ TEST(RunCli, ASecondWriterIntoTheSameFolderIsRefusedBeforeItWrites)
 	}
 	ASSERT_TRUE(test::waitUntil(
 		[&] {
-			return test::fs::exists(out / "trace.csv") && record::TraceReader((out / "trace.csv").string()).rows() > 20;
+			return test::traceRowsSoFar(out / "trace.csv") > 20;
 		},
 		std::chrono::seconds(30), std::chrono::milliseconds(20)));
 	const std::string effective = test::readFile(out / "effective.ini");
@@ -299,7 +299,7 @@ TEST(RunCli, KilledRunLeavesEveryCompleteFrameReadable)
 	// Let it record a few dozen frames, then kill it without warning.
 	test::waitUntil(
 		[&] {
-			return test::fs::exists(out / "trace.csv") && record::TraceReader((out / "trace.csv").string()).rows() > 40;
+			return test::traceRowsSoFar(out / "trace.csv") > 40;
 		},
 		std::chrono::seconds(30), std::chrono::milliseconds(50));
 	kill(child, SIGKILL);
@@ -336,7 +336,7 @@ TEST(RunCli, InterruptedRunEndsWithACompleteSummary)
 	}
 	test::waitUntil(
 		[&] {
-			return test::fs::exists(out / "trace.csv") && record::TraceReader((out / "trace.csv").string()).rows() > 20;
+			return test::traceRowsSoFar(out / "trace.csv") > 20;
 		},
 		std::chrono::seconds(30), std::chrono::milliseconds(50));
 	kill(child, SIGTERM);
@@ -371,7 +371,7 @@ pid_t startSlowRun(const path& out)
 	}
 	const bool started = test::waitUntil(
 		[&] {
-			return test::fs::exists(out / "trace.csv") && record::TraceReader((out / "trace.csv").string()).rows() >= 1;
+			return test::traceRowsSoFar(out / "trace.csv") >= 1;
 		},
 		std::chrono::seconds(120), std::chrono::milliseconds(10));
 	if (!started)

@@ -270,8 +270,7 @@ TEST(Campaign, AStopEndsRunsInSlowFramesWithinASecond)
 		_exit(127);
 	}
 	const auto recording = [&](const char* run) {
-		const path trace = out / run / "trace.csv";
-		return test::fs::exists(trace) && record::TraceReader(trace.string()).rows() >= 1;
+		return test::traceRowsSoFar(out / run / "trace.csv") >= 1;
 	};
 	const bool started = test::waitUntil(
 		[&] { return recording("k-001") && recording("k-002"); }, std::chrono::seconds(180),

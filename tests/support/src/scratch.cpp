@@ -3,6 +3,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cstdlib>
 #include <fstream>
 #include <sstream>
@@ -36,6 +37,13 @@ std::string readFile(const fs::path& p)
 	std::ostringstream s;
 	s << in.rdbuf();
 	return s.str();
+}
+
+std::size_t traceRowsSoFar(const fs::path& trace)
+{
+	const std::string text = readFile(trace);
+	const auto lines = static_cast<std::size_t>(std::count(text.begin(), text.end(), '\n'));
+	return lines == 0 ? 0 : lines - 1;
 }
 
 CommandResult shell(const std::string& command)

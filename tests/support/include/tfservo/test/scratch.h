@@ -35,6 +35,11 @@ std::string paperIni(const std::string& name);
 
 std::string readFile(const fs::path& p);
 
+/// The rows a run has recorded in its trace.csv so far: its complete lines
+/// after the header, 0 while the file is missing or its header unwritten
+/// (a run being polled may be anywhere in writing it).
+std::size_t traceRowsSoFar(const fs::path& trace);
+
 struct CommandResult
 {
 	int exit_code;
