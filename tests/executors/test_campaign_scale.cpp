@@ -98,7 +98,12 @@ TEST(CampaignScale, SummaryRunsRecordWhatFullRunsDo)
 {
 	const path full = test::scratch("out_full8"), summary = test::scratch("out_summary8");
 	ASSERT_EQ(runCampaignCommand(campaignFile("full8", pairedBody("full")), full, "-j 2 --quiet").exit_code, 0);
-	const auto r = runCampaignCommand(campaignFile("summary8", pairedBody("summary")), summary, "-j 2");
+	// --out relative to the working folder, as typed by hand (before, the
+	// campaign's figures failed: gnuplot's log was that path from plots/).
+	const auto r = test::shell(
+		"cd " + quote(summary.parent_path().string()) + " && " + TFSERVO_CAMPAIGN_EXE + " " +
+		quote(campaignFile("summary8", pairedBody("summary")).string()) + " --out " +
+		quote(summary.filename().string()) + " -j 2");
 	ASSERT_EQ(r.exit_code, 0) << r.err;
 	EXPECT_EQ(results(summary / "campaign.csv"), results(full / "campaign.csv"));
 	// No folder per run: the tables, the log, the figures, the folder's
