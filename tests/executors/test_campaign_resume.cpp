@@ -216,7 +216,7 @@ TEST(CampaignSizes, RunCountsAreCheckedAndCapped)
 {
 	std::string values;
 	for (int v = 1; v <= 100; ++v) values += " " + std::to_string(v);
-	// 100^11 overflows 64 bits; 100^3 x 11 is over the default cap of 10^7.
+	// 100^11 overflows 64 bits; 100^3 x 11 is over the default cap of 10^6.
 	std::string overflow = "[sweep.big]\nbase = " + base("table1_thresholds") + "\n";
 	for (char k = 'a'; k < 'a' + 11; ++k) overflow += std::string("controller.x") + k + " =" + values + "\n";
 	std::string over = "[sweep.big]\nbase = " + base("table1_thresholds") + "\n";
@@ -238,6 +238,28 @@ TEST(CampaignSizes, RunCountsAreCheckedAndCapped)
 		campaign::CampaignPlan::load(campaignFile("eight", "max_runs = 8\n" + pairedBody("summary")).string())
 			.runs.size(),
 		8u);
+}
+
+TEST(CampaignSizes, ManyGroupsAreAllInTheTableAndFortyInTheFigures)
+{
+	// 45 groups of one run each: the statistics table has every one; the
+	// figures the first 40, and the report says so (before: one curve per
+	// group, 100,000 of them in a 38 MB script).
+	std::string body = "run_outputs = summary\n";
+	for (int k = 1; k <= 45; ++k)
+		body += "[random.g" + std::to_string(k) + "]\nbase = " + base("table1_thresholds") +
+				"\ncount = 1\nset = [features.source=projection experiment.max_frames=3]\n";
+	const path out = test::scratch("out_groups");
+	const auto r = runCampaignCommand(campaignFile("groups", body), out, "-j 2 --quiet");
+	ASSERT_EQ(r.exit_code, 0) << r.err;
+	const std::string report = test::readFile(out / "report.md");
+	for (int k = 1; k <= 45; ++k)
+		EXPECT_NE(report.find("| random.g" + std::to_string(k) + " | 1 | 1 |"), std::string::npos) << k;
+	EXPECT_NE(report.find("The first 40 of the 45 groups"), std::string::npos) << report;
+	const std::string script = test::readFile(out / "plots" / "figures.gp");
+	EXPECT_NE(script.find("$ecdf39 "), std::string::npos);
+	EXPECT_EQ(script.find("$ecdf40 "), std::string::npos);
+	EXPECT_GT(test::fs::file_size(out / "plots" / "frames_ecdf.png"), 1000u);
 }
 
 TEST(CampaignSizes, JobsAreCappedAtFourPerCore)

@@ -12,6 +12,7 @@
 #include <tfservo/record/JsonWriter.h>
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceWriter.h>
+#include <tfservo/record/atomic_file.h>
 #include <tfservo/test/faults.h>
 
 #include <gtest/gtest.h>
@@ -419,6 +420,53 @@ TEST(Json, AFullDiskIsAnErrorNamingTheFile)
 	expectWriteError(
 		[&] { writeJsonFile(o, path.string()); }, path.string() + ": write error (No space left on device)");
 	EXPECT_EQ(nlohmann::json::parse(fileText(path))["frames"], 3);
+	EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
+}
+
+TEST(AtomicFile, PiecesArriveWholeOrNotAtAll)
+{
+	// Small pieces past the buffer, then one bigger than it: the file is
+	// their concatenation, and only once committed.
+	const fs::path path = scratch("streamed.md");
+	std::string expected;
+	{
+		AtomicFile file(path.string());
+		for (int i = 0; i < 20000; ++i)
+		{
+			const std::string piece = "| row " + std::to_string(i) + " |\n";
+			file << piece;
+			expected += piece;
+		}
+		const std::string big(300000, 'b');
+		file << big;
+		expected += big;
+		EXPECT_FALSE(fs::exists(path)) << "visible before its commit";
+		file.commit();
+	}
+	EXPECT_EQ(fileText(path), expected);
+	EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
+
+	// Left uncommitted (an exception on the way): the old file stays, no
+	// temporary file is left.
+	{
+		AtomicFile file(path.string());
+		file << "half";
+	}
+	EXPECT_EQ(fileText(path), expected);
+	EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
+
+	// A write that fails halfway names the file; the old one stays.
+	{
+		test::FileSizeLimit limit(100000);
+		expectWriteError(
+			[&] {
+				AtomicFile file(path.string());
+				for (int i = 0; i < 1000; ++i) file << std::string(1000, 'x');
+				file.commit();
+			},
+			path.string() + ": write error (File too large)");
+	}
+	EXPECT_EQ(fileText(path), expected);
 	EXPECT_FALSE(fs::exists(path.string() + ".tmp"));
 }
 

@@ -13,7 +13,6 @@
 #include <filesystem>
 #include <map>
 #include <optional>
-#include <sstream>
 
 namespace tfservo::campaign
 {
@@ -58,17 +57,17 @@ std::string fmt(double v, const char* format = "%.3f")
 
 void writeCsv(const CampaignPlan& plan, const std::vector<RunSummary>& records, const fs::path& path)
 {
-	std::ostringstream f;
+	record::AtomicFile f(path.string(), record::Durability::Synced);
 	f << "name,group,overrides,status,frames,final_err_px,min_limit_margin,wall_time_s,error\n";
 	for (std::size_t i = 0; i < records.size(); ++i)
 	{
 		const auto& r = records[i];
-		f << csvField(plan.runs[i].name) << ',' << csvField(plan.runs[i].groupLabel()) << ','
-		  << csvField(joined(visibleOverrides(plan.runs[i]), " ")) << ',' << toString(r.status) << ',' << r.frames
-		  << ',' << fmt(r.final_err_px, "%.17g") << ',' << fmt(r.min_limit_margin, "%.17g") << ','
-		  << fmt(r.wall_time_s, "%.17g") << ',' << csvField(r.error) << '\n';
+		f << csvField(plan.runs[i].name) + ',' + csvField(plan.runs[i].groupLabel()) + ',' +
+				 csvField(joined(visibleOverrides(plan.runs[i]), " ")) + ',' + toString(r.status) + ',' +
+				 std::to_string(r.frames) + ',' + fmt(r.final_err_px, "%.17g") + ',' +
+				 fmt(r.min_limit_margin, "%.17g") + ',' + fmt(r.wall_time_s, "%.17g") + ',' + csvField(r.error) + '\n';
 	}
-	record::writeFileAtomically(path.string(), f.str(), record::Durability::Synced);
+	f.commit();
 }
 
 /// q in the paper's units, as table cells.
@@ -222,13 +221,18 @@ std::string figureLabel(std::string label)
 	return label;
 }
 
+/// The groups a figure shows at most: beyond, its curves are no longer
+/// told apart (and gnuplot takes minutes); the table has them all.
+constexpr std::size_t kFigureGroups = 40;
+
 /// The campaign's figures in out/plots/: success rate with its interval,
 /// ECDF of the frames to converge, histogram of the min limit margin, one
-/// entry or curve per group. Returns report.md's figure section.
+/// entry or curve per group, for the first kFigureGroups groups. Returns
+/// report.md's figure section.
 std::string campaignFigures(
 	const CampaignStatistics& stats, const std::vector<RunSummary>& records, const fs::path& out)
 {
-	const std::size_t n = stats.groups.size();
+	const std::size_t n = std::min(stats.groups.size(), kFigureGroups);
 	std::string rate;
 	for (std::size_t k = 0; k < n; ++k)
 	{
@@ -303,6 +307,9 @@ std::string campaignFigures(
 							 "set ylabel 'fraction of the runs'\nset xrange [0:0.5]\nset key inside top right\n" +
 							 margin_plot}};
 	std::string md = "\n## Figures\n\n";
+	if (n < stats.groups.size())
+		md += "The first " + std::to_string(n) + " of the " + std::to_string(stats.groups.size()) +
+			  " groups (the table above has them all).\n\n";
 	try
 	{
 		experiment::drawFigures((out / "plots").string(), experiment::inlineData(data), figures);
@@ -318,13 +325,13 @@ std::string campaignFigures(
 
 /// report.md's statistics: per group, the paired comparisons, the first
 /// failures with the command that reruns each, the figures.
-std::string statisticsSection(const CampaignPlan& plan, const std::vector<RunSummary>& records, const fs::path& out)
+void statisticsSection(
+	const CampaignPlan& plan, const std::vector<RunSummary>& records, const fs::path& out, record::AtomicFile& md)
 {
 	const CampaignStatistics stats = campaignStatistics(plan, records);
 	bool scales = false;
 	for (const auto& g : stats.groups) scales = scales || g.task_scale_runs > 0;
-	std::string md =
-		"## Statistics per group\n\n"
+	md << "## Statistics per group\n\n"
 		"Solved: converged with no joint ever at a hard stop (min limit margin > 0). The rate is over the "
 		"runs that ended on their own (converged, joint_limit, target_lost, max_frames), with its 95 % "
 		"Wilson score interval; frames over the converged runs, margins over the finished runs "
@@ -334,9 +341,9 @@ std::string statisticsSection(const CampaignPlan& plan, const std::vector<RunSum
 										"frames max",	"margin p5",	 "margin median"};
 	if (scales) columns.insert(columns.end(), {"task scale min", "task scale p5", "task scale median"});
 	columns.push_back("statuses");
-	md += "| " + joined(columns, " | ") + " |\n|";
-	for (std::size_t c = 0; c < columns.size(); ++c) md += " --- |";
-	md += "\n";
+	md << "| " + joined(columns, " | ") + " |\n|";
+	for (std::size_t c = 0; c < columns.size(); ++c) md << " --- |";
+	md << "\n";
 	for (const auto& g : stats.groups)
 	{
 		std::string statuses, sep;
@@ -345,7 +352,7 @@ std::string statisticsSection(const CampaignPlan& plan, const std::vector<RunSum
 			statuses += sep + status + " " + std::to_string(count);
 			sep = ", ";
 		}
-		md +=
+		md <<
 			"| " + g.label + " | " + std::to_string(g.runs.size()) + " | " + std::to_string(g.finished) + " | " +
 			std::to_string(g.successes) + " | " + percent(g.success_rate) + " | " +
 			(g.finished ? "[" + percent(g.success_interval.low) + ", " + percent(g.success_interval.high) + "]" : "") +
@@ -360,58 +367,61 @@ std::string statisticsSection(const CampaignPlan& plan, const std::vector<RunSum
 
 	if (!stats.pairs.empty())
 	{
-		md +=
+		md <<
 			"\n## Paired comparisons\n\n"
 			"Groups with the same random starts, compared start by start over the starts finished in both.\n\n"
 			"| A | B | starts | A solves, B does not | B solves, A does not |\n| --- | --- | --- | --- | --- |\n";
 		for (const auto& p : stats.pairs)
-			md += "| " + stats.groups[p.a].label + " | " + stats.groups[p.b].label + " | " + std::to_string(p.starts) +
+			md << "| " + stats.groups[p.a].label + " | " + stats.groups[p.b].label + " | " + std::to_string(p.starts) +
 				  " | " + std::to_string(p.a_not_b) + " | " + std::to_string(p.b_not_a) + " |\n";
-		if (stats.pairs_left_out > 0) md += "\n" + std::to_string(stats.pairs_left_out) + " more pairs are left out.\n";
+		if (stats.pairs_left_out > 0) md << "\n" + std::to_string(stats.pairs_left_out) + " more pairs are left out.\n";
 	}
 
 	bool failures = false;
 	for (const auto& g : stats.groups) failures = failures || !g.first_failures.empty();
 	if (failures)
 	{
-		md += "\n## First failures\n\nEach runs again on its own, with its files, by the command shown.\n";
+		md << "\n## First failures\n\nEach runs again on its own, with its files, by the command shown.\n";
 		for (const auto& g : stats.groups)
 		{
 			if (g.first_failures.empty()) continue;
-			md += "\n### " + g.label + "\n\n";
+			md << "\n### " + g.label + "\n\n";
 			for (const std::size_t i : g.first_failures)
 			{
 				const RunSummary& r = records[i];
-				md += "- " + plan.runs[i].name + ": " + toString(r.status) + " after " + std::to_string(r.frames) +
+				md << "- " + plan.runs[i].name + ": " + toString(r.status) + " after " + std::to_string(r.frames) +
 					  " frames, min limit margin " + fmt(r.min_limit_margin, "%.4f") + "\n  `" +
 					  rerunCommand(plan.runs[i]) + "`\n";
 			}
 		}
 	}
-	return md + campaignFigures(stats, records, out);
+	md << campaignFigures(stats, records, out);
 }
 
 void writeReport(const CampaignPlan& plan, const std::vector<RunSummary>& records, const fs::path& out, double wall_s)
 {
-	std::string md = "# Campaign " + plan.name + "\n\n";
-	if (!plan.description.empty()) md += plan.description + "\n\n";
-	md += "From `" + plan.file + "`: " + std::to_string(records.size()) + " runs (";
+	// Streamed: its runs table alone grows with the records.
+	record::AtomicFile md((out / "report.md").string());
+	md << "# Campaign " + plan.name + "\n\n";
+	if (!plan.description.empty()) md << plan.description + "\n\n";
+	md << "From `" + plan.file + "`: " + std::to_string(records.size()) + " runs (";
 	std::string sep;
 	for (const auto& [status, n] : byName(countStatuses(records)))
 	{
-		md += sep + std::to_string(n) + " " + status;
+		md << sep + std::to_string(n) + " " + status;
 		sep = ", ";
 	}
-	md += "), " + fmt(wall_s, "%.1f") + " s wall time. One row per run in `campaign.csv`.\n\n";
-	md += statisticsSection(plan, records, out) + "\n";
+	md << "), " + fmt(wall_s, "%.1f") + " s wall time. One row per run in `campaign.csv`.\n\n";
+	statisticsSection(plan, records, out, md);
+	md << "\n";
 	if (plan.run_outputs == RunOutputs::Summary)
 	{
 		// No run folder, no trace: the runs are the lines of campaign.csv.
-		record::writeFileAtomically((out / "report.md").string(), md);
+		md.commit();
 		return;
 	}
 
-	md +=
+	md <<
 		"## Runs\n\n| run | overrides | status | frames | final error (px) | min limit margin | wall (s) | figures |\n"
 		"| --- | --- | --- | --- | --- | --- | --- | --- |\n";
 	for (std::size_t i = 0; i < records.size(); ++i)
@@ -419,7 +429,7 @@ void writeReport(const CampaignPlan& plan, const std::vector<RunSummary>& record
 		const auto& run = plan.runs[i];
 		const auto& r = records[i];
 		const std::string figures = figureLinks(out, run);
-		md += "| [" + run.name + "](" + run.name + "/summary.json) | " + joined(visibleOverrides(run), ", ") + " | " +
+		md << "| [" + run.name + "](" + run.name + "/summary.json) | " + joined(visibleOverrides(run), ", ") + " | " +
 			  toString(r.status) + (r.error.empty() ? "" : ": " + r.error) + " | " + std::to_string(r.frames) + " | " +
 			  fmt(r.final_err_px) + " | " + fmt(r.min_limit_margin) + " | " + fmt(r.wall_time_s, "%.2f") + " | " +
 			  figures + "|\n";
@@ -427,7 +437,7 @@ void writeReport(const CampaignPlan& plan, const std::vector<RunSummary>& record
 
 	// Table 1 / Table 2 of the paper: one table per start (limits, initial
 	// position, rho), the final position of each run from its trace.
-	md += "\n## Joint positions (as the paper's Tables 1 and 2, mm and deg)\n";
+	md << "\n## Joint positions (as the paper's Tables 1 and 2, mm and deg)\n";
 	std::vector<std::string> keys;
 	std::map<std::string, std::vector<std::size_t>> groups;
 	for (std::size_t i = 0; i < plan.runs.size(); ++i)
@@ -446,25 +456,25 @@ void writeReport(const CampaignPlan& plan, const std::vector<RunSummary>& record
 		const ExperimentConfig& c = *plan.runs[members.front()].config;
 		const JointLimits& lim = c.robot.limits;
 		const double rho = c.controller.secondary.rho;
-		md += std::string("\n") + kJointHeader;
-		md += displayRow("Joint limit max", lim.q_max);
-		md += displayRow("Joint limit min", lim.q_min);
-		md += displayRow("Initial joint position", c.robot.q_init);
-		md += displayRow("Act. threshold max (rho = " + config::formatDouble(rho) + ")", lim.activationMax(rho));
-		md += displayRow("Act. threshold min", lim.activationMin(rho));
+		md << std::string("\n") + kJointHeader;
+		md << displayRow("Joint limit max", lim.q_max);
+		md << displayRow("Joint limit min", lim.q_min);
+		md << displayRow("Initial joint position", c.robot.q_init);
+		md << displayRow("Act. threshold max (rho = " + config::formatDouble(rho) + ")", lim.activationMax(rho));
+		md << displayRow("Act. threshold min", lim.activationMin(rho));
 		for (const std::size_t i : members)
 		{
 			const auto& run = plan.runs[i];
 			const std::optional<Vector6d> q = finalPosition(out, run.name);
 			if (!q) continue;
-			md += displayRow(
+			md << displayRow(
 				"Final position: " + run.name + " (" + control::strategyName(run.config->controller) + ", " +
 					toString(records[i].status) + ", " + std::to_string(records[i].frames) + " frames)",
 				*q);
 		}
 	}
-	if (!plan.references.empty()) md += referencesSection(plan, records, out);
-	record::writeFileAtomically((out / "report.md").string(), md);
+	if (!plan.references.empty()) md << referencesSection(plan, records, out);
+	md.commit();
 }
 }  // namespace
 

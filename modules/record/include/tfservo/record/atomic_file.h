@@ -5,6 +5,7 @@
 /// symlink at PATH, never writes through it.
 
 #include <string>
+#include <string_view>
 
 namespace tfservo::record
 {
@@ -23,6 +24,33 @@ enum class Durability
 /// std::runtime_error "PATH: write error (why)", leaving the old file, if
 /// any, as it was and no temporary file behind.
 void writeFileAtomically(const std::string& path, const std::string& text, Durability durability = Durability::Written);
+
+/// A file written piece by piece that a reader sees whole or not at all,
+/// for texts too big to hold in memory (a campaign's reports): the pieces
+/// go to `path`.tmp through a buffer, commit() renames it to `path` as
+/// writeFileAtomically does; destroyed uncommitted, it removes `path`.tmp.
+/// Every failure throws std::runtime_error "PATH: write error (why)".
+class AtomicFile
+{
+   public:
+	explicit AtomicFile(std::string path, Durability durability = Durability::Written);
+	~AtomicFile();
+	AtomicFile(const AtomicFile&) = delete;
+	AtomicFile& operator=(const AtomicFile&) = delete;
+
+	AtomicFile& operator<<(std::string_view text);
+	void commit();
+
+   private:
+	void writeOut(std::string_view text);
+	[[noreturn]] void fail(const char* what);
+
+	std::string path_, tmp_;
+	Durability durability_;
+	int fd_ = -1;
+	bool pending_ = true;  ///< `path`.tmp is ours to remove
+	std::string buffer_;
+};
 
 /// The one-line reason of the last failed system call (strerror(errno)).
 std::string systemError();
