@@ -10,7 +10,9 @@
 #include <filesystem>
 #include <limits>
 #include <map>
+#include <optional>
 #include <random>
+#include <utility>
 
 namespace tfservo::campaign
 {
@@ -510,8 +512,10 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 		}
 	}
 	// The random starts of one grid point differ by their q_init and name
-	// only: each point's file is read once (ExperimentVariants).
-	std::map<std::string, ExperimentVariants> variants;
+	// only: each point's file is read once (ExperimentVariants). A point's
+	// runs are consecutive, so only the last point's is kept: memory does
+	// not grow with the sections.
+	std::optional<std::pair<std::string, ExperimentVariants>> variants;
 	for (auto& run : plan.runs)
 	{
 		run.overrides.push_back("experiment.name=" + run.name);
@@ -526,9 +530,8 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 			const std::vector<std::string> shared(run.overrides.begin(), own);
 			std::string key = run.ini;
 			for (const auto& o : shared) key += "\n" + o;
-			auto it = variants.find(key);
-			if (it == variants.end()) it = variants.emplace(key, ExperimentVariants(run.ini, shared)).first;
-			run.config = it->second.variant({own, run.overrides.end()});
+			if (!variants || variants->first != key) variants.emplace(key, ExperimentVariants(run.ini, shared));
+			run.config = variants->second.variant({own, run.overrides.end()});
 		}
 		catch (const ConfigError& e)
 		{

@@ -10,7 +10,7 @@
 ///   experiments = [a.ini b.ini]        ; experiment files, relative to this file
 ///   set = [features.source=projection] ; overrides applied to every run
 ///   run_outputs = full                 ; full: a folder per run; summary: runs.jsonl
-///   max_runs = 10000000                ; more runs in all is refused (exit 2)
+///   max_runs = 1000000                 ; more runs in all is refused (exit 2)
 ///   [sweep.NAME]                       ; the grid product of its keys' values
 ///   base = a.ini                       ; required
 ///   controller.secondary = none position velocity thresholds
@@ -55,8 +55,9 @@ constexpr EnumTable<RunOutputs, 2> enumNames(RunOutputs)
 }
 using tfservo::toString;
 
-/// [campaign] max_runs by default: the plan and its records fit in memory.
-constexpr int kDefaultMaxRuns = 10000000;
+/// [campaign] max_runs by default: the plan and its records, about 3.2 KB
+/// a run, fit in the memory of a workstation (3.2 GB).
+constexpr int kDefaultMaxRuns = 1000000;
 
 /// One run of a campaign, fully resolved.
 struct PlannedRun
