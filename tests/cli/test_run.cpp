@@ -253,10 +253,8 @@ TEST(RunCli, ASecondWriterIntoTheSameFolderIsRefusedBeforeItWrites)
 		_exit(127);
 	}
 	ASSERT_TRUE(test::waitUntil(
-		[&] {
-			return test::traceRowsSoFar(out / "trace.csv") > 20;
-		},
-		std::chrono::seconds(30), std::chrono::milliseconds(20)));
+		[&] { return test::traceRowsSoFar(out / "trace.csv") > 20; }, std::chrono::seconds(30),
+		std::chrono::milliseconds(20)));
 	const std::string effective = test::readFile(out / "effective.ini");
 	const Result second = tfservoRun(
 		quote(test::paperIni("table1_none")) + " --quiet --set features.source=projection --out " +
@@ -298,10 +296,8 @@ TEST(RunCli, KilledRunLeavesEveryCompleteFrameReadable)
 	}
 	// Let it record a few dozen frames, then kill it without warning.
 	test::waitUntil(
-		[&] {
-			return test::traceRowsSoFar(out / "trace.csv") > 40;
-		},
-		std::chrono::seconds(30), std::chrono::milliseconds(50));
+		[&] { return test::traceRowsSoFar(out / "trace.csv") > 40; }, std::chrono::seconds(30),
+		std::chrono::milliseconds(50));
 	kill(child, SIGKILL);
 	int status = 0;
 	waitpid(child, &status, 0);
@@ -335,10 +331,8 @@ TEST(RunCli, InterruptedRunEndsWithACompleteSummary)
 		_exit(127);
 	}
 	test::waitUntil(
-		[&] {
-			return test::traceRowsSoFar(out / "trace.csv") > 20;
-		},
-		std::chrono::seconds(30), std::chrono::milliseconds(50));
+		[&] { return test::traceRowsSoFar(out / "trace.csv") > 20; }, std::chrono::seconds(30),
+		std::chrono::milliseconds(50));
 	kill(child, SIGTERM);
 	int status = 0;
 	waitpid(child, &status, 0);
@@ -370,10 +364,8 @@ pid_t startSlowRun(const path& out)
 		_exit(127);
 	}
 	const bool started = test::waitUntil(
-		[&] {
-			return test::traceRowsSoFar(out / "trace.csv") >= 1;
-		},
-		std::chrono::seconds(120), std::chrono::milliseconds(10));
+		[&] { return test::traceRowsSoFar(out / "trace.csv") >= 1; }, std::chrono::seconds(120),
+		std::chrono::milliseconds(10));
 	if (!started)
 	{
 		kill(child, SIGKILL);

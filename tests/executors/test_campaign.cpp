@@ -269,9 +269,7 @@ TEST(Campaign, AStopEndsRunsInSlowFramesWithinASecond)
 			static_cast<char*>(nullptr));
 		_exit(127);
 	}
-	const auto recording = [&](const char* run) {
-		return test::traceRowsSoFar(out / run / "trace.csv") >= 1;
-	};
+	const auto recording = [&](const char* run) { return test::traceRowsSoFar(out / run / "trace.csv") >= 1; };
 	const bool started = test::waitUntil(
 		[&] { return recording("k-001") && recording("k-002"); }, std::chrono::seconds(180),
 		std::chrono::milliseconds(10));

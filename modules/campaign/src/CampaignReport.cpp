@@ -332,10 +332,10 @@ void statisticsSection(
 	bool scales = false;
 	for (const auto& g : stats.groups) scales = scales || g.task_scale_runs > 0;
 	md << "## Statistics per group\n\n"
-		"Solved: converged with no joint ever at a hard stop (min limit margin > 0). The rate is over the "
-		"runs that ended on their own (converged, joint_limit, target_lost, max_frames), with its 95 % "
-		"Wilson score interval; frames over the converged runs, margins over the finished runs "
-		"(quantiles of type 7).\n\n";
+		  "Solved: converged with no joint ever at a hard stop (min limit margin > 0). The rate is over the "
+		  "runs that ended on their own (converged, joint_limit, target_lost, max_frames), with its 95 % "
+		  "Wilson score interval; frames over the converged runs, margins over the finished runs "
+		  "(quantiles of type 7).\n\n";
 	std::vector<std::string> columns = {"group",		"runs",			 "finished",	  "solved",
 										"success rate", "95 % interval", "frames median", "frames p90",
 										"frames max",	"margin p5",	 "margin median"};
@@ -352,28 +352,27 @@ void statisticsSection(
 			statuses += sep + status + " " + std::to_string(count);
 			sep = ", ";
 		}
-		md <<
-			"| " + g.label + " | " + std::to_string(g.runs.size()) + " | " + std::to_string(g.finished) + " | " +
-			std::to_string(g.successes) + " | " + percent(g.success_rate) + " | " +
-			(g.finished ? "[" + percent(g.success_interval.low) + ", " + percent(g.success_interval.high) + "]" : "") +
-			" | " + fmt(g.frames_median, "%.1f") + " | " + fmt(g.frames_p90, "%.1f") + " | " +
-			fmt(g.frames_max, "%.0f") + " | " + fmt(g.margin_p5, "%.4f") + " | " + fmt(g.margin_median, "%.4f") +
-			" | " +
-			(scales ? fmt(g.task_scale_min, "%.4f") + " | " + fmt(g.task_scale_p5, "%.4f") + " | " +
-						  fmt(g.task_scale_median, "%.4f") + " | "
-					: std::string()) +
-			statuses + " |\n";
+		md << "| " + g.label + " | " + std::to_string(g.runs.size()) + " | " + std::to_string(g.finished) + " | " +
+				  std::to_string(g.successes) + " | " + percent(g.success_rate) + " | " +
+				  (g.finished ? "[" + percent(g.success_interval.low) + ", " + percent(g.success_interval.high) + "]"
+							  : "") +
+				  " | " + fmt(g.frames_median, "%.1f") + " | " + fmt(g.frames_p90, "%.1f") + " | " +
+				  fmt(g.frames_max, "%.0f") + " | " + fmt(g.margin_p5, "%.4f") + " | " + fmt(g.margin_median, "%.4f") +
+				  " | " +
+				  (scales ? fmt(g.task_scale_min, "%.4f") + " | " + fmt(g.task_scale_p5, "%.4f") + " | " +
+								fmt(g.task_scale_median, "%.4f") + " | "
+						  : std::string()) +
+				  statuses + " |\n";
 	}
 
 	if (!stats.pairs.empty())
 	{
-		md <<
-			"\n## Paired comparisons\n\n"
-			"Groups with the same random starts, compared start by start over the starts finished in both.\n\n"
-			"| A | B | starts | A solves, B does not | B solves, A does not |\n| --- | --- | --- | --- | --- |\n";
+		md << "\n## Paired comparisons\n\n"
+			  "Groups with the same random starts, compared start by start over the starts finished in both.\n\n"
+			  "| A | B | starts | A solves, B does not | B solves, A does not |\n| --- | --- | --- | --- | --- |\n";
 		for (const auto& p : stats.pairs)
 			md << "| " + stats.groups[p.a].label + " | " + stats.groups[p.b].label + " | " + std::to_string(p.starts) +
-				  " | " + std::to_string(p.a_not_b) + " | " + std::to_string(p.b_not_a) + " |\n";
+					  " | " + std::to_string(p.a_not_b) + " | " + std::to_string(p.b_not_a) + " |\n";
 		if (stats.pairs_left_out > 0) md << "\n" + std::to_string(stats.pairs_left_out) + " more pairs are left out.\n";
 	}
 
@@ -390,8 +389,8 @@ void statisticsSection(
 			{
 				const RunSummary& r = records[i];
 				md << "- " + plan.runs[i].name + ": " + toString(r.status) + " after " + std::to_string(r.frames) +
-					  " frames, min limit margin " + fmt(r.min_limit_margin, "%.4f") + "\n  `" +
-					  rerunCommand(plan.runs[i]) + "`\n";
+						  " frames, min limit margin " + fmt(r.min_limit_margin, "%.4f") + "\n  `" +
+						  rerunCommand(plan.runs[i]) + "`\n";
 			}
 		}
 	}
@@ -421,18 +420,18 @@ void writeReport(const CampaignPlan& plan, const std::vector<RunSummary>& record
 		return;
 	}
 
-	md <<
-		"## Runs\n\n| run | overrides | status | frames | final error (px) | min limit margin | wall (s) | figures |\n"
-		"| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+	md << "## Runs\n\n| run | overrides | status | frames | final error (px) | min limit margin | wall (s) | figures "
+		  "|\n"
+		  "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
 	for (std::size_t i = 0; i < records.size(); ++i)
 	{
 		const auto& run = plan.runs[i];
 		const auto& r = records[i];
 		const std::string figures = figureLinks(out, run);
 		md << "| [" + run.name + "](" + run.name + "/summary.json) | " + joined(visibleOverrides(run), ", ") + " | " +
-			  toString(r.status) + (r.error.empty() ? "" : ": " + r.error) + " | " + std::to_string(r.frames) + " | " +
-			  fmt(r.final_err_px) + " | " + fmt(r.min_limit_margin) + " | " + fmt(r.wall_time_s, "%.2f") + " | " +
-			  figures + "|\n";
+				  toString(r.status) + (r.error.empty() ? "" : ": " + r.error) + " | " + std::to_string(r.frames) +
+				  " | " + fmt(r.final_err_px) + " | " + fmt(r.min_limit_margin) + " | " + fmt(r.wall_time_s, "%.2f") +
+				  " | " + figures + "|\n";
 	}
 
 	// Table 1 / Table 2 of the paper: one table per start (limits, initial

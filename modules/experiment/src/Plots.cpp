@@ -156,8 +156,8 @@ std::vector<std::string> drawFigures(
 	}
 	const std::string log = (plots / "gnuplot.log").string();
 	// In the figures' folder, which a relative `dir` no longer names.
-	const std::string command = "cd " + shellWord(plots.string()) + " && " + shellWord(gnuplot_path) +
-								" figures.gp > gnuplot.log 2>&1";
+	const std::string command =
+		"cd " + shellWord(plots.string()) + " && " + shellWord(gnuplot_path) + " figures.gp > gnuplot.log 2>&1";
 	const int status = std::system(command.c_str());
 	if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
 		throw PlotError("gnuplot failed on " + (plots / "figures.gp").string() + ", see " + log);
