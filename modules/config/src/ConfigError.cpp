@@ -9,28 +9,17 @@ namespace tfservo::config
 {
 namespace
 {
-/// A part of the message as quoted: its first bytes, cut at a character
-/// boundary, when it is long (a 10 MB line is no one-line message).
-std::string quoted(const std::string& part)
-{
-	constexpr std::size_t kMaxQuoted = 200;
-	if (part.size() <= kMaxQuoted) return part;
-	std::size_t end = kMaxQuoted;
-	while (end > 0 && (static_cast<unsigned char>(part[end]) & 0xC0) == 0x80) --end;
-	return part.substr(0, end) + "... (" + std::to_string(part.size()) + " bytes)";
-}
-
 std::string formatMessage(
 	const std::string& file, const std::string& section, const std::string& key, const std::string& found,
 	const std::string& expected)
 {
 	// file: [section] key = 'found': expected ...   (parts omitted when empty),
 	// on one line whatever bytes the parts hold.
-	std::string msg = quoted(file) + ":";
-	if (!section.empty()) msg += " [" + quoted(section) + "]";
-	if (!key.empty()) msg += " " + quoted(key);
+	std::string msg = clippedForMessage(file) + ":";
+	if (!section.empty()) msg += " [" + clippedForMessage(section) + "]";
+	if (!key.empty()) msg += " " + clippedForMessage(key);
 	if (!found.empty())
-		msg += (key.empty() ? " '" : " = '") + quoted(found) + "'";
+		msg += (key.empty() ? " '" : " = '") + clippedForMessage(found) + "'";
 	else if (!key.empty())
 		msg += ": missing";
 	return printable(msg + (msg.back() == ':' ? " expected " : ": expected ") + expected);

@@ -241,43 +241,6 @@ void writeValue(
 
 namespace tfservo::config
 {
-namespace
-{
-std::size_t editDistance(const std::string& a, const std::string& b)
-{
-	std::vector<std::size_t> row(b.size() + 1);
-	for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
-	for (std::size_t i = 1; i <= a.size(); ++i)
-	{
-		std::size_t diagonal = row[0];
-		row[0] = i;
-		for (std::size_t j = 1; j <= b.size(); ++j)
-		{
-			const std::size_t above = row[j];
-			row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
-			diagonal = above;
-		}
-	}
-	return row[b.size()];
-}
-}  // namespace
-
-std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates)
-{
-	std::string best;
-	std::size_t best_distance = SIZE_MAX;
-	for (const auto& c : candidates)
-	{
-		const std::size_t d = editDistance(word, c);
-		if (d < best_distance)
-		{
-			best_distance = d;
-			best = c;
-		}
-	}
-	return best;
-}
-
 void requireKnownKeys(
 	const mrpt::config::CConfigFileBase& source, const std::string& section, const std::vector<std::string>& known,
 	const std::function<bool(const std::string&)>& also_known)

@@ -9,6 +9,7 @@
 /// them ';' separates matrix rows, as in MRPT's "[1 2; 3 4]").
 
 #include <tfservo/config/ConfigError.h>
+#include <tfservo/core/text.h>
 #include <tfservo/core/units.h>
 
 #include <Eigen/Core>
@@ -132,6 +133,7 @@ void requireKnownKeys(
 	const mrpt::config::CConfigFileBase& source, const std::string& section, const std::vector<std::string>& known,
 	const std::function<bool(const std::string&)>& also_known = {});
 
-/// The element of `candidates` closest to `word` by edit distance.
-std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates);
+/// The element of `candidates` closest to `word` by edit distance (core's,
+/// shared with the robot module's messages).
+using tfservo::closestMatch;
 }  // namespace tfservo::config

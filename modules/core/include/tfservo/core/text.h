@@ -2,10 +2,13 @@
 /// Text that goes into one-line messages and files read back by others:
 /// UTF-8 validity and a printable form of any bytes.
 
+#include <algorithm>
 #include <cstddef>
+#include <cstdint>
 #include <cstdio>
 #include <string>
 #include <string_view>
+#include <vector>
 
 namespace tfservo
 {
@@ -123,6 +126,54 @@ inline std::string shellWord(const std::string& s)
 	std::string q = "'";
 	for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
 	return q + "'";
+}
+
+/// A part of a one-line message as quoted: its first bytes, cut at a
+/// character boundary, when it is long (a 10 MB line is no one-line message).
+inline std::string clippedForMessage(const std::string& part)
+{
+	constexpr std::size_t kMaxQuoted = 200;
+	if (part.size() <= kMaxQuoted) return part;
+	std::size_t end = kMaxQuoted;
+	while (end > 0 && (static_cast<unsigned char>(part[end]) & 0xC0) == 0x80) --end;
+	return part.substr(0, end) + "... (" + std::to_string(part.size()) + " bytes)";
+}
+
+/// The Levenshtein distance between two words (bytes).
+inline std::size_t editDistance(const std::string& a, const std::string& b)
+{
+	std::vector<std::size_t> row(b.size() + 1);
+	for (std::size_t j = 0; j <= b.size(); ++j) row[j] = j;
+	for (std::size_t i = 1; i <= a.size(); ++i)
+	{
+		std::size_t diagonal = row[0];
+		row[0] = i;
+		for (std::size_t j = 1; j <= b.size(); ++j)
+		{
+			const std::size_t above = row[j];
+			row[j] = std::min({row[j] + 1, row[j - 1] + 1, diagonal + (a[i - 1] == b[j - 1] ? 0 : 1)});
+			diagonal = above;
+		}
+	}
+	return row[b.size()];
+}
+
+/// The element of `candidates` closest to `word` by edit distance (the first
+/// of equally close ones), for "did you mean" in messages.
+inline std::string closestMatch(const std::string& word, const std::vector<std::string>& candidates)
+{
+	std::string best;
+	std::size_t best_distance = SIZE_MAX;
+	for (const auto& c : candidates)
+	{
+		const std::size_t d = editDistance(word, c);
+		if (d < best_distance)
+		{
+			best_distance = d;
+			best = c;
+		}
+	}
+	return best;
 }
 
 }  // namespace tfservo
