@@ -8,6 +8,8 @@
 #include <limits>
 #include <stdexcept>
 
+#include "simbody_frames.h"
+
 namespace tfservo::robot
 {
 namespace
@@ -48,15 +50,6 @@ struct Transmission
 	}
 };
 
-Eigen::Matrix3d toEigen(const SimTK::Rotation& R)
-{
-	Eigen::Matrix3d m;
-	for (int r = 0; r < 3; ++r)
-		for (int c = 0; c < 3; ++c) m(r, c) = R[r][c];
-	return m;
-}
-
-SimTK::Vec3 toSimTK(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
 }  // namespace
 
 double saturateVelocity(const Vector6d& qdot, const Vector6d& dq_max, Vector6d& saturated)
@@ -367,39 +360,7 @@ Vector6d Gantry::jointVelocities() const { return impl_->qdot; }
 double Gantry::time() const { return impl_->state.getTime(); }
 bool Gantry::halted() const { return impl_->halted; }
 
-Vector6d chainDeterminantGradient(const Matrix6d& J)
-{
-	// Joint j's twist xi_j, in the base frame, depends on the joints before
-	// it only, and d(xi_j)/dQ_i = [xi_i, xi_j] for i < j: moving joint i
-	// carries xi_j along the rigid motion exp(xi_i dQ_i), whose derivative
-	// is ad(xi_i). So d(det J)/dQ_i, det being linear in each column, is the
-	// sum over j > i of det(J with column j -> [xi_i, xi_j]). In another
-	// frame the columns are Ad xi_j with det Ad = 1 and Ad [a, b] =
-	// [Ad a, Ad b], so the same sum over that frame's columns gives it too.
-	Vector6d grad = Vector6d::Zero();
-	for (int i = 0; i < kJoints; ++i)
-	{
-		const Eigen::Vector3d v_i = J.block<3, 1>(0, i), w_i = J.block<3, 1>(3, i);
-		for (int j = i + 1; j < kJoints; ++j)
-		{
-			const Eigen::Vector3d v_j = J.block<3, 1>(0, j), w_j = J.block<3, 1>(3, j);
-			Matrix6d M = J;
-			M.block<3, 1>(0, j) = w_i.cross(v_j) - w_j.cross(v_i);
-			M.block<3, 1>(3, j) = w_i.cross(w_j);
-			grad[i] += M.determinant();
-		}
-	}
-	return grad;
-}
-
-Eigen::Isometry3d Gantry::Impl::cameraPose() const
-{
-	const SimTK::Transform& X = axes[5].getBodyTransform(state);
-	Eigen::Isometry3d fMe = Eigen::Isometry3d::Identity();
-	fMe.linear() = toEigen(X.R());
-	fMe.translation() << X.p()[0], X.p()[1], X.p()[2];
-	return fMe * geometry.eMc;
-}
+Eigen::Isometry3d Gantry::Impl::cameraPose() const { return toEigen(axes[5].getBodyTransform(state)) * geometry.eMc; }
 
 Matrix6d Gantry::Impl::mobilityJacobian(const Eigen::Isometry3d& f_M_c) const
 {
@@ -414,27 +375,7 @@ Matrix6d Gantry::Impl::mobilityJacobian(const Eigen::Isometry3d& f_M_c) const
 	const Eigen::Matrix3d cRf = f_M_c.linear().transpose();
 
 	Matrix6d J_u;
-	for (int j = 0; j < kJoints; ++j)
-	{
-		const SimTK::MobilizedBody& mobod = axes[j];
-		const SimTK::Transform X_GM = mobod.getBodyTransform(state) * mobod.getOutboardFrame(state);
-		Eigen::Vector3d v, w;
-		if (isPrismatic(j))
-		{
-			const SimTK::UnitVec3& x = X_GM.x();
-			v << x[0], x[1], x[2];
-			w.setZero();
-		}
-		else
-		{
-			const SimTK::UnitVec3& z = X_GM.z();
-			w << z[0], z[1], z[2];
-			const Eigen::Vector3d origin(X_GM.p()[0], X_GM.p()[1], X_GM.p()[2]);
-			v = w.cross(camera_origin - origin);
-		}
-		J_u.block<3, 1>(0, j) = cRf * v;
-		J_u.block<3, 1>(3, j) = cRf * w;
-	}
+	for (int j = 0; j < kJoints; ++j) J_u.col(j) = mobilizerTwist(axes[j], state, isPrismatic(j), camera_origin, cRf);
 	return J_u;
 }
 

@@ -5,6 +5,7 @@
 /// of this header need only Eigen.
 
 #include <tfservo/robot/GantryOptions.h>
+#include <tfservo/robot/chain_gradients.h>
 
 #include <array>
 #include <cstdint>
@@ -42,13 +43,6 @@ struct KinematicSnapshot
 	double det_J = 1.0;
 	Vector6d ddet_dq = Vector6d::Zero();  ///< d(det J)/dq, valid at det J = 0
 };
-
-/// d(det J)/dQ_i of a serial chain's 6x6 Jacobian J whose column j is the
-/// twist (v, omega) of joint j per unit rate Q_j, all in one frame (any
-/// frame: the value does not depend on it), joint j carried by joints 1 to
-/// j - 1 only: sum over j > i of det(J with column j replaced by the Lie
-/// bracket [J_i, J_j]). Multilinear in the columns, so valid at det J = 0.
-Vector6d chainDeterminantGradient(const Matrix6d& J);
 
 /// Scales the whole vector by min_i(dq_max_i / |qdot_i|) when any component
 /// exceeds its limit, so the direction of motion is kept. Returns the scale.
