@@ -29,6 +29,10 @@ find_package(mrpt-config REQUIRED)
 find_package(mrpt-poses REQUIRED)
 find_package(mrpt-system REQUIRED)
 find_package(Simbody REQUIRED)
+# URDF arms (modules/robot, private): liburdfdom 3 and the console_bridge it
+# reports through.
+find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)
 find_package(mrpt-img REQUIRED)
 find_package(mrpt-obs REQUIRED)
 find_package(mrpt-io REQUIRED)

@@ -1,8 +1,9 @@
 tfservo_add_module(robot
   SOURCES src/GantryGeometry.cpp src/afma6_closed_form.cpp
     src/GantryOptions.cpp src/Gantry.cpp src/chain_gradients.cpp
+    src/UrdfChain.cpp
   PUBLIC tfservo::core
-  PRIVATE ${Simbody_LIBRARIES})
+  PRIVATE ${Simbody_LIBRARIES} urdfdom::urdfdom_model console_bridge::console_bridge)
 target_include_directories(tfservo_robot SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 # Debian builds Simbody with CMAKE_BUILD_TYPE=None, i.e. without NDEBUG, and
 # some of its inline header classes change layout with NDEBUG: code that

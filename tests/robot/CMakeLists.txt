@@ -6,3 +6,6 @@ if(VISP_FOUND)
 endif()
 # Its own binary: it replaces the global operator new to count allocations.
 tfservo_add_test(test_allocations.cpp LIBS tfservo::robot)
+# The URDF loader against urdfdom's own model, and the bad inputs of
+# tests/data/bad-urdf/.
+tfservo_add_test(test_urdf_chain.cpp LIBS tfservo::robot urdfdom::urdfdom_model)

@@ -1,0 +1,123 @@
+#pragma once
+/// A serial arm read from a URDF file: the chain of moving joints from a
+/// base link to a camera link, fixed joints merged into the moving joints'
+/// origins, with what a model, a controller and a view of the arm need.
+/// SI units (m, rad, m/s, rad/s, N, N m, kg, kg m^2). No urdfdom type in
+/// the interface: the parser stays private to the robot module.
+
+#include <Eigen/Geometry>
+
+#include <stdexcept>
+#include <string>
+#include <vector>
+
+namespace tfservo::robot
+{
+/// Bad URDF input: what() is one line naming the file, the element, the
+/// offending value and what was expected.
+class UrdfError : public std::runtime_error
+{
+   public:
+	/// `element` as written in the file (`<joint name="joint3"> <axis>`),
+	/// `found` the offending value as text (empty when something is
+	/// missing), `expected` in words.
+	UrdfError(std::string file, std::string element, std::string found, std::string expected);
+
+	const std::string& file() const { return file_; }
+	const std::string& element() const { return element_; }
+	const std::string& found() const { return found_; }
+	const std::string& expected() const { return expected_; }
+
+   private:
+	std::string file_, element_, found_, expected_;
+};
+
+enum class UrdfJointType
+{
+	Revolute,
+	Continuous,	 ///< revolute without position limits
+	Prismatic
+};
+
+/// Mass properties of the body a moving joint carries: its child link and
+/// the links fixed to it along the chain, merged. Zero mass where the file
+/// gives no inertial (kinematics never reads them).
+struct UrdfInertial
+{
+	double mass = 0;  ///< kg
+	Eigen::Vector3d com = Eigen::Vector3d::Zero();	///< centre of mass in the body frame (m)
+	Eigen::Matrix3d inertia = Eigen::Matrix3d::Zero();	///< about the centre of mass, body axes (kg m^2)
+};
+
+struct UrdfJoint
+{
+	std::string name;
+	UrdfJointType type = UrdfJointType::Revolute;
+	/// The joint frame at q = 0 in the previous moving joint's child frame
+	/// (base_link's frame for the first joint), the fixed joints between them
+	/// composed in.
+	Eigen::Isometry3d origin = Eigen::Isometry3d::Identity();
+	/// Unit axis in the joint frame: child = previous * origin * motion(axis, q).
+	Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
+	double lower = 0, upper = 0;  ///< position limits (rad or m); -inf, +inf for continuous
+	double velocity = 0;  ///< rad/s or m/s
+	double effort = 0;	///< N m or N
+	std::string child_link;
+	UrdfInertial inertial;
+};
+
+enum class UrdfGeometryType
+{
+	Box,
+	Cylinder,  ///< along its local z
+	Sphere,
+	Mesh
+};
+
+struct UrdfGeometry
+{
+	UrdfGeometryType type = UrdfGeometryType::Box;
+	Eigen::Vector3d box_size = Eigen::Vector3d::Zero();	 ///< m
+	double radius = 0;	///< cylinder, sphere (m)
+	double length = 0;	///< cylinder (m)
+	std::string mesh_filename;	///< as written (may be a package:// URI)
+	Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
+};
+
+/// A visual of a link along the chain, for drawing the arm.
+struct UrdfVisual
+{
+	std::string link;
+	/// The body that carries it: 0 for base_link and the links fixed to it,
+	/// i for the child of moving joint i (1-based) and the links fixed to it.
+	int body = 0;
+	/// The visual's frame in that body's frame (link pose and visual origin).
+	Eigen::Isometry3d pose = Eigen::Isometry3d::Identity();
+	UrdfGeometry geometry;
+};
+
+struct UrdfChain
+{
+	std::string file, base_link, camera_link;
+	std::vector<UrdfJoint> joints;	///< base to camera, moving joints only
+	/// camera_link in the last moving joint's child frame.
+	Eigen::Isometry3d tip_to_camera = Eigen::Isometry3d::Identity();
+	std::vector<UrdfVisual> visuals;
+
+	int jointCount() const { return static_cast<int>(joints.size()); }
+};
+
+/// The joint counts the controller supports.
+constexpr int kMinUrdfJoints = 6, kMaxUrdfJoints = 7;
+
+/// Reads `file` (URDF, parsed by liburdfdom) and returns the chain from
+/// `base_link` to `camera_link`. Throws UrdfError for a missing or
+/// unreadable file, a document that is not XML or not URDF (urdfdom's own
+/// console output is captured, never printed), an unknown link (with the
+/// closest link name), no path between the links, a floating, planar or
+/// mimic joint on the chain, limits with lower > upper, non-finite or
+/// absurd numbers (|origin| > 1 km, zero axis), and a moving-joint count
+/// other than 6 or 7.
+UrdfChain loadUrdfChain(const std::string& file, const std::string& base_link, const std::string& camera_link);
+
+}  // namespace tfservo::robot

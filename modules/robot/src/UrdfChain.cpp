@@ -1,0 +1,354 @@
+#include "tfservo/robot/UrdfChain.h"
+
+#include <tfservo/core/text.h>
+#include <tfservo/core/units.h>
+
+#include <console_bridge/console.h>
+#include <urdf_model/model.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <algorithm>
+#include <cmath>
+#include <filesystem>
+#include <fstream>
+#include <iterator>
+#include <limits>
+
+namespace tfservo::robot
+{
+namespace
+{
+std::string formatMessage(
+	const std::string& file, const std::string& element, const std::string& found, const std::string& expected)
+{
+	// file: element = 'found': expected ...   (on one line whatever the parts hold)
+	std::string msg = clippedForMessage(file) + ": " + clippedForMessage(element);
+	msg += found.empty() ? ": missing" : " = '" + clippedForMessage(found) + "'";
+	return oneLine(msg + ": expected " + expected);
+}
+
+/// urdfdom reports through console_bridge (stderr by default): while it
+/// parses, its messages are kept here instead, for our one-line error.
+class CapturedConsole : public console_bridge::OutputHandler
+{
+   public:
+	CapturedConsole() : previous_(console_bridge::getOutputHandler()) { console_bridge::useOutputHandler(this); }
+	~CapturedConsole() override { console_bridge::useOutputHandler(previous_); }
+	CapturedConsole(const CapturedConsole&) = delete;
+	CapturedConsole& operator=(const CapturedConsole&) = delete;
+
+	void log(const std::string& text, console_bridge::LogLevel level, const char*, int) override
+	{
+		if (level >= console_bridge::CONSOLE_BRIDGE_LOG_WARN) messages_.push_back(oneLine(text));
+	}
+	bool said(const std::string& part) const
+	{
+		return std::any_of(messages_.begin(), messages_.end(), [&](const std::string& m) {
+			return m.find(part) != std::string::npos;
+		});
+	}
+	std::string text() const
+	{
+		std::string all;
+		for (const auto& m : messages_) all += (all.empty() ? "" : "; ") + m;
+		return all;
+	}
+
+   private:
+	console_bridge::OutputHandler* previous_;
+	std::vector<std::string> messages_;
+};
+
+std::string numbers(std::initializer_list<double> values)
+{
+	std::string text;
+	for (const double v : values) text += (text.empty() ? "" : " ") + formatDouble(v);
+	return text;
+}
+
+std::string jointElement(const std::string& name) { return "<joint name=\"" + name + "\">"; }
+
+Eigen::Isometry3d toEigen(const urdf::Pose& pose)
+{
+	Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+	const urdf::Rotation& r = pose.rotation;
+	T.linear() = Eigen::Quaterniond(r.w, r.x, r.y, r.z).toRotationMatrix();
+	T.translation() << pose.position.x, pose.position.y, pose.position.z;
+	return T;
+}
+
+urdf::ModelInterfaceSharedPtr parseFile(const std::string& file)
+{
+	std::error_code ec;
+	const auto status = std::filesystem::status(file, ec);
+	if (!std::filesystem::exists(status))
+		throw UrdfError(file, "file", "", "an existing URDF file (" + (ec ? ec.message() : "no such file") + ")");
+	if (!std::filesystem::is_regular_file(status)) throw UrdfError(file, "file", "not a regular file", "a URDF file");
+	std::ifstream in(file, std::ios::binary);
+	if (!in.is_open()) throw UrdfError(file, "file", "unreadable", "a URDF file this process can read");
+	const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+	if (in.bad()) throw UrdfError(file, "file", "unreadable", "a URDF file this process can read");
+
+	CapturedConsole console;
+	urdf::ModelInterfaceSharedPtr model;
+	try
+	{
+		model = urdf::parseURDF(text);
+	}
+	catch (const std::exception& e)
+	{
+		throw UrdfError(file, "<robot>", e.what(), "a URDF document liburdfdom reads");
+	}
+	if (model) return model;
+	if (console.said("Could not find the 'robot' element"))
+		throw UrdfError(file, "<robot>", "", "a URDF document: an XML file whose root element is <robot>");
+	if (console.said("Error parsing XML") || console.said("Error document") || console.said("Error reading") ||
+		console.said("Failed to parse"))
+		throw UrdfError(file, "document", console.text(), "an XML document (a URDF file)");
+	// urdfdom names the joint or link it refused as "joint [name]" in its
+	// messages: name the element as the file writes it.
+	const std::string said = console.text();
+	std::string element = "<robot>";
+	for (const char* kind : {"joint", "link"})
+	{
+		const std::size_t at = said.find(std::string(kind) + " [");
+		const std::size_t end = at == std::string::npos ? at : said.find(']', at);
+		if (end == std::string::npos) continue;
+		const std::size_t name = at + std::string(kind).size() + 2;
+		element = "<" + std::string(kind) + " name=\"" + said.substr(name, end - name) + "\">";
+		break;
+	}
+	throw UrdfError(file, element, said, "an element liburdfdom reads (its message quoted)");
+}
+
+std::vector<std::string> linkNames(const urdf::ModelInterface& model)
+{
+	std::vector<std::string> names;
+	for (const auto& entry : model.links_) names.push_back(entry.first);
+	return names;
+}
+
+urdf::LinkConstSharedPtr requireLink(
+	const urdf::ModelInterface& model, const std::string& file, const std::string& role, const std::string& name)
+{
+	if (auto link = model.getLink(name)) return link;
+	throw UrdfError(
+		file, role, name,
+		"the name of a <link> of the file (did you mean '" + closestMatch(name, linkNames(model)) + "'?)");
+}
+
+/// The joints from `base` down to `tip`, in that order.
+std::vector<urdf::JointConstSharedPtr> pathFromBase(
+	const urdf::ModelInterface& model, const std::string& file, const std::string& base, const std::string& tip)
+{
+	std::vector<urdf::JointConstSharedPtr> path;
+	std::string ancestors;
+	for (urdf::LinkConstSharedPtr link = model.getLink(tip); link->name != base;)
+	{
+		const urdf::JointConstSharedPtr joint = link->parent_joint;
+		if (!joint)
+			throw UrdfError(
+				file, "chain", base + " -> " + tip,
+				"base link '" + base + "' to be an ancestor of camera link '" + tip + "' (the links above '" + tip +
+					"': " + (ancestors.empty() ? "none" : ancestors) + ")");
+		path.push_back(joint);
+		link = model.getLink(joint->parent_link_name);
+		ancestors += (ancestors.empty() ? "" : ", ") + link->name;
+	}
+	std::reverse(path.begin(), path.end());
+	return path;
+}
+
+void checkOrigin(const urdf::Joint& joint, const std::string& file)
+{
+	constexpr double kMaxOffset_m = 1e3;
+	const urdf::Vector3& p = joint.parent_to_joint_origin_transform.position;
+	const urdf::Rotation& r = joint.parent_to_joint_origin_transform.rotation;
+	const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(r.x) &&
+						std::isfinite(r.y) && std::isfinite(r.z) && std::isfinite(r.w);
+	if (!finite || std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z) > kMaxOffset_m)
+		throw UrdfError(
+			file, jointElement(joint.name) + " <origin> xyz", numbers({p.x, p.y, p.z}),
+			"finite coordinates within 1000 m of the parent link's frame (m)");
+}
+
+Eigen::Vector3d unitAxis(const urdf::Joint& joint, const std::string& file)
+{
+	const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
+	if (!axis.allFinite() || !(axis.norm() > 1e-9))
+		throw UrdfError(
+			file, jointElement(joint.name) + " <axis> xyz", numbers({axis.x(), axis.y(), axis.z()}),
+			"a finite, non-zero direction");
+	return axis.normalized();
+}
+
+UrdfJoint movingJoint(const urdf::Joint& joint, const std::string& file)
+{
+	UrdfJoint out;
+	out.name = joint.name;
+	out.type = joint.type == urdf::Joint::PRISMATIC	   ? UrdfJointType::Prismatic
+			   : joint.type == urdf::Joint::CONTINUOUS ? UrdfJointType::Continuous
+													   : UrdfJointType::Revolute;
+	out.axis = unitAxis(joint, file);
+	out.child_link = joint.child_link_name;
+	constexpr double inf = std::numeric_limits<double>::infinity();
+	out.lower = -inf;
+	out.upper = inf;
+	out.velocity = inf;
+	out.effort = inf;
+	if (!joint.limits)
+	{
+		if (out.type != UrdfJointType::Continuous)
+			throw UrdfError(file, jointElement(joint.name) + " <limit>", "", "position limits (lower, upper)");
+		return out;
+	}
+	const urdf::JointLimits& lim = *joint.limits;
+	const std::string limit = jointElement(joint.name) + " <limit>";
+	if (!std::isfinite(lim.velocity) || lim.velocity < 0)
+		throw UrdfError(file, limit + " velocity", formatDouble(lim.velocity), "a finite speed >= 0");
+	if (!std::isfinite(lim.effort) || lim.effort < 0)
+		throw UrdfError(file, limit + " effort", formatDouble(lim.effort), "a finite effort >= 0");
+	out.velocity = lim.velocity;
+	out.effort = lim.effort;
+	if (out.type == UrdfJointType::Continuous) return out;	// a continuous joint's lower and upper mean nothing
+	if (!std::isfinite(lim.lower) || !std::isfinite(lim.upper) || lim.lower > lim.upper)
+		throw UrdfError(
+			file, limit + " lower upper", numbers({lim.lower, lim.upper}),
+			std::string("finite limits with lower <= upper (") + (out.type == UrdfJointType::Prismatic ? "m" : "rad") +
+				")");
+	out.lower = lim.lower;
+	out.upper = lim.upper;
+	return out;
+}
+
+/// Adds a link's inertial, its frame at `body_link` in the body frame.
+void addInertial(UrdfInertial& body, const urdf::Link& link, const Eigen::Isometry3d& body_link)
+{
+	if (!link.inertial || !(link.inertial->mass > 0)) return;
+	const urdf::Inertial& in = *link.inertial;
+	const Eigen::Isometry3d frame = body_link * toEigen(in.origin);
+	Eigen::Matrix3d I;
+	I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+	const Eigen::Matrix3d I_body = frame.linear() * I * frame.linear().transpose();
+	// Both about the merged centre of mass (parallel axis theorem).
+	const double mass = body.mass + in.mass;
+	const Eigen::Vector3d com = (body.mass * body.com + in.mass * frame.translation()) / mass;
+	const auto shifted = [&](const Eigen::Matrix3d& I_c, double m, const Eigen::Vector3d& c) {
+		const Eigen::Vector3d d = c - com;
+		return Eigen::Matrix3d(I_c + m * (d.squaredNorm() * Eigen::Matrix3d::Identity() - d * d.transpose()));
+	};
+	body.inertia = shifted(body.inertia, body.mass, body.com) + shifted(I_body, in.mass, frame.translation());
+	body.mass = mass;
+	body.com = com;
+}
+
+void addVisuals(std::vector<UrdfVisual>& out, const urdf::Link& link, int body, const Eigen::Isometry3d& body_link)
+{
+	for (const auto& visual : link.visual_array)
+	{
+		if (!visual || !visual->geometry) continue;
+		UrdfVisual v;
+		v.link = link.name;
+		v.body = body;
+		v.pose = body_link * toEigen(visual->origin);
+		const urdf::Geometry& g = *visual->geometry;
+		switch (g.type)
+		{
+			case urdf::Geometry::BOX: {
+				const auto& box = static_cast<const urdf::Box&>(g);
+				v.geometry.type = UrdfGeometryType::Box;
+				v.geometry.box_size << box.dim.x, box.dim.y, box.dim.z;
+				break;
+			}
+			case urdf::Geometry::CYLINDER: {
+				const auto& cylinder = static_cast<const urdf::Cylinder&>(g);
+				v.geometry.type = UrdfGeometryType::Cylinder;
+				v.geometry.radius = cylinder.radius;
+				v.geometry.length = cylinder.length;
+				break;
+			}
+			case urdf::Geometry::SPHERE:
+				v.geometry.type = UrdfGeometryType::Sphere;
+				v.geometry.radius = static_cast<const urdf::Sphere&>(g).radius;
+				break;
+			case urdf::Geometry::MESH: {
+				const auto& mesh = static_cast<const urdf::Mesh&>(g);
+				v.geometry.type = UrdfGeometryType::Mesh;
+				v.geometry.mesh_filename = mesh.filename;
+				v.geometry.mesh_scale << mesh.scale.x, mesh.scale.y, mesh.scale.z;
+				break;
+			}
+		}
+		out.push_back(std::move(v));
+	}
+}
+}  // namespace
+
+UrdfError::UrdfError(std::string file, std::string element, std::string found, std::string expected)
+	: std::runtime_error(formatMessage(file, element, found, expected)),
+	  file_(std::move(file)),
+	  element_(std::move(element)),
+	  found_(std::move(found)),
+	  expected_(std::move(expected))
+{}
+
+UrdfChain loadUrdfChain(const std::string& file, const std::string& base_link, const std::string& camera_link)
+{
+	const urdf::ModelInterfaceSharedPtr model = parseFile(file);
+	const urdf::LinkConstSharedPtr base = requireLink(*model, file, "base link", base_link);
+	requireLink(*model, file, "camera link", camera_link);
+
+	UrdfChain chain;
+	chain.file = file;
+	chain.base_link = base_link;
+	chain.camera_link = camera_link;
+	// The current link's frame in the frame of the body carrying it (base_link
+	// or the last moving joint's child): the fixed joints since compose in.
+	Eigen::Isometry3d body_link = Eigen::Isometry3d::Identity();
+	addVisuals(chain.visuals, *base, 0, body_link);
+	std::string moving_names;
+	for (const urdf::JointConstSharedPtr& joint : pathFromBase(*model, file, base_link, camera_link))
+	{
+		checkOrigin(*joint, file);
+		const std::string element = jointElement(joint->name);
+		switch (joint->type)
+		{
+			case urdf::Joint::REVOLUTE:
+			case urdf::Joint::CONTINUOUS:
+			case urdf::Joint::PRISMATIC:
+				if (joint->mimic)
+					throw UrdfError(
+						file, element + " <mimic> joint", joint->mimic->joint_name,
+						"no mimic joint between " + base_link + " and " + camera_link +
+							" (the controller drives every joint of the chain on its own)");
+				chain.joints.push_back(movingJoint(*joint, file));
+				chain.joints.back().origin = body_link * toEigen(joint->parent_to_joint_origin_transform);
+				body_link.setIdentity();
+				moving_names += (moving_names.empty() ? "" : ", ") + joint->name;
+				break;
+			case urdf::Joint::FIXED: body_link = body_link * toEigen(joint->parent_to_joint_origin_transform); break;
+			default:
+				throw UrdfError(
+					file, element + " type",
+					joint->type == urdf::Joint::FLOATING ? "floating"
+					: joint->type == urdf::Joint::PLANAR ? "planar"
+														 : "unknown",
+					"revolute, continuous, prismatic or fixed between " + base_link + " and " + camera_link +
+						" (a serial arm)");
+		}
+		const urdf::Link& child = *model->getLink(joint->child_link_name);
+		const int body = chain.jointCount();
+		if (body > 0) addInertial(chain.joints.back().inertial, child, body_link);
+		addVisuals(chain.visuals, child, body, body_link);
+	}
+	const int n = chain.jointCount();
+	if (n < kMinUrdfJoints || n > kMaxUrdfJoints)
+		throw UrdfError(
+			file, "chain " + base_link + " -> " + camera_link,
+			std::to_string(n) + " moving joints" + (moving_names.empty() ? "" : " (" + moving_names + ")"),
+			"6 or 7 moving joints: the controller supports N = 6 and N = 7");
+	chain.tip_to_camera = body_link;
+	return chain;
+}
+
+}  // namespace tfservo::robot

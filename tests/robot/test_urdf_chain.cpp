@@ -1,0 +1,237 @@
+/// loadUrdfChain: the chains of the shipped arms and of a made-up arm with
+/// every joint kind, against urdfdom's own model of the file and the
+/// numbers written in it; and every bad input of tests/data/bad-urdf/ as one
+/// line naming file, element, value and expectation, nothing printed,
+/// nothing returned.
+
+#include <tfservo/robot/UrdfChain.h>
+
+#include <Eigen/Eigenvalues>
+#include <gtest/gtest.h>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <fstream>
+#include <sstream>
+
+using namespace tfservo;
+
+namespace
+{
+const std::string kRobots = TFSERVO_SOURCE_DIR "/share/tfservo/robots/";
+const std::string kData = TFSERVO_SOURCE_DIR "/tests/data/";
+
+std::vector<urdf::LinkConstSharedPtr> linksFromBase(
+	const urdf::ModelInterface& model, const std::string& base, const std::string& tip)
+{
+	std::vector<urdf::LinkConstSharedPtr> links;
+	for (auto link = model.getLink(tip); link; link = link->getParent())
+	{
+		links.insert(links.begin(), link);
+		if (link->name == base) break;
+	}
+	return links;
+}
+
+Eigen::Matrix3d rpy(double r, double p, double y)
+{
+	return (Eigen::AngleAxisd(y, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(p, Eigen::Vector3d::UnitY()) *
+			Eigen::AngleAxisd(r, Eigen::Vector3d::UnitX()))
+		.toRotationMatrix();
+}
+}  // namespace
+
+TEST(UrdfChain, ShippedArmsMatchUrdfdomsModel)
+{
+	// Joint counts of docs/robots.md's table.
+	for (const auto& [name, n] :
+		 std::vector<std::pair<std::string, int>>{{"viper850", 6}, {"ur5e", 6}, {"panda", 7}, {"iiwa14", 7}})
+	{
+		SCOPED_TRACE(name);
+		const std::string file = kRobots + name + ".urdf";
+		const robot::UrdfChain chain = robot::loadUrdfChain(file, "base_link", "camera_link");
+		const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
+		ASSERT_TRUE(model);
+		ASSERT_EQ(chain.jointCount(), n);
+		std::size_t visuals = 0;
+		for (const auto& link : linksFromBase(*model, "base_link", "camera_link")) visuals += link->visual_array.size();
+		EXPECT_EQ(chain.visuals.size(), visuals);
+		for (int i = 0; i < n; ++i)
+		{
+			const robot::UrdfJoint& j = chain.joints[i];
+			const auto ref = model->getJoint("joint" + std::to_string(i + 1));
+			ASSERT_TRUE(ref);
+			EXPECT_EQ(j.name, ref->name);
+			EXPECT_EQ(j.child_link, "link" + std::to_string(i + 1));
+			EXPECT_EQ(j.type, robot::UrdfJointType::Revolute);
+			EXPECT_EQ(j.lower, ref->limits->lower);
+			EXPECT_EQ(j.upper, ref->limits->upper);
+			EXPECT_EQ(j.velocity, ref->limits->velocity);
+			EXPECT_EQ(j.effort, ref->limits->effort);
+			EXPECT_TRUE(j.axis.isApprox(Eigen::Vector3d::UnitZ(), 1e-15));
+			EXPECT_GT(j.inertial.mass, 0);
+		}
+	}
+}
+
+TEST(UrdfChain, MergesFixedJointsAndReadsEveryJointKind)
+{
+	const robot::UrdfChain chain = robot::loadUrdfChain(kData + "urdf/mixed7.urdf", "base_link", "camera_link");
+	ASSERT_EQ(chain.jointCount(), 7);
+	const auto& J = chain.joints;
+	EXPECT_EQ(J[0].type, robot::UrdfJointType::Prismatic);
+	EXPECT_EQ(J[0].lower, -0.4);
+	EXPECT_EQ(J[0].upper, 0.6);
+	EXPECT_EQ(J[0].velocity, 0.5);
+	EXPECT_EQ(J[4].type, robot::UrdfJointType::Continuous);
+	EXPECT_EQ(J[4].name, "wrist_roll");
+	EXPECT_EQ(J[4].lower, -INFINITY);
+	EXPECT_EQ(J[4].upper, INFINITY);
+	EXPECT_EQ(J[4].velocity, 3);
+	// Axes as written, made unit.
+	EXPECT_LE((J[0].axis - Eigen::Vector3d(0.6, 0, 0.8)).norm(), 1e-15);
+	EXPECT_LE((J[1].axis - Eigen::Vector3d::UnitZ()).norm(), 1e-15);
+	EXPECT_LE((J[2].axis + Eigen::Vector3d::UnitY()).norm(), 1e-15);
+	EXPECT_LE((J[3].axis - Eigen::Vector3d(1, 1, 0) / std::sqrt(2.0)).norm(), 1e-15);
+
+	// shoulder_pitch's origin: the adapter plate (fixed) then its own.
+	Eigen::Isometry3d adapter = Eigen::Isometry3d::Identity(), own = Eigen::Isometry3d::Identity();
+	adapter.linear() = rpy(1.2, 0.1, -0.4);
+	adapter.translation() << 0.02, 0.01, 0.1;
+	own.linear() = rpy(0, 0.5, 0);
+	own.translation() << 0, 0, 0.03;
+	EXPECT_LE(((adapter * own).matrix() - J[2].origin.matrix()).cwiseAbs().maxCoeff(), 1e-15);
+	// camera_link after the last moving joint: flange_joint then camera_joint.
+	Eigen::Isometry3d flange = Eigen::Isometry3d::Identity(), camera = Eigen::Isometry3d::Identity();
+	flange.linear() = rpy(0, 0, 0.25);
+	flange.translation() << 0, 0, 0.04;
+	camera.linear() = rpy(0.05, -0.1, 1.5);
+	camera.translation() << 0.01, -0.02, 0.05;
+	EXPECT_LE(((flange * camera).matrix() - chain.tip_to_camera.matrix()).cwiseAbs().maxCoeff(), 1e-15);
+
+	// Masses: the turret (none) and its adapter plate (0.5 kg) are one body,
+	// its centre of mass the plate's; the upper arm has none (the cable
+	// guide is off the chain); wrist3 (none) carries the flange (0.1 kg).
+	EXPECT_EQ(J[0].inertial.mass, 3);
+	EXPECT_LE((J[0].inertial.com - Eigen::Vector3d(0.01, 0, 0.02)).norm(), 1e-15);
+	EXPECT_LE((J[0].inertial.inertia - Eigen::Vector3d(0.02, 0.03, 0.04).asDiagonal().toDenseMatrix()).norm(), 1e-15);
+	EXPECT_EQ(J[1].inertial.mass, 0.5);
+	EXPECT_LE((J[1].inertial.com - adapter * Eigen::Vector3d(0, 0.01, 0)).norm(), 1e-15);
+	// The plate's tensor turned into the body's axes keeps its eigenvalues.
+	const Eigen::Vector3d eig = Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(J[1].inertial.inertia).eigenvalues();
+	EXPECT_LE((eig - Eigen::Vector3d(0.001, 0.0015, 0.002)).norm(), 1e-15);
+	EXPECT_EQ(J[2].inertial.mass, 0);
+	EXPECT_EQ(J[6].inertial.mass, 0.1);
+
+	// Visuals: the chain's links only, each on the body that carries it.
+	std::vector<std::string> links;
+	for (const auto& v : chain.visuals) links.push_back(v.link + "@" + std::to_string(v.body));
+	EXPECT_EQ(
+		links, (std::vector<std::string>{
+				   "base_link@0", "carriage@1", "turret@2", "adapter_plate@2", "upper_arm@3", "forearm@4", "wrist1@5",
+				   "camera_link@7"}));
+	const robot::UrdfVisual& plate = chain.visuals[3];
+	EXPECT_EQ(plate.geometry.type, robot::UrdfGeometryType::Sphere);
+	EXPECT_EQ(plate.geometry.radius, 0.04);
+	EXPECT_LE((plate.pose.matrix() - adapter.matrix()).cwiseAbs().maxCoeff(), 1e-15);
+	const robot::UrdfVisual& wrist = chain.visuals[6];
+	EXPECT_EQ(wrist.geometry.type, robot::UrdfGeometryType::Mesh);
+	EXPECT_EQ(wrist.geometry.mesh_filename, "package://mixed7/wrist.stl");
+	EXPECT_EQ(wrist.geometry.mesh_scale, Eigen::Vector3d::Constant(0.001));
+	EXPECT_EQ(chain.visuals[4].geometry.type, robot::UrdfGeometryType::Cylinder);
+	EXPECT_EQ(chain.visuals[4].geometry.length, 0.4);
+	EXPECT_EQ(chain.visuals[0].geometry.box_size, Eigen::Vector3d(0.3, 0.3, 0.04));
+}
+
+namespace
+{
+struct BadCase
+{
+	std::string file, base, camera;
+	std::vector<std::string> parts;
+};
+
+std::string trimmed(const std::string& s)
+{
+	const auto b = s.find_first_not_of(' '), e = s.find_last_not_of(' ');
+	return b == std::string::npos ? "" : s.substr(b, e - b + 1);
+}
+
+std::vector<BadCase> badCases()
+{
+	std::ifstream in(kData + "bad-urdf/EXPECTED.txt");
+	std::vector<BadCase> cases;
+	for (std::string line; std::getline(in, line);)
+	{
+		if (line.empty() || line[0] == '#') continue;
+		std::vector<std::string> fields;
+		std::size_t start = 0;
+		for (std::size_t bar; (bar = line.find(" | ", start)) != std::string::npos; start = bar + 3)
+			fields.push_back(trimmed(line.substr(start, bar - start)));
+		fields.push_back(trimmed(line.substr(start)));
+		if (fields.size() < 4)
+			ADD_FAILURE() << "EXPECTED.txt: a line needs file | base | camera | parts: " << line;
+		else
+			cases.push_back({fields[0], fields[1], fields[2], {fields.begin() + 3, fields.end()}});
+	}
+	return cases;
+}
+
+/// The message of the UrdfError that loading throws ("" if none), checking
+/// that nothing was printed and nothing returned.
+std::string loadError(const std::string& file, const std::string& base, const std::string& camera)
+{
+	robot::UrdfChain chain;
+	chain.file = "untouched";
+	std::string message;
+	testing::internal::CaptureStderr();
+	testing::internal::CaptureStdout();
+	try
+	{
+		chain = robot::loadUrdfChain(file, base, camera);
+	}
+	catch (const robot::UrdfError& e)
+	{
+		message = e.what();
+	}
+	const std::string err = testing::internal::GetCapturedStderr(), out = testing::internal::GetCapturedStdout();
+	EXPECT_EQ(err, "");
+	EXPECT_EQ(out, "");
+	EXPECT_EQ(chain.file, "untouched");
+	EXPECT_TRUE(chain.joints.empty() && chain.visuals.empty());
+	return message;
+}
+}  // namespace
+
+TEST(UrdfChain, EveryBadFileIsOneLineNamingFileElementValueAndExpectation)
+{
+	const std::vector<BadCase> cases = badCases();
+	EXPECT_GE(cases.size(), 15u);
+	for (const BadCase& c : cases)
+	{
+		SCOPED_TRACE(c.file + " " + c.base + " " + c.camera);
+		const std::string message = loadError(kData + "bad-urdf/" + c.file, c.base, c.camera);
+		ASSERT_NE(message, "") << "no UrdfError";
+		EXPECT_EQ(message.find('\n'), std::string::npos) << message;
+		EXPECT_NE(message.find(c.file + ": "), std::string::npos) << message;
+		for (const std::string& part : c.parts) EXPECT_NE(message.find(part), std::string::npos) << message;
+	}
+}
+
+TEST(UrdfChain, MissingFileAndFolderAreUrdfErrors)
+{
+	const std::string missing = kData + "bad-urdf/no_such_file.urdf";
+	std::string message = loadError(missing, "base_link", "camera_link");
+	EXPECT_NE(message.find(missing + ": file: missing: expected an existing URDF file"), std::string::npos) << message;
+	message = loadError(kData + "bad-urdf", "base_link", "camera_link");
+	EXPECT_NE(message.find("bad-urdf: file = 'not a regular file': expected a URDF file"), std::string::npos)
+		<< message;
+}
+
+TEST(UrdfChain, LongValuesAreClippedInTheMessage)
+{
+	const robot::UrdfError e("f.urdf", "camera link", std::string(5000, 'x'), "a link");
+	EXPECT_LT(std::string(e.what()).size(), 300u);
+	EXPECT_NE(std::string(e.what()).find("(5000 bytes)"), std::string::npos);
+	EXPECT_EQ(e.found().size(), 5000u);
+}
