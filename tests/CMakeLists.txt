@@ -2,6 +2,8 @@
 if(TFSERVO_BUILD_TESTS)
   find_package(GTest REQUIRED)
   include(GoogleTest)
+  # KDL: the independent reference of the URDF arms' kinematics (tests only).
+  find_package(orocos_kdl REQUIRED)
 endif()
 
 # Every "unit" test executable, so that `make test-sanitize` builds only

@@ -1,8 +1,9 @@
 /// The per-frame robot path (ideal step, kinematic snapshot, camera pose,
-/// camera Jacobian) makes no heap allocation: counted by replacing the global
-/// operator new.
+/// camera Jacobian; a URDF arm's kinematics) makes no heap allocation:
+/// counted by replacing the global operator new.
 
 #include <tfservo/robot/Gantry.h>
+#include <tfservo/robot/UrdfArm.h>
 
 #include <gtest/gtest.h>
 
@@ -53,4 +54,28 @@ TEST(Allocations, IdealStepKinematicsPoseAndJacobianAllocateNothing)
 	auto* p = new robot::StepReport;
 	EXPECT_EQ(g_allocations.load() - probe, 1);
 	delete p;
+}
+
+TEST(Allocations, UrdfArmKinematicsAllocateNothing)
+{
+	for (const char* name : {"viper850", "panda"})
+	{
+		SCOPED_TRACE(name);
+		robot::UrdfArm arm(robot::loadUrdfChain(
+			std::string(TFSERVO_SOURCE_DIR "/share/tfservo/robots/") + name + ".urdf", "base_link", "camera_link"));
+		robot::ArmVector q = robot::ArmVector::Constant(arm.jointCount(), 0.3);
+		double sink = arm.kinematics(q).manipulability;	 // warm-up: lazily sized caches
+
+		const long before = g_allocations.load();
+		for (int k = 0; k < 100; ++k)
+		{
+			q[k % q.size()] += 0.01;
+			const robot::ArmKinematics kin = arm.kinematics(q);
+			sink += kin.fMc.translation().x() + kin.J(0, 0) + kin.manipulability + kin.dmanipulability_dq[0];
+			if (kin.ddet_dq.size() > 0) sink += kin.det_J + kin.ddet_dq[4];
+			sink += arm.kinematics(q, false).J(1, 1);
+		}
+		EXPECT_EQ(g_allocations.load() - before, 0);
+		EXPECT_TRUE(std::isfinite(sink));
+	}
 }

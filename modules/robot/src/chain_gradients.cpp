@@ -2,6 +2,7 @@
 
 #include <Eigen/Geometry>
 #include <Eigen/LU>
+#include <Eigen/SVD>
 
 namespace tfservo::robot
 {
@@ -33,6 +34,33 @@ Vector6d chainDeterminantGradient(const Matrix6d& J)
 			grad[i] += M.determinant();
 		}
 	return grad;
+}
+
+Manipulability chainManipulability(const ArmJacobian& J)
+{
+	const int n = static_cast<int>(J.cols());
+	// Full V: at a singularity the right singular vector of sigma_6 = 0 is
+	// still needed, and a thin V of a rank-deficient J has it anyway, but a
+	// full one costs nothing more at 7 columns.
+	const Eigen::JacobiSVD<ArmJacobian> svd(J, Eigen::ComputeFullU | Eigen::ComputeFullV);
+	const Vector6d sigma = svd.singularValues();
+	Manipulability m;
+	m.w = sigma.prod();
+	// M = sum_k (prod_{j != k} sigma_j) u_k v_k^T, products taken directly
+	// (no division by a sigma that may be 0); then dw/dq_i = sum_{j > i}
+	// M_j . [xi_i, xi_j], column j of dJ/dq_i being that bracket.
+	Vector6d cofactor;
+	for (int k = 0; k < 6; ++k)
+	{
+		cofactor[k] = 1;
+		for (int j = 0; j < 6; ++j)
+			if (j != k) cofactor[k] *= sigma[j];
+	}
+	const ArmJacobian M = svd.matrixU() * cofactor.asDiagonal() * svd.matrixV().leftCols(6).transpose();
+	m.dw_dq = ArmVector::Zero(n);
+	for (int i = 0; i < n; ++i)
+		for (int j = i + 1; j < n; ++j) m.dw_dq[i] += M.col(j).dot(twistBracket(J.col(i), J.col(j)));
+	return m;
 }
 
 }  // namespace tfservo::robot

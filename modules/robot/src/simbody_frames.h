@@ -1,6 +1,7 @@
 #pragma once
 /// Between Simbody's and Eigen's frames, and the twist of a one-axis
-/// mobilizer read from its realized frames. Private: a file that includes it is compiled without NDEBUG
+/// mobilizer read from its realized frames: what the gantry and the URDF
+/// arms share. Private: a file that includes it is compiled without NDEBUG
 /// (see CMakeLists.txt).
 
 #include <tfservo/core/joints.h>
@@ -27,6 +28,14 @@ inline Eigen::Isometry3d toEigen(const SimTK::Transform& X)
 }
 
 inline SimTK::Vec3 toSimTK(const Eigen::Vector3d& v) { return {v.x(), v.y(), v.z()}; }
+
+inline SimTK::Transform toSimTK(const Eigen::Isometry3d& T)
+{
+	const auto& L = T.linear();
+	const SimTK::Mat33 R(L(0, 0), L(0, 1), L(0, 2), L(1, 0), L(1, 1), L(1, 2), L(2, 0), L(2, 1), L(2, 2));
+	// Taken as it is, not re-orthonormalized: the same bits as the URDF's frame.
+	return SimTK::Transform(SimTK::Rotation(R, true), toSimTK(Eigen::Vector3d(T.translation())));
+}
 
 /// The twist (v, omega) of the point at `camera_origin` per unit rate of a
 /// Slider (moves along its mobilizer frame M's x) or a Pin (turns about M's

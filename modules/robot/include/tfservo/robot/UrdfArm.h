@@ -1,0 +1,59 @@
+#pragma once
+/// A serial arm of 6 or 7 joints described by a URDF file (UrdfChain), as a
+/// Simbody multibody model: revolute and continuous joints as Pin
+/// mobilizers, prismatic ones as Sliders, fixed joints merged into the
+/// bodies. Simbody types stay behind the pimpl so that users of this header
+/// need only Eigen.
+
+#include <tfservo/robot/UrdfChain.h>
+#include <tfservo/robot/chain_gradients.h>
+
+#include <limits>
+#include <memory>
+
+namespace tfservo::robot
+{
+/// The arm's kinematics at one joint position, all from the Simbody
+/// model's realized mobilizer frames.
+struct ArmKinematics
+{
+	Eigen::Isometry3d fMc = Eigen::Isometry3d::Identity();	///< base -> camera
+	/// Camera twist (v, omega) in the camera frame, v first, per joint rate
+	/// (6 x N), as KinematicSnapshot::J.
+	ArmJacobian J;
+	/// Manipulability sqrt(det(J J^T)) and its gradient (chainManipulability:
+	/// finite, an ascent direction, at a singular q).
+	double manipulability = 0;
+	ArmVector dmanipulability_dq;
+	/// det J and d(det J)/dq, N = 6 only (NaN and empty for N = 7).
+	double det_J = std::numeric_limits<double>::quiet_NaN();
+	ArmVector ddet_dq;
+};
+
+class UrdfArm
+{
+   public:
+	/// The camera frame is camera_link composed with `camera_mount`. Throws
+	/// std::invalid_argument for a chain of other than 6 or 7 joints.
+	explicit UrdfArm(UrdfChain chain, const Eigen::Isometry3d& camera_mount = Eigen::Isometry3d::Identity());
+	~UrdfArm();
+	UrdfArm(UrdfArm&&) noexcept;
+	UrdfArm& operator=(UrdfArm&&) noexcept;
+
+	int jointCount() const;
+	const UrdfChain& chain() const;
+	const Eigen::Isometry3d& cameraMount() const;
+
+	/// fMc, J, the manipulability and its gradient (and, N = 6, det J and
+	/// its gradient) at q, any q (the limits are the stepping's business):
+	/// the model's state is set to q and realized. Without `gradients` the
+	/// gradients are left empty. Allocation-free; throws
+	/// std::invalid_argument for a q of the wrong size or not finite.
+	ArmKinematics kinematics(const ArmVector& q, bool gradients = true);
+
+   private:
+	struct Impl;
+	std::unique_ptr<Impl> impl_;
+};
+
+}  // namespace tfservo::robot

@@ -1,0 +1,115 @@
+#include "tfservo/robot/UrdfArm.h"
+
+#include <Simbody.h>
+
+#include <stdexcept>
+#include <vector>
+
+#include "simbody_frames.h"
+
+namespace tfservo::robot
+{
+namespace
+{
+SimTK::MassProperties massProperties(const UrdfInertial& in)
+{
+	// Simbody wants the inertia about the body origin.
+	const Eigen::Vector3d c = in.com;
+	const Eigen::Matrix3d I =
+		in.inertia + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+	return SimTK::MassProperties(
+		in.mass, toSimTK(c), SimTK::Inertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
+}
+}  // namespace
+
+struct UrdfArm::Impl
+{
+	UrdfChain chain;
+	Eigen::Isometry3d camera_mount;
+	/// The camera in the last body's frame: camera_link's pose there, then the mount.
+	Eigen::Isometry3d tip_to_camera;
+	SimTK::MultibodySystem system;
+	SimTK::SimbodyMatterSubsystem matter{system};
+	std::vector<SimTK::MobilizedBody> bodies;
+	SimTK::State state;
+
+	Impl(UrdfChain c, const Eigen::Isometry3d& mount)
+		: chain(std::move(c)), camera_mount(mount), tip_to_camera(chain.tip_to_camera * mount)
+	{
+		const int n = chain.jointCount();
+		if (n < kMinUrdfJoints || n > kMaxUrdfJoints)
+			throw std::invalid_argument(
+				"UrdfArm: the chain of " + chain.file + " has " + std::to_string(n) +
+				" moving joints; the controller supports 6 and 7");
+		bodies.reserve(chain.joints.size());
+		for (const UrdfJoint& joint : chain.joints)
+		{
+			// A Pin turns about the common z axis of its inboard frame F and
+			// outboard frame M, a Slider moves along their x: both frames are
+			// the joint frame turned so that that axis is the URDF axis. At
+			// q = 0, F = M and the child frame is parent * origin.
+			const bool prismatic = joint.type == UrdfJointType::Prismatic;
+			const SimTK::Rotation R_JA(SimTK::UnitVec3(toSimTK(joint.axis)), SimTK::CoordinateAxis(prismatic ? 0 : 2));
+			const SimTK::Transform X_PF = toSimTK(joint.origin) * SimTK::Transform(R_JA);
+			const SimTK::Transform X_BM(R_JA);
+			SimTK::MobilizedBody& parent =
+				bodies.empty() ? static_cast<SimTK::MobilizedBody&>(matter.Ground()) : bodies.back();
+			const SimTK::Body::Rigid body(massProperties(joint.inertial));
+			if (prismatic)
+				bodies.push_back(SimTK::MobilizedBody::Slider(parent, X_PF, body, X_BM));
+			else
+				bodies.push_back(SimTK::MobilizedBody::Pin(parent, X_PF, body, X_BM));
+		}
+		system.realizeTopology();
+		state = system.getDefaultState();
+		system.realize(state, SimTK::Stage::Position);
+	}
+
+	bool prismatic(int j) const { return chain.joints[static_cast<std::size_t>(j)].type == UrdfJointType::Prismatic; }
+};
+
+UrdfArm::UrdfArm(UrdfChain chain, const Eigen::Isometry3d& camera_mount)
+	: impl_(std::make_unique<Impl>(std::move(chain), camera_mount))
+{}
+UrdfArm::~UrdfArm() = default;
+UrdfArm::UrdfArm(UrdfArm&&) noexcept = default;
+UrdfArm& UrdfArm::operator=(UrdfArm&&) noexcept = default;
+
+int UrdfArm::jointCount() const { return impl_->chain.jointCount(); }
+const UrdfChain& UrdfArm::chain() const { return impl_->chain; }
+const Eigen::Isometry3d& UrdfArm::cameraMount() const { return impl_->camera_mount; }
+
+ArmKinematics UrdfArm::kinematics(const ArmVector& q, bool gradients)
+{
+	Impl& m = *impl_;
+	const int n = m.chain.jointCount();
+	if (q.size() != n || !q.allFinite())
+		throw std::invalid_argument("UrdfArm::kinematics: q must hold " + std::to_string(n) + " finite numbers");
+	for (int j = 0; j < n; ++j) m.bodies[static_cast<std::size_t>(j)].setOneQ(m.state, 0, q[j]);
+	m.system.realize(m.state, SimTK::Stage::Position);
+
+	ArmKinematics k;
+	k.fMc = toEigen(m.bodies.back().getBodyTransform(m.state)) * m.tip_to_camera;
+	const Eigen::Vector3d camera_origin = k.fMc.translation();
+	const Eigen::Matrix3d cRf = k.fMc.linear().transpose();
+	k.J.resize(6, n);
+	for (int j = 0; j < n; ++j)
+		k.J.col(j) = mobilizerTwist(m.bodies[static_cast<std::size_t>(j)], m.state, m.prismatic(j), camera_origin, cRf);
+	// Each mobilizer's twist is carried by the joints before it only (a Pin
+	// keeps its axis, a Slider its direction, as the joint moves), so the
+	// camera-frame columns are the chain's own twists that the bracket
+	// formulas want (det Ad = 1 makes the frame irrelevant).
+	if (n == 6) k.det_J = Matrix6d(k.J).determinant();
+	if (!gradients)
+	{
+		k.manipulability = n == 6 ? std::abs(k.det_J) : std::sqrt((k.J * k.J.transpose()).determinant());
+		return k;
+	}
+	const Manipulability w = chainManipulability(k.J);
+	k.manipulability = w.w;
+	k.dmanipulability_dq = w.dw_dq;
+	if (n == 6) k.ddet_dq = chainDeterminantGradient(Matrix6d(k.J));
+	return k;
+}
+
+}  // namespace tfservo::robot

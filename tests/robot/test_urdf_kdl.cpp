@@ -1,0 +1,352 @@
+/// UrdfArm against KDL, an independent model of the same files: the chain
+/// is built here from urdfdom's model of the file (every joint, the fixed
+/// ones as KDL segments of their own), not from loadUrdfChain's. fMc and the
+/// camera Jacobian equal KDL's; the manipulability gradient equals the
+/// central differences of KDL's manipulability, and is a finite ascent
+/// direction at a singular q; det J's gradient (6 joints) equals the central
+/// differences of KDL's det J.
+
+#include <tfservo/robot/UrdfArm.h>
+#include <tfservo/test/random_joints.h>
+
+#include <Eigen/LU>
+#include <Eigen/QR>
+#include <gtest/gtest.h>
+#include <kdl/chain.hpp>
+#include <kdl/chainfksolverpos_recursive.hpp>
+#include <kdl/chainjnttojacsolver.hpp>
+#include <urdf_parser/urdf_parser.h>
+
+#include <cmath>
+#include <cstdio>
+#include <random>
+
+using namespace tfservo;
+
+namespace
+{
+const std::string kRobots = TFSERVO_SOURCE_DIR "/share/tfservo/robots/";
+
+/// Every arm of the tests: the four shipped ones and the made-up one with a
+/// prismatic and a continuous joint, fixed joints between moving ones and
+/// tilted axes.
+const std::vector<std::string> kArms = {
+	kRobots + "viper850.urdf", kRobots + "ur5e.urdf", kRobots + "panda.urdf", kRobots + "iiwa14.urdf",
+	TFSERVO_SOURCE_DIR "/tests/data/urdf/mixed7.urdf"};
+
+/// A camera mounted as calibrated cameras are on an arm's flange: turned by
+/// about -90 deg about z, a few mm off (docs/robots.md, Viper 850).
+Eigen::Isometry3d cameraMount()
+{
+	Eigen::Isometry3d T = Eigen::Isometry3d::Identity();
+	T.linear() =
+		(Eigen::AngleAxisd(-1.585, Eigen::Vector3d::UnitZ()) * Eigen::AngleAxisd(0.022, Eigen::Vector3d::UnitY()) *
+		 Eigen::AngleAxisd(0.0026, Eigen::Vector3d::UnitX()))
+			.toRotationMatrix();
+	T.translation() << -0.0456, -0.0013, 0.001;
+	return T;
+}
+
+KDL::Frame toKdl(const urdf::Pose& p)
+{
+	return KDL::Frame(
+		KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
+		KDL::Vector(p.position.x, p.position.y, p.position.z));
+}
+
+KDL::Frame toKdl(const Eigen::Isometry3d& T)
+{
+	const Eigen::Matrix3d R = T.linear();
+	return KDL::Frame(
+		KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
+		KDL::Vector(T.translation().x(), T.translation().y(), T.translation().z()));
+}
+
+/// KDL's chain from `base` to `tip` of urdfdom's model, one segment per URDF
+/// joint (as kdl_parser builds it: the joint's axis and origin in the parent
+/// frame, the segment's tip frame the joint origin), then the camera mount.
+KDL::Chain kdlChain(const std::string& file, const std::string& base, const std::string& tip)
+{
+	const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
+	if (!model) throw std::runtime_error("urdfdom cannot read " + file);
+	std::vector<urdf::JointConstSharedPtr> joints;
+	for (auto link = model->getLink(tip); link->name != base; link = link->getParent())
+		joints.insert(joints.begin(), link->parent_joint);
+	KDL::Chain chain;
+	for (const auto& j : joints)
+	{
+		const KDL::Frame F = toKdl(j->parent_to_joint_origin_transform);
+		const KDL::Vector axis = F.M * KDL::Vector(j->axis.x, j->axis.y, j->axis.z);
+		KDL::Joint joint(j->name, KDL::Joint::Fixed);
+		if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS)
+			joint = KDL::Joint(j->name, F.p, axis / axis.Norm(), KDL::Joint::RotAxis);
+		else if (j->type == urdf::Joint::PRISMATIC)
+			joint = KDL::Joint(j->name, F.p, axis / axis.Norm(), KDL::Joint::TransAxis);
+		chain.addSegment(KDL::Segment(j->child_link_name, joint, F));
+	}
+	chain.addSegment(KDL::Segment("camera", KDL::Joint(KDL::Joint::Fixed), toKdl(cameraMount())));
+	return chain;
+}
+
+/// KDL's answer at q: fMc, and the camera Jacobian in the camera frame (KDL
+/// gives it in the base frame with the reference point at the tip, the
+/// camera origin: only the rotation to the camera frame is left).
+struct KdlModel
+{
+	KDL::Chain chain;
+	KDL::ChainFkSolverPos_recursive fk{chain};
+	KDL::ChainJntToJacSolver jac{chain};
+
+	explicit KdlModel(const std::string& file) : chain(kdlChain(file, "base_link", "camera_link")) {}
+
+	void at(const robot::ArmVector& q, Eigen::Matrix4d& fMc, Eigen::MatrixXd& J)
+	{
+		KDL::JntArray jq(chain.getNrOfJoints());
+		for (int i = 0; i < q.size(); ++i) jq(i) = q[i];
+		KDL::Frame F;
+		if (fk.JntToCart(jq, F) < 0) throw std::runtime_error("KDL forward kinematics failed");
+		KDL::Jacobian jac_base(chain.getNrOfJoints());
+		if (jac.JntToJac(jq, jac_base) < 0) throw std::runtime_error("KDL Jacobian failed");
+		fMc.setIdentity();
+		for (int r = 0; r < 3; ++r)
+		{
+			for (int c = 0; c < 3; ++c) fMc(r, c) = F.M(r, c);
+			fMc(r, 3) = F.p(r);
+		}
+		const Eigen::Matrix3d cRf = fMc.topLeftCorner<3, 3>().transpose();
+		J = jac_base.data;
+		J.topRows<3>() = cRf * jac_base.data.topRows<3>();
+		J.bottomRows<3>() = cRf * jac_base.data.bottomRows<3>();
+	}
+	double manipulability(const robot::ArmVector& q)
+	{
+		Eigen::Matrix4d fMc;
+		Eigen::MatrixXd J;
+		at(q, fMc, J);
+		// sqrt(det(J J^T)) = |det R| of J^T = Q R (Householder): forming J J^T
+		// would square J's condition number (relative errors of 1e-10 in w
+		// at ordinary q, 1e-9 instead of 0 at a singular one).
+		const Eigen::MatrixXd R = Eigen::HouseholderQR<Eigen::MatrixXd>(J.transpose()).matrixQR();
+		return std::abs(R.diagonal().prod());
+	}
+	double determinant(const robot::ArmVector& q)
+	{
+		Eigen::Matrix4d fMc;
+		Eigen::MatrixXd J;
+		at(q, fMc, J);
+		return J.determinant();
+	}
+};
+
+/// An arm of the tests: its chain, our model with the camera mount and KDL's.
+struct ArmAndKdl
+{
+	robot::UrdfChain chain;
+	robot::UrdfArm arm;
+	KdlModel kdl;
+
+	explicit ArmAndKdl(const std::string& file)
+		: chain(robot::loadUrdfChain(file, "base_link", "camera_link")), arm(chain, cameraMount()), kdl(file)
+	{}
+	robot::ArmVector randomJoints(std::mt19937& rng) const
+	{
+		robot::ArmVector lower(chain.jointCount()), upper(chain.jointCount());
+		for (int i = 0; i < chain.jointCount(); ++i)
+		{
+			lower[i] = chain.joints[i].lower;
+			upper[i] = chain.joints[i].upper;
+		}
+		return test::randomWithin(lower, upper, rng);
+	}
+};
+
+/// Central differences of f at q, step h on each joint.
+template <class F>
+robot::ArmVector centralDifferences(F&& f, const robot::ArmVector& q, double h)
+{
+	robot::ArmVector g(q.size());
+	for (int i = 0; i < q.size(); ++i)
+	{
+		robot::ArmVector a = q, b = q;
+		a[i] += h;
+		b[i] -= h;
+		g[i] = (f(a) - f(b)) / (2 * h);
+	}
+	return g;
+}
+
+std::string name(const std::string& file) { return file.substr(file.find_last_of('/') + 1); }
+}  // namespace
+
+TEST(UrdfArmKdl, PoseAndCameraJacobianEqualKdlsAtRandomJoints)
+{
+	for (const std::string& file : kArms)
+	{
+		SCOPED_TRACE(file);
+		ArmAndKdl m(file);
+		ASSERT_EQ(static_cast<int>(m.kdl.chain.getNrOfJoints()), m.arm.jointCount());
+		std::mt19937 rng(7);
+		double pose_err = 0, jac_err = 0;
+		for (int k = 0; k < 1000; ++k)
+		{
+			const robot::ArmVector q = m.randomJoints(rng);
+			const robot::ArmKinematics ours = m.arm.kinematics(q, false);
+			Eigen::Matrix4d fMc;
+			Eigen::MatrixXd J;
+			m.kdl.at(q, fMc, J);
+			pose_err = std::max(pose_err, (ours.fMc.matrix() - fMc).cwiseAbs().maxCoeff());
+			jac_err = std::max(jac_err, (ours.J - J).cwiseAbs().maxCoeff());
+		}
+		// Both are a few tens of products of doubles of size <= 1 m: rounding
+		// is some 1e-16 per entry, so 1e-12 leaves margin and still catches a
+		// wrong origin, axis or frame by many orders of magnitude.
+		EXPECT_LE(pose_err, 1e-12);
+		EXPECT_LE(jac_err, 1e-12);
+		std::printf("%s vs KDL: max |fMc error| %.2g, max |J error| %.2g\n", name(file).c_str(), pose_err, jac_err);
+	}
+}
+
+TEST(Manipulability, GradientEqualsCentralDifferencesOfKdlsManipulability)
+{
+	for (const std::string& file : kArms)
+	{
+		SCOPED_TRACE(file);
+		ArmAndKdl m(file);
+		std::mt19937 rng(8);
+		double worst = 0, w_err = 0;
+		int near_singular = 0;
+		for (int k = 0; k < 1000; ++k)
+		{
+			const robot::ArmVector q = m.randomJoints(rng);
+			const robot::ArmKinematics ours = m.arm.kinematics(q);
+			// Central differences straddle the kink of w where a singular value
+			// crosses 0: such q (sigma_min within a few steps of 0) are skipped.
+			const Eigen::JacobiSVD<Eigen::MatrixXd> svd(ours.J);
+			if (svd.singularValues().minCoeff() < 1e-4 * svd.singularValues().maxCoeff())
+			{
+				++near_singular;
+				continue;
+			}
+			const double w = m.kdl.manipulability(q);
+			w_err = std::max(w_err, std::abs(ours.manipulability - w) / w);
+			const robot::ArmVector fd =
+				centralDifferences([&](const robot::ArmVector& x) { return m.kdl.manipulability(x); }, q, 1e-6);
+			const double err = (ours.dmanipulability_dq - fd).cwiseAbs().maxCoeff() / fd.cwiseAbs().maxCoeff();
+			worst = std::max(worst, err);
+		}
+		EXPECT_LE(near_singular, 10);
+		EXPECT_LE(w_err, 1e-12);
+		EXPECT_LE(worst, 1e-6);
+		std::printf(
+			"%s: manipulability vs KDL %.2g relative, gradient vs central differences %.2g relative\n",
+			name(file).c_str(), w_err, worst);
+	}
+}
+
+namespace
+{
+/// At a singular q: w = 0 (KDL), the gradient g is finite and not 0, and a
+/// step h along g / |g| raises KDL's w by at least 0.9 h |g| (h |g| to first
+/// order when w has one zero singular value).
+void expectAscentAtSingularity(const std::string& file, const robot::ArmVector& q)
+{
+	ArmAndKdl m(file);
+	const robot::ArmKinematics k = m.arm.kinematics(q);
+	EXPECT_LE(m.kdl.manipulability(q), 1e-12);
+	ASSERT_TRUE(k.dmanipulability_dq.allFinite());
+	const double norm = k.dmanipulability_dq.norm();
+	EXPECT_GT(norm, 1e-6);
+	for (const double h : {1e-6, 1e-4})
+	{
+		const robot::ArmVector step = q + h * k.dmanipulability_dq / norm;
+		EXPECT_GE(m.kdl.manipulability(step), 0.9 * h * norm) << "h = " << h;
+	}
+}
+}  // namespace
+
+TEST(Manipulability, FiniteAscentDirectionAtWristSingularities)
+{
+	std::mt19937 rng(9);
+	for (int k = 0; k < 20; ++k)
+	{
+		// UR5e: q5 = 0 aligns wrist 1 and wrist 3 (docs/robots.md), one
+		// singular value 0, w = |det J| has a kink.
+		robot::ArmVector q = robot::ArmVector::Random(6) * 3;
+		q[4] = 0;
+		expectAscentAtSingularity(kRobots + "ur5e.urdf", q);
+		// Viper 850: q5 = 0 aligns joints 4 and 6 (its spherical wrist).
+		q = robot::ArmVector::Random(6) * 1.5;
+		q[4] = 0;
+		expectAscentAtSingularity(kRobots + "viper850.urdf", q);
+		// iiwa 14: q2 = 0 aligns A1 and A3, q6 = 0 A5 and A7: rank 5 of 7
+		// columns, a two-dimensional null space.
+		q = test::randomWithin(robot::ArmVector::Constant(7, -1.5), robot::ArmVector::Constant(7, 1.5), rng);
+		q[1] = 0;
+		q[5] = 0;
+		expectAscentAtSingularity(kRobots + "iiwa14.urdf", q);
+	}
+}
+
+TEST(Manipulability, GradientIsZeroWhereTwoSingularValuesAreZero)
+{
+	// UR5e stretched (q3 = 0, the elbow singularity) with the wrist
+	// singularity (q5 = 0): w vanishes to second order, so does its slope.
+	robot::UrdfArm arm(robot::loadUrdfChain(kRobots + "ur5e.urdf", "base_link", "camera_link"));
+	KdlModel kdl(kRobots + "ur5e.urdf");
+	robot::ArmVector q(6);
+	q << 0.3, -1.1, 0, 0.7, 0, 0.4;
+	const robot::ArmKinematics k = arm.kinematics(q);
+	ASSERT_TRUE(k.dmanipulability_dq.allFinite());
+	EXPECT_LE(k.dmanipulability_dq.cwiseAbs().maxCoeff(), 1e-12);
+	// The reference: KDL's w grows like h^2 along every joint.
+	for (int i = 0; i < 6; ++i)
+	{
+		robot::ArmVector step = q;
+		step[i] += 1e-4;
+		EXPECT_LE(kdl.manipulability(step), 1e-6) << "joint " << i;
+	}
+}
+
+TEST(DetJ, GradientEqualsCentralDifferencesOfKdlsDeterminant)
+{
+	for (const std::string& file : {kRobots + "viper850.urdf", kRobots + "ur5e.urdf"})
+	{
+		SCOPED_TRACE(file);
+		ArmAndKdl m(file);
+		std::mt19937 rng(10);
+		double worst = 0, det_err = 0;
+		for (int k = 0; k < 1000; ++k)
+		{
+			const robot::ArmVector q = m.randomJoints(rng);
+			const robot::ArmKinematics ours = m.arm.kinematics(q);
+			const double det = m.kdl.determinant(q);
+			det_err = std::max(det_err, std::abs(ours.det_J - det));
+			const robot::ArmVector fd =
+				centralDifferences([&](const robot::ArmVector& x) { return m.kdl.determinant(x); }, q, 1e-6);
+			ASSERT_EQ(ours.ddet_dq.size(), 6);
+			worst = std::max(worst, (ours.ddet_dq - fd).cwiseAbs().maxCoeff() / fd.cwiseAbs().maxCoeff());
+		}
+		EXPECT_LE(det_err, 1e-13);
+		EXPECT_LE(worst, 1e-6);
+		std::printf(
+			"%s: det J vs KDL %.2g, its gradient vs central differences %.2g relative\n", name(file).c_str(), det_err,
+			worst);
+	}
+}
+
+TEST(UrdfArm, SevenJointsHaveNoDeterminantAndWrongSizesThrow)
+{
+	robot::UrdfArm arm(robot::loadUrdfChain(kRobots + "panda.urdf", "base_link", "camera_link"));
+	const robot::ArmKinematics k = arm.kinematics(robot::ArmVector::Zero(7));
+	EXPECT_TRUE(std::isnan(k.det_J));
+	EXPECT_EQ(k.ddet_dq.size(), 0);
+	EXPECT_EQ(k.J.cols(), 7);
+	EXPECT_THROW(arm.kinematics(robot::ArmVector::Zero(6)), std::invalid_argument);
+	robot::ArmVector q = robot::ArmVector::Zero(7);
+	q[2] = NAN;
+	EXPECT_THROW(arm.kinematics(q), std::invalid_argument);
+	robot::UrdfChain five = arm.chain();
+	five.joints.pop_back();
+	five.joints.pop_back();
+	EXPECT_THROW(robot::UrdfArm{five}, std::invalid_argument);
+}
