@@ -6,7 +6,11 @@
 # the printable targets' test rasterizes and parses them (librsvg2-bin,
 # poppler-utils, libxml2-utils), run the campaign cluster test on a
 # single-node Slurm (slurm-wlm, munge); clang and its runtime (libFuzzer) for
-# `make fuzz`; clang-format and python3 for the lint test (ctest -L lint).
+# `make fuzz`; clang-format and python3 for the lint test (ctest -L lint);
+# liburdfdom-dev for the URDF arms and liborocos-kdl-dev (KDL, their tests'
+# reference); pybind11-dev, python3-numpy, python3-pytest and chromium for
+# the steps that follow the URDF loader, listed now so that CI's package
+# list stays in this one place.
 # Idempotent: when everything is present it installs nothing.
 set -euo pipefail
 
@@ -16,6 +20,7 @@ packages=(
   libmrpt-poses-dev libmrpt-math-dev libmrpt-system-dev libmrpt-opengl-dev
   libmrpt-gui-dev libmrpt-tclap-dev mrpt-apps libx11-dev
   libsimbody-dev
+  liburdfdom-dev liborocos-kdl-dev
   libopencv-dev
   libapriltag-dev
   libeigen3-dev
@@ -28,6 +33,7 @@ packages=(
   xvfb xauth xdotool xclip imagemagick libgl1-mesa-dri
   librsvg2-bin poppler-utils libxml2-utils
   slurm-wlm munge
+  pybind11-dev python3-numpy python3-pytest chromium
 )
 
 missing=()

@@ -46,7 +46,7 @@ for p in gnuplot-nox mrpt-apps; do
   grep -q "$p" <<< "$recommends" || fail "$p not in Recommends: $recommends"
 done
 # The -dev package brings what its CMake package finds.
-for p in libeigen3-dev libmrpt-config-dev libsimbody-dev libopencv-dev libapriltag-dev; do
+for p in libeigen3-dev libmrpt-config-dev libsimbody-dev liburdfdom-dev libopencv-dev libapriltag-dev; do
   grep -q "$p" <<< "$dev_depends" || fail "$p not in libtfservo-dev's Depends: $dev_depends"
 done
 
