@@ -13,6 +13,7 @@
 #include <fstream>
 #include <iterator>
 #include <limits>
+#include <mutex>
 
 namespace tfservo::robot
 {
@@ -28,11 +29,15 @@ std::string formatMessage(
 }
 
 /// urdfdom reports through console_bridge (stderr by default): while it
-/// parses, its messages are kept here instead, for our one-line error.
+/// parses, its messages are kept here instead, for our one-line error. The
+/// handler is process-wide: one parse at a time swaps it.
 class CapturedConsole : public console_bridge::OutputHandler
 {
    public:
-	CapturedConsole() : previous_(console_bridge::getOutputHandler()) { console_bridge::useOutputHandler(this); }
+	CapturedConsole() : lock_(mutex()), previous_(console_bridge::getOutputHandler())
+	{
+		console_bridge::useOutputHandler(this);
+	}
 	~CapturedConsole() override { console_bridge::useOutputHandler(previous_); }
 	CapturedConsole(const CapturedConsole&) = delete;
 	CapturedConsole& operator=(const CapturedConsole&) = delete;
@@ -55,6 +60,12 @@ class CapturedConsole : public console_bridge::OutputHandler
 	}
 
    private:
+	static std::mutex& mutex()
+	{
+		static std::mutex m;
+		return m;
+	}
+	std::lock_guard<std::mutex> lock_;
 	console_bridge::OutputHandler* previous_;
 	std::vector<std::string> messages_;
 };
