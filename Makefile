@@ -13,8 +13,8 @@
 #                 (float-cast-overflow included) of the libraries, commands and
 #                 unit tests in build-sanitize/, then the unit tests and every
 #                 ini/paper experiment once (tests/sanitize/run.sh)
-#   make fuzz     the libFuzzer target over INI text -> configuration, built
-#                 with clang in build-fuzz/, run FUZZ_SECONDS (60) seconds
+#   make fuzz     the libFuzzer targets (INI text, controller inputs, URDF text), built
+#                 with clang in build-fuzz/, each run FUZZ_SECONDS (60) seconds
 #                 (tests/fuzz/run.sh; docs/reliability.md: longer runs)
 #   make check    everything CI runs: test, test-sanitize and fuzz
 BUILD_DIR ?= build

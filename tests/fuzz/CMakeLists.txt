@@ -1,12 +1,14 @@
-# The libFuzzer targets (tests/fuzz/fuzz_config.cpp, fuzz_controller.cpp), a project of its own
+# The libFuzzer targets (tests/fuzz/fuzz_config.cpp, fuzz_controller.cpp,
+# fuzz_urdf.cpp), a project of its own
 # built with clang (Debian's clang-14 and libclang-rt-14-dev), not part of
 # the main build: `make fuzz`, or
 #   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14
 #   cmake --build build-fuzz && tests/fuzz/run.sh build-fuzz 60
-# Only the sources of the INI -> configuration path (tfservo-fuzz-config)
-# and of the controller (tfservo-fuzz-controller) are compiled in,
-# instrumented, with AddressSanitizer and UndefinedBehaviorSanitizer; the
-# MRPT, AprilTag and OpenCV libraries they call are Debian's.
+# Only the sources of the INI -> configuration path (tfservo-fuzz-config),
+# of the controller (tfservo-fuzz-controller) and of the URDF loader and arm
+# model (tfservo-fuzz-urdf) are compiled in, instrumented, with
+# AddressSanitizer and UndefinedBehaviorSanitizer; the MRPT, AprilTag,
+# OpenCV, urdfdom and Simbody libraries they call are Debian's.
 cmake_minimum_required(VERSION 3.25)
 project(tfservo_fuzz LANGUAGES CXX)
 if(NOT CMAKE_CXX_COMPILER_ID STREQUAL "Clang")
@@ -23,6 +25,9 @@ find_package(mrpt-poses REQUIRED)
 find_package(OpenCV 4 REQUIRED COMPONENTS core imgproc)
 find_package(apriltag REQUIRED)
 find_package(nlohmann_json 3 REQUIRED)
+find_package(urdfdom REQUIRED)
+find_package(console_bridge REQUIRED)
+find_package(Simbody REQUIRED)
 
 set(modules ${CMAKE_CURRENT_SOURCE_DIR}/../../modules)
 set(sanitizers -fsanitize=fuzzer,address,undefined,float-cast-overflow -fno-sanitize-recover=all)
@@ -60,3 +65,12 @@ tfservo_fuzz_target(tfservo-fuzz-controller fuzz_controller.cpp
 # hostile.h, shared with the property test.
 target_include_directories(tfservo-fuzz-controller PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../control)
 target_link_libraries(tfservo-fuzz-controller PRIVATE Eigen3::Eigen)
+
+tfservo_fuzz_target(tfservo-fuzz-urdf fuzz_urdf.cpp
+  SOURCES robot/src/UrdfChain.cpp robot/src/UrdfArm.cpp robot/src/chain_gradients.cpp
+  MODULES core robot)
+# Simbody's headers must see Debian's build setting (modules/robot/CMakeLists.txt).
+set_source_files_properties(${modules}/robot/src/UrdfArm.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
+target_include_directories(tfservo-fuzz-urdf SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
+target_link_libraries(tfservo-fuzz-urdf PRIVATE
+  Eigen3::Eigen ${Simbody_LIBRARIES} urdfdom::urdfdom_model console_bridge::console_bridge)

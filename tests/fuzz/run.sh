@@ -8,6 +8,9 @@
 # new code are kept in BUILD_DIR/corpus/, so a later run starts from them.
 # tfservo-fuzz-controller starts from its own corpus, BUILD_DIR/corpus-controller/
 # (random bytes decode to every strategy, so it needs no seeds).
+# tfservo-fuzz-urdf starts from BUILD_DIR/corpus-urdf/ and the seeds: the
+# shipped arms (share/tfservo/robots/), tests/data/urdf/ and
+# tests/data/bad-urdf/, with a dictionary of URDF's elements and attributes.
 #
 #   run.sh BUILD_DIR SECONDS [libFuzzer options, e.g. -jobs=2 -workers=2]
 set -euo pipefail
@@ -30,6 +33,21 @@ printf '"\\xEF\\xBB\\xBF"\n"\\x00"\n' >> "$build/ini.dict"
   -print_final_stats=1 -dict="$build/ini.dict" -artifact_prefix="$build/artifacts/" "$@" \
   "$build/corpus" "$seeds"
 mkdir -p "$build/corpus-controller"
-exec "$build/tfservo-fuzz-controller" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+"$build/tfservo-fuzz-controller" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
   -max_len=1024 -print_final_stats=1 -artifact_prefix="$build/artifacts/controller-" "$@" \
   "$build/corpus-controller"
+urdf_seeds=$build/seeds-urdf
+mkdir -p "$build/corpus-urdf" "$urdf_seeds"
+cp "$src"/share/tfservo/robots/*.urdf "$src"/tests/data/urdf/*.urdf "$urdf_seeds/"
+for f in "$src"/tests/data/bad-urdf/*.urdf; do cp "$f" "$urdf_seeds/bad-$(basename "$f")"; done
+{
+  printf '%s\n' '<robot name="r">' '</robot>' '<link name="' '<joint name="' '</joint>' '</link>' \
+    '<parent link="' '<child link="' '<origin xyz="' ' rpy="' '<axis xyz="' '<limit lower="' ' upper="' \
+    ' velocity="' ' effort="' '<mimic joint="' '<inertial>' '<mass value="' '<inertia ixx="' \
+    '<visual>' '<geometry>' '<box size="' '<cylinder radius="' ' length="' '<sphere radius="' \
+    '<mesh filename="' 'type="revolute"' 'type="continuous"' 'type="prismatic"' 'type="fixed"' \
+    'type="floating"' 'type="planar"' 'base_link' 'camera_link' '/>' 'nan' 'inf' '1e308' '-0'
+} | sed 's/\\/\\\\/g; s/"/\\"/g; s/.*/"&"/' > "$build/urdf.dict"
+LSAN_OPTIONS=suppressions=$src/tests/fuzz/lsan-urdfdom.supp exec "$build/tfservo-fuzz-urdf" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+  -print_final_stats=1 -dict="$build/urdf.dict" -artifact_prefix="$build/artifacts/urdf-" "$@" \
+  "$build/corpus-urdf" "$urdf_seeds"

@@ -206,7 +206,7 @@ std::string loadError(const std::string& file, const std::string& base, const st
 TEST(UrdfChain, EveryBadFileIsOneLineNamingFileElementValueAndExpectation)
 {
 	const std::vector<BadCase> cases = badCases();
-	EXPECT_GE(cases.size(), 15u);
+	EXPECT_GE(cases.size(), 18u);
 	for (const BadCase& c : cases)
 	{
 		SCOPED_TRACE(c.file + " " + c.base + " " + c.camera);

@@ -2,6 +2,7 @@
 
 #include <Simbody.h>
 
+#include <limits>
 #include <stdexcept>
 #include <vector>
 
@@ -13,10 +14,15 @@ namespace
 {
 SimTK::MassProperties massProperties(const UrdfInertial& in)
 {
-	// Simbody wants the inertia about the body origin.
+	// Simbody wants the inertia about the body origin, and shifts it back to
+	// the centre of mass itself: for a (nearly) point mass that round trip can
+	// round a zero principal moment below zero, which it refuses. A floor of a
+	// few roundings of m |c|^2 on every moment keeps the body a body's (the
+	// triangle inequality holds for equal additions) and changes nothing else.
 	const Eigen::Vector3d c = in.com;
-	const Eigen::Matrix3d I =
-		in.inertia + in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
+	const double floor = 64 * std::numeric_limits<double>::epsilon() * in.mass * c.squaredNorm();
+	const Eigen::Matrix3d I = in.inertia + floor * Eigen::Matrix3d::Identity() +
+							  in.mass * (c.squaredNorm() * Eigen::Matrix3d::Identity() - c * c.transpose());
 	return SimTK::MassProperties(
 		in.mass, toSimTK(c), SimTK::Inertia(I(0, 0), I(1, 1), I(2, 2), I(0, 1), I(0, 2), I(1, 2)));
 }

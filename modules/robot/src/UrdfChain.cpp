@@ -3,6 +3,7 @@
 #include <tfservo/core/text.h>
 #include <tfservo/core/units.h>
 
+#include <Eigen/Eigenvalues>
 #include <console_bridge/console.h>
 #include <urdf_model/model.h>
 #include <urdf_parser/urdf_parser.h>
@@ -164,7 +165,12 @@ std::vector<urdf::JointConstSharedPtr> pathFromBase(
 					"': " + (ancestors.empty() ? "none" : ancestors) + ")");
 		path.push_back(joint);
 		link = model.getLink(joint->parent_link_name);
-		ancestors += (ancestors.empty() ? "" : ", ") + link->name;
+		// urdfdom accepts a loop of links that does not reach the root.
+		if (ancestors.find("'" + link->name + "'") != std::string::npos || link->name == tip)
+			throw UrdfError(
+				file, jointElement(joint->name) + " <parent> link", link->name,
+				"a tree of links: the links above '" + tip + "' come back to '" + link->name + "'");
+		ancestors += (ancestors.empty() ? "'" : ", '") + link->name + "'";
 	}
 	std::reverse(path.begin(), path.end());
 	return path;
@@ -232,14 +238,49 @@ UrdfJoint movingJoint(const urdf::Joint& joint, const std::string& file)
 	return out;
 }
 
-/// Adds a link's inertial, its frame at `body_link` in the body frame.
-void addInertial(UrdfInertial& body, const urdf::Link& link, const Eigen::Isometry3d& body_link)
+/// A link's inertia about its centre of mass, refused unless it is a
+/// body's: a finite mass in [0, 1e6] kg, principal moments >= 0 that satisfy
+/// the triangle inequality, entries within 1e6 kg m^2 (the merged bodies
+/// then pass Simbody's own check, which is looser).
+Eigen::Matrix3d checkedInertia(const urdf::Link& link, const std::string& file)
 {
-	if (!link.inertial || !(link.inertial->mass > 0)) return;
 	const urdf::Inertial& in = *link.inertial;
-	const Eigen::Isometry3d frame = body_link * toEigen(in.origin);
+	const std::string element = "<link name=\"" + link.name + "\"> <inertial>";
+	constexpr double kMaxMass_kg = 1e6, kMaxInertia = 1e6;
+	if (!(in.mass >= 0 && in.mass <= kMaxMass_kg))
+		throw UrdfError(file, element + " <mass> value", numbers({in.mass}), "a finite mass in [0, 1e6] kg");
+	const urdf::Vector3& c = in.origin.position;
+	if (!(std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z) <= 1e3))
+		throw UrdfError(
+			file, element + " <origin> xyz", numbers({c.x, c.y, c.z}),
+			"finite coordinates within 1000 m of the link's frame (m)");
 	Eigen::Matrix3d I;
 	I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+	const auto fail = [&] {
+		throw UrdfError(
+			file, element + " <inertia> ixx ixy ixz iyy iyz izz",
+			numbers({in.ixx, in.ixy, in.ixz, in.iyy, in.iyz, in.izz}),
+			"a body's inertia (kg m^2): principal moments >= 0 within the triangle inequality, entries within 1e6");
+	};
+	if (!I.allFinite() || I.cwiseAbs().maxCoeff() > kMaxInertia) fail();
+	const Eigen::Vector3d moments =
+		Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(I, Eigen::EigenvaluesOnly).eigenvalues();
+	// Rounding of the eigenvalues only, far below Simbody's sqrt(eps) slop.
+	const double slop = 1e-12 * std::max(I.trace(), 1e-300);
+	for (int k = 0; k < 3; ++k)
+		if (moments[k] < -slop || moments[k] > moments[(k + 1) % 3] + moments[(k + 2) % 3] + slop) fail();
+	return I;
+}
+
+/// Adds a link's inertial, its frame at `body_link` in the body frame.
+void addInertial(
+	UrdfInertial& body, const urdf::Link& link, const Eigen::Isometry3d& body_link, const std::string& file)
+{
+	if (!link.inertial) return;
+	const Eigen::Matrix3d I = checkedInertia(link, file);
+	const urdf::Inertial& in = *link.inertial;
+	if (in.mass == 0) return;
+	const Eigen::Isometry3d frame = body_link * toEigen(in.origin);
 	const Eigen::Matrix3d I_body = frame.linear() * I * frame.linear().transpose();
 	// Both about the merged centre of mass (parallel axis theorem).
 	const double mass = body.mass + in.mass;
@@ -303,9 +344,28 @@ UrdfError::UrdfError(std::string file, std::string element, std::string found, s
 	  expected_(std::move(expected))
 {}
 
+namespace
+{
+/// urdfdom links hold their children by shared_ptr: the model of a file
+/// whose links loop (refused, but parsed) would hold itself and leak.
+struct ModelReleaser
+{
+	const urdf::ModelInterfaceSharedPtr& model;
+	~ModelReleaser()
+	{
+		for (auto& [name, link] : model->links_)
+		{
+			link->child_links.clear();
+			link->child_joints.clear();
+		}
+	}
+};
+}  // namespace
+
 UrdfChain loadUrdfChain(const std::string& file, const std::string& base_link, const std::string& camera_link)
 {
 	const urdf::ModelInterfaceSharedPtr model = parseFile(file);
+	const ModelReleaser release{model};
 	const urdf::LinkConstSharedPtr base = requireLink(*model, file, "base link", base_link);
 	requireLink(*model, file, "camera link", camera_link);
 
@@ -349,7 +409,7 @@ UrdfChain loadUrdfChain(const std::string& file, const std::string& base_link, c
 		}
 		const urdf::Link& child = *model->getLink(joint->child_link_name);
 		const int body = chain.jointCount();
-		if (body > 0) addInertial(chain.joints.back().inertial, child, body_link);
+		if (body > 0) addInertial(chain.joints.back().inertial, child, body_link, file);
 		addVisuals(chain.visuals, child, body, body_link);
 	}
 	const int n = chain.jointCount();
