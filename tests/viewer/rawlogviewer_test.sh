@@ -29,6 +29,7 @@ printf '[tips]\nshow=false\n' > "$work/home/.RawLogViewer/config.cfg"
 
 cat > "$work/drive.sh" <<'DRIVE'
 set -u
+. "$VIEWER_CHECKS"
 rawlog=$1 work=$2 out=$3
 RawLogViewer "$rawlog" > "$work/viewer.log" 2>&1 &
 pid=$!
@@ -50,7 +51,7 @@ copy_text() {
 # the coordinates below are those of this 1280x1024 layout.
 win=$(timeout 60 xdotool search --sync --onlyvisible --pid "$pid" | head -1)
 [ -n "$win" ] || { echo "FAIL: no RawLogViewer window"; kill "$pid"; exit 1; }
-xdotool windowmove "$win" 0 0 windowsize "$win" 1280 1024
+place_window "$win"
 sleep 5
 alive
 xdotool getwindowname "$win" > "$work/window-title.txt"
@@ -70,7 +71,7 @@ wait "$pid" 2>/dev/null
 exit 0
 DRIVE
 
-HOME=$work/home xvfb-run -a -s "-screen 0 1280x1024x24" \
+HOME=$work/home VIEWER_CHECKS=$(dirname "$0")/screenshot_checks.sh xvfb-run -a -s "-screen 0 1280x1024x24" \
   bash "$work/drive.sh" "$rawlog" "$work" "$out"
 
 expect_clean_log "$work/viewer.log" "RawLogViewer loading $rawlog"

@@ -22,13 +22,14 @@ test -s "$scene" || { echo "FAIL: no scene $scene"; exit 1; }
 
 cat > "$work/drive.sh" <<'DRIVE'
 set -u
+. "$VIEWER_CHECKS"
 scene=$1 work=$2 out=$3
 SceneViewer3D "$scene" > "$work/viewer.log" 2>&1 &
 pid=$!
 win=$(timeout 60 xdotool search --sync --onlyvisible --pid "$pid" | head -1)
 [ -n "$win" ] || { echo "FAIL: no SceneViewer3D window"; kill "$pid"; exit 1; }
 # No window manager under Xvfb: place and size the window ourselves.
-xdotool windowmove "$win" 0 0 windowsize "$win" 1280 1024
+place_window "$win"
 sleep 6
 kill -0 "$pid" 2>/dev/null || { echo "FAIL: SceneViewer3D exited"; exit 1; }
 import -window root "$out/sceneviewer.png"
@@ -37,7 +38,7 @@ wait "$pid" 2>/dev/null
 exit 0
 DRIVE
 
-HOME=$work/home xvfb-run -a -s "-screen 0 1280x1024x24" \
+HOME=$work/home VIEWER_CHECKS=$(dirname "$0")/screenshot_checks.sh xvfb-run -a -s "-screen 0 1280x1024x24" \
   bash "$work/drive.sh" "$scene" "$work" "$out"
 
 expect_clean_log "$work/viewer.log" "SceneViewer3D loading $scene"

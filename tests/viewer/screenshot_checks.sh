@@ -1,5 +1,19 @@
 # Checks shared by the viewer tests (sourced, not run).
 
+# place_window WIN: at (0, 0), 1280x1024, the layout the viewer tests click
+# in. No window manager under Xvfb places it; a window sized before it is
+# fully mapped keeps its first size (seen once in CI: every click then
+# missed), so the size is asked for again until the window has it.
+place_window() {
+  for attempt in 1 2 3 4 5 6 7 8 9 10; do
+    xdotool windowmove "$1" 0 0 windowsize "$1" 1280 1024
+    sleep 1
+    xdotool getwindowgeometry "$1" | grep -q 'Geometry: 1280x1024' && return 0
+  done
+  echo "FAIL: the window never took 1280x1024: $(xdotool getwindowgeometry "$1" | tr '\n' ' ')"
+  exit 1
+}
+
 # expect_clean_log LOG WHAT: the program's output holds no load error. GTK's
 # own assertions under Xvfb (Gtk-CRITICAL about scrollbars) are not load
 # errors; anything about classes, exceptions or errors is.
