@@ -9,6 +9,7 @@
 #include <tfservo/viz/LiveView.h>
 
 #include <cmath>
+#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
 #include <iostream>
@@ -164,6 +165,18 @@ int RunApp::run()
 		logFmt(mrpt::system::LVL_INFO, "close the window or press ESC in it to quit");
 		view->waitUntilClosed();
 	}
+	if (view)
+	{
+		// mrpt-gui 2.5 shuts its wx thread down from an exit handler while the
+		// thread still pops its request queue: a double free now and then,
+		// after every output was written (CI's viewer test, and 4 of 27 runs
+		// of it here). Every file is closed: the process ends without the exit
+		// handlers, its output lock released by the kernel.
+		view.reset();
+		std::cout.flush();
+		std::fflush(nullptr);
+		std::_Exit(0);
+	}
 	return 0;
 }
 
@@ -172,13 +185,14 @@ RunSummary RunApp::runWatched(viz::LiveView& view, experiment::SignalStop& stop)
 	// Experiment::run's loop, each frame shown: the window's close or ESC
 	// is one more stop request, so the next frame ends the run as SIGINT does.
 	experiment::ExperimentSession session(*config_, out_dir_, &stop.flag(), *this);
-	const experiment::StopDeadline deadline(
+	experiment::StopDeadline deadline(
 		stop, [&] { session.writeInterrupted(); }, 0);
 	for (bool more = true; more;)
 	{
 		more = session.step();
 		if (!view.show(session.lastFrame())) stop.request();
 	}
+	deadline.answered();
 	return session.finish();
 }
 
