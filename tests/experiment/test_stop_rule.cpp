@@ -6,6 +6,8 @@
 #include <tfservo/experiment/StopRule.h>
 
 #include <gtest/gtest.h>
+#include <sys/wait.h>
+#include <unistd.h>
 
 #include <csignal>
 #include <limits>
@@ -188,4 +190,39 @@ TEST(SignalStop, ASignalSoonAfterTheFirstIsTheSameStop)
 	std::this_thread::sleep_for(experiment::SignalStop::kSameStop + 50ms);
 	std::raise(SIGTERM);
 	EXPECT_EQ(stop.signals(), 2);
+}
+
+/// A run that has answered the stop (its loop ended) writes its files
+/// however long they take: the grace no longer cuts it (before, a run
+/// stopped by ESC whose .3Dscene took over 0.5 s was cut, its summary the
+/// deadline's); a second signal still does. In a child process, since the
+/// cut is _exit.
+TEST(StopDeadline, AnAnsweredStopIsNotCutButASecondSignalIs)
+{
+	using namespace std::chrono_literals;
+	const auto child = [](bool second_signal) {
+		const pid_t pid = fork();
+		if (pid == 0)
+		{
+			experiment::SignalStop stop;
+			experiment::StopDeadline deadline(
+				stop, [] {}, 3, 100ms);
+			stop.request();
+			deadline.answered();
+			std::this_thread::sleep_for(300ms);	 // three graces of writing files
+			if (second_signal)
+			{
+				std::raise(SIGTERM);
+				std::this_thread::sleep_for(experiment::SignalStop::kSameStop + 50ms);
+				std::raise(SIGTERM);
+				std::this_thread::sleep_for(2s);
+			}
+			_exit(7);
+		}
+		int status = 0;
+		waitpid(pid, &status, 0);
+		return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+	};
+	EXPECT_EQ(child(false), 7) << "an answered stop was cut";
+	EXPECT_EQ(child(true), 3) << "a second signal did not cut";
 }

@@ -426,6 +426,7 @@ RunSummary Experiment::run(
 				*deadline_of, [&] { session->writeInterrupted(); }, cut_exit_code);
 		while (session->step())
 		{}
+		if (deadline) deadline->answered();
 		return session->finish();
 	}
 	catch (const std::exception& e)

@@ -72,7 +72,7 @@ StopDeadline::StopDeadline(
 			if (!stop.requested()) continue;
 			const auto now = std::chrono::steady_clock::now();
 			if (asked == std::chrono::steady_clock::time_point{}) asked = now;
-			if (stop.signals() < 2 && now - asked < grace) continue;
+			if (stop.signals() < 2 && (answered_ || now - asked < grace)) continue;
 			if (done_) return;
 			try
 			{

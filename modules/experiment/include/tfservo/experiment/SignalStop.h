@@ -61,13 +61,16 @@ class StopDeadline
 	StopDeadline(
 		const SignalStop& stop, std::function<void()> last_words, int exit_code,
 		std::chrono::milliseconds grace = kGrace);
+	/// The run has answered the stop (its loop ended): what is left, writing
+	/// its files, is not cut after the grace; a second signal still cuts it.
+	void answered() { answered_ = true; }
 	/// The process answered: the deadline is off.
 	~StopDeadline();
 	StopDeadline(const StopDeadline&) = delete;
 	StopDeadline& operator=(const StopDeadline&) = delete;
 
    private:
-	std::atomic<bool> done_{false};
+	std::atomic<bool> done_{false}, answered_{false};
 	std::thread thread_;
 };
 
