@@ -1,5 +1,5 @@
 tfservo_add_module(robot
-  SOURCES src/GantryGeometry.cpp src/afma6_closed_form.cpp
+  SOURCES src/GantryGeometry.cpp src/afma6_closed_form.cpp src/RobotOptions.cpp src/joint_stepping.cpp src/Robot.cpp
     src/GantryOptions.cpp src/Gantry.cpp src/chain_gradients.cpp
     src/UrdfChain.cpp src/UrdfArm.cpp
   PUBLIC tfservo::core
@@ -14,5 +14,5 @@ set_source_files_properties(src/Gantry.cpp src/UrdfArm.cpp PROPERTIES COMPILE_OP
 
 # The [robot] INI section, kept apart so that the gantry never depends on MRPT.
 tfservo_add_module(robot_config
-  SOURCES src/GantrySchema.cpp
+  SOURCES src/RobotSchema.cpp
   PUBLIC tfservo::robot tfservo::config)

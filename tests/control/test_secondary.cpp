@@ -144,8 +144,8 @@ TEST(Secondary, ThresholdsOfTable1)
 {
 	// Table 1, "Act. Threshold Max/Min" (mm, deg; the paper rounds to units).
 	const JointLimits lim = test::paperLimits();
-	const Vector6d hi = toDisplayUnits(lim.activationMax(0.1));
-	const Vector6d lo = toDisplayUnits(lim.activationMin(0.1));
+	const Vector6d hi = kGantryUnits.toDisplay(lim.activationMax(0.1));
+	const Vector6d lo = kGantryUnits.toDisplay(lim.activationMin(0.1));
 	const double paper_hi[] = {601, 501, 400, 129, 126, 72};
 	const double paper_lo[] = {-591, -611, -396, -138, 9, -72};
 	for (int i = 0; i < kJoints; ++i)

@@ -22,7 +22,7 @@ experiment::RunSummary someSummary()
 	s.status = RunStatus::JointLimit;
 	s.frames = 17;
 	s.final_err_px = 1.0 / 3.0;
-	s.q_init << 0.74, -0.241, -0.495, 0.4, 0.05, -0.8;
+	s.q_init = (Vector6d() << 0.74, -0.241, -0.495, 0.4, 0.05, -0.8).finished();
 	s.joints_at_limit = {1, 3};
 	s.min_limit_margin = -0.0125;
 	s.mean_err_moving_px = std::nan("");

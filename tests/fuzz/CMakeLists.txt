@@ -46,8 +46,9 @@ function(tfservo_fuzz_target name entry)
 endfunction()
 
 tfservo_fuzz_target(tfservo-fuzz-config fuzz_config.cpp
-  SOURCES config/src/ConfigError.cpp config/src/ConfigText.cpp config/src/readers.cpp
-    robot/src/GantryOptions.cpp robot/src/GantryGeometry.cpp robot/src/GantrySchema.cpp
+  SOURCES config/src/ConfigError.cpp config/src/ConfigText.cpp config/src/readers.cpp config/src/paths.cpp
+    robot/src/GantryOptions.cpp robot/src/GantryGeometry.cpp robot/src/RobotSchema.cpp
+    robot/src/RobotOptions.cpp robot/src/UrdfChain.cpp
     control/src/ControllerSchema.cpp vision/src/VisionSchema.cpp vision/src/TargetOptions.cpp
     vision/src/FeatureOptions.cpp vision/src/line_convention.cpp vision/src/projection.cpp
     experiment/src/ExperimentOptions.cpp experiment/src/ExperimentConfig.cpp
@@ -55,7 +56,11 @@ tfservo_fuzz_target(tfservo-fuzz-config fuzz_config.cpp
   MODULES core config robot control vision record experiment)
 target_link_libraries(tfservo-fuzz-config PRIVATE
   Eigen3::Eigen mrpt::config mrpt::obs mrpt::img mrpt::poses opencv_core apriltag::apriltag
-  nlohmann_json::nlohmann_json)
+  nlohmann_json::nlohmann_json urdfdom::urdfdom_model console_bridge::console_bridge)
+# model = urdf files of the seeds are found beside them or in the source
+# tree's share/tfservo/robots/ (a fuzz build installs nothing).
+set_source_files_properties(${modules}/config/src/paths.cpp PROPERTIES COMPILE_DEFINITIONS
+  "TFSERVO_INSTALL_SHARE_DIR=\"${CMAKE_CURRENT_SOURCE_DIR}/../../share/tfservo\"")
 
 tfservo_fuzz_target(tfservo-fuzz-controller fuzz_controller.cpp
   SOURCES control/src/features.cpp control/src/secondary.cpp control/src/TargetMotionKalman.cpp

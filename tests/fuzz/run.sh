@@ -29,7 +29,7 @@ cp "$src"/tests/fuzz/seeds/* "$seeds/"
   printf '%s\n' '=' '[' ']' ';' '#' '//' '${' '$env{' '$eval{' '@define' 'e308' 'nan' 'inf' '1e-300'
 } | sort -u | sed 's/\\/\\\\/g; s/"/\\"/g; s/.*/"&"/' > "$build/ini.dict"
 printf '"\\xEF\\xBB\\xBF"\n"\\x00"\n' >> "$build/ini.dict"
-"$build/tfservo-fuzz-config" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
+LSAN_OPTIONS=suppressions=$src/tests/fuzz/lsan-urdfdom.supp "$build/tfservo-fuzz-config" -max_total_time="$seconds" -timeout=10 -rss_limit_mb=2048 \
   -print_final_stats=1 -dict="$build/ini.dict" -artifact_prefix="$build/artifacts/" "$@" \
   "$build/corpus" "$seeds"
 mkdir -p "$build/corpus-controller"

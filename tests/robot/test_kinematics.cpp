@@ -337,8 +337,8 @@ TEST(Kinematics, ActivationThresholdsOfTable1)
 {
 	// Eq. (15) with rho = 0.1 on the Table 1 limits, in mm / deg.
 	const JointLimits limits = robot::GantryOptions{}.limits;
-	const Vector6d max_display = toDisplayUnits(limits.activationMax(0.1));
-	const Vector6d min_display = toDisplayUnits(limits.activationMin(0.1));
+	const Vector6d max_display = kGantryUnits.toDisplay(limits.activationMax(0.1));
+	const Vector6d min_display = kGantryUnits.toDisplay(limits.activationMin(0.1));
 	const double exact_max[6] = {601, 501, 400.4, 128.7, 126.4, 72};
 	const double exact_min[6] = {-591, -611, -396.4, -137.7, 9.6, -72};
 	// The paper prints them as integers. All are rounded to the nearest but

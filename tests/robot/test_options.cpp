@@ -3,13 +3,13 @@
 
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/Loadable.h>
-#include <tfservo/robot/GantrySchema.h>
+#include <tfservo/robot/RobotSchema.h>
 
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
 using namespace tfservo;
-using GantryOptions = config::Loadable<robot::GantryOptions>;
+using GantryOptions = config::Loadable<robot::RobotOptions>;
 
 namespace
 {
@@ -78,7 +78,7 @@ TEST(RobotOptions, SavedSectionReloadsBitForBit)
 		EXPECT_EQ(back.dq_max[i], o.dq_max[i]);
 	}
 	EXPECT_EQ(back.camera_mount_rxyz_rad, o.camera_mount_rxyz_rad);
-	EXPECT_EQ(back.geometry().eMc.matrix(), o.geometry().eMc.matrix());
+	EXPECT_EQ(back.gantry().geometry().eMc.matrix(), o.gantry().geometry().eMc.matrix());
 }
 
 TEST(RobotOptions, BadValuesNameTheKeyAndTheExpectation)

@@ -201,7 +201,7 @@ TEST(RunScene3D, ObjectsAtTheTracePoses)
 	}
 
 	// The camera frames at the closed-form fMc of the trace's q.
-	const robot::GantryGeometry g = c.robot.geometry();
+	const robot::GantryGeometry g = c.robot.gantry().geometry();
 	const Eigen::Isometry3d fMc_first = robot::afma6::fMc(g, traceQ(trace, 0));
 	const Eigen::Isometry3d fMc_last = robot::afma6::fMc(g, traceQ(trace, frames - 1));
 	EXPECT_GT((fMc_first.translation() - fMc_last.translation()).norm(), 0.01);	 // the camera moved

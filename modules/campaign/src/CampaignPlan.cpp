@@ -381,21 +381,23 @@ void addRandom(
 	// same ones (a swept limit can leave some outside: those runs fail).
 	std::vector<std::string> base_overrides = common;
 	base_overrides.insert(base_overrides.end(), fixed.begin(), fixed.end());
-	const JointLimits limits = ExperimentConfig::load(base, base_overrides).robot.limits;
+	const robot::RobotOptions robot = ExperimentConfig::load(base, base_overrides).robot;
+	const JointLimitsX& limits = robot.limits;
 	std::mt19937 rng(static_cast<unsigned>(v.seed));
 	std::vector<std::string> starts;
 	const std::string label = sectionLabel(text, section, std::string("random.").size());
 	for (int i = 0; i < count; ++i)
 	{
-		Vector6d q;
-		for (int a = 0; a < kJoints; ++a)
+		std::vector<double> q(static_cast<std::size_t>(robot.joints()));
+		for (int a = 0; a < robot.joints(); ++a)
 		{
 			const double lo = limits.q_min[a] + margin * limits.range()[a];
 			const double hi = limits.q_max[a] - margin * limits.range()[a];
 			const double v = std::uniform_real_distribution<double>(lo, hi)(rng);
-			q[a] = isPrismatic(a) ? v : config::degreesFromRadians(v);	// INI units
+			q[static_cast<std::size_t>(a)] =
+				robot.units.isPrismatic(a) ? v : config::degreesFromRadians(v);	 // INI units
 		}
-		starts.push_back("robot.q_init=" + config::formatVector<6>(q));
+		starts.push_back("robot.q_init=" + config::formatVector(q.data(), q.size()));
 	}
 
 	for (std::size_t p = 0; p < points; ++p)

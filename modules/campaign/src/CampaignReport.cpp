@@ -70,24 +70,41 @@ void writeCsv(const CampaignPlan& plan, const std::vector<RunSummary>& records, 
 	f.commit();
 }
 
-/// q in the paper's units, as table cells.
-std::string displayRow(const std::string& label, const Vector6d& q)
+/// q in the paper's units (mm, deg), as table cells.
+std::string displayRow(const std::string& label, const JointVectorX& q, const JointUnits& units = kGantryUnits)
 {
-	const Vector6d d = toDisplayUnits(q);
+	const JointVectorX d = units.toDisplay(q);
 	std::string row = "| " + label + " |";
-	for (int i = 0; i < kJoints; ++i) row += " " + fmt(d[i], "%.0f") + " |";
+	for (int i = 0; i < d.size(); ++i) row += " " + fmt(d[i], "%.0f") + " |";
 	return row + "\n";
 }
 
-/// The last joint position of a run's trace, if it has one.
-std::optional<Vector6d> finalPosition(const fs::path& out, const std::string& run)
+/// The joint table's header: q1 (mm) ... qN (deg).
+std::string jointHeader(const JointUnits& units, const std::string& last_column = "")
+{
+	std::string head = "| |", rule = "| --- |";
+	for (int i = 0; i < units.joints; ++i)
+	{
+		head += " q" + std::to_string(i + 1) + " (" + units.displayName(i) + ") |";
+		rule += " --- |";
+	}
+	if (!last_column.empty())
+	{
+		head += " " + last_column + " |";
+		rule += " --- |";
+	}
+	return head + "\n" + rule + "\n";
+}
+
+/// The last joint position of a run's trace (its robot's `joints`), if it has one.
+std::optional<JointVectorX> finalPosition(const fs::path& out, const std::string& run, int joints)
 {
 	const fs::path trace = out / run / "trace.csv";
 	if (!fs::exists(trace)) return std::nullopt;
 	const record::TraceReader t(trace.string());
 	if (!t.rows()) return std::nullopt;
-	Vector6d q;
-	for (int a = 0; a < kJoints; ++a) q[a] = t.column("q" + std::to_string(a + 1)).back();
+	JointVectorX q(joints);
+	for (int a = 0; a < joints; ++a) q[a] = t.column("q" + std::to_string(a + 1)).back();
 	return q;
 }
 
@@ -104,24 +121,21 @@ std::string figureLinks(const fs::path& out, const PlannedRun& run)
 /// q in the paper's units, space separated.
 std::string toDisplayRow(const Vector6d& q)
 {
-	const Vector6d d = toDisplayUnits(q);
+	const JointVectorX d = kGantryUnits.toDisplay(q);
 	std::string text;
 	for (int i = 0; i < kJoints; ++i) text += (i ? " " : "") + fmt(d[i], "%.0f");
 	return text + " mm/deg";
 }
 
-const char* kJointHeader =
-	"| | q1 (mm) | q2 (mm) | q3 (mm) | q4 (deg) | q5 (deg) | q6 (deg) |\n"
-	"| --- | --- | --- | --- | --- | --- | --- |\n";
-
 /// One published final position against a run's: the table's three rows
 /// (published, tfservo, difference with the residual) and the residual's
 /// sentence.
 void comparison(
-	const PublishedResult& ref, const Vector6d& q, const std::string& run_label, std::string& table,
+	const PublishedResult& ref, const JointVectorX& q, const std::string& run_label, std::string& table,
 	std::string& details)
 {
 	const Vector6d diff = q - ref.final_q;
+	const JointVectorX diff_display = kGantryUnits.toDisplay(diff);
 	double residual = 0;
 	int within = 0;
 	std::string diff_row = "| difference |", excluded;
@@ -133,12 +147,12 @@ void comparison(
 		if (in) residual += std::pow(diff[a] / ref.tolerance[a], 2);
 		if (!in) excluded += (excluded.empty() ? "q" : ", q") + std::to_string(a + 1);
 		// A joint beyond its tolerance in bold; an excluded one in brackets.
-		const std::string d = fmt(toDisplayUnits(diff)[a], "%+.0f");
+		const std::string d = fmt(diff_display[a], "%+.0f");
 		const std::string cell = close ? d : "**" + d + "**";
 		diff_row += " " + (in ? cell : "(" + cell + ")") + " |";
 	}
 	for (const auto& [label, v] :
-		 {std::pair<std::string, Vector6d>{"**" + ref.source + "**", ref.final_q}, {run_label, q}})
+		 {std::pair<std::string, JointVectorX>{"**" + ref.source + "**", ref.final_q}, {run_label, q}})
 	{
 		table += displayRow(label, v);
 		table.insert(table.size() - 1, " |");
@@ -154,9 +168,7 @@ void comparison(
 /// published ones and its note.
 std::string referencesSection(const CampaignPlan& plan, const std::vector<RunSummary>& records, const fs::path& out)
 {
-	std::string table =
-		"| | q1 (mm) | q2 (mm) | q3 (mm) | q4 (deg) | q5 (deg) | q6 (deg) | residual |\n"
-		"| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+	std::string table = jointHeader(kGantryUnits, "residual");
 	std::string details;
 	for (const auto& ref : plan.references)
 	{
@@ -166,7 +178,7 @@ std::string referencesSection(const CampaignPlan& plan, const std::vector<RunSum
 		const std::string outcome =
 			std::string(toString(record.status)) + ", " + std::to_string(record.frames) + " frames";
 		details += "\n- **" + ref.source + "**, run [" + ref.run + "](" + ref.run + "/summary.json)";
-		const std::optional<Vector6d> q = finalPosition(out, ref.run);
+		const std::optional<JointVectorX> q = finalPosition(out, ref.run, kJoints);
 		if (!ref.hasFinal())
 			details += " (" + outcome + ").";
 		else if (q)
@@ -443,9 +455,11 @@ void writeReport(const CampaignPlan& plan, const std::vector<RunSummary>& record
 	{
 		const auto& c = plan.runs[i].config;
 		if (!c) continue;
-		const std::string key =
-			config::formatVector<6>(c->robot.q_init) + config::formatVector<6>(c->robot.limits.q_min) +
-			config::formatVector<6>(c->robot.limits.q_max) + config::formatDouble(c->controller.secondary.rho);
+		const std::string key = c->robot.urdf_path +
+								config::formatVector(c->robot.q_init.data(), c->robot.q_init.size()) +
+								config::formatVector(c->robot.limits.q_min.data(), c->robot.limits.q_min.size()) +
+								config::formatVector(c->robot.limits.q_max.data(), c->robot.limits.q_max.size()) +
+								config::formatDouble(c->controller.secondary.rho);
 		if (!groups.count(key)) keys.push_back(key);
 		groups[key].push_back(i);
 	}
@@ -453,23 +467,24 @@ void writeReport(const CampaignPlan& plan, const std::vector<RunSummary>& record
 	{
 		const auto& members = groups[key];
 		const ExperimentConfig& c = *plan.runs[members.front()].config;
-		const JointLimits& lim = c.robot.limits;
+		const JointLimitsX& lim = c.robot.limits;
+		const JointUnits& units = c.robot.units;
 		const double rho = c.controller.secondary.rho;
-		md << std::string("\n") + kJointHeader;
-		md << displayRow("Joint limit max", lim.q_max);
-		md << displayRow("Joint limit min", lim.q_min);
-		md << displayRow("Initial joint position", c.robot.q_init);
-		md << displayRow("Act. threshold max (rho = " + config::formatDouble(rho) + ")", lim.activationMax(rho));
-		md << displayRow("Act. threshold min", lim.activationMin(rho));
+		md << "\n" + (c.robot.model == robot::RobotModel::Urdf ? c.robot.urdf_file + ":\n\n" : "") + jointHeader(units);
+		md << displayRow("Joint limit max", lim.q_max, units);
+		md << displayRow("Joint limit min", lim.q_min, units);
+		md << displayRow("Initial joint position", c.robot.q_init, units);
+		md << displayRow("Act. threshold max (rho = " + config::formatDouble(rho) + ")", lim.activationMax(rho), units);
+		md << displayRow("Act. threshold min", lim.activationMin(rho), units);
 		for (const std::size_t i : members)
 		{
 			const auto& run = plan.runs[i];
-			const std::optional<Vector6d> q = finalPosition(out, run.name);
+			const std::optional<JointVectorX> q = finalPosition(out, run.name, c.robot.joints());
 			if (!q) continue;
 			md << displayRow(
 				"Final position: " + run.name + " (" + control::strategyName(run.config->controller) + ", " +
 					toString(records[i].status) + ", " + std::to_string(records[i].frames) + " frames)",
-				*q);
+				*q, units);
 		}
 	}
 	if (!plan.references.empty()) md << referencesSection(plan, records, out);

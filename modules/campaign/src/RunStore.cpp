@@ -80,7 +80,7 @@ std::string runsLine(const PlannedRun& run, const RunSummary& r, const std::stri
 		if (ov.rfind("experiment.name=", 0) != 0) overrides.push_back(ov);
 	o["overrides"] = overrides;
 	if (run.config)
-		o["q_init"] = experiment::jointValuesJson(run.config->robot.q_init);
+		o["q_init"] = experiment::jointValuesJson(run.config->robot.q_init, run.config->robot.units);
 	else
 		o["q_init"] = nullptr;
 	o["status"] = toString(r.status);
@@ -128,8 +128,8 @@ std::string recordProblem(const nlohmann::json& json)
 	{
 		if (!it->is_array()) return "joints_at_limit is no list";
 		for (const auto& j : *it)
-			if (!j.is_number_integer() || j.get<int>() < 1 || j.get<int>() > kJoints)
-				return "joints_at_limit holds no joint number 1 to 6";
+			if (!j.is_number_integer() || j.get<int>() < 1 || j.get<int>() > kMaxJoints)
+				return "joints_at_limit holds no joint number 1 to " + std::to_string(kMaxJoints);
 	}
 	return "";
 }

@@ -3,8 +3,8 @@
 #include <tfservo/config/ConfigText.h>
 #include <tfservo/core/version.h>
 #include <tfservo/experiment/ExperimentConfig.h>
-#include <tfservo/robot/Gantry.h>
-#include <tfservo/robot/GantrySchema.h>
+#include <tfservo/robot/Robot.h>
+#include <tfservo/robot/RobotSchema.h>
 #include <tfservo/robot/afma6_closed_form.h>
 
 #include <mrpt/poses/CPose3D.h>
@@ -18,11 +18,17 @@ namespace tfservo::cli
 {
 void GantryApp::initialize(int argc, const char** argv)
 {
-	TCLAP::CmdLine cmd("Print the Afma6 gantry camera pose and Jacobian at a joint position", ' ', kVersion);
+	TCLAP::CmdLine cmd(
+		"Print a robot's camera pose, Jacobian, singularity measures and limits at a joint position (the Afma6 "
+		"gantry, or the URDF arm of [robot] model = urdf)",
+		' ', kVersion);
 	TCLAP::UnlabeledValueArg<std::string> ini(
 		"ini", "INI file with a [robot] section (defaults: the paper's Table 1)", false, "", "FILE.ini", cmd);
 	TCLAP::ValueArg<std::string> q_arg(
-		"q", "q", "joint position \"[q1 q2 q3 q4 q5 q6]\" in m m m deg deg deg", false, "", "VECTOR", cmd);
+		"q", "q",
+		"joint position \"[q1 ... qN]\" in the robot's units (afma6: m m m deg deg deg; arms: deg per revolute "
+		"joint)",
+		false, "", "VECTOR", cmd);
 	parseCommandLine(cmd, argc, argv);
 
 	auto file =
@@ -37,17 +43,29 @@ void GantryApp::initialize(int argc, const char** argv)
 
 int GantryApp::run()
 {
-	robot::Gantry gantry(options_);
-	const Vector6d q = gantry.jointPositions();
-	const Eigen::Isometry3d fMc = gantry.cameraPose();
-	const Matrix6d J = gantry.cameraJacobian();
+	const std::unique_ptr<robot::Robot> robot = robot::makeRobot(options_);
+	const JointVectorX q = robot->jointPositions();
+	const robot::RobotKinematics kin = robot->kinematics(SingularityMeasure::Manipulability, false);
+	const JointUnits& units = options_.units;
+	const bool gantry = options_.model == robot::RobotModel::Afma6;
 
-	const Vector6d q_display = toDisplayUnits(q);
-	std::printf("tfservo-gantry: Afma6 gantry (Simbody model, servo = %s)\n", robot::toString(options_.servo));
-	std::printf(
-		"q (mm mm mm deg deg deg) = [%.3f %.3f %.3f %.3f %.3f %.3f]\n", q_display[0], q_display[1], q_display[2],
-		q_display[3], q_display[4], q_display[5]);
-	Eigen::Matrix4d m = fMc.matrix();
+	if (gantry)
+		std::printf("tfservo-gantry: Afma6 gantry (Simbody model, servo = %s)\n", robot::toString(options_.servo));
+	else
+		std::printf(
+			"tfservo-gantry: %s, %s -> %s, %d joints (Simbody model, servo = %s)\n", options_.urdf_path.c_str(),
+			options_.base_link.c_str(), options_.camera_link.c_str(), robot->joints(), robot::toString(options_.servo));
+	const JointVectorX q_display = units.toDisplay(q);
+	std::string unit_names, values;
+	for (int i = 0; i < q.size(); ++i)
+	{
+		unit_names += (i ? " " : "") + std::string(units.isPrismatic(i) ? "mm" : "deg");
+		char v[32];
+		std::snprintf(v, sizeof(v), "%s%.3f", i ? " " : "", q_display[i]);
+		values += v;
+	}
+	std::printf("q (%s) = [%s]\n", unit_names.c_str(), values.c_str());
+	Eigen::Matrix4d m = kin.fMc.matrix();
 	mrpt::math::CMatrixDouble44 hm;
 	for (int r = 0; r < 4; ++r)
 		for (int c = 0; c < 4; ++c) hm(r, c) = m(r, c);
@@ -58,8 +76,19 @@ int GantryApp::run()
 		pose.x(), pose.y(), pose.z(), mrpt::RAD2DEG(pose.yaw()), mrpt::RAD2DEG(pose.pitch()),
 		mrpt::RAD2DEG(pose.roll()));
 	std::cout << "fMc =\n" << m << "\n";
-	std::cout << "camera Jacobian J (rows vx vy vz wx wy wz; columns q1..q6) =\n" << J << "\n";
-	std::printf("det J = %.12f (closed form cos q5 = %.12f)\n", J.determinant(), robot::afma6::jacobianDeterminant(q));
+	std::cout << "camera Jacobian J (rows vx vy vz wx wy wz; columns q1..q" << q.size() << ") =\n" << kin.J << "\n";
+	if (gantry)
+		std::printf(
+			"det J = %.12f (closed form cos q5 = %.12f)\n", kin.det_J, robot::afma6::jacobianDeterminant(Vector6d(q)));
+	else if (q.size() == kJoints)
+		std::printf("det J = %.12f\n", kin.det_J);
+	std::printf("manipulability sqrt(det(J J^T)) = %.12f\n", kin.singularity);
+	std::printf("joint limits and speed limits:\n");
+	for (int i = 0; i < q.size(); ++i)
+		std::printf(
+			"  q%d %-24s [%.3f, %.3f] %s, dq_max %.3f %s/s\n", i + 1, options_.jointName(i).c_str(),
+			units.toDisplay(i, options_.limits.q_min[i]), units.toDisplay(i, options_.limits.q_max[i]),
+			units.displayName(i), units.toDisplay(i, options_.dq_max[i]), units.displayName(i));
 	return 0;
 }
 

@@ -51,6 +51,10 @@ const config::Schema<ControllerParams>& controllerSchema()
 		s.number(
 			"singularity_epsilon", field(&P::secondary, &SecondaryParams::singularity_epsilon),
 			"saturation of det J, eq. (21)", Range::positive());
+		s.choice(
+			"singularity_measure", field(&P::secondary, &SecondaryParams::singularity_measure),
+			"what eq. (19)-(21) read as det: det J (6 joints), or the manipulability sqrt(det(J J^T)) (any joint "
+			"count; |det J| for 6)");
 		s.choice("target_motion", field(&P::target_motion), "estimate of the target's own motion, section 4.2");
 		s.number(
 			"rank_threshold", field(&P::rank_threshold),

@@ -8,7 +8,7 @@
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceWriter.h>
 #include <tfservo/record/atomic_file.h>
-#include <tfservo/robot/Gantry.h>
+#include <tfservo/robot/Robot.h>
 #include <tfservo/viz/Overlay.h>
 #include <tfservo/viz/RunScene.h>
 
@@ -30,6 +30,11 @@ namespace
 bool isLine(const ExperimentConfig& c) { return c.target.type == vision::TargetType::Line; }
 
 bool isCorners(const ExperimentConfig& c) { return c.target.type == vision::TargetType::Corners; }
+
+bool manipulability(const ExperimentConfig& c)
+{
+	return c.controller.secondary.singularity_measure == SingularityMeasure::Manipulability;
+}
 
 /// The stop test's image error of a found target into f.err_px and
 /// f.err_theta_rad: point |P - Pd| in pixels, line |rho - rho*| fx and the
@@ -78,6 +83,74 @@ StopRule stopRule(const ExperimentConfig& c)
 	return r;
 }
 
+/// The controller of the robot's joint count behind one interface: the loop
+/// is written once for every robot, the control law keeps fixed-size math.
+class ControlLaw
+{
+   public:
+	struct Result
+	{
+		const control::TaskVector& error;
+		const JointVectorX qdot;
+		double h_s, task_scale;
+		control::StepStatus status;
+		const char* failure;
+	};
+	virtual ~ControlLaw() = default;
+	virtual Result step(
+		const control::Task& task, const robot::RobotKinematics& kin, const JointVectorX& q, const JointVectorX& qdot,
+		double t) = 0;
+};
+
+template <int N>
+class ControlLawOf final : public ControlLaw
+{
+   public:
+	explicit ControlLawOf(const ExperimentConfig& c)
+		: controller_(
+			  params(c), JointLimitsTpl<N>(c.robot.limits), c.kalman, {c.robot.dq_max, c.experiment.frame_period_s})
+	{
+		controller_.reset(c.robot.q_init, 0.0);
+	}
+
+	Result step(
+		const control::Task& task, const robot::RobotKinematics& kin, const JointVectorX& q, const JointVectorX& qdot,
+		double t) override
+	{
+		state_.q = q;
+		state_.qdot = qdot;
+		state_.J = kin.J;
+		state_.det_J = kin.singularity;
+		if (kin.dsingularity_dq.size() == N)
+			state_.ddet_dq = kin.dsingularity_dq;
+		else
+			state_.ddet_dq.setZero();
+		const auto& r = controller_.step(task, state_, t);
+		return {r.error, r.qdot, r.cost.h, r.task_scale, r.status, r.failure};
+	}
+
+   private:
+	static control::ControllerParamsTpl<N> params(const ExperimentConfig& c)
+	{
+		// The gantry keeps its own [controller] sns_ddq_max; an arm brakes
+		// at its units' default (ExperimentConfig refuses another value).
+		if (c.robot.model == robot::RobotModel::Afma6)
+			return control::ControllerParamsTpl<N>(c.controller, kGantryUnits);
+		return control::ControllerParamsTpl<N>(c.controller, c.robot.units);
+	}
+
+	control::TaskFunctionControllerTpl<N> controller_;
+	control::RobotStateTpl<N> state_;
+};
+
+std::unique_ptr<ControlLaw> makeControlLaw(const ExperimentConfig& c)
+{
+	if (c.robot.joints() == 6) return std::make_unique<ControlLawOf<6>>(c);
+	if (c.robot.joints() == 7) return std::make_unique<ControlLawOf<7>>(c);
+	throw std::invalid_argument(
+		"the controller is built for 6 or 7 joints; the robot has " + std::to_string(c.robot.joints()));
+}
+
 class Recorder
 {
    public:
@@ -89,7 +162,7 @@ class Recorder
 		if (c.output.csv)
 			trace_ = std::make_unique<record::TraceWriter>(
 				(fs::path(out_dir) / "trace.csv").string(), isCorners(c) ? 8 : 2,
-				c.controller.limits == control::LimitMode::Sns, c.robot.limits);
+				c.controller.limits == control::LimitMode::Sns, c.robot.limits, manipulability(c));
 		if (c.output.rawlog)
 		{
 			rawlog_ = std::make_unique<record::RawlogWriter>(
@@ -152,11 +225,10 @@ struct ExperimentSession::Impl
 	std::string out_dir;
 	std::chrono::steady_clock::time_point wall_start = std::chrono::steady_clock::now();
 	bool out_dir_ready = prepareOutDir();
-	robot::Gantry gantry{c.robot};
-	Eigen::Isometry3d fMc_init = gantry.cameraPose();
+	std::unique_ptr<robot::Robot> robot = robot::makeRobot(c.robot);
+	Eigen::Isometry3d fMc_init = robot->kinematics(c.controller.secondary.singularity_measure, false).fMc;
 	FeatureExtractor extractor{c.camera, c.target, c.features, c.experiment.seed};
-	control::TaskFunctionController controller{
-		c.controller, c.robot.limits, c.kalman, {c.robot.dq_max, c.experiment.frame_period_s}};
+	std::unique_ptr<ControlLaw> controller = makeControlLaw(c);
 	Recorder recorder;
 
 	double dt = c.experiment.frame_period_s;
@@ -171,7 +243,8 @@ struct ExperimentSession::Impl
 	/// The last frame's measurement (the extractor's, valid until the next).
 	const vision::FeatureMeasurement* m = nullptr;
 	control::Task task;
-	control::RobotState robot_state;
+	/// The rates the robot applied in the last step (the controller's q dot).
+	JointVectorX qdot_applied = JointVectorX::Zero(c.robot.joints());
 	int k = 0;	///< the next frame
 	bool ended = false;
 	/// What a StopDeadline writes from its thread while a frame is under
@@ -186,7 +259,6 @@ struct ExperimentSession::Impl
 		mrpt::system::COutputLogger& logger)
 		: c(config), stop(stop_request), log(logger), out_dir(dir), recorder(c, out_dir, mrpt::Clock::now())
 	{
-		controller.reset(c.robot.q_init, 0.0);
 		summary.name = c.experiment.name;
 		summary.status = RunStatus::Running;
 		summary.q_init = c.robot.q_init;
@@ -250,15 +322,17 @@ struct ExperimentSession::Impl
 	{
 		f.k = k;
 		f.t = k * dt;
-		f.q = gantry.jointPositions();
-		const robot::KinematicSnapshot kin = gantry.kinematics(c.controller.secondary.singularity_K != 0.0);
+		f.q = robot->jointPositions();
+		const robot::RobotKinematics kin =
+			robot->kinematics(c.controller.secondary.singularity_measure, c.controller.secondary.singularity_K != 0.0);
 		f.fMc = kin.fMc;
 		f.det_j = kin.det_J;
+		f.singularity = kin.singularity;
 		f.fMt = c.target.poseInBase(fMc_init, f.t);
 		m = &extractor.measure(f.fMc.inverse() * f.fMt);
 		f.found = m->found;
 		f.s = measured(*m);
-		f.qdot.setZero();
+		f.qdot.setZero(f.q.size());
 		f.h_s = std::nan("");
 		f.task_scale = std::nan("");
 		f.error.setConstant(s_star.size(), std::nan(""));
@@ -267,14 +341,10 @@ struct ExperimentSession::Impl
 		{
 			f.lost_frames = 0;
 			buildTask(*m);
-			robot_state.q = f.q;
-			robot_state.J = kin.J;
-			robot_state.det_J = kin.det_J;
-			robot_state.ddet_dq = kin.ddet_dq;
-			const auto& rep = controller.step(task, robot_state, f.t);
+			const ControlLaw::Result rep = controller->step(task, kin, f.q, qdot_applied, f.t);
 			f.error = rep.error;
 			f.qdot = rep.qdot;
-			f.h_s = rep.cost.h;
+			f.h_s = rep.h_s;
 			f.task_scale = rep.task_scale;
 			setImageError(c, f);
 			if (rep.status != control::StepStatus::Ok)
@@ -283,7 +353,7 @@ struct ExperimentSession::Impl
 		}
 		else
 			++f.lost_frames;
-		f.halted = gantry.halted();
+		f.halted = robot->halted();
 		f.status = summary.error.empty() ? stop_rule.status(f, stop && stop->load()) : RunStatus::Error;
 		if (f.halted)
 		{
@@ -309,7 +379,7 @@ struct ExperimentSession::Impl
 		}
 		if (f.status != RunStatus::Running) return false;
 
-		robot_state.qdot = gantry.step(f.qdot, dt).qdot_applied;
+		qdot_applied = robot->step(f.qdot, dt).qdot_applied;
 		if (k % 100 == 0) log.logFmt(mrpt::system::LVL_DEBUG, "frame %d: err %.3f px", k, f.err_px);
 		++k;
 		return true;
@@ -323,7 +393,7 @@ struct ExperimentSession::Impl
 		s.final_err_px = f.err_px;
 		s.q_final = f.q;
 		s.joints_at_limit.clear();
-		for (int i = 0; i < kJoints; ++i)
+		for (int i = 0; i < f.q.size(); ++i)
 			if (f.q[i] <= c.robot.limits.q_min[i] || f.q[i] >= c.robot.limits.q_max[i])
 				s.joints_at_limit.push_back(i + 1);
 		s.mean_err_moving_px = moving_frames ? moving_err_sum / moving_frames : std::nan("");
@@ -391,7 +461,8 @@ viz::RunSetup runSetup(const ExperimentConfig& c)
 	s.name = c.experiment.name;
 	s.camera = c.camera;
 	s.target = c.target;
-	s.limits = c.robot.limits;
+	// The gantry's workspace box is its three slides' range.
+	if (c.robot.model == robot::RobotModel::Afma6) s.limits = JointLimits(c.robot.limits);
 	s.rho = c.controller.secondary.rho;
 	s.secondary = control::strategyName(c.controller);
 	s.frame_period_s = c.experiment.frame_period_s;
@@ -439,7 +510,7 @@ RunSummary Experiment::run(
 		s.status = RunStatus::Error;
 		s.error = oneLine(e.what());
 		s.final_err_px = s.mean_err_moving_px = std::nan("");
-		s.q_final.setConstant(std::nan(""));
+		s.q_final.setConstant(config_.robot.joints(), std::nan(""));
 		std::string message = s.error;
 		try
 		{

@@ -35,6 +35,23 @@ void checkFeaturesForTarget(const ExperimentConfig& c, const ConfigText& text)
 		fail("desired", "8 numbers", "the 4 corners, or a desired_pose");
 }
 
+/// [controller] against the robot's joint count.
+void checkControllerForRobot(const ExperimentConfig& c, const ConfigText& text)
+{
+	const int n = c.robot.joints();
+	if (n != kJoints && c.controller.secondary.singularity_measure == SingularityMeasure::Det)
+		throw ConfigError(
+			text.name(), "controller", "singularity_measure",
+			config::rawValue(text, "controller", "singularity_measure").value_or("det (default)"),
+			"manipulability with a robot of " + std::to_string(n) + " joints (det J needs a square J: 6 joints)");
+	if (c.robot.model == robot::RobotModel::Urdf &&
+		c.controller.sns.ddq_max != control::defaultAccelerationBound<kJoints>())
+		throw ConfigError(
+			text.name(), "controller", "sns_ddq_max", config::rawValue(text, "controller", "sns_ddq_max").value_or(""),
+			"the default with model = urdf (the arms brake at 1 m/s^2 per prismatic and 180 deg/s^2 per revolute "
+			"joint; the key is the gantry's)");
+}
+
 ExperimentConfig parse(const ConfigText& text)
 {
 	ExperimentConfig::checkSections(text);
@@ -45,6 +62,7 @@ ExperimentConfig parse(const ConfigText& text)
 	ExperimentConfig c;
 	ExperimentConfig::forEachSection(c, [&](auto& options, const auto& schema) { schema.load(options, text); });
 	checkFeaturesForTarget(c, text);
+	checkControllerForRobot(c, text);
 	// The rule over several sections, once they are all read.
 	if (const auto expected = vision::desiredFeatureOutsideImage(c.features, c.target.type, c.camera.intrinsics))
 	{

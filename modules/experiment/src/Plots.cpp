@@ -6,7 +6,7 @@
 #include <tfservo/experiment/ExperimentConfig.h>
 #include <tfservo/record/TraceReader.h>
 #include <tfservo/record/atomic_file.h>
-#include <tfservo/robot/Gantry.h>
+#include <tfservo/robot/Robot.h>
 
 #include <sys/wait.h>
 #include <unistd.h>
@@ -218,8 +218,9 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		dq.push_back(trace.column("dq" + std::to_string(i)));
 	}
 	std::vector<std::vector<double>> q;
-	for (int i = 1; i <= 6; ++i) q.push_back(trace.column("q" + std::to_string(i)));
-	robot::Gantry gantry(c.robot);
+	const int joints = c.robot.joints();
+	for (int i = 1; i <= joints; ++i) q.push_back(trace.column("q" + std::to_string(i)));
+	const std::unique_ptr<robot::Robot> robot = robot::makeRobot(c.robot);
 	std::string data;
 	for (std::size_t k = 0; k < trace.rows(); ++k)
 	{
@@ -230,10 +231,11 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		row += " " + number(q5[k] * 180 / M_PI);
 		for (int i = 0; i < 6; ++i) row += " " + number(dq[i][k]);
 		row += " " + number(K.cx + K.fx * s1[k]) + " " + number(K.cy + K.fy * s2[k]);
-		Vector6d qk;
-		for (int i = 0; i < 6; ++i) qk[i] = q[i][k];
-		gantry.setJointPositions(qk);
-		const Eigen::Vector3d camera = 1000 * gantry.cameraPose().translation();
+		JointVectorX qk(joints);
+		for (int i = 0; i < joints; ++i) qk[i] = q[static_cast<std::size_t>(i)][k];
+		robot->setJointPositions(qk);
+		const Eigen::Vector3d camera =
+			1000 * robot->kinematics(c.controller.secondary.singularity_measure, false).fMc.translation();
 		for (int i = 0; i < 3; ++i) row += " " + number(camera[i]);
 		if (corners)
 		{

@@ -10,12 +10,12 @@
 
 namespace tfservo::experiment
 {
-nlohmann::ordered_json jointValuesJson(const Vector6d& q)
+nlohmann::ordered_json jointValuesJson(const JointVectorX& q, const JointUnits& units)
 {
-	const Vector6d d = toDisplayUnits(q);
+	const JointVectorX d = units.toDisplay(q);
 	nlohmann::ordered_json o;
-	o["si"] = std::vector<double>(q.data(), q.data() + kJoints);
-	o["mm_deg"] = std::vector<double>(d.data(), d.data() + kJoints);
+	o["si"] = std::vector<double>(q.data(), q.data() + q.size());
+	o["mm_deg"] = std::vector<double>(d.data(), d.data() + d.size());
 	return o;
 }
 
@@ -27,13 +27,21 @@ nlohmann::ordered_json summaryJson(const RunSummary& s, const ExperimentConfig& 
 	o["status"] = toString(s.status);
 	o["frames"] = s.frames;
 	o["final_err_px"] = s.final_err_px;
-	o["q_init"] = jointValuesJson(s.q_init);
-	o["q_final"] = jointValuesJson(s.q_final);
+	o["q_init"] = jointValuesJson(s.q_init, c.robot.units);
+	o["q_final"] = jointValuesJson(s.q_final, c.robot.units);
 	o["joints_at_limit"] = s.joints_at_limit;
 	o["min_limit_margin"] = s.min_limit_margin;
 	o["mean_err_moving_px"] = s.mean_err_moving_px;
 	o["feature_source"] = vision::toString(c.features.source);
 	o["secondary"] = control::toString(c.controller.secondary.joint);
+	// Only for an arm: the gantry's summaries keep their bytes.
+	if (c.robot.model == robot::RobotModel::Urdf)
+	{
+		o["robot"] = c.robot.urdf_file;
+		std::vector<std::string> names;
+		for (int i = 0; i < c.robot.joints(); ++i) names.push_back(c.robot.jointName(i));
+		o["joints"] = names;
+	}
 	// Only where there is one (limits = sns): the other summaries keep their bytes.
 	if (std::isfinite(s.task_scale_min)) o["task_scale_min"] = s.task_scale_min;
 	o["wall_time_s"] = s.wall_time_s;
@@ -57,12 +65,14 @@ RunSummary summaryFromJson(const nlohmann::json& json)
 		return v && v->is_string() ? v->get<std::string>() : std::string();
 	};
 	auto joints = [&](const char* key) {
-		Vector6d q = Vector6d::Constant(kUnknown);
+		JointVectorX q;
 		const auto* v = member(key);
-		if (!v || !v->is_object() || !v->contains("si") || !(*v)["si"].is_array() || (*v)["si"].size() != kJoints)
-			return q;
-		for (int i = 0; i < kJoints; ++i)
-			if ((*v)["si"][i].is_number()) q[i] = (*v)["si"][i].get<double>();
+		if (!v || !v->is_object() || !v->contains("si") || !(*v)["si"].is_array()) return q;
+		const auto& si = (*v)["si"];
+		if (si.empty() || si.size() > static_cast<std::size_t>(kMaxJoints)) return q;
+		q.setConstant(static_cast<int>(si.size()), kUnknown);
+		for (int i = 0; i < q.size(); ++i)
+			if (si[static_cast<std::size_t>(i)].is_number()) q[i] = si[static_cast<std::size_t>(i)].get<double>();
 		return q;
 	};
 	r.name = text("name");

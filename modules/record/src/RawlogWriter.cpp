@@ -106,8 +106,8 @@ void RawlogWriter::writeFrame(const FrameRecord& f, const mrpt::img::CImage* ima
 	pose.pose.mean = camera_pose;
 	write(pose);
 
-	write(daq("JOINT_Q", stamp, {f.q.data(), f.q.data() + kJoints}));
-	write(daq("JOINT_DQ", stamp, {f.qdot.data(), f.qdot.data() + kJoints}));
+	write(daq("JOINT_Q", stamp, {f.q.data(), f.q.data() + f.q.size()}));
+	write(daq("JOINT_DQ", stamp, {f.qdot.data(), f.qdot.data() + f.qdot.size()}));
 	write(daq("FEATURES", stamp, toStd(f.s), toStd(f.s_star)));
 	write(daq("FEATURE_ERROR", stamp, toStd(f.error)));
 	write(daq("COST", stamp, {f.h_s, f.det_j}));

@@ -14,19 +14,21 @@ namespace
 void number(std::FILE* f, double v) { std::fprintf(f, "%.17g", v); }
 }  // namespace
 
-std::vector<TraceWriter::Column> TraceWriter::columns(int feature_count, bool task_scale, const JointLimits& limits)
+std::vector<TraceWriter::Column> TraceWriter::columns(
+	int feature_count, bool task_scale, const JointLimitsX& limits, bool manipulability)
 {
+	const int joints = limits.joints();
 	std::vector<Column> c;
 	c.push_back({"frame", [](std::FILE* f, const FrameRecord& r) { std::fprintf(f, "%d", r.k); }});
 	c.push_back({"t", [](std::FILE* f, const FrameRecord& r) { number(f, r.t); }});
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < joints; ++i)
 		c.push_back({"q" + std::to_string(i + 1), [i](std::FILE* f, const FrameRecord& r) { number(f, r.q[i]); }});
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < joints; ++i)
 		c.push_back({"dq" + std::to_string(i + 1), [i](std::FILE* f, const FrameRecord& r) { number(f, r.qdot[i]); }});
 	c.push_back({"err_px", [](std::FILE* f, const FrameRecord& r) { number(f, r.err_px); }});
 	c.push_back({"h_s", [](std::FILE* f, const FrameRecord& r) { number(f, r.h_s); }});
 	c.push_back({"det_j", [](std::FILE* f, const FrameRecord& r) { number(f, r.det_j); }});
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < joints; ++i)
 		c.push_back({"jl" + std::to_string(i + 1), [i, limits](std::FILE* f, const FrameRecord& r) {
 						 number(f, limits.normalized(r.q)[i]);
 					 }});
@@ -37,19 +39,25 @@ std::vector<TraceWriter::Column> TraceWriter::columns(int feature_count, bool ta
 		c.push_back(
 			{"sd" + std::to_string(i + 1), [i](std::FILE* f, const FrameRecord& r) { number(f, r.s_star[i]); }});
 	if (task_scale) c.push_back({"task_scale", [](std::FILE* f, const FrameRecord& r) { number(f, r.task_scale); }});
+	if (manipulability)
+		c.push_back({"manipulability", [](std::FILE* f, const FrameRecord& r) { number(f, r.singularity); }});
 	return c;
 }
 
-std::string TraceWriter::header(int feature_count, bool task_scale)
+std::string TraceWriter::header(int feature_count, bool task_scale, int joints, bool manipulability)
 {
 	std::string h;
-	for (const auto& column : columns(feature_count, task_scale, JointLimits()))
+	JointLimitsX limits;
+	limits.q_min.setZero(joints);
+	limits.q_max.setZero(joints);
+	for (const auto& column : columns(feature_count, task_scale, limits, manipulability))
 		h += (h.empty() ? "" : ",") + column.name;
 	return h;
 }
 
-TraceWriter::TraceWriter(const std::string& path, int feature_count, bool task_scale, const JointLimits& limits)
-	: path_(path), columns_(columns(feature_count, task_scale, limits))
+TraceWriter::TraceWriter(
+	const std::string& path, int feature_count, bool task_scale, const JointLimitsX& limits, bool manipulability)
+	: path_(path), columns_(columns(feature_count, task_scale, limits, manipulability))
 {
 	// O_NOFOLLOW: a symlink left at `path` is an error, never written through.
 	const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0666);
@@ -59,7 +67,7 @@ TraceWriter::TraceWriter(const std::string& path, int feature_count, bool task_s
 		if (fd >= 0) ::close(fd);
 		throw std::runtime_error(path + ": cannot open for writing (" + why + ")");
 	}
-	std::fprintf(file_, "%s\n", header(feature_count, task_scale).c_str());
+	std::fprintf(file_, "%s\n", header(feature_count, task_scale, limits.joints(), manipulability).c_str());
 	flush();
 }
 

@@ -52,18 +52,6 @@ struct Transmission
 
 }  // namespace
 
-double saturateVelocity(const Vector6d& qdot, const Vector6d& dq_max, Vector6d& saturated)
-{
-	double scale = 1.0;
-	for (int i = 0; i < kJoints; ++i)
-	{
-		const double a = std::abs(qdot[i]);
-		if (a > dq_max[i]) scale = std::min(scale, dq_max[i] / a);
-	}
-	saturated = scale * qdot;
-	return scale;
-}
-
 struct Gantry::Impl
 {
 	GantryOptions options;
@@ -81,9 +69,7 @@ struct Gantry::Impl
 	// Cached views of the state, refreshed whenever Q changes.
 	Vector6d q = Vector6d::Zero();
 	Vector6d qdot = Vector6d::Zero();
-	bool halted = false;
-	/// clamp policy: axes held against a stop (+1 at max, -1 at min, 0 free).
-	std::array<int, kJoints> held{};
+	HardStops stops;
 
 	explicit Impl(const GantryOptions& o)
 		: options(o),
@@ -144,8 +130,7 @@ struct Gantry::Impl
 	void reset()
 	{
 		state.setTime(0);
-		halted = false;
-		held.fill(0);
+		stops.clear();
 		drives.clearAllMobilityForces(state);
 		writeJoints(options.q_init, Vector6d::Zero());
 	}
@@ -162,12 +147,6 @@ struct Gantry::Impl
 	void stepDynamic(const Vector6d& qdot_cmd, double dt, StepReport& report);
 	void integrateRK4(double h);
 	Vector6d driveEffort(const Vector6d& qdot_cmd);
-	/// Clamps q_new to the limits given the motion from q_old over
-	/// [t0, t0 + h] of the step; returns the fraction of h at the first hit
-	/// (1 if none) and records the hits.
-	double applyStops(
-		const Vector6d& q_old, Vector6d& q_new, Vector6d& qdot_new, const Vector6d& qdot_cmd, double t0, double h,
-		StepReport& report);
 };
 
 StepReport Gantry::Impl::step(const Vector6d& qdot_cmd, double dt)
@@ -177,77 +156,21 @@ StepReport Gantry::Impl::step(const Vector6d& qdot_cmd, double dt)
 
 	StepReport report;
 	report.saturation_scale = saturateVelocity(qdot_cmd, options.dq_max, report.qdot_applied);
-	if (halted)
+	if (stops.halted)
 	{
 		report.halted = true;
 		report.qdot_applied.setZero();
 		state.setTime(state.getTime() + dt);
 		return report;
 	}
-	// A held axis is released as soon as the command leaves its stop.
-	for (int i = 0; i < kJoints; ++i)
-		if (held[i] * report.qdot_applied[i] < 0) held[i] = 0;
+	stops.release(report.qdot_applied);
 
 	if (options.servo == ServoModel::Ideal)
 		stepIdeal(report.qdot_applied, dt, report);
 	else
 		stepDynamic(report.qdot_applied, dt, report);
-	report.halted = halted;
+	report.halted = stops.halted;
 	return report;
-}
-
-double Gantry::Impl::applyStops(
-	const Vector6d& q_old, Vector6d& q_new, Vector6d& qdot_new, const Vector6d& qdot_cmd, double t0, double h,
-	StepReport& report)
-{
-	const JointLimits& lim = options.limits;
-	// Fraction of the interval at which each axis meets its stop.
-	std::array<double, kJoints> fraction;
-	fraction.fill(2.0);
-	double first = 2.0;
-	for (int i = 0; i < kJoints; ++i)
-	{
-		const bool over = q_new[i] > lim.q_max[i] || (q_old[i] >= lim.q_max[i] && qdot_cmd[i] > 0);
-		const bool under = q_new[i] < lim.q_min[i] || (q_old[i] <= lim.q_min[i] && qdot_cmd[i] < 0);
-		if (!over && !under) continue;
-		const double limit = over ? lim.q_max[i] : lim.q_min[i];
-		const double travel = q_new[i] - q_old[i];
-		fraction[i] = travel != 0 ? std::clamp((limit - q_old[i]) / travel, 0.0, 1.0) : 0.0;
-		first = std::min(first, fraction[i]);
-	}
-	if (first > 1.0) return 1.0;
-
-	auto recordHit = [&](int i) {
-		report.hit_mask |= static_cast<std::uint8_t>(1u << i);
-		report.hit_time_s[i] = t0 + fraction[i] * h;
-	};
-
-	if (options.on_joint_limit == JointLimitPolicy::Stop)
-	{
-		// The controller halts at the first contact: every axis stops where it
-		// was then, and the axes that touched sit exactly on their stop.
-		const Vector6d travel = q_new - q_old;
-		q_new = q_old + first * travel;
-		for (int i = 0; i < kJoints; ++i)
-		{
-			if (fraction[i] != first) continue;
-			recordHit(i);
-			q_new[i] = q_new[i] > lim.middle()[i] ? lim.q_max[i] : lim.q_min[i];
-		}
-		qdot_new.setZero();
-		halted = true;
-		return first;
-	}
-	for (int i = 0; i < kJoints; ++i)
-	{
-		if (fraction[i] > 1.0) continue;
-		recordHit(i);
-		const bool at_max = q_new[i] > lim.middle()[i];
-		q_new[i] = at_max ? lim.q_max[i] : lim.q_min[i];
-		qdot_new[i] = 0;
-		held[i] = at_max ? 1 : -1;
-	}
-	return 1.0;
 }
 
 void Gantry::Impl::stepIdeal(const Vector6d& qdot_cmd, double dt, StepReport& report)
@@ -255,7 +178,7 @@ void Gantry::Impl::stepIdeal(const Vector6d& qdot_cmd, double dt, StepReport& re
 	const Vector6d q_old = q;
 	Vector6d q_new = q + dt * qdot_cmd;
 	Vector6d qdot_new = qdot_cmd;
-	applyStops(q_old, q_new, qdot_new, qdot_cmd, 0.0, dt, report);
+	stops.apply(options.limits, options.on_joint_limit, q_old, q_new, qdot_new, qdot_cmd, 0.0, dt, report);
 	state.setTime(state.getTime() + dt);
 	writeJoints(q_new, qdot_new);
 }
@@ -269,7 +192,7 @@ Vector6d Gantry::Impl::driveEffort(const Vector6d& qdot_cmd)
 	system.realize(state, SimTK::Stage::Velocity);
 	Vector6d qddot = (2 * M_PI * options.dynamic_bandwidth_hz.array() * (qdot_cmd - qdot).array()).matrix();
 	for (int i = 0; i < kJoints; ++i)
-		if (held[i] != 0) qddot[i] = 0;
+		if (stops.held[i] != 0) qddot[i] = 0;
 
 	SimTK::Vector udot(kJoints), residual(kJoints);
 	transmission.toMobilizers(qddot, udot);
@@ -317,7 +240,7 @@ void Gantry::Impl::stepDynamic(const Vector6d& qdot_cmd, double dt, StepReport& 
 	const double h = dt / substeps;
 	const double t_end = state.getTime() + dt;
 	SimTK::Vector f(kJoints);
-	for (int s = 0; s < substeps && !halted; ++s)
+	for (int s = 0; s < substeps && !stops.halted; ++s)
 	{
 		transmission.effortToMobilizers(driveEffort(qdot_cmd), f);
 		drives.setAllMobilityForces(state, f);
@@ -327,9 +250,9 @@ void Gantry::Impl::stepDynamic(const Vector6d& qdot_cmd, double dt, StepReport& 
 		Vector6d q_new = transmission.toJoints(state.getQ());
 		Vector6d qdot_new = transmission.toJoints(state.getU());
 		// toJoints maps coordinates; rates map the same linear way.
-		applyStops(q_old, q_new, qdot_new, qdot_cmd, s * h, h, report);
+		stops.apply(options.limits, options.on_joint_limit, q_old, q_new, qdot_new, qdot_cmd, s * h, h, report);
 		for (int i = 0; i < kJoints; ++i)
-			if (held[i] != 0) qdot_new[i] = 0;
+			if (stops.held[i] != 0) qdot_new[i] = 0;
 		writeJoints(q_new, qdot_new);
 	}
 	state.setTime(t_end);
@@ -350,15 +273,14 @@ void Gantry::setJointPositions(const Vector6d& q)
 	if (!q.allFinite() || !impl_->options.limits.contains(q))
 		throw std::invalid_argument("Gantry::setJointPositions: q outside the joint limits");
 	// A robot placed anew starts afresh: not halted, no axis held.
-	impl_->halted = false;
-	impl_->held.fill(0);
+	impl_->stops.clear();
 	impl_->writeJoints(q, Vector6d::Zero());
 }
 
 const Vector6d& Gantry::jointPositions() const { return impl_->q; }
 Vector6d Gantry::jointVelocities() const { return impl_->qdot; }
 double Gantry::time() const { return impl_->state.getTime(); }
-bool Gantry::halted() const { return impl_->halted; }
+bool Gantry::halted() const { return impl_->stops.halted; }
 
 Eigen::Isometry3d Gantry::Impl::cameraPose() const { return toEigen(axes[5].getBodyTransform(state)) * geometry.eMc; }
 
@@ -375,7 +297,8 @@ Matrix6d Gantry::Impl::mobilityJacobian(const Eigen::Isometry3d& f_M_c) const
 	const Eigen::Matrix3d cRf = f_M_c.linear().transpose();
 
 	Matrix6d J_u;
-	for (int j = 0; j < kJoints; ++j) J_u.col(j) = mobilizerTwist(axes[j], state, isPrismatic(j), camera_origin, cRf);
+	for (int j = 0; j < kJoints; ++j)
+		J_u.col(j) = mobilizerTwist(axes[j], state, kGantryUnits.isPrismatic(j), camera_origin, cRf);
 	return J_u;
 }
 

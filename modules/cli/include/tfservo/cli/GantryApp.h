@@ -1,10 +1,11 @@
 #pragma once
-/// tfservo-gantry as a class: the Afma6 gantry model at a joint position,
-/// its camera pose fMc, camera Jacobian and det J; with no --q, at the
-/// [robot] q_init of the file (or the defaults).
-///   tfservo-gantry [FILE.ini] [--q "[q1 ... q6]"]
+/// tfservo-gantry as a class: the robot of a [robot] section (the Afma6
+/// gantry by default, or a URDF arm) at a joint position: its camera pose
+/// fMc, camera Jacobian, det J and manipulability, joint limits and speed
+/// limits; with no --q, at the [robot] q_init of the file (or the defaults).
+///   tfservo-gantry [FILE.ini] [--q "[q1 ... qN]"]
 
-#include <tfservo/robot/GantryOptions.h>
+#include <tfservo/robot/RobotOptions.h>
 
 namespace tfservo::cli
 {
@@ -17,7 +18,7 @@ class GantryApp
 	int run();
 
    private:
-	robot::GantryOptions options_;
+	robot::RobotOptions options_;
 };
 
 }  // namespace tfservo::cli

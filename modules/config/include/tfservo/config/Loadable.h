@@ -5,7 +5,7 @@
 /// option module declares next to its schema (found by argument-dependent
 /// lookup). The cores keep plain structs; MRPT-style callers use this.
 ///
-///   tfservo::config::Loadable<tfservo::robot::GantryOptions> robot;
+///   tfservo::config::Loadable<tfservo::robot::RobotOptions> robot;
 ///   robot.loadFromConfigFile(ini, "robot");
 ///   tfservo::robot::Gantry gantry(robot);
 

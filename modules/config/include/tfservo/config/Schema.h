@@ -230,6 +230,18 @@ class Schema
 			 std::move(write)});
 	}
 
+	/// A step that completes the options from the keys read before it (a
+	/// file they name, the defaults of the keys after it); not a key. It
+	/// throws ConfigError itself.
+	Schema& derive(Read complete)
+	{
+		Step step;
+		step.read = std::move(complete);
+		step.derived = true;
+		steps_.push_back(std::move(step));
+		return *this;
+	}
+
 	/// A rule over several keys, checked where it stands in the table: when
 	/// `violation` returns an expectation, the error names `key` (its text,
 	/// or its default value when the file does not set it).
@@ -279,7 +291,7 @@ class Schema
 	void save(const T& options, mrpt::config::CConfigFileBase& target, const std::string& section) const
 	{
 		for (const Step& step : steps_)
-			if (step.read)
+			if (step.read && !step.derived)
 			{
 				std::string comment = step.doc;
 				if (!step.unit.empty()) comment += " (" + step.unit + ")";
@@ -301,7 +313,7 @@ class Schema
 	{
 		std::vector<std::string> k;
 		for (const Step& step : steps_)
-			if (step.read) k.push_back(step.key);
+			if (step.read && !step.derived) k.push_back(step.key);
 		return k;
 	}
 
@@ -311,7 +323,8 @@ class Schema
 		const T defaults{};
 		std::vector<KeyDoc> d;
 		for (const Step& step : steps_)
-			if (step.read) d.push_back({step.key, step.write(defaults), step.unit, step.accepted, step.doc});
+			if (step.read && !step.derived)
+				d.push_back({step.key, step.write(defaults), step.unit, step.accepted, step.doc});
 		return d;
 	}
 
@@ -327,6 +340,7 @@ class Schema
 	{
 		std::string key, unit, accepted, doc;
 		bool lists_choices = false;	 ///< an enum: its words go in the saved comment
+		bool derived = false;  ///< derive(): a step, not a key
 		Read read;	///< empty for a check
 		Write write;
 		Violation violation;
@@ -369,7 +383,7 @@ class Schema
 	const Step& entry(const std::string& key) const
 	{
 		for (const Step& step : steps_)
-			if (step.read && step.key == key) return step;
+			if (step.read && !step.derived && step.key == key) return step;
 		throw std::logic_error("Schema [" + section_ + "]: a check names the unknown key " + key);
 	}
 

@@ -136,8 +136,8 @@ constexpr EnumTable<StepStatus, 3> enumNames(StepStatus)
 /// known, a result beyond it is a numerical failure, not a command.
 constexpr double kMaxJointRate = 1e6;
 
-template <int N>
-struct ControllerParamsTpl
+/// The controller's parameters that do not depend on the joint count.
+struct ControllerParamsCommon
 {
 	GainMode gain = GainMode::Constant;
 	double lambda = 0.5;  ///< 1/s
@@ -156,7 +156,20 @@ struct ControllerParamsTpl
 	LargeProjectionParams large;
 	MareyParams marey;	///< secondary.joint = marey
 	LimitMode limits = LimitMode::Soft;
+};
+
+template <int N>
+struct ControllerParamsTpl : ControllerParamsCommon
+{
 	SnsParamsTpl<N> sns;  ///< limits = sns
+
+	ControllerParamsTpl() = default;
+	/// The parameters of one joint count for another robot's: the SNS
+	/// acceleration bound is the default of `units`.
+	template <int M>
+	ControllerParamsTpl(const ControllerParamsTpl<M>& other, const JointUnits& units)
+		: ControllerParamsCommon(other), sns{defaultAccelerationBound<N>(units), other.sns.margin}
+	{}
 
 	/// The gain for a primary-task correction W+ e1.
 	double gainFor(const JointVector<N>& primary) const;

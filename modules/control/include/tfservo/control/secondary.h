@@ -3,6 +3,7 @@
 /// g_s = dh_s/dq and partial time derivative d(g_s)/dt at fixed q, as used
 /// by eq. (5)-(6). SI units (m, rad, s) throughout.
 
+#include <tfservo/core/SingularityMeasure.h>
 #include <tfservo/core/enum_names.h>
 #include <tfservo/core/joints.h>
 
@@ -89,6 +90,9 @@ struct SecondaryParams
 	double rho = 0.1;
 	double singularity_K = 0.0;	 ///< eq. (22); 0 turns it off
 	double singularity_epsilon = 0.1;
+	/// What the robot reports as det in singularityCost(): det J, or the
+	/// manipulability (any joint count).
+	SingularityMeasure singularity_measure = SingularityMeasure::Det;
 };
 
 /// Eq. (22): h_s = h_joint + K h_sing. Holds the start (q0, t0) that the

@@ -60,14 +60,14 @@ constexpr EnumTable<LimitMode, 2> enumNames(LimitMode)
 }
 using tfservo::toString;
 
-/// The default joint acceleration bound: for the gantry (N = 6) 1 m/s^2 on
-/// its prismatic axes and pi rad/s^2 on its revolute ones, pi rad/s^2 on
-/// every joint of another robot.
+/// The default joint acceleration bound: 1 m/s^2 on a prismatic joint, pi
+/// rad/s^2 on a revolute one; `units` say which is which (the gantry's by
+/// default for N = 6, every joint revolute for another N).
 template <int N>
-JointVector<N> defaultAccelerationBound()
+JointVector<N> defaultAccelerationBound(const JointUnits& units = N == kJoints ? kGantryUnits : JointUnits{N, 0})
 {
 	JointVector<N> a;
-	for (int i = 0; i < N; ++i) a[i] = N == kJoints && isPrismatic(i) ? 1.0 : M_PI;
+	for (int i = 0; i < N; ++i) a[i] = units.isPrismatic(i) ? 1.0 : M_PI;
 	return a;
 }
 

@@ -19,13 +19,17 @@ struct FrameRecord
 {
 	int k = 0;	///< the frame's index, from 0
 	double t = 0;  ///< s, k times the frame period
-	Vector6d q = Vector6d::Zero();	///< joint positions at the frame
+	/// Joint positions at the frame, one per joint of the robot.
+	JointVectorX q = JointVectorX::Zero(kJoints);
 	/// The joint rates commanded for the next frame period; 0 when the
 	/// target is lost or the robot halted.
-	Vector6d qdot = Vector6d::Zero();
+	JointVectorX qdot = JointVectorX::Zero(kJoints);
 	Eigen::Isometry3d fMc = Eigen::Isometry3d::Identity();	///< base -> camera
 	Eigen::Isometry3d fMt = Eigen::Isometry3d::Identity();	///< base -> target
-	double det_j = 0;  ///< det J at q
+	double det_j = 0;  ///< det J at q (NaN for a robot of other than 6 joints)
+	/// The singularity measure the controller read ([controller]
+	/// singularity_measure: det J or the manipulability).
+	double singularity = 0;
 	/// Measured features (the point or line, or the four corners stacked),
 	/// the desired ones, and the error s - s* (theta wrapped; NaN when lost).
 	FeatureVector s, s_star, error;

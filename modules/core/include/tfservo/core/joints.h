@@ -1,35 +1,68 @@
 #pragma once
 /// Joint-space vocabulary of the 6-axis gantry: q1..q3 prismatic (m),
-/// q4..q6 revolute (rad), and of a robot with N joints for the controller
-/// (JointVector<N>, JointLimitsTpl<N>). SI everywhere; mm/deg only through
-/// the display helpers below, at the edges (INI files, tables, plots).
+/// q4..q6 revolute (rad); of a robot with N joints for the controller
+/// (JointVector<N>, JointLimitsTpl<N>); and of a robot whose N is known at
+/// run time only (JointVectorX: up to kMaxJoints, never on the heap), as
+/// records and files hold it. SI everywhere; mm/deg only through the display
+/// helpers below, at the edges (INI files, tables, plots).
 
 #include <Eigen/Core>
 
 #include <cmath>
+#include <cstdint>
 
 namespace tfservo
 {
 constexpr int kJoints = 6;
+/// The most joints a robot may have: the controller is built for 6 and 7.
+inline constexpr int kMaxJoints = 7;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
 using Matrix6d = Eigen::Matrix<double, 6, 6>;
-/// Joint-space vectors and matrices of a robot with N joints.
+/// The capacity of a joint vector: N, or kMaxJoints for N = Eigen::Dynamic.
+/// A class, not a ?: on Eigen::Dynamic, whose internal linkage would give
+/// every function template over JointVector<N> internal linkage too.
 template <int N>
-using JointVector = Eigen::Matrix<double, N, 1>;
+struct JointCapacity
+{
+	static constexpr int value = N;
+};
+template <>
+struct JointCapacity<Eigen::Dynamic>
+{
+	static constexpr int value = kMaxJoints;
+};
+/// Joint-space vectors and matrices of a robot with N joints; N =
+/// Eigen::Dynamic sizes them at run time within kMaxJoints, without heap.
+template <int N>
+using JointVector = Eigen::Matrix<double, N, 1, 0, JointCapacity<N>::value, 1>;
 template <int N>
 using JointMatrix = Eigen::Matrix<double, N, N>;
+using JointVectorX = JointVector<Eigen::Dynamic>;
 
-/// Axes 0..2 are prismatic, 3..5 revolute.
-constexpr bool isPrismatic(int axis) { return axis < 3; }
-
-/// The paper's table units: mm for prismatic axes, degrees for revolute ones.
-inline double toDisplayUnit(int axis, double si) { return isPrismatic(axis) ? si * 1e3 : si * (180.0 / M_PI); }
-inline Vector6d toDisplayUnits(const Vector6d& q)
+/// Which joints are prismatic (m) and which revolute (rad): what a joint's
+/// numbers mean at the edges (m or deg in the INI files, mm or deg in
+/// tables).
+struct JointUnits
 {
-	Vector6d d;
-	for (int i = 0; i < kJoints; ++i) d[i] = toDisplayUnit(i, q[i]);
-	return d;
-}
+	int joints = kJoints;
+	std::uint8_t prismatic_mask = 0b000111;	 ///< bit i: joint i is prismatic (the gantry's q1..q3)
+
+	bool isPrismatic(int joint) const { return (prismatic_mask >> joint) & 1u; }
+	/// The paper's table units: mm for a prismatic joint, degrees for a revolute one.
+	double toDisplay(int joint, double si) const { return isPrismatic(joint) ? si * 1e3 : si * (180.0 / M_PI); }
+	const char* displayName(int joint) const { return isPrismatic(joint) ? "mm" : "deg"; }
+	template <class Vector>
+	JointVectorX toDisplay(const Vector& q) const
+	{
+		JointVectorX d(q.size());
+		for (int i = 0; i < q.size(); ++i) d[i] = toDisplay(i, q[i]);
+		return d;
+	}
+	bool operator==(const JointUnits& o) const { return joints == o.joints && prismatic_mask == o.prismatic_mask; }
+	bool operator!=(const JointUnits& o) const { return !(*this == o); }
+};
+/// The Afma6 gantry's: q1..q3 prismatic, q4..q6 revolute.
+inline constexpr JointUnits kGantryUnits{};
 
 /// Joint limits [q_min, q_max] of each axis (SI), for N joints: the
 /// gantry's 6 (JointLimits), or a robot of the user's own
@@ -38,8 +71,16 @@ template <int N>
 struct JointLimitsTpl
 {
 	using Vector = JointVector<N>;
-	Vector q_min = Vector::Zero();
-	Vector q_max = Vector::Zero();
+	Vector q_min = Vector::Zero(N == Eigen::Dynamic ? 0 : N);
+	Vector q_max = Vector::Zero(N == Eigen::Dynamic ? 0 : N);
+
+	JointLimitsTpl() = default;
+	/// The same limits with another compile-time size (the sizes must agree).
+	template <int M>
+	JointLimitsTpl(const JointLimitsTpl<M>& other) : q_min(other.q_min), q_max(other.q_max)
+	{}
+
+	int joints() const { return static_cast<int>(q_min.size()); }
 
 	/// q_end of eq. (7): the middle of each axis range.
 	Vector middle() const { return 0.5 * (q_max + q_min); }
@@ -66,6 +107,7 @@ struct JointLimitsTpl
 	}
 };
 using JointLimits = JointLimitsTpl<kJoints>;
+using JointLimitsX = JointLimitsTpl<Eigen::Dynamic>;
 
 /// The joint vectors of a robot with the limits' N joints, in a parameter
 /// list where N is deduced from the limits alone (so that Eigen expressions

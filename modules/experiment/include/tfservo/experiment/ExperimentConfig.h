@@ -8,7 +8,7 @@
 #include <tfservo/config/ConfigText.h>
 #include <tfservo/control/ControllerSchema.h>
 #include <tfservo/experiment/ExperimentOptions.h>
-#include <tfservo/robot/GantrySchema.h>
+#include <tfservo/robot/RobotSchema.h>
 #include <tfservo/vision/VisionSchema.h>
 
 #include <optional>
@@ -21,7 +21,7 @@ struct ExperimentConfig
 {
 	ExperimentOptions experiment;
 	OutputOptions output;
-	robot::GantryOptions robot;
+	robot::RobotOptions robot;
 	control::ControllerParams controller;
 	control::KalmanParams kalman;
 	vision::CameraOptions camera;

@@ -27,7 +27,9 @@ struct RunSummary
 	RunStatus status = RunStatus::Error;
 	int frames = 0;	 ///< frames recorded
 	double final_err_px = kUnknown;
-	Vector6d q_init = Vector6d::Constant(kUnknown), q_final = Vector6d::Constant(kUnknown);
+	/// One value per joint of the robot; empty when unknown (a summary
+	/// without them).
+	JointVectorX q_init, q_final;
 	std::vector<int> joints_at_limit;  ///< 1-based, at the end
 	/// min over time and joints of the distance to the nearest limit over
 	/// the axis range.
@@ -43,7 +45,7 @@ struct RunSummary
 
 /// Joint values as summary.json and runs.jsonl write them: {"si": [...],
 /// "mm_deg": [...]} (m and rad, mm and deg).
-nlohmann::ordered_json jointValuesJson(const Vector6d& q);
+nlohmann::ordered_json jointValuesJson(const JointVectorX& q, const JointUnits& units);
 
 /// summary.json's document: name, description, status, frames,
 /// final_err_px, q_init and q_final (si, mm_deg), joints_at_limit,

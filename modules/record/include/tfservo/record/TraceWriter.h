@@ -2,10 +2,11 @@
 /// trace.csv: one row per frame (a FrameRecord), full double precision,
 /// flushed row by row so that an interrupted run keeps every frame it
 /// recorded. Columns:
-/// frame,t,q1..q6,dq1..dq6,err_px,h_s,det_j,jl1..jl6,status,s1..sm,sd1..sdm
-/// (SI units; jl = (q - q_end) / (q_max - q_end)), then task_scale when
-/// asked for (limits = sns): new columns go at the end, so that a trace
-/// without them keeps its bytes. The columns are one table (TraceWriter.cpp:
+/// frame,t,q1..qN,dq1..dqN,err_px,h_s,det_j,jl1..jlN,status,s1..sm,sd1..sdm
+/// (SI units; N the robot's joints, 6 for the gantry; jl = (q - q_end) /
+/// (q_max - q_end); det_j NaN for N != 6), then task_scale when asked for
+/// (limits = sns), then manipulability when it is the singularity measure:
+/// new columns go at the end, so that a trace without them keeps its bytes. The columns are one table (TraceWriter.cpp:
 /// traceColumns), a header word and a cell each.
 
 #include <tfservo/core/FrameRecord.h>
@@ -22,9 +23,12 @@ class TraceWriter
 {
    public:
 	/// Creates `path` (a symlink there is an error) and writes the header
-	/// (with the task_scale column if asked); throws std::runtime_error
-	/// naming the file on failure.
-	TraceWriter(const std::string& path, int feature_count, bool task_scale, const JointLimits& limits);
+	/// (with the task_scale and manipulability columns if asked); throws
+	/// std::runtime_error naming the file on failure. The joint count is
+	/// that of `limits`.
+	TraceWriter(
+		const std::string& path, int feature_count, bool task_scale, const JointLimitsX& limits,
+		bool manipulability = false);
 	~TraceWriter();
 	TraceWriter(const TraceWriter&) = delete;
 	TraceWriter& operator=(const TraceWriter&) = delete;
@@ -34,7 +38,8 @@ class TraceWriter
 	/// Closes the file, checked: a write error throws, naming the file.
 	void close();
 
-	static std::string header(int feature_count, bool task_scale = false);
+	static std::string header(
+		int feature_count, bool task_scale = false, int joints = kJoints, bool manipulability = false);
 
    private:
 	void flush();
@@ -46,7 +51,8 @@ class TraceWriter
 		std::string name;
 		std::function<void(std::FILE*, const FrameRecord&)> cell;
 	};
-	static std::vector<Column> columns(int feature_count, bool task_scale, const JointLimits& limits);
+	static std::vector<Column> columns(
+		int feature_count, bool task_scale, const JointLimitsX& limits, bool manipulability);
 	std::vector<Column> columns_;
 };
 

@@ -6,33 +6,12 @@
 
 #include <tfservo/robot/GantryOptions.h>
 #include <tfservo/robot/chain_gradients.h>
+#include <tfservo/robot/joint_stepping.h>
 
-#include <array>
-#include <cstdint>
-#include <limits>
 #include <memory>
 
 namespace tfservo::robot
 {
-/// What happened during one Gantry::step().
-struct StepReport
-{
-	/// The command after velocity saturation (what the drives were given).
-	Vector6d qdot_applied = Vector6d::Zero();
-	/// min_i(dq_max_i / |qdot_i|) when saturating, else 1.
-	double saturation_scale = 1.0;
-	/// Bit i set: a hard stop blocked axis i during this step.
-	std::uint8_t hit_mask = 0;
-	/// Time within the step at which each hit happened (s); NaN where none.
-	std::array<double, kJoints> hit_time_s;
-	/// on_joint_limit = stop has halted the robot (this step or before).
-	bool halted = false;
-
-	StepReport() { hit_time_s.fill(std::numeric_limits<double>::quiet_NaN()); }
-	bool hit(int axis) const { return (hit_mask >> axis) & 1u; }
-	bool anyHit() const { return hit_mask != 0; }
-};
-
 /// The gantry's kinematics at one joint position, all from the Simbody
 /// model's realized mobilizer frames (one call, one Jacobian).
 struct KinematicSnapshot
@@ -43,10 +22,6 @@ struct KinematicSnapshot
 	double det_J = 1.0;
 	Vector6d ddet_dq = Vector6d::Zero();  ///< d(det J)/dq, valid at det J = 0
 };
-
-/// Scales the whole vector by min_i(dq_max_i / |qdot_i|) when any component
-/// exceeds its limit, so the direction of motion is kept. Returns the scale.
-double saturateVelocity(const Vector6d& qdot, const Vector6d& dq_max, Vector6d& saturated);
 
 class Gantry
 {

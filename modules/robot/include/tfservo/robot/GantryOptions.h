@@ -2,7 +2,7 @@
 /// What the [robot] section describes: geometry, joint limits, start, speed
 /// limits, limit policy and servo model of the gantry. A plain struct, SI
 /// throughout; its INI schema (prismatic axes in m, revolute axes in deg, as
-/// in the paper's tables) is robotSchema() of tfservo/robot/GantrySchema.h.
+/// in the paper's tables) is robotSchema() of tfservo/robot/RobotSchema.h.
 
 #include <tfservo/core/enum_names.h>
 #include <tfservo/core/joints.h>

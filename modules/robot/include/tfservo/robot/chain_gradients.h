@@ -8,11 +8,10 @@
 
 namespace tfservo::robot
 {
-/// The joint count of the arms the controller drives (6 or 7) at most, and
-/// their joint-space types: runtime sized, never on the heap.
-constexpr int kMaxArmJoints = 7;
-using ArmVector = Eigen::Matrix<double, Eigen::Dynamic, 1, 0, kMaxArmJoints, 1>;
-using ArmJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxArmJoints>;
+/// The joint-space types of the arms the controller drives (6 or 7 joints):
+/// runtime sized, never on the heap.
+using ArmVector = JointVectorX;
+using ArmJacobian = Eigen::Matrix<double, 6, Eigen::Dynamic, 0, 6, kMaxJoints>;
 
 /// The Lie bracket [a, b] of two twists (v, omega), v first:
 /// (omega_a x v_b - omega_b x v_a, omega_a x omega_b).

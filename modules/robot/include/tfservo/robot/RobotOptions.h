@@ -1,0 +1,68 @@
+#pragma once
+/// What the [robot] section describes: which robot (the Afma6 gantry, or a
+/// serial arm of the user's URDF file), its joint space (limits, start,
+/// speed limits, per joint in SI), its camera mount, its limit policy and
+/// servo model. The INI schema is robotSchema() of tfservo/robot/RobotSchema.h:
+/// it loads the URDF chain as it reads the section, so that the joint keys
+/// are read in the robot's units (m for a prismatic joint, deg for a
+/// revolute one) and the URDF's <limit>s are their defaults.
+
+#include <tfservo/core/joints.h>
+#include <tfservo/robot/GantryOptions.h>
+#include <tfservo/robot/UrdfChain.h>
+
+#include <memory>
+#include <string>
+
+namespace tfservo::robot
+{
+enum class RobotModel
+{
+	Afma6,	///< the paper's gantry (Gantry)
+	Urdf  ///< a serial arm from a URDF file (UrdfArm)
+};
+constexpr EnumTable<RobotModel, 2> enumNames(RobotModel)
+{
+	return {{{RobotModel::Afma6, "afma6"}, {RobotModel::Urdf, "urdf"}}};
+}
+
+struct RobotOptions
+{
+	RobotModel model = RobotModel::Afma6;
+	/// model = urdf: the file as the INI names it, where it was found, and
+	/// the chain between base_link and camera_link loaded from it.
+	std::string urdf_file;
+	std::string urdf_path;
+	std::string base_link = "base_link";
+	std::string camera_link = "camera_link";
+	std::shared_ptr<const UrdfChain> chain;
+
+	/// The joint space, sized by the robot's joint count.
+	JointUnits units = kGantryUnits;
+	JointLimitsX limits;
+	JointVectorX q_init, dq_max;
+	/// Flange (afma6) or camera_link (urdf) -> camera, R = Rx Ry Rz.
+	Eigen::Vector3d camera_mount_rxyz_rad, camera_mount_t_m;
+	JointLimitPolicy on_joint_limit = JointLimitPolicy::Stop;
+	ServoModel servo = ServoModel::Ideal;
+	/// model = afma6: the gantry's own keys (its geometry and dynamics);
+	/// its joint space, mount, policy and servo are the members above.
+	GantryOptions afma6;
+
+	/// The gantry's defaults (Table 1 of the paper).
+	RobotOptions();
+
+	int joints() const { return static_cast<int>(q_init.size()); }
+	/// The camera in the flange or camera_link frame.
+	Eigen::Isometry3d cameraMount() const;
+	/// model = afma6: the Gantry's options.
+	GantryOptions gantry() const;
+	/// Joint i's name: the URDF's, or "axis i+1" for the gantry.
+	std::string jointName(int i) const;
+	/// The joint space of `chain`: its units, its <limit>s, the middle of
+	/// each range as the start (0 for a continuous joint); the camera at
+	/// camera_link.
+	void adoptChain(std::shared_ptr<const UrdfChain> chain);
+};
+
+}  // namespace tfservo::robot

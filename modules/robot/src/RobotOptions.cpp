@@ -1,0 +1,65 @@
+#include "tfservo/robot/RobotOptions.h"
+
+#include <cmath>
+
+namespace tfservo::robot
+{
+RobotOptions::RobotOptions()
+{
+	limits = JointLimitsX(afma6.limits);
+	q_init = afma6.q_init;
+	dq_max = afma6.dq_max;
+	camera_mount_rxyz_rad = afma6.camera_mount_rxyz_rad;
+	camera_mount_t_m = afma6.camera_mount_t_m;
+	on_joint_limit = afma6.on_joint_limit;
+	servo = afma6.servo;
+}
+
+Eigen::Isometry3d RobotOptions::cameraMount() const
+{
+	return GantryGeometry::mountFromRxyz(camera_mount_rxyz_rad, camera_mount_t_m);
+}
+
+GantryOptions RobotOptions::gantry() const
+{
+	GantryOptions g = afma6;
+	g.limits = JointLimits(limits);
+	g.q_init = q_init;
+	g.dq_max = dq_max;
+	g.camera_mount_rxyz_rad = camera_mount_rxyz_rad;
+	g.camera_mount_t_m = camera_mount_t_m;
+	g.on_joint_limit = on_joint_limit;
+	g.servo = servo;
+	return g;
+}
+
+std::string RobotOptions::jointName(int i) const
+{
+	if (chain) return chain->joints[static_cast<std::size_t>(i)].name;
+	return "axis " + std::to_string(i + 1);
+}
+
+void RobotOptions::adoptChain(std::shared_ptr<const UrdfChain> c)
+{
+	chain = std::move(c);
+	const int n = chain->jointCount();
+	units = JointUnits{n, 0};
+	limits.q_min.resize(n);
+	limits.q_max.resize(n);
+	q_init.resize(n);
+	dq_max.resize(n);
+	for (int i = 0; i < n; ++i)
+	{
+		const UrdfJoint& j = chain->joints[static_cast<std::size_t>(i)];
+		if (j.type == UrdfJointType::Prismatic) units.prismatic_mask |= static_cast<std::uint8_t>(1u << i);
+		limits.q_min[i] = j.lower;
+		limits.q_max[i] = j.upper;
+		q_init[i] = std::isfinite(j.lower) && std::isfinite(j.upper) ? 0.5 * (j.lower + j.upper) : 0.0;
+		// URDF's velocity 0 means "not given": no speed limit then.
+		dq_max[i] = j.velocity > 0 ? j.velocity : std::numeric_limits<double>::infinity();
+	}
+	camera_mount_rxyz_rad.setZero();
+	camera_mount_t_m.setZero();
+}
+
+}  // namespace tfservo::robot

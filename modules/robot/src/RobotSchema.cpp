@@ -1,0 +1,253 @@
+#include "tfservo/robot/RobotSchema.h"
+
+#include <tfservo/config/paths.h>
+
+#include <map>
+#include <mutex>
+#include <tuple>
+
+namespace tfservo::robot
+{
+namespace
+{
+namespace fs = std::filesystem;
+using config::ConfigError;
+using config::ElementRule;
+using config::field;
+using config::Range;
+namespace units = config::units;
+
+using O = RobotOptions;
+
+std::string displayValue(const O& o, int joint, double si)
+{
+	return formatDouble(o.units.toDisplay(joint, si)) + " " + o.units.displayName(joint);
+}
+
+ElementRule positive(const char* what) { return {Range::positive(), what}; }
+
+/// The file's unit of joint i: m or deg, m/s or deg/s.
+config::Unit jointUnit(const O& o, int i, bool rate)
+{
+	if (o.units.isPrismatic(i)) return rate ? units::m_per_s : units::m;
+	return rate ? units::deg_per_s : units::deg;
+}
+
+std::string unitsText(const O& o, bool rate)
+{
+	std::string t;
+	for (int i = 0; i < o.joints(); ++i) t += (i ? " " : "") + std::string(jointUnit(o, i, rate).name);
+	return t;
+}
+
+/// A joint-space key: one number per joint of the robot, in the robot's
+/// units (m or deg, m/s or deg/s), as many as it has joints.
+template <class Get>
+void jointVector(
+	config::Schema<O>& s, const std::string& key, Get get, const std::string& doc, bool rate, bool positive_only)
+{
+	const std::string unit = rate ? "m/s or deg/s per joint" : "m or deg per joint";
+	s.custom(
+		key, unit,
+		std::string("one number per joint") + (positive_only ? ", > 0" : "") +
+			" (afma6: " + (rate ? "m/s m/s m/s deg/s deg/s deg/s" : "m m m deg deg deg") + ")",
+		doc,
+		[=](O& o, const std::string& text) {
+			const int n = o.joints();
+			const auto v = config::parseVector(text, static_cast<std::size_t>(n));
+			const std::string expected =
+				std::to_string(n) + (positive_only ? " positive" : "") + " numbers (" + unitsText(o, rate) + ")";
+			if (!v) throw config::Schema<O>::InvalidValue{expected};
+			JointVectorX& out = get(o);
+			for (int i = 0; i < n; ++i)
+			{
+				if (positive_only && !((*v)[i] > 0)) throw config::Schema<O>::InvalidValue{expected};
+				out[i] = jointUnit(o, i, rate).toSI((*v)[i]);
+			}
+		},
+		[=](const O& o) {
+			const JointVectorX& v = get(o);
+			std::vector<double> file(static_cast<std::size_t>(v.size()));
+			for (int i = 0; i < v.size(); ++i) file[static_cast<std::size_t>(i)] = jointUnit(o, i, rate).fromSI(v[i]);
+			return config::formatVector(file.data(), file.size());
+		});
+}
+
+/// The chains loaded so far, by file, its time and size, and the two links:
+/// a campaign's thousands of variants parse each file once.
+std::shared_ptr<const UrdfChain> cachedChain(const fs::path& path, const std::string& base, const std::string& tip)
+{
+	static std::mutex mutex;
+	static std::map<
+		std::tuple<std::string, std::string, std::string, std::int64_t, std::uintmax_t>,
+		std::shared_ptr<const UrdfChain>>
+		chains;
+	std::error_code ec;
+	const auto time = fs::last_write_time(path, ec).time_since_epoch().count();
+	const auto size = fs::file_size(path, ec);
+	const auto key = std::make_tuple(path.string(), base, tip, static_cast<std::int64_t>(time), size);
+	{
+		const std::lock_guard<std::mutex> lock(mutex);
+		if (const auto it = chains.find(key); it != chains.end()) return it->second;
+	}
+	auto chain = std::make_shared<const UrdfChain>(loadUrdfChain(path.string(), base, tip));
+	const std::lock_guard<std::mutex> lock(mutex);
+	return chains.emplace(key, std::move(chain)).first->second;
+}
+
+/// model = urdf: the chain of urdf_file between base_link and camera_link,
+/// and with it the joint space the keys after it are read in.
+void loadChain(O& o, const mrpt::config::CConfigFileBase& source, const std::string& section)
+{
+	const std::string ini = config::sourceName(source);
+	if (o.model == RobotModel::Afma6)
+	{
+		if (!o.urdf_file.empty())
+			throw ConfigError(ini, section, "urdf_file", o.urdf_file, "no file with model = afma6 (or model = urdf)");
+		return;
+	}
+	if (o.urdf_file.empty())
+		throw ConfigError(ini, section, "urdf_file", "", "a URDF file with model = urdf (e.g. panda.urdf)");
+	const fs::path path = resolveUrdfFile(o.urdf_file, ini);
+	try
+	{
+		o.adoptChain(cachedChain(path, o.base_link, o.camera_link));
+	}
+	catch (const UrdfError& e)
+	{
+		throw ConfigError(ini, section, "urdf_file", o.urdf_file, "a URDF arm; " + std::string(e.what()));
+	}
+	catch (const std::exception& e)
+	{
+		throw ConfigError(ini, section, "urdf_file", o.urdf_file, "a URDF arm; " + std::string(e.what()));
+	}
+	o.urdf_path = path.string();
+	const int n = o.chain->jointCount();
+	if (n < kMinUrdfJoints || n > kMaxUrdfJoints)
+		throw ConfigError(
+			ini, section, "camera_link", o.camera_link,
+			"a chain of " + std::to_string(kMinUrdfJoints) + " or " + std::to_string(kMaxUrdfJoints) +
+				" moving joints from base_link (the controller's); " + o.base_link + " -> " + o.camera_link + " in " +
+				o.urdf_file + " has " + std::to_string(n));
+}
+}  // namespace
+
+fs::path resolveUrdfFile(const std::string& urdf_file, const std::string& ini)
+{
+	const fs::path file(urdf_file);
+	if (file.is_absolute()) return file;
+	const fs::path beside_ini = fs::path(ini).parent_path() / file;
+	if (fs::exists(beside_ini)) return beside_ini;
+	const fs::path shipped = config::sharedDataDir() / "robots" / file;
+	if (fs::exists(shipped)) return shipped;
+	return beside_ini;
+}
+
+const config::Schema<RobotOptions>& robotSchema()
+{
+	static const config::Schema<O> schema = [] {
+		config::Schema<O> s("robot");
+		s.choice("model", field(&O::model), "the Afma6 gantry of the paper, or a serial arm from urdf_file");
+		s.text(
+			"urdf_file", field(&O::urdf_file),
+			"model = urdf: the arm's file, relative to this file, then share/tfservo/robots/ (viper850.urdf, "
+			"ur5e.urdf, panda.urdf, iiwa14.urdf)",
+			{}, "a file name (empty with model = afma6)");
+		s.text(
+			"base_link", field(&O::base_link), "model = urdf: the link the arm stands on (the base frame)", {},
+			"a link of urdf_file");
+		s.text(
+			"camera_link", field(&O::camera_link), "model = urdf: the link carrying the camera (end of the chain)", {},
+			"a link of urdf_file");
+		s.derive(loadChain);
+		jointVector(
+			s, "q_min", field(&O::limits, &JointLimitsX::q_min),
+			"lower joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", false, false);
+		jointVector(
+			s, "q_max", field(&O::limits, &JointLimitsX::q_max),
+			"upper joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", false, false);
+		s.check("q_max", [](const O& o) -> std::optional<std::string> {
+			for (int i = 0; i < o.joints(); ++i)
+				if (!std::isfinite(o.limits.q_min[i]) || !std::isfinite(o.limits.q_max[i]))
+					return "finite limits on every joint (" + o.jointName(i) +
+						   " is continuous: give it limits in q_min and q_max; the strategies and the margins "
+						   "measure against them)";
+			for (int i = 0; i < o.joints(); ++i)
+				if (!(o.limits.q_min[i] < o.limits.q_max[i]))
+					return "q_max > q_min on every joint (" + o.jointName(i) + ": max " +
+						   displayValue(o, i, o.limits.q_max[i]) + ", min " + displayValue(o, i, o.limits.q_min[i]) +
+						   ")";
+			return std::nullopt;
+		});
+		jointVector(
+			s, "q_init", field(&O::q_init), "joint position at the start (urdf: the middle of the limits by default)",
+			false, false);
+		s.check("q_init", [](const O& o) -> std::optional<std::string> {
+			const JointLimitsX& l = o.limits;
+			for (int i = 0; i < o.joints(); ++i)
+				if (!(o.q_init[i] >= l.q_min[i] && o.q_init[i] <= l.q_max[i]))
+					return "every joint within [q_min, q_max] (" + o.jointName(i) + " = " +
+						   displayValue(o, i, o.q_init[i]) + " outside [" + displayValue(o, i, l.q_min[i]) + ", " +
+						   displayValue(o, i, l.q_max[i]) + "])";
+			return std::nullopt;
+		});
+		jointVector(
+			s, "dq_max", field(&O::dq_max),
+			"speed limit per joint; a faster command is scaled down whole (urdf: its <limit> velocity)", true, true);
+		// Bounds of the robot's size: beyond them Simbody's inertia
+		// arithmetic overflows (NaN inertia: an exception in the run).
+		s.number(
+			"wrist_offset_m", field(&O::afma6, &GantryOptions::wrist_offset_m), "afma6: L between the q5 and q6 axes",
+			Range::closed(-10, 10), units::m);
+		s.number(
+			"coupling_56", field(&O::afma6, &GantryOptions::coupling_56), "afma6: gamma: the wrist turns q6 - gamma q5",
+			Range::open(-1, 1));
+		s.vector<3>(
+			"camera_mount_rxyz_deg", field(&O::camera_mount_rxyz_rad),
+			"end effector (urdf: camera_link) -> camera rotation, R = Rx Ry Rz (urdf: 0 0 0 by default)",
+			units::degrees3);
+		s.vector<3>(
+			"camera_mount_t_m", field(&O::camera_mount_t_m),
+			"end effector (urdf: camera_link) -> camera translation (urdf: 0 0 0 by default)", units::metres3);
+		s.choice(
+			"on_joint_limit", field(&O::on_joint_limit), "a joint at a hard stop halts the robot, or stays clamped");
+		s.choice(
+			"servo", field(&O::servo),
+			"exact zero-order hold, or Simbody dynamics under a velocity loop (afma6 only so far)");
+		s.check("servo", [](const O& o) -> std::optional<std::string> {
+			if (o.model == RobotModel::Urdf && o.servo != ServoModel::Ideal)
+				return std::string("servo = ideal with model = urdf (the arms' drives are not modelled yet)");
+			return std::nullopt;
+		});
+		s.vector<6>(
+			"dynamic_masses_kg", field(&O::afma6, &GantryOptions::dynamic_masses_kg),
+			"afma6, servo = dynamic: x carriage, y carriage, z column, wrist links",
+			{units::kg, units::kg, units::kg, units::kg, units::kg, units::kg}, positive("6 positive masses (kg)"));
+		s.number(
+			"dynamic_body_radius_m", field(&O::afma6, &GantryOptions::dynamic_body_radius_m),
+			"afma6, servo = dynamic: inertia of a sphere of this radius", Range::closed(1e-3, 10), units::m);
+		s.vector<6>(
+			"dynamic_bandwidth_hz", field(&O::afma6, &GantryOptions::dynamic_bandwidth_hz),
+			"afma6, servo = dynamic: velocity-loop bandwidth per axis",
+			{units::hz, units::hz, units::hz, units::hz, units::hz, units::hz}, positive("6 positive bandwidths (Hz)"));
+		s.vector<6>(
+			"dynamic_effort_max", field(&O::afma6, &GantryOptions::dynamic_effort_max),
+			"afma6, servo = dynamic: drive limit per axis",
+			{config::Unit{"N"}, config::Unit{"N"}, config::Unit{"N"}, config::Unit{"N.m"}, config::Unit{"N.m"},
+			 config::Unit{"N.m"}},
+			positive("6 positive drive limits (N N N N.m N.m N.m)"));
+		s.number(
+			"dynamic_substep_s", field(&O::afma6, &GantryOptions::dynamic_substep_s),
+			"afma6, servo = dynamic: drive period = integration step", Range::closed(kMinDynamicSubstep_s, 0.1),
+			units::s);
+		s.vector<3>(
+			"dynamic_gravity_mps2", field(&O::afma6, &GantryOptions::dynamic_gravity_mps2),
+			"afma6, servo = dynamic: gravity in the base frame (z down)",
+			{config::Unit{"m/s^2"}, config::Unit{"m/s^2"}, config::Unit{"m/s^2"}},
+			{Range::closed(-1000, 1000), "3 numbers in [-1000, 1000] (m/s^2, 100 g)"});
+		return s;
+	}();
+	return schema;
+}
+
+}  // namespace tfservo::robot
