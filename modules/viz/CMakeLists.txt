@@ -2,8 +2,8 @@
 # 3D scene of a run (.3Dscene) and the live window of tfservo-run --gui.
 # Nothing of the loop depends on it: apps calls it when the output asks for it.
 tfservo_add_module(viz
-  SOURCES src/Overlay.cpp src/RunScene.cpp src/LiveView.cpp
-  PUBLIC tfservo::render mrpt::opengl mrpt::img opencv_core
+  SOURCES src/Overlay.cpp src/RunScene.cpp src/LiveView.cpp src/ArmDrawing.cpp
+  PUBLIC tfservo::render tfservo::robot mrpt::opengl mrpt::img opencv_core
   PRIVATE mrpt::io opencv_imgproc tfservo::record ${CMAKE_DL_LIBS})
 
 # The window itself (mrpt::gui, hence wxWidgets, GTK, Qt) is a module that

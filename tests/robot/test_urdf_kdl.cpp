@@ -4,10 +4,12 @@
 /// camera Jacobian equal KDL's; the manipulability gradient equals the
 /// central differences of KDL's manipulability, and is a finite ascent
 /// direction at a singular q; det J's gradient (6 joints) equals the central
-/// differences of KDL's det J.
+/// differences of KDL's det J. The frames of the bodies the visuals are
+/// drawn on (bodyPoses) equal KDL's frames of the moving joints' segments,
+/// and the last one leads to fMc.
 
 #include <tfservo/robot/UrdfArm.h>
-#include <tfservo/test/random_joints.h>
+#include <tfservo/test/urdf_joints.h>
 
 #include <Eigen/LU>
 #include <Eigen/QR>
@@ -62,6 +64,17 @@ KDL::Frame toKdl(const Eigen::Isometry3d& T)
 		KDL::Vector(T.translation().x(), T.translation().y(), T.translation().z()));
 }
 
+Eigen::Matrix4d toEigen(const KDL::Frame& F)
+{
+	Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
+	for (int r = 0; r < 3; ++r)
+	{
+		for (int c = 0; c < 3; ++c) T(r, c) = F.M(r, c);
+		T(r, 3) = F.p(r);
+	}
+	return T;
+}
+
 /// KDL's chain from `base` to `tip` of urdfdom's model, one segment per URDF
 /// joint (as kdl_parser builds it: the joint's axis and origin in the parent
 /// frame, the segment's tip frame the joint origin), then the camera mount.
@@ -107,12 +120,7 @@ struct KdlModel
 		if (fk.JntToCart(jq, F) < 0) throw std::runtime_error("KDL forward kinematics failed");
 		KDL::Jacobian jac_base(chain.getNrOfJoints());
 		if (jac.JntToJac(jq, jac_base) < 0) throw std::runtime_error("KDL Jacobian failed");
-		fMc.setIdentity();
-		for (int r = 0; r < 3; ++r)
-		{
-			for (int c = 0; c < 3; ++c) fMc(r, c) = F.M(r, c);
-			fMc(r, 3) = F.p(r);
-		}
+		fMc = toEigen(F);
 		const Eigen::Matrix3d cRf = fMc.topLeftCorner<3, 3>().transpose();
 		J = jac_base.data;
 		J.topRows<3>() = cRf * jac_base.data.topRows<3>();
@@ -148,16 +156,6 @@ struct ArmAndKdl
 	explicit ArmAndKdl(const std::string& file)
 		: chain(robot::loadUrdfChain(file, "base_link", "camera_link")), arm(chain, cameraMount()), kdl(file)
 	{}
-	robot::ArmVector randomJoints(std::mt19937& rng) const
-	{
-		robot::ArmVector lower(chain.jointCount()), upper(chain.jointCount());
-		for (int i = 0; i < chain.jointCount(); ++i)
-		{
-			lower[i] = chain.joints[i].lower;
-			upper[i] = chain.joints[i].upper;
-		}
-		return test::randomWithin(lower, upper, rng);
-	}
 };
 
 /// Central differences of f at q, step h on each joint.
@@ -189,7 +187,7 @@ TEST(UrdfArmKdl, PoseAndCameraJacobianEqualKdlsAtRandomJoints)
 		double pose_err = 0, jac_err = 0;
 		for (int k = 0; k < 1000; ++k)
 		{
-			const robot::ArmVector q = m.randomJoints(rng);
+			const robot::ArmVector q = test::randomJoints(m.chain, rng);
 			const robot::ArmKinematics ours = m.arm.kinematics(q, false);
 			Eigen::Matrix4d fMc;
 			Eigen::MatrixXd J;
@@ -217,7 +215,7 @@ TEST(Manipulability, GradientEqualsCentralDifferencesOfKdlsManipulability)
 		int near_singular = 0;
 		for (int k = 0; k < 1000; ++k)
 		{
-			const robot::ArmVector q = m.randomJoints(rng);
+			const robot::ArmVector q = test::randomJoints(m.chain, rng);
 			const robot::ArmKinematics ours = m.arm.kinematics(q);
 			// Central differences straddle the kink of w where a singular value
 			// crosses 0: such q (sigma_min within a few steps of 0) are skipped.
@@ -317,7 +315,7 @@ TEST(DetJ, GradientEqualsCentralDifferencesOfKdlsDeterminant)
 		double worst = 0, det_err = 0;
 		for (int k = 0; k < 1000; ++k)
 		{
-			const robot::ArmVector q = m.randomJoints(rng);
+			const robot::ArmVector q = test::randomJoints(m.chain, rng);
 			const robot::ArmKinematics ours = m.arm.kinematics(q);
 			const double det = m.kdl.determinant(q);
 			det_err = std::max(det_err, std::abs(ours.det_J - det));
@@ -349,4 +347,67 @@ TEST(UrdfArm, SevenJointsHaveNoDeterminantAndWrongSizesThrow)
 	five.joints.pop_back();
 	five.joints.pop_back();
 	EXPECT_THROW(robot::UrdfArm{five}, std::invalid_argument);
+}
+
+TEST(UrdfArmBodyPoses, EqualKdlsFramesOfTheMovingJointsSegments)
+{
+	for (const std::string& file : kArms)
+	{
+		SCOPED_TRACE(file);
+		ArmAndKdl m(file);
+		// KDL numbers frames by segment, fixed joints included: the body of
+		// moving joint j is the tip of its segment, (segment index + 1) segments in.
+		std::vector<int> segments_to_body;
+		for (unsigned s = 0; s < m.kdl.chain.getNrOfSegments(); ++s)
+			if (m.kdl.chain.getSegment(s).getJoint().getType() != KDL::Joint::Fixed)
+				segments_to_body.push_back(static_cast<int>(s) + 1);
+		ASSERT_EQ(static_cast<int>(segments_to_body.size()), m.arm.jointCount());
+		std::mt19937 rng(11);
+		double err = 0;
+		for (int k = 0; k < 200; ++k)
+		{
+			const robot::ArmVector q = test::randomJoints(m.chain, rng);
+			const std::vector<Eigen::Isometry3d> poses = m.arm.bodyPoses(q);
+			ASSERT_EQ(static_cast<int>(poses.size()), m.arm.jointCount() + 1);
+			EXPECT_TRUE(poses[0].matrix() == Eigen::Matrix4d::Identity());
+			KDL::JntArray jq(m.kdl.chain.getNrOfJoints());
+			for (int i = 0; i < q.size(); ++i) jq(i) = q[i];
+			for (int j = 1; j <= m.arm.jointCount(); ++j)
+			{
+				KDL::Frame F;
+				ASSERT_GE(m.kdl.fk.JntToCart(jq, F, segments_to_body[static_cast<std::size_t>(j - 1)]), 0);
+				err = std::max(err, (poses[static_cast<std::size_t>(j)].matrix() - toEigen(F)).cwiseAbs().maxCoeff());
+			}
+		}
+		// As fMc against KDL's (above): rounding only.
+		EXPECT_LE(err, 1e-12);
+	}
+}
+
+TEST(UrdfArmBodyPoses, LastBodyThenCameraLinkAndMountIsFMc)
+{
+	for (const std::string& file : kArms)
+	{
+		SCOPED_TRACE(file);
+		ArmAndKdl m(file);
+		std::mt19937 rng(12);
+		for (int k = 0; k < 200; ++k)
+		{
+			const robot::ArmVector q = test::randomJoints(m.chain, rng);
+			const Eigen::Isometry3d last = m.arm.bodyPoses(q).back();
+			const Eigen::Isometry3d fMc = m.arm.kinematics(q, false).fMc;
+			// The same three frames, multiplied in another order: rounding only.
+			const Eigen::Isometry3d composed = last * m.chain.tip_to_camera * cameraMount();
+			EXPECT_LE((composed.matrix() - fMc.matrix()).cwiseAbs().maxCoeff(), 1e-14) << "q = " << q.transpose();
+		}
+	}
+}
+
+TEST(UrdfArmBodyPoses, WrongSizesThrow)
+{
+	robot::UrdfArm arm(robot::loadUrdfChain(kRobots + "panda.urdf", "base_link", "camera_link"));
+	EXPECT_THROW(arm.bodyPoses(robot::ArmVector::Zero(6)), std::invalid_argument);
+	robot::ArmVector q = robot::ArmVector::Zero(7);
+	q[0] = INFINITY;
+	EXPECT_THROW(arm.bodyPoses(q), std::invalid_argument);
 }

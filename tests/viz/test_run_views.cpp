@@ -31,6 +31,8 @@
 #include <fstream>
 #include <sstream>
 
+#include "mrpt_pose.h"
+
 using namespace tfservo;
 namespace fs = std::filesystem;
 
@@ -74,15 +76,6 @@ std::vector<mrpt::img::CImage> images(const fs::path& rawlog)
 	for (const auto& o : record::readRawlog(rawlog.string()))
 		if (auto img = std::dynamic_pointer_cast<mrpt::obs::CObservationImage>(o)) out.push_back(img->image);
 	return out;
-}
-
-Eigen::Matrix4d matrix(const mrpt::poses::CPose3D& p)
-{
-	Eigen::Matrix4d m;
-	const auto h = p.getHomogeneousMatrixVal<mrpt::math::CMatrixDouble44>();
-	for (int r = 0; r < 4; ++r)
-		for (int c = 0; c < 4; ++c) m(r, c) = h(r, c);
-	return m;
 }
 
 Vector6d traceQ(const record::TraceReader& trace, std::size_t row)
@@ -173,7 +166,7 @@ TEST(RunScene3D, ObjectsAtTheTracePoses)
 	// base: the robot base frame (z down) shown z up, a half turn about x.
 	auto base = object<mrpt::opengl::CSetOfObjects>(scene, "base");
 	ASSERT_TRUE(base);
-	const Eigen::Matrix4d display = matrix(mrpt::poses::CPose3D(base->getPose()));
+	const Eigen::Matrix4d display = test::matrix(mrpt::poses::CPose3D(base->getPose()));
 	const Eigen::Matrix3d half_turn_x = Eigen::Vector3d(1, -1, -1).asDiagonal();
 	EXPECT_TRUE((display.topLeftCorner<3, 3>().isApprox(half_turn_x, 1e-6)));
 	EXPECT_TRUE((display.topRightCorner<3, 1>().isZero()));
@@ -209,7 +202,7 @@ TEST(RunScene3D, ObjectsAtTheTracePoses)
 	{
 		auto cam = object<mrpt::opengl::CSetOfObjects>(scene, name);
 		ASSERT_TRUE(cam);
-		EXPECT_TRUE(matrix(mrpt::poses::CPose3D(cam->getPose())).isApprox(pose.matrix(), kPoseTol)) << name;
+		EXPECT_TRUE(test::matrix(mrpt::poses::CPose3D(cam->getPose())).isApprox(pose.matrix(), kPoseTol)) << name;
 		int frustums = 0;
 		for (const auto& o : *cam) frustums += std::dynamic_pointer_cast<mrpt::opengl::CFrustum>(o) != nullptr;
 		EXPECT_EQ(frustums, 1) << name;
@@ -259,8 +252,8 @@ TEST(RunScene3D, ObjectsAtTheTracePoses)
 	ASSERT_EQ(c.target.pose_frame, vision::PoseFrame::CameraInit);
 	const Vector6d tp = c.target.pose;
 	const Eigen::Matrix4d fMt = robot::afma6::fMc(g, c.robot.q_init).matrix() *
-								matrix(mrpt::poses::CPose3D(tp[0], tp[1], tp[2], tp[3], tp[4], tp[5]));
-	EXPECT_TRUE(matrix(mrpt::poses::CPose3D(target->getPose())).isApprox(fMt, kPoseTol));
+								test::matrix(mrpt::poses::CPose3D(tp[0], tp[1], tp[2], tp[3], tp[4], tp[5]));
+	EXPECT_TRUE(test::matrix(mrpt::poses::CPose3D(target->getPose())).isApprox(fMt, kPoseTol));
 	// A static target leaves no path.
 	EXPECT_FALSE(scene.getByName("target_path"));
 }

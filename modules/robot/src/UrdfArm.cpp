@@ -71,6 +71,16 @@ struct UrdfArm::Impl
 		system.realize(state, SimTK::Stage::Position);
 	}
 
+	/// Sets the state to q and realizes its positions: what every query at q starts with.
+	void realizeAt(const ArmVector& q, const char* caller)
+	{
+		const int n = chain.jointCount();
+		if (q.size() != n || !q.allFinite())
+			throw std::invalid_argument(std::string(caller) + ": q must hold " + std::to_string(n) + " finite numbers");
+		for (int j = 0; j < n; ++j) bodies[static_cast<std::size_t>(j)].setOneQ(state, 0, q[j]);
+		system.realize(state, SimTK::Stage::Position);
+	}
+
 	bool prismatic(int j) const { return chain.joints[static_cast<std::size_t>(j)].type == UrdfJointType::Prismatic; }
 };
 
@@ -88,11 +98,8 @@ const Eigen::Isometry3d& UrdfArm::cameraMount() const { return impl_->camera_mou
 ArmKinematics UrdfArm::kinematics(const ArmVector& q, bool gradients)
 {
 	Impl& m = *impl_;
+	m.realizeAt(q, "UrdfArm::kinematics");
 	const int n = m.chain.jointCount();
-	if (q.size() != n || !q.allFinite())
-		throw std::invalid_argument("UrdfArm::kinematics: q must hold " + std::to_string(n) + " finite numbers");
-	for (int j = 0; j < n; ++j) m.bodies[static_cast<std::size_t>(j)].setOneQ(m.state, 0, q[j]);
-	m.system.realize(m.state, SimTK::Stage::Position);
 
 	ArmKinematics k;
 	k.fMc = toEigen(m.bodies.back().getBodyTransform(m.state)) * m.tip_to_camera;
@@ -116,6 +123,16 @@ ArmKinematics UrdfArm::kinematics(const ArmVector& q, bool gradients)
 	k.dmanipulability_dq = w.dw_dq;
 	if (n == 6) k.ddet_dq = chainDeterminantGradient(Matrix6d(k.J));
 	return k;
+}
+
+std::vector<Eigen::Isometry3d> UrdfArm::bodyPoses(const ArmVector& q)
+{
+	Impl& m = *impl_;
+	m.realizeAt(q, "UrdfArm::bodyPoses");
+	std::vector<Eigen::Isometry3d> poses{Eigen::Isometry3d::Identity()};
+	poses.reserve(m.bodies.size() + 1);
+	for (const SimTK::MobilizedBody& body : m.bodies) poses.push_back(toEigen(body.getBodyTransform(m.state)));
+	return poses;
 }
 
 }  // namespace tfservo::robot

@@ -88,14 +88,24 @@ RunScene::RunScene(const RunSetup& setup) : setup_(setup), sheet_(render::Target
 {
 	for (const auto& seg : setup_.target.motion_schedule)
 		if (seg.v_mps.norm() > 0) target_moves_ = true;
+	if (setup_.arm)
+	{
+		arm_.emplace(*setup_.arm, setup_.camera_mount);
+		arm_drawing_.emplace(*setup_.arm);
+	}
 	camera_path_.reserve(std::max(setup_.max_frames, 1));
 	if (target_moves_) target_path_.reserve(std::max(setup_.max_frames, 1));
 }
 
 void RunScene::addFrame(const FrameRecord& f)
 {
-	if (camera_path_.empty()) fMc_first_ = f.fMc;
+	if (camera_path_.empty())
+	{
+		fMc_first_ = f.fMc;
+		q_first_ = f.q;
+	}
 	fMc_last_ = f.fMc;
+	q_last_ = f.q;
 	fMt_last_ = f.fMt;
 	camera_path_.push_back(f.fMc.translation());
 	if (target_moves_) target_path_.push_back(f.fMt.translation());
@@ -145,6 +155,13 @@ COpenGLScene::Ptr RunScene::build() const
 		tpath->setLineWidth(2);
 		base->insert(tpath);
 	}
+	if (arm_drawing_)
+	{
+		// The opaque arm first: a transparent object drawn before it would
+		// hide it behind its depth.
+		base->insert(arm_drawing_->build("arm", 1.0f));
+		base->insert(arm_drawing_->build("arm_start", kGhostAlpha));
+	}
 	scene->insert(base);
 	// SceneViewer3D starts from the scene's CCamera: the whole workspace in view.
 	auto view = CCamera::Create();
@@ -169,6 +186,11 @@ void RunScene::update(COpenGLScene& scene) const
 		tpath.clear();
 		for (std::size_t k = 1; k < target_path_.size(); ++k)
 			tpath.appendLine(point(target_path_[k - 1]), point(target_path_[k]));
+	}
+	if (arm_drawing_)
+	{
+		arm_drawing_->place(named<CSetOfObjects>(scene, "arm_start"), arm_->bodyPoses(q_first_));
+		arm_drawing_->place(named<CSetOfObjects>(scene, "arm"), arm_->bodyPoses(q_last_));
 	}
 }
 

@@ -10,6 +10,7 @@
 
 #include <limits>
 #include <memory>
+#include <vector>
 
 namespace tfservo::robot
 {
@@ -50,6 +51,12 @@ class UrdfArm
 	/// gradients are left empty. Allocation-free; throws
 	/// std::invalid_argument for a q of the wrong size or not finite.
 	ArmKinematics kinematics(const ArmVector& q, bool gradients = true);
+
+	/// The base -> body frame of every body at q, the bodies of
+	/// UrdfVisual::body: [0] the ground (identity), [j] the child of moving
+	/// joint j (its URDF link frame), from the same realized state as
+	/// kinematics(). For drawing: it allocates. Throws as kinematics().
+	std::vector<Eigen::Isometry3d> bodyPoses(const ArmVector& q);
 
    private:
 	struct Impl;

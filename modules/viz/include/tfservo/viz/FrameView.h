@@ -5,6 +5,7 @@
 
 #include <tfservo/core/FrameRecord.h>
 #include <tfservo/core/joints.h>
+#include <tfservo/robot/UrdfChain.h>
 #include <tfservo/vision/CameraOptions.h>
 #include <tfservo/vision/FeatureMeasurement.h>
 #include <tfservo/vision/TargetOptions.h>
@@ -12,6 +13,7 @@
 #include <Eigen/Geometry>
 #include <opencv2/core.hpp>
 
+#include <memory>
 #include <string>
 
 namespace tfservo::viz
@@ -27,6 +29,11 @@ struct RunSetup
 	std::string secondary;	///< the strategy's words (control::strategyName), for the legend
 	double frame_period_s = 0.04;
 	int max_frames = 0;	 ///< capacity reserved for the paths
+	/// The URDF arm drawn in the 3D scene at the frames' q; none for the
+	/// gantry, which the scene shows by its workspace box only.
+	std::shared_ptr<const robot::UrdfChain> arm;
+	/// The camera in the arm's camera_link frame (robot::UrdfArm).
+	Eigen::Isometry3d camera_mount = Eigen::Isometry3d::Identity();
 };
 
 /// One frame as the views draw it: the loop's record of it, and what was

@@ -13,14 +13,20 @@
 ///                                  pieces coloured by time (jet: blue first, red last)
 ///   target          CTexturedPlane the target's face (tag or stripe) at its last pose
 ///   target_path     CSetOfLines    the target origin's path (a moving target only)
+///   arm             CSetOfObjects  a URDF arm (RunSetup::arm only) at the last frame's q:
+///                                  one object per visual (ArmDrawing)
+///   arm_start       CSetOfObjects  the same arm at the first frame's q, faint (a ghost)
 /// and, beside "base", the CCamera SceneViewer3D starts from.
 
 #include <tfservo/render/TargetFace.h>
+#include <tfservo/robot/UrdfArm.h>
+#include <tfservo/viz/ArmDrawing.h>
 #include <tfservo/viz/FrameView.h>
 
 #include <mrpt/opengl/COpenGLScene.h>
 
 #include <array>
+#include <optional>
 #include <string>
 #include <vector>
 
@@ -32,6 +38,10 @@ class RunScene
 	static constexpr std::array<const char*, 9> kObjectNames{
 		{"base", "world_frame", "workspace", "activation_box", "camera_start", "camera_end", "camera_path", "target",
 		 "target_path"}};
+	/// The arm's objects, with RunSetup::arm only.
+	static constexpr std::array<const char*, 2> kArmObjectNames{{"arm", "arm_start"}};
+	/// The opacity of arm_start.
+	static constexpr float kGhostAlpha = 0.25f;
 	/// At most this many pieces of one colour in camera_path.
 	static constexpr int kPathColours = 32;
 	/// The initial view (the scene's CCamera, and the live window's).
@@ -63,6 +73,11 @@ class RunScene
 	render::TargetSheet sheet_;
 	Eigen::Isometry3d fMc_first_, fMc_last_, fMt_last_;
 	std::vector<Eigen::Vector3d> camera_path_, target_path_;
+	/// With RunSetup::arm: its model, whose state bodyPoses() sets (hence
+	/// mutable: drawing changes no result of the scene), and its drawing.
+	mutable std::optional<robot::UrdfArm> arm_;
+	std::optional<ArmDrawing> arm_drawing_;
+	robot::ArmVector q_first_, q_last_;
 };
 
 }  // namespace tfservo::viz
