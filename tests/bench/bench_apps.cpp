@@ -12,8 +12,12 @@
 ///   off, and on with the .3Dscene written at its end;
 /// - one run of the Table 1 random-start campaign as a summary-only
 ///   campaign worker runs it (no file), and the campaign's plan.
+/// - one projection-mode frame of the gantry (table1_thresholds.ini) and of
+///   the arms (ini/robot/<arm>_point.ini), side by side, no recording;
+/// - one whole summary-only run of an arm's point task from its start, as a
+///   campaign worker runs it, beside the gantry's campaign run.
 /// The experiments are those of ini/paper-guessed/, the workload the
-/// figures of docs/performance.md were measured on.
+/// figures of docs/performance.md were measured on, and the shipped arms.
 /// Outputs go to a scratch folder under the system temp directory.
 
 #include <tfservo/campaign/CampaignPlan.h>
@@ -88,6 +92,12 @@ mrpt::system::COutputLogger& quietLogger()
 	return log;
 }
 
+experiment::ExperimentConfig armConfig(const std::string& arm, std::vector<std::string> overrides)
+{
+	return experiment::ExperimentConfig::load(
+		std::string(TFSERVO_SOURCE_DIR) + "/ini/robot/" + arm + "_point.ini", overrides);
+}
+
 /// One closed-loop frame in image mode. The run never converges (a stop
 /// error of 1e-9 px) and is restarted, outside the timing, when it ends
 /// and every 1000 frames (which bounds the rawlog on disk).
@@ -140,6 +150,36 @@ BENCHMARK_CAPTURE(BM_ClosedLoopFrame, line_record_images, "line_thresholds.ini",
 BENCHMARK_CAPTURE(BM_ClosedLoopFrame, line_record_images_overlay, "line_thresholds.ini", Recording::ImagesOverlay)
 	->Unit(benchmark::kMillisecond);
 
+/// One closed-loop frame in projection mode, no recording: the robot's
+/// kinematics, the projection, the controller (thresholds), the step. The
+/// run never converges and restarts, outside the timing, after 1000 frames.
+void BM_ProjectionFrame(benchmark::State& st, const char* robot)
+{
+	const std::vector<std::string> ov = {
+		"features.source=projection", "output.rawlog=false",		   "output.csv=false",
+		"output.scene3d=false",		  "experiment.stop_error_px=1e-9", "experiment.max_frames=1000"};
+	const experiment::ExperimentConfig config =
+		std::string(robot) == "afma6" ? paperConfig("table1_thresholds.ini", ov) : armConfig(robot, ov);
+	auto session = std::make_unique<experiment::ExperimentSession>(config, "", nullptr, quietLogger());
+	session->step();
+	bench::AllocationMeter allocs(st);
+	allocs.start();
+	for (auto _ : st)
+		if (!session->step())
+		{
+			allocs.pause();
+			session = std::make_unique<experiment::ExperimentSession>(config, "", nullptr, quietLogger());
+			session->step();
+			allocs.resume();
+		}
+	allocs.stop();
+}
+BENCHMARK_CAPTURE(BM_ProjectionFrame, afma6, "afma6");
+BENCHMARK_CAPTURE(BM_ProjectionFrame, viper850, "viper850");
+BENCHMARK_CAPTURE(BM_ProjectionFrame, ur5e, "ur5e");
+BENCHMARK_CAPTURE(BM_ProjectionFrame, panda, "panda");
+BENCHMARK_CAPTURE(BM_ProjectionFrame, iiwa14, "iiwa14");
+
 /// A whole experiment of exactly 1000 frames with exact projection (the
 /// run cannot converge: stop error 1e-12 px), from the configuration to
 /// summary.json. The configuration is parsed once, outside the timing.
@@ -191,6 +231,25 @@ void BM_CampaignRunSummaryOnly(benchmark::State& st)
 	st.counters["frames"] = static_cast<double>(frames) / static_cast<double>(runs);
 }
 BENCHMARK(BM_CampaignRunSummaryOnly)->Unit(benchmark::kMillisecond);
+
+/// One summary-only run of an arm's point task from its shipped start
+/// (exact projection, about 250 frames to convergence), as a campaign
+/// worker runs it: the Simbody model built, the loop, the record.
+void BM_ArmRunSummaryOnly(benchmark::State& st, const char* arm)
+{
+	const experiment::ExperimentConfig config = armConfig(arm, {"features.source=projection"});
+	long frames = 0, runs = 0;
+	for (auto _ : st)
+	{
+		experiment::Experiment experiment(config);
+		frames += experiment.run("", nullptr, quietLogger()).frames;
+		++runs;
+	}
+	st.counters["frames"] = static_cast<double>(frames) / static_cast<double>(runs);
+	st.counters["runs_per_s"] = benchmark::Counter(static_cast<double>(runs), benchmark::Counter::kIsRate);
+}
+BENCHMARK_CAPTURE(BM_ArmRunSummaryOnly, panda, "panda")->Unit(benchmark::kMillisecond);
+BENCHMARK_CAPTURE(BM_ArmRunSummaryOnly, ur5e, "ur5e")->Unit(benchmark::kMillisecond);
 
 /// The plan of that campaign with 10,000 starts: the file, the starts and
 /// every run's validated configuration.

@@ -1,7 +1,10 @@
-/// Gantry model costs: one frame step (ideal and dynamic servo), the camera
-/// Jacobian from Simbody and from the closed form (and ViSP's vpAfma6).
+/// Robot model costs: one gantry frame step (ideal and dynamic servo), the
+/// camera Jacobian from Simbody and from the closed form (and ViSP's
+/// vpAfma6); a URDF arm's parse (loadUrdfChain) and Simbody build (UrdfArm),
+/// what a run pays once.
 
 #include <tfservo/robot/Gantry.h>
+#include <tfservo/robot/UrdfArm.h>
 #include <tfservo/robot/afma6_closed_form.h>
 
 #include <benchmark/benchmark.h>
@@ -43,6 +46,21 @@ void BM_GantryStep(benchmark::State& st, robot::ServoModel servo)
 }
 BENCHMARK_CAPTURE(BM_GantryStep, ideal, robot::ServoModel::Ideal);
 BENCHMARK_CAPTURE(BM_GantryStep, dynamic, robot::ServoModel::Dynamic);
+
+std::string shippedArm(const char* arm) { return std::string(TFSERVO_SOURCE_DIR) + "/share/tfservo/robots/" + arm; }
+
+void BM_UrdfParse(benchmark::State& st, const char* arm)
+{
+	for (auto _ : st) benchmark::DoNotOptimize(robot::loadUrdfChain(shippedArm(arm), "base_link", "camera_link"));
+}
+BENCHMARK_CAPTURE(BM_UrdfParse, panda, "panda.urdf")->Unit(benchmark::kMillisecond);
+
+void BM_UrdfArmBuild(benchmark::State& st, const char* arm)
+{
+	const robot::UrdfChain chain = robot::loadUrdfChain(shippedArm(arm), "base_link", "camera_link");
+	for (auto _ : st) benchmark::DoNotOptimize(robot::UrdfArm(chain));
+}
+BENCHMARK_CAPTURE(BM_UrdfArmBuild, panda, "panda.urdf")->Unit(benchmark::kMillisecond);
 
 void BM_JacobianSimbody(benchmark::State& st)
 {

@@ -9,15 +9,11 @@
 /// and the last one leads to fMc.
 
 #include <tfservo/robot/UrdfArm.h>
+#include <tfservo/test/kdl_model.h>
 #include <tfservo/test/urdf_joints.h>
 
 #include <Eigen/LU>
-#include <Eigen/QR>
 #include <gtest/gtest.h>
-#include <kdl/chain.hpp>
-#include <kdl/chainfksolverpos_recursive.hpp>
-#include <kdl/chainjnttojacsolver.hpp>
-#include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
 #include <cstdio>
@@ -49,112 +45,17 @@ Eigen::Isometry3d cameraMount()
 	return T;
 }
 
-KDL::Frame toKdl(const urdf::Pose& p)
-{
-	return KDL::Frame(
-		KDL::Rotation::Quaternion(p.rotation.x, p.rotation.y, p.rotation.z, p.rotation.w),
-		KDL::Vector(p.position.x, p.position.y, p.position.z));
-}
-
-KDL::Frame toKdl(const Eigen::Isometry3d& T)
-{
-	const Eigen::Matrix3d R = T.linear();
-	return KDL::Frame(
-		KDL::Rotation(R(0, 0), R(0, 1), R(0, 2), R(1, 0), R(1, 1), R(1, 2), R(2, 0), R(2, 1), R(2, 2)),
-		KDL::Vector(T.translation().x(), T.translation().y(), T.translation().z()));
-}
-
-Eigen::Matrix4d toEigen(const KDL::Frame& F)
-{
-	Eigen::Matrix4d T = Eigen::Matrix4d::Identity();
-	for (int r = 0; r < 3; ++r)
-	{
-		for (int c = 0; c < 3; ++c) T(r, c) = F.M(r, c);
-		T(r, 3) = F.p(r);
-	}
-	return T;
-}
-
-/// KDL's chain from `base` to `tip` of urdfdom's model, one segment per URDF
-/// joint (as kdl_parser builds it: the joint's axis and origin in the parent
-/// frame, the segment's tip frame the joint origin), then the camera mount.
-KDL::Chain kdlChain(const std::string& file, const std::string& base, const std::string& tip)
-{
-	const urdf::ModelInterfaceSharedPtr model = urdf::parseURDFFile(file);
-	if (!model) throw std::runtime_error("urdfdom cannot read " + file);
-	std::vector<urdf::JointConstSharedPtr> joints;
-	for (auto link = model->getLink(tip); link->name != base; link = link->getParent())
-		joints.insert(joints.begin(), link->parent_joint);
-	KDL::Chain chain;
-	for (const auto& j : joints)
-	{
-		const KDL::Frame F = toKdl(j->parent_to_joint_origin_transform);
-		const KDL::Vector axis = F.M * KDL::Vector(j->axis.x, j->axis.y, j->axis.z);
-		KDL::Joint joint(j->name, KDL::Joint::Fixed);
-		if (j->type == urdf::Joint::REVOLUTE || j->type == urdf::Joint::CONTINUOUS)
-			joint = KDL::Joint(j->name, F.p, axis / axis.Norm(), KDL::Joint::RotAxis);
-		else if (j->type == urdf::Joint::PRISMATIC)
-			joint = KDL::Joint(j->name, F.p, axis / axis.Norm(), KDL::Joint::TransAxis);
-		chain.addSegment(KDL::Segment(j->child_link_name, joint, F));
-	}
-	chain.addSegment(KDL::Segment("camera", KDL::Joint(KDL::Joint::Fixed), toKdl(cameraMount())));
-	return chain;
-}
-
-/// KDL's answer at q: fMc, and the camera Jacobian in the camera frame (KDL
-/// gives it in the base frame with the reference point at the tip, the
-/// camera origin: only the rotation to the camera frame is left).
-struct KdlModel
-{
-	KDL::Chain chain;
-	KDL::ChainFkSolverPos_recursive fk{chain};
-	KDL::ChainJntToJacSolver jac{chain};
-
-	explicit KdlModel(const std::string& file) : chain(kdlChain(file, "base_link", "camera_link")) {}
-
-	void at(const robot::ArmVector& q, Eigen::Matrix4d& fMc, Eigen::MatrixXd& J)
-	{
-		KDL::JntArray jq(chain.getNrOfJoints());
-		for (int i = 0; i < q.size(); ++i) jq(i) = q[i];
-		KDL::Frame F;
-		if (fk.JntToCart(jq, F) < 0) throw std::runtime_error("KDL forward kinematics failed");
-		KDL::Jacobian jac_base(chain.getNrOfJoints());
-		if (jac.JntToJac(jq, jac_base) < 0) throw std::runtime_error("KDL Jacobian failed");
-		fMc = toEigen(F);
-		const Eigen::Matrix3d cRf = fMc.topLeftCorner<3, 3>().transpose();
-		J = jac_base.data;
-		J.topRows<3>() = cRf * jac_base.data.topRows<3>();
-		J.bottomRows<3>() = cRf * jac_base.data.bottomRows<3>();
-	}
-	double manipulability(const robot::ArmVector& q)
-	{
-		Eigen::Matrix4d fMc;
-		Eigen::MatrixXd J;
-		at(q, fMc, J);
-		// sqrt(det(J J^T)) = |det R| of J^T = Q R (Householder): forming J J^T
-		// would square J's condition number (relative errors of 1e-10 in w
-		// at ordinary q, 1e-9 instead of 0 at a singular one).
-		const Eigen::MatrixXd R = Eigen::HouseholderQR<Eigen::MatrixXd>(J.transpose()).matrixQR();
-		return std::abs(R.diagonal().prod());
-	}
-	double determinant(const robot::ArmVector& q)
-	{
-		Eigen::Matrix4d fMc;
-		Eigen::MatrixXd J;
-		at(q, fMc, J);
-		return J.determinant();
-	}
-};
-
 /// An arm of the tests: its chain, our model with the camera mount and KDL's.
 struct ArmAndKdl
 {
 	robot::UrdfChain chain;
 	robot::UrdfArm arm;
-	KdlModel kdl;
+	test::KdlModel kdl;
 
 	explicit ArmAndKdl(const std::string& file)
-		: chain(robot::loadUrdfChain(file, "base_link", "camera_link")), arm(chain, cameraMount()), kdl(file)
+		: chain(robot::loadUrdfChain(file, "base_link", "camera_link")),
+		  arm(chain, cameraMount()),
+		  kdl(file, "base_link", "camera_link", cameraMount())
 	{}
 };
 
@@ -290,7 +191,7 @@ TEST(Manipulability, GradientIsZeroWhereTwoSingularValuesAreZero)
 	// UR5e stretched (q3 = 0, the elbow singularity) with the wrist
 	// singularity (q5 = 0): w vanishes to second order, so does its slope.
 	robot::UrdfArm arm(robot::loadUrdfChain(kRobots + "ur5e.urdf", "base_link", "camera_link"));
-	KdlModel kdl(kRobots + "ur5e.urdf");
+	test::KdlModel kdl(kRobots + "ur5e.urdf", "base_link", "camera_link", cameraMount());
 	robot::ArmVector q(6);
 	q << 0.3, -1.1, 0, 0.7, 0, 0.4;
 	const robot::ArmKinematics k = arm.kinematics(q);
@@ -376,7 +277,8 @@ TEST(UrdfArmBodyPoses, EqualKdlsFramesOfTheMovingJointsSegments)
 			{
 				KDL::Frame F;
 				ASSERT_GE(m.kdl.fk.JntToCart(jq, F, segments_to_body[static_cast<std::size_t>(j - 1)]), 0);
-				err = std::max(err, (poses[static_cast<std::size_t>(j)].matrix() - toEigen(F)).cwiseAbs().maxCoeff());
+				err = std::max(
+					err, (poses[static_cast<std::size_t>(j)].matrix() - test::toEigen(F)).cwiseAbs().maxCoeff());
 			}
 		}
 		// As fMc against KDL's (above): rounding only.

@@ -329,10 +329,18 @@ TEST(RunSceneArm, WithoutAnArmTheObjectsAreThoseOfBefore)
 	EXPECT_EQ(names, expected);
 	for (const char* name : viz::RunScene::kArmObjectNames) EXPECT_FALSE(without->getByName(name)) << name;
 
-	// The arm adds its objects and changes none of the others.
+	// The arm adds its objects in place of the gantry's boxes, in a z-up
+	// base, and changes none of the others.
 	const auto with = armed.build();
+	for (const char* name : {"workspace", "activation_box"})
+	{
+		EXPECT_FALSE(with->getByName(name)) << name;
+		base->removeObject(base->getByName(name));
+	}
 	const auto armed_base = std::dynamic_pointer_cast<mrpt::opengl::CSetOfObjects>(with->getByName("base"));
 	ASSERT_TRUE(armed_base);
+	EXPECT_EQ(armed_base->getPose(), mrpt::math::TPose3D());
+	base->setPose(mrpt::poses::CPose3D());
 	for (const char* name : viz::RunScene::kArmObjectNames)
 	{
 		const auto o = armed_base->getByName(name);

@@ -375,12 +375,14 @@ struct ExperimentSession::Impl
 		}
 		{
 			const std::lock_guard<std::mutex> lock(published_mutex);
-			published = summarized();
+			summarizeInto(published);
 		}
 		if (f.status != RunStatus::Running) return false;
 
 		qdot_applied = robot->step(f.qdot, dt).qdot_applied;
-		if (k % 100 == 0) log.logFmt(mrpt::system::LVL_DEBUG, "frame %d: err %.3f px", k, f.err_px);
+		// logFmt formats (and allocates) before it looks at the level.
+		if (k % 100 == 0 && log.getMinLoggingLevel() <= mrpt::system::LVL_DEBUG)
+			log.logFmt(mrpt::system::LVL_DEBUG, "frame %d: err %.3f px", k, f.err_px);
 		++k;
 		return true;
 	}
@@ -388,7 +390,16 @@ struct ExperimentSession::Impl
 	/// The summary as the run would end with the last frame.
 	RunSummary summarized() const
 	{
-		RunSummary s = summary;
+		RunSummary s;
+		summarizeInto(s);
+		return s;
+	}
+
+	/// summarized() into `s`, reusing its strings' and lists' storage: the
+	/// per-frame copy for the deadline's thread allocates nothing.
+	void summarizeInto(RunSummary& s) const
+	{
+		s = summary;
 		s.status = f.status;
 		s.final_err_px = f.err_px;
 		s.q_final = f.q;
@@ -398,7 +409,6 @@ struct ExperimentSession::Impl
 				s.joints_at_limit.push_back(i + 1);
 		s.mean_err_moving_px = moving_frames ? moving_err_sum / moving_frames : std::nan("");
 		s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
-		return s;
 	}
 
 	/// Writes summary.json once, whoever comes first: the run's end or the
@@ -461,8 +471,10 @@ viz::RunSetup runSetup(const ExperimentConfig& c)
 	s.name = c.experiment.name;
 	s.camera = c.camera;
 	s.target = c.target;
-	// The gantry's workspace box is its three slides' range.
+	// The gantry's workspace box is its three slides' range; an arm is drawn itself.
 	if (c.robot.model == robot::RobotModel::Afma6) s.limits = JointLimits(c.robot.limits);
+	s.arm = c.robot.chain;
+	s.camera_mount = c.robot.cameraMount();
 	s.rho = c.controller.secondary.rho;
 	s.secondary = control::strategyName(c.controller);
 	s.frame_period_s = c.experiment.frame_period_s;

@@ -104,7 +104,9 @@ class ArmRobot final : public Robot
 		k.fMc = a.fMc;
 		k.J = a.J;
 		k.det_J = a.det_J;
-		if (measure == SingularityMeasure::Det)
+		// For 6 joints w = |det J|: the determinant's value and gradient, as
+		// for the gantry, so that both measures give the same run.
+		if (a.J.cols() == kJoints)
 			singularityFromDeterminant(measure, a.det_J, a.ddet_dq, k);
 		else
 		{

@@ -122,13 +122,6 @@ void loadChain(O& o, const mrpt::config::CConfigFileBase& source, const std::str
 		throw ConfigError(ini, section, "urdf_file", o.urdf_file, "a URDF arm; " + std::string(e.what()));
 	}
 	o.urdf_path = path.string();
-	const int n = o.chain->jointCount();
-	if (n < kMinUrdfJoints || n > kMaxUrdfJoints)
-		throw ConfigError(
-			ini, section, "camera_link", o.camera_link,
-			"a chain of " + std::to_string(kMinUrdfJoints) + " or " + std::to_string(kMaxUrdfJoints) +
-				" moving joints from base_link (the controller's); " + o.base_link + " -> " + o.camera_link + " in " +
-				o.urdf_file + " has " + std::to_string(n));
 }
 }  // namespace
 

@@ -125,15 +125,22 @@ COpenGLScene::Ptr RunScene::build() const
 	auto scene = COpenGLScene::Create();
 	auto base = CSetOfObjects::Create();
 	base->setName("base");
-	base->setPose(mrpt::poses::CPose3D(0, 0, 0, 0, 0, M_PI));
+	// The Afma6 base has z down; a URDF base has z up already.
+	if (!setup_.arm) base->setPose(mrpt::poses::CPose3D(0, 0, 0, 0, 0, M_PI));
 	auto world = stock_objects::CornerXYZSimple(0.25f, 3.0f);
 	world->setName("world_frame");
 	base->insert(world);
 
-	const JointLimits& L = setup_.limits;
-	base->insert(box("workspace", L.q_min.head<3>(), L.q_max.head<3>(), {150, 150, 150}));
-	base->insert(box(
-		"activation_box", L.activationMin(setup_.rho).head<3>(), L.activationMax(setup_.rho).head<3>(), {255, 150, 0}));
+	// The gantry's slides span a box; an arm's limits are angles, and the
+	// arm itself shows where it is.
+	if (!setup_.arm)
+	{
+		const JointLimits& L = setup_.limits;
+		base->insert(box("workspace", L.q_min.head<3>(), L.q_max.head<3>(), {150, 150, 150}));
+		base->insert(
+			box("activation_box", L.activationMin(setup_.rho).head<3>(), L.activationMax(setup_.rho).head<3>(),
+				{255, 150, 0}));
+	}
 
 	const mrpt::img::TCamera K = setup_.camera.toTCamera();
 	base->insert(cameraObject("camera_start", "start", K, {0, 120, 255}));

@@ -2,11 +2,12 @@
 /// The 3D scene of a run (mrpt::opengl::COpenGLScene, saved as
 /// <name>.3Dscene, the format SceneViewer3D opens; the live window shows the
 /// same scene). One CSetOfObjects "base" holds everything in the robot base
-/// frame; its own pose turns the base (z down, docs/paper-corrections.md)
-/// into the viewers' z-up display. Inside it, by name (kObjectNames):
+/// frame; its own pose turns the gantry's base (z down,
+/// docs/paper-corrections.md) into the viewers' z-up display (a URDF base is
+/// z-up: identity). Inside it, by name (kObjectNames):
 ///   world_frame     CSetOfObjects  the base frame's axes (x red, y green, z blue)
-///   workspace       CBox           the q1..q3 limit box (wireframe, grey)
-///   activation_box  CBox           the q1..q3 activation thresholds, eq. (15) (orange)
+///   workspace       CBox           the gantry's q1..q3 limit box (wireframe, grey; not with an arm)
+///   activation_box  CBox           the q1..q3 activation thresholds, eq. (15) (orange; not with an arm)
 ///   camera_start    CSetOfObjects  at fMc of the first frame: axes, CFrustum, label
 ///   camera_end      CSetOfObjects  at fMc of the last frame (the current one live)
 ///   camera_path     CSetOfObjects  the camera centre's polyline, CSetOfLines
