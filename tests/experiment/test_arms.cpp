@@ -1,0 +1,192 @@
+/// The shipped arms (share/tfservo/robots/, ini/robot/<arm>_point.ini) in
+/// closed loop:
+/// - each arm's point task converges from its shipped start, features from
+///   rendered images and the AprilTag detector, no frame outside the limits,
+///   the trace holding q1..qN, dq1..dqN, jl1..jlN of its N joints;
+/// - a 7-joint run (the Panda) equals, frame by frame over 300 frames, an
+///   independent reimplementation of the loop: KDL's kinematics of the same
+///   URDF (built from urdfdom, not from tfservo's chain), the point's exact
+///   projection, the controller's law on KDL's Jacobian, the ideal servo
+///   with the URDF's speed limits;
+/// - with on_joint_limit = stop an arm halts on its hard stop, as the gantry;
+/// - for a 6-joint arm singularity_measure = manipulability gives the same
+///   run as det (w = |det J|), and det with 7 joints is a config error.
+
+#include <tfservo/config/ConfigError.h>
+#include <tfservo/control/TaskFunctionController.h>
+#include <tfservo/experiment/Experiment.h>
+#include <tfservo/record/TraceReader.h>
+#include <tfservo/robot/Robot.h>
+#include <tfservo/test/kdl_model.h>
+
+#include <mrpt/system/COutputLogger.h>
+
+#include "experiment_outcome.h"
+
+using namespace tfservo;
+
+namespace
+{
+std::string armIni(const std::string& arm)
+{
+	return std::string(TFSERVO_SOURCE_DIR) + "/ini/robot/" + arm + "_point.ini";
+}
+
+const std::vector<std::string> kArms = {"viper850", "ur5e", "panda", "iiwa14"};
+}  // namespace
+
+TEST(Arms, EveryShippedArmConvergesFromItsStartInsideItsLimits)
+{
+	for (const std::string& arm : kArms)
+	{
+		SCOPED_TRACE(arm);
+		const test::Outcome r = test::runExperiment(armIni(arm), arm + "_point", {});
+		EXPECT_EQ(r.summary.status, RunStatus::Converged) << r.summary.error;
+		EXPECT_LT(r.summary.final_err_px, 1.0);
+		const int n = r.config.robot.joints();
+		EXPECT_EQ(n, arm == "panda" || arm == "iiwa14" ? 7 : 6);
+		ASSERT_EQ(r.summary.q_final.size(), n);
+		const record::TraceReader trace((r.dir / "trace.csv").string());
+		EXPECT_EQ(static_cast<int>(trace.rows()), r.summary.frames);
+		EXPECT_NO_THROW(trace.column("q" + std::to_string(n)));
+		EXPECT_NO_THROW(trace.column("jl" + std::to_string(n)));
+		EXPECT_THROW(trace.column("q" + std::to_string(n + 1)), std::exception);
+		const JointLimitsX& lim = r.config.robot.limits;
+		double margin = 0.5;
+		for (int i = 0; i < n; ++i)
+		{
+			const auto q = trace.column("q" + std::to_string(i + 1));
+			for (const double v : q)
+				margin = std::min(margin, std::min(v - lim.q_min[i], lim.q_max[i] - v) / lim.range()[i]);
+		}
+		EXPECT_GT(margin, 0.0);
+		EXPECT_DOUBLE_EQ(margin, r.summary.min_limit_margin);
+	}
+}
+
+TEST(Arms, SevenJointRunEqualsTheLoopOnKdlsKinematics)
+{
+	const experiment::ExperimentConfig c = experiment::ExperimentConfig::load(
+		armIni("panda"), {"features.source=projection", "experiment.stop_error_px=1e-6", "experiment.max_frames=300"});
+	ASSERT_EQ(c.robot.joints(), 7);
+	mrpt::system::COutputLogger log;
+	experiment::ExperimentSession session(c, "", nullptr, log);
+
+	// The reimplementation: KDL's model of the same file and link names.
+	test::KdlModel kdl(c.robot.urdf_path, c.robot.base_link, c.robot.camera_link, c.robot.cameraMount());
+	control::TaskFunctionControllerTpl<7> law(
+		control::ControllerParamsTpl<7>(c.controller, c.robot.units), JointLimitsTpl<7>(c.robot.limits), c.kalman,
+		{c.robot.dq_max, c.experiment.frame_period_s});
+	JointVector<7> q = c.robot.q_init, qdot_applied = JointVector<7>::Zero();
+	law.reset(q, 0.0);
+	Eigen::Matrix4d fMc_init;
+	Eigen::MatrixXd J;
+	kdl.at(q, fMc_init, J);
+	const Eigen::Isometry3d fMt = c.target.poseInBase(Eigen::Isometry3d(fMc_init), 0.0);
+	const Eigen::Vector2d s_star = c.features.desiredFeature(c.target.type);
+
+	double q_err = 0, qdot_err = 0;
+	int frames = 0;
+	for (bool running = true; running;)
+	{
+		running = session.step();
+		const FrameRecord& f = session.lastFrame().frame;
+		Eigen::Matrix4d fMc;
+		kdl.at(q, fMc, J);
+		const Eigen::Vector3d P = (Eigen::Isometry3d(fMc).inverse() * fMt).translation();
+		control::Task task;
+		task.add(control::Feature::point({P.x() / P.z(), P.y() / P.z()}, s_star, P.z(), P.z()));
+		control::RobotStateTpl<7> state;
+		state.q = q;
+		state.qdot = qdot_applied;
+		state.J = J;
+		state.det_J = 1.0;	// singularity_K = 0: read, never used
+		const auto& rep = law.step(task, state, f.t);
+		ASSERT_EQ(rep.status, control::StepStatus::Ok) << rep.failure;
+
+		q_err = std::max(q_err, (f.q - q).cwiseAbs().maxCoeff());
+		qdot_err = std::max(qdot_err, (f.qdot - rep.qdot).cwiseAbs().maxCoeff());
+		++frames;
+		// The ideal servo: the command scaled down whole to the speed limits.
+		double scale = 1.0;
+		for (int i = 0; i < 7; ++i) scale = std::min(scale, c.robot.dq_max[i] / std::abs(rep.qdot[i]));
+		qdot_applied = scale * rep.qdot;
+		q += c.experiment.frame_period_s * qdot_applied;
+	}
+	EXPECT_EQ(frames, 300);
+	EXPECT_EQ(session.summary().frames, 300);
+	// KDL and Simbody agree to ~1e-15 per kinematics call; 300 frames of
+	// feedback keep the runs together far below 1e-9.
+	EXPECT_LT(q_err, 1e-9);
+	EXPECT_LT(qdot_err, 1e-9);
+	std::printf("panda, 300 frames: max |q - q_kdl| = %.3g rad, max |qdot - qdot_kdl| = %.3g rad/s\n", q_err, qdot_err);
+}
+
+TEST(Arms, AnArmHaltsOnItsHardStopWithOnJointLimitStopAndIsClampedWithClamp)
+{
+	// The Panda's q4 ends at -0.0698 rad: 0.01 rad from it, pushed on at
+	// 0.5 rad/s with q1 moving too, the stop is met 0.02 s into a 0.04 s step.
+	for (const std::string policy : {"stop", "clamp"})
+	{
+		SCOPED_TRACE(policy);
+		const experiment::ExperimentConfig c = experiment::ExperimentConfig::load(
+			armIni("panda"), {"robot.on_joint_limit=" + policy, "robot.q_init=[0 -30 0 -4.5729578 0 90 45]"});
+		const auto robot = robot::makeRobot(c.robot);
+		const JointVectorX q0 = robot->jointPositions();
+		EXPECT_NEAR(c.robot.limits.q_max[3] - q0[3], 0.01, 1e-4);
+		JointVectorX qdot = JointVectorX::Zero(7);
+		qdot[0] = 0.2;
+		qdot[3] = 0.5;
+		const robot::StepReportX r = robot->step(qdot, 0.04);
+		EXPECT_TRUE(r.hit(3));
+		EXPECT_FALSE(r.hit(0));
+		const double fraction = (c.robot.limits.q_max[3] - q0[3]) / (0.5 * 0.04);
+		EXPECT_NEAR(r.hit_time_s[3], fraction * 0.04, 1e-12);
+		const JointVectorX q = robot->jointPositions();
+		EXPECT_EQ(q[3], c.robot.limits.q_max[3]);  // on the stop, exactly
+		if (policy == "stop")
+		{
+			EXPECT_TRUE(robot->halted());
+			EXPECT_NEAR(q[0], 0.2 * fraction * 0.04, 1e-12);  // every joint stopped at the contact
+			EXPECT_EQ(robot->step(qdot, 0.04).qdot_applied, JointVectorX::Zero(7));
+			EXPECT_EQ(robot->jointPositions(), q);
+		}
+		else
+		{
+			EXPECT_FALSE(robot->halted());
+			EXPECT_NEAR(q[0], 0.2 * 0.04, 1e-12);  // the others go on
+		}
+	}
+}
+
+TEST(Arms, ManipulabilityOfASixJointArmIsItsDeterminantsRun)
+{
+	// |det J| and det J give the same cost and gradient (secondary.h): with
+	// the singularity cost on, the two runs are the same frame by frame.
+	const std::vector<std::string> on = {"controller.singularity_K=0.01", "features.source=projection"};
+	auto with = [&](const std::string& measure) {
+		auto o = on;
+		o.push_back("controller.singularity_measure=" + measure);
+		return test::runExperiment(armIni("ur5e"), "ur5e_" + measure, o);
+	};
+	const test::Outcome det = with("det"), w = with("manipulability");
+	EXPECT_EQ(det.summary.frames, w.summary.frames);
+	EXPECT_EQ(det.summary.q_final, w.summary.q_final);
+	const record::TraceReader a((det.dir / "trace.csv").string()), b((w.dir / "trace.csv").string());
+	EXPECT_EQ(a.column("h_s"), b.column("h_s"));
+}
+
+TEST(Arms, DetWithSevenJointsIsAConfigError)
+{
+	try
+	{
+		experiment::ExperimentConfig::load(armIni("panda"), {"controller.singularity_measure=det"});
+		FAIL() << "no error";
+	}
+	catch (const config::ConfigError& e)
+	{
+		EXPECT_EQ(e.section(), "controller");
+		EXPECT_EQ(e.key(), "singularity_measure");
+		EXPECT_NE(std::string(e.what()).find("manipulability with a robot of 7 joints"), std::string::npos) << e.what();
+	}
+}
