@@ -15,11 +15,15 @@
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/control/TaskFunctionController.h>
 #include <tfservo/experiment/Experiment.h>
+#include <tfservo/experiment/Plots.h>
 #include <tfservo/record/TraceReader.h>
 #include <tfservo/robot/Robot.h>
 #include <tfservo/test/kdl_model.h>
 
 #include <mrpt/system/COutputLogger.h>
+
+#include <fstream>
+#include <sstream>
 
 #include "experiment_outcome.h"
 
@@ -189,4 +193,28 @@ TEST(Arms, DetWithSevenJointsIsAConfigError)
 		EXPECT_EQ(e.key(), "singularity_measure");
 		EXPECT_NE(std::string(e.what()).find("manipulability with a robot of 7 joints"), std::string::npos) << e.what();
 	}
+}
+
+TEST(Arms, FiguresDrawEveryJointOfASevenJointArm)
+{
+	const test::Outcome r = test::runExperiment(armIni("panda"), "panda_figures", {"features.source=projection"});
+	const std::vector<std::string> files = experiment::plotRun(r.dir.string());
+	EXPECT_FALSE(files.empty());
+	std::ifstream in(r.dir / "plots" / "figures.gp");
+	std::stringstream text;
+	text << in.rdbuf();
+	const std::string gp = text.str();
+	// jl7 and dq7 after the 22 columns of a point run, in their figures.
+	EXPECT_NE(gp.find("$trace using 1:23 with lines lw 2 title 'q7'"), std::string::npos);
+	EXPECT_NE(gp.find("$trace using 1:24 with lines lw 2 title 'dq7 (rad/s)'"), std::string::npos);
+	const std::string first_row =
+		gp.substr(gp.find("<< EOD\n") + 7, gp.find('\n', gp.find("<< EOD\n") + 7) - gp.find("<< EOD\n") - 7);
+	std::istringstream cells(first_row);
+	std::vector<double> row;
+	for (double v; cells >> v;) row.push_back(v);
+	ASSERT_EQ(row.size(), 24u) << first_row;
+	const record::TraceReader trace((r.dir / "trace.csv").string());
+	// The figures' data block has 10 significant digits.
+	EXPECT_NEAR(row[22], trace.column("jl7").front(), 1e-9 * std::abs(row[22]));
+	EXPECT_NEAR(row[23], trace.column("dq7").front(), 1e-9 * std::abs(row[23]));
 }

@@ -115,6 +115,23 @@ std::string fill(const std::string& text, const Fields& fields, const std::strin
 	return out.append(last, text.cend());
 }
 
+/// The curves of the joints figure (jl, `rates` false) or the velocities
+/// figure (dq): the first six joints in columns 5-10 and 12-17, a seventh
+/// after the last column of the others.
+std::string jointCurves(const JointUnits& units, int joints, bool corners, bool rates)
+{
+	std::string curves;
+	for (int i = 0; i < joints; ++i)
+	{
+		const int extra = (corners ? 30 : 23) + 2 * (i - kJoints);
+		const int column = i < kJoints ? (rates ? 12 : 5) + i : extra + (rates ? 1 : 0);
+		const std::string unit = units.isPrismatic(i) ? " (m/s)" : " (rad/s)";
+		curves += (i ? ", " : "") + std::string("$trace using 1:") + std::to_string(column) +
+				  " with lines lw 2 title '" + (rates ? "dq" : "q") + std::to_string(i + 1) + (rates ? unit : "") + "'";
+	}
+	return curves;
+}
+
 /// The template `name` filled in, without its final newline.
 std::string figureText(const std::string& name, const Fields& fields)
 {
@@ -196,9 +213,9 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 
 	// The columns of share/tfservo/gnuplot/figures.gp: 1 frame, 2-3 error,
 	// 4 h_s, 5-10 jl, 11 q5 (deg), 12-17 dq, 18-19 image point (px), 20-22
-	// camera centre in the base frame (mm, from the gantry model at the
+	// camera centre in the base frame (mm, from the robot model at the
 	// row's q); for corners 23 err_px (the largest corner error) and 24-29
-	// the other corners (px).
+	// the other corners (px); then, for a 7-joint arm, jl7 and dq7.
 	const auto frame = trace.column("frame");
 	std::vector<std::vector<double>> s, sd;
 	for (int i = 1; i <= (corners ? 8 : 0); ++i)
@@ -211,15 +228,14 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 	const auto sd1 = trace.column("sd1"), sd2 = trace.column("sd2");
 	const auto h = trace.column("h_s");
 	const auto q5 = trace.column("q5");
-	std::vector<std::vector<double>> jl, dq;
-	for (int i = 1; i <= 6; ++i)
+	const int joints = c.robot.joints();
+	std::vector<std::vector<double>> jl, dq, q;
+	for (int i = 1; i <= joints; ++i)
 	{
 		jl.push_back(trace.column("jl" + std::to_string(i)));
 		dq.push_back(trace.column("dq" + std::to_string(i)));
+		q.push_back(trace.column("q" + std::to_string(i)));
 	}
-	std::vector<std::vector<double>> q;
-	const int joints = c.robot.joints();
-	for (int i = 1; i <= joints; ++i) q.push_back(trace.column("q" + std::to_string(i)));
 	const std::unique_ptr<robot::Robot> robot = robot::makeRobot(c.robot);
 	std::string data;
 	for (std::size_t k = 0; k < trace.rows(); ++k)
@@ -243,6 +259,7 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 			for (int p = 1; p < 4; ++p)
 				row += " " + number(K.cx + K.fx * s[2 * p][k]) + " " + number(K.cy + K.fy * s[2 * p + 1][k]);
 		}
+		for (int i = kJoints; i < joints; ++i) row += " " + number(jl[i][k]) + " " + number(dq[i][k]);
 		data += row + "\n";
 	}
 
@@ -262,6 +279,8 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		{"UD", first(K.cx, K.fx, sd1)},
 		{"VD", first(K.cy, K.fy, sd2)},
 		{"LAST", std::to_string(trace.rows() == 0 ? 0 : trace.rows() - 1)},
+		{"JOINT_CURVES", jointCurves(c.robot.units, joints, corners, false)},
+		{"VELOCITY_CURVES", jointCurves(c.robot.units, joints, corners, true)},
 	};
 	// Corners: corner i's initial and desired pixels.
 	for (int p = 0; p < static_cast<int>(s.size()) / 2; ++p)
