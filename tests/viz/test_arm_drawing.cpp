@@ -302,6 +302,16 @@ TEST(RunSceneArm, SavedSceneHoldsTheArmAtTheLastQAndItsGhostAtTheFirst)
 	ASSERT_TRUE(camera);
 	EXPECT_TRUE(test::matrix(mrpt::poses::CPose3D(camera->getPose()))
 					.isApprox(arm.kinematics(q_last, false).fMc.matrix(), kPoseTol));
+	// The view looks midway between the first camera and the target, in the
+	// arm's z-up base as it is (the gantry's is turned for display).
+	const auto view = scene.getByClass<mrpt::opengl::CCamera>();
+	ASSERT_TRUE(view);
+	const Eigen::Vector3d mid =
+		0.5 * (arm.kinematics(q_first, false).fMc.translation() + Eigen::Vector3d(0.5, 0, 0.3));  // frameAt's target
+	// (CCamera keeps floats.)
+	EXPECT_NEAR(view->getPointingAtX(), mid.x(), 1e-6);
+	EXPECT_NEAR(view->getPointingAtY(), mid.y(), 1e-6);
+	EXPECT_NEAR(view->getPointingAtZ(), mid.z(), 1e-6);
 }
 
 TEST(RunSceneArm, WithoutAnArmTheObjectsAreThoseOfBefore)
@@ -341,6 +351,14 @@ TEST(RunSceneArm, WithoutAnArmTheObjectsAreThoseOfBefore)
 	ASSERT_TRUE(armed_base);
 	EXPECT_EQ(armed_base->getPose(), mrpt::math::TPose3D());
 	base->setPose(mrpt::poses::CPose3D());
+	// The view looks at the same point, in the arm's unturned base.
+	const auto plain_view = without->getByClass<mrpt::opengl::CCamera>();
+	const auto armed_view = with->getByClass<mrpt::opengl::CCamera>();
+	ASSERT_TRUE(plain_view && armed_view);
+	EXPECT_EQ(armed_view->getPointingAtX(), plain_view->getPointingAtX());
+	EXPECT_EQ(armed_view->getPointingAtY(), -plain_view->getPointingAtY());
+	EXPECT_EQ(armed_view->getPointingAtZ(), -plain_view->getPointingAtZ());
+	plain_view->setPointingAt(armed_view->getPointingAtX(), armed_view->getPointingAtY(), armed_view->getPointingAtZ());
 	for (const char* name : viz::RunScene::kArmObjectNames)
 	{
 		const auto o = armed_base->getByName(name);

@@ -114,8 +114,9 @@ void RunScene::addFrame(const FrameRecord& f)
 mrpt::math::TPoint3D RunScene::lookAt() const
 {
 	// Between the first camera and the target, where the servo happens; in
-	// the display frame (base y and z flipped).
+	// the display frame (the gantry's base y and z flipped, build()).
 	const Eigen::Vector3d p = 0.5 * (fMc_first_.translation() + fMt_last_.translation());
+	if (setup_.arm) return {p.x(), p.y(), p.z()};
 	return {p.x(), -p.y(), -p.z()};
 }
 
