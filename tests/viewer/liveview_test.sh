@@ -9,7 +9,9 @@
 # 2. --gui-speed 0.5, up to 1000 frames: ESC in the window during the run
 #    ends it with status interrupted and complete outputs (trace.csv has
 #    every frame of summary.json, the rawlog and the .3Dscene are there),
-#    and no faster than half real time (frames <= wall time * 0.5 / 40 ms + 2).
+#    and no faster than half real time (frames <= wall time * 0.5 / 40 ms + 3:
+#    frame 0 is shown at once, the frame whose show() finds the window
+#    closed returns without its wait, and the interrupted frame follows it).
 set -euo pipefail
 run_exe=$1 src=$2 out=$3
 . "$(dirname "$0")/screenshot_checks.sh"
@@ -85,7 +87,7 @@ grep -q '"status": "interrupted"' "$work/paced/summary.json" ||
 frames=$(sed -n 's/^ *"frames": *\([0-9]*\).*/\1/p' "$work/paced/summary.json")
 wall=$(sed -n 's/^ *"wall_time_s": *\([0-9.e+-]*\).*/\1/p' "$work/paced/summary.json")
 echo "paced run: $frames frames in $wall s wall"
-awk "BEGIN{exit !($frames < 1000 && $frames <= $wall * 0.5 / 0.04 + 2)}" ||
+awk "BEGIN{exit !($frames < 1000 && $frames <= $wall * 0.5 / 0.04 + 3)}" ||
   { echo "FAIL: $frames frames in $wall s is faster than half real time"; exit 1; }
 
 png=$out/liveview.png
