@@ -82,7 +82,7 @@ TEST(RunCli, BadIniFilesAreRejectedWithExitCode2)
 		expectBadInput(quote(ini.string()), {ini.string() + ": ", expected}, test::scratch("bad_" + file));
 		++cases;
 	}
-	EXPECT_GE(cases, 56);
+	EXPECT_GE(cases, 57);
 }
 
 TEST(RunCli, MissingUnreadableAndBadOverridesAreRejected)

@@ -129,10 +129,13 @@ fs::path resolveUrdfFile(const std::string& urdf_file, const std::string& ini)
 {
 	const fs::path file(urdf_file);
 	if (file.is_absolute()) return file;
+	// A name the system refuses (too long, say) exists nowhere: the loader's
+	// error names it, instead of a filesystem_error from here.
+	std::error_code ec;
 	const fs::path beside_ini = fs::path(ini).parent_path() / file;
-	if (fs::exists(beside_ini)) return beside_ini;
+	if (fs::exists(beside_ini, ec)) return beside_ini;
 	const fs::path shipped = config::sharedDataDir() / "robots" / file;
-	if (fs::exists(shipped)) return shipped;
+	if (fs::exists(shipped, ec)) return shipped;
 	return beside_ini;
 }
 
