@@ -283,10 +283,10 @@ template <int N>
 const char* TaskFunctionControllerTpl<N>::boundRates()
 {
 	r_.rate_scale = 1.0;
-	// The usual case: every rate finite (maxCoeff may skip a NaN) and
-	// within its limit (1/inf = 0).
-	if ((0.0 * r_.qdot.array()).sum() == 0.0 &&
-		(r_.qdot.array().abs() * bounds_.dq_max.array().inverse()).maxCoeff() <= 1.0 &&
+	// The usual case: every rate finite and within its limit. Compared, not
+	// divided: 1 / a subnormal bound is inf, 0 * inf a NaN, and a NaN lane
+	// of a vectorized maxCoeff can hide the inf of a rate beyond its bound.
+	if ((0.0 * r_.qdot.array()).sum() == 0.0 && (r_.qdot.array().abs() <= bounds_.dq_max.array()).all() &&
 		r_.qdot.template lpNorm<Eigen::Infinity>() <= kMaxJointRate)
 		return nullptr;
 	if (!r_.qdot.allFinite()) return "qdot (not finite)";
