@@ -113,11 +113,7 @@ void loadChain(O& o, const mrpt::config::CConfigFileBase& source, const std::str
 	{
 		o.adoptChain(cachedChain(path, o.base_link, o.camera_link));
 	}
-	catch (const UrdfError& e)
-	{
-		throw ConfigError(ini, section, "urdf_file", o.urdf_file, "a URDF arm; " + std::string(e.what()));
-	}
-	catch (const std::exception& e)
+	catch (const std::exception& e)	 // UrdfError among them
 	{
 		throw ConfigError(ini, section, "urdf_file", o.urdf_file, "a URDF arm; " + std::string(e.what()));
 	}
