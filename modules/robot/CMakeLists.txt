@@ -9,7 +9,7 @@ target_include_directories(tfservo_robot SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 # some of its inline header classes change layout with NDEBUG: code that
 # includes Simbody headers must see the same setting or it crashes in
 # realizeTopology(). Gantry.cpp and UrdfArm.cpp are the files that include
-# them (through src/simbody_frames.h).
+# them (through src/simbody_frames.h and src/driven_chain.h).
 set_source_files_properties(src/Gantry.cpp src/UrdfArm.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
 
 # The [robot] INI section, kept apart so that the gantry never depends on MRPT.

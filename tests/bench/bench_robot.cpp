@@ -1,9 +1,11 @@
-/// Robot model costs: one gantry frame step (ideal and dynamic servo), the
+/// Robot model costs: one frame step of the gantry and of the Panda (ideal
+/// and dynamic servo, side by side), the
 /// camera Jacobian from Simbody and from the closed form (and ViSP's
 /// vpAfma6); a URDF arm's parse (loadUrdfChain) and Simbody build (UrdfArm),
 /// what a run pays once.
 
 #include <tfservo/robot/Gantry.h>
+#include <tfservo/robot/Robot.h>
 #include <tfservo/robot/UrdfArm.h>
 #include <tfservo/robot/afma6_closed_form.h>
 
@@ -48,6 +50,30 @@ BENCHMARK_CAPTURE(BM_GantryStep, ideal, robot::ServoModel::Ideal);
 BENCHMARK_CAPTURE(BM_GantryStep, dynamic, robot::ServoModel::Dynamic);
 
 std::string shippedArm(const char* arm) { return std::string(TFSERVO_SOURCE_DIR) + "/share/tfservo/robots/" + arm; }
+
+void BM_ArmStep(benchmark::State& st, robot::ServoModel servo)
+{
+	robot::RobotOptions o;
+	o.model = robot::RobotModel::Urdf;
+	o.adoptChain(std::make_shared<const robot::UrdfChain>(
+		robot::loadUrdfChain(shippedArm("panda.urdf"), "base_link", "camera_link")));
+	o.servo = servo;
+	const auto arm = robot::makeRobot(o);
+	int k = 0;
+	bench::AllocationMeter allocs(st);
+	allocs.start();
+	for (auto _ : st)
+	{
+		const Vector6d w = wanderCommand(k++);
+		JointVectorX qdot(7);
+		qdot << w, -w[0];
+		auto report = arm->step(qdot, 0.04);
+		benchmark::DoNotOptimize(report);
+	}
+	allocs.stop();
+}
+BENCHMARK_CAPTURE(BM_ArmStep, panda_ideal, robot::ServoModel::Ideal);
+BENCHMARK_CAPTURE(BM_ArmStep, panda_dynamic, robot::ServoModel::Dynamic);
 
 void BM_UrdfParse(benchmark::State& st, const char* arm)
 {

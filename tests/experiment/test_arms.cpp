@@ -9,6 +9,8 @@
 ///   projection, the controller's law on KDL's Jacobian, the ideal servo
 ///   with the URDF's speed limits;
 /// - with on_joint_limit = stop an arm halts on its hard stop, as the gantry;
+/// - under servo = dynamic each arm converges, lagging its ideal run, and an
+///   arm without inertials is refused;
 /// - for a 6-joint arm singularity_measure = manipulability gives the same
 ///   run as det (w = |det J|), and det with 7 joints is a config error.
 
@@ -159,6 +161,79 @@ TEST(Arms, AnArmHaltsOnItsHardStopWithOnJointLimitStopAndIsClampedWithClamp)
 		{
 			EXPECT_FALSE(robot->halted());
 			EXPECT_NEAR(q[0], 0.2 * 0.04, 1e-12);  // the others go on
+		}
+	}
+}
+
+TEST(Arms, UnderTheDynamicServoEveryArmConvergesLaggingItsIdealRun)
+{
+	// The drives' velocity loops (8 Hz) follow the commands a few frames
+	// late: the same task converges inside the limits along a trajectory
+	// that differs from the ideal servo's by the lag, mm not cm.
+	for (const std::string& arm : kArms)
+	{
+		SCOPED_TRACE(arm);
+		const std::vector<std::string> projection = {"features.source=projection"};
+		auto dynamic = projection;
+		dynamic.push_back("robot.servo=dynamic");
+		const test::Outcome ideal = test::runExperiment(armIni(arm), arm + "_ideal", projection);
+		const test::Outcome driven = test::runExperiment(armIni(arm), arm + "_dynamic", dynamic);
+		ASSERT_EQ(driven.summary.status, RunStatus::Converged) << driven.summary.error;
+		EXPECT_GT(driven.summary.min_limit_margin, 0.0);
+		const record::TraceReader a((ideal.dir / "trace.csv").string()), b((driven.dir / "trace.csv").string());
+		const int frames = std::min(ideal.summary.frames, driven.summary.frames);
+		double largest_gap = 0;
+		for (int i = 1; i <= driven.config.robot.joints(); ++i)
+		{
+			const auto qa = a.column("q" + std::to_string(i)), qb = b.column("q" + std::to_string(i));
+			for (int k = 0; k < frames; ++k) largest_gap = std::max(largest_gap, std::abs(qa[k] - qb[k]));
+		}
+		EXPECT_GT(largest_gap, 1e-4);  // it lags (rad or m)
+		EXPECT_LT(largest_gap, 0.05);
+	}
+}
+
+TEST(Arms, DynamicServoWantsTheArmsInertials)
+{
+	// The made-up arm's upper_arm has no <inertial>: its mass matrix would
+	// be singular. A kinematic model runs it, the dynamic servo is refused.
+	const std::string ini = std::string(TFSERVO_SOURCE_DIR) + "/tests/data/bad-ini/urdf_dynamic_no_inertial.ini";
+	EXPECT_NO_THROW(experiment::ExperimentConfig::load(ini, {"robot.servo=ideal"}));
+	try
+	{
+		experiment::ExperimentConfig::load(ini, {});
+		FAIL() << "no error";
+	}
+	catch (const config::ConfigError& e)
+	{
+		EXPECT_EQ(e.key(), "servo");
+		EXPECT_NE(std::string(e.what()).find("<link name=\"upper_arm\">"), std::string::npos) << e.what();
+	}
+}
+
+TEST(Arms, DriveKeysOfAnArmDefaultToItsUrdfAndGantryKeysAreRefused)
+{
+	const experiment::ExperimentConfig c = experiment::ExperimentConfig::load(armIni("panda"), {"robot.servo=dynamic"});
+	JointVectorX franka_efforts(7);	 // panda.urdf's <limit effort>s, N m
+	franka_efforts << 87, 87, 87, 87, 12, 12, 12;
+	EXPECT_EQ(c.robot.dynamic_effort_max, franka_efforts);
+	EXPECT_EQ(c.robot.dynamic_bandwidth_hz, JointVectorX::Constant(7, 8.0));
+	EXPECT_EQ(c.robot.dynamic_gravity_mps2, Eigen::Vector3d(0, 0, -9.81));
+	const experiment::ExperimentConfig slow = experiment::ExperimentConfig::load(
+		armIni("panda"), {"robot.servo=dynamic", "robot.dynamic_effort_max=[50 50 50 50 5 5 5]"});
+	EXPECT_EQ(slow.robot.dynamic_effort_max[4], 5.0);
+	for (const std::string key : {"wrist_offset_m=0.1", "coupling_56=0", "dynamic_masses_kg=[1 1 1 1 1 1]"})
+	{
+		SCOPED_TRACE(key);
+		try
+		{
+			experiment::ExperimentConfig::load(armIni("ur5e"), {"robot." + key});
+			ADD_FAILURE() << "no error";
+		}
+		catch (const config::ConfigError& e)
+		{
+			EXPECT_EQ(e.key(), key.substr(0, key.find('=')));
+			EXPECT_NE(std::string(e.what()).find("with model = urdf (an afma6 key"), std::string::npos) << e.what();
 		}
 	}
 }

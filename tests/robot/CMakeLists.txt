@@ -12,3 +12,5 @@ tfservo_add_test(test_allocations.cpp LIBS tfservo::robot)
 # urdfdom's model, independently of the loader).
 tfservo_add_test(test_urdf_chain.cpp LIBS tfservo::robot urdfdom::urdfdom_model)
 tfservo_add_test(test_urdf_kdl.cpp LIBS tfservo::robot urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
+# servo = dynamic for the arms, against KDL's rigid-body dynamics.
+tfservo_add_test(test_arm_dynamics.cpp LIBS tfservo::robot urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})

@@ -1,13 +1,10 @@
 #include "tfservo/robot/Gantry.h"
 
-#include <tfservo/core/units.h>
-
 #include <Simbody.h>
 
-#include <cmath>
-#include <limits>
 #include <stdexcept>
 
+#include "driven_chain.h"
 #include "simbody_frames.h"
 
 namespace tfservo::robot
@@ -56,26 +53,21 @@ struct Gantry::Impl
 {
 	GantryOptions options;
 	GantryGeometry geometry;
-	Transmission transmission;
+	DriveSettings<kJoints> drive;
 
 	SimTK::MultibodySystem system;
 	SimTK::SimbodyMatterSubsystem matter{system};
 	SimTK::GeneralForceSubsystem forces{system};
-	SimTK::Force::Gravity gravity;
-	SimTK::Force::DiscreteForces drives{forces, matter};
-	std::array<SimTK::MobilizedBody, kJoints> axes;
 	SimTK::State state;
-
-	// Cached views of the state, refreshed whenever Q changes.
-	Vector6d q = Vector6d::Zero();
-	Vector6d qdot = Vector6d::Zero();
+	DrivenChain<kJoints, Transmission> joints;
+	std::array<SimTK::MobilizedBody, kJoints> axes;
 	HardStops stops;
 
 	explicit Impl(const GantryOptions& o)
 		: options(o),
 		  geometry(o.geometry()),
-		  transmission{o.coupling_56},
-		  gravity(forces, matter, toSimTK(o.dynamic_gravity_mps2))
+		  drive{o.dynamic_bandwidth_hz, o.dynamic_effort_max, o.dynamic_substep_s},
+		  joints(system, matter, forces, state, o.dynamic_gravity_mps2, Transmission{o.coupling_56}, kJoints)
 	{
 		buildMultibody();
 		system.realizeTopology();
@@ -118,21 +110,12 @@ struct Gantry::Impl
 		axes[5] = SimTK::MobilizedBody::Pin(axes[4], Transform(), body(5), Transform(Rotation(Pi / 2, ZAxis)));
 	}
 
-	void writeJoints(const Vector6d& q_new, const Vector6d& qdot_new)
-	{
-		q = q_new;
-		qdot = qdot_new;
-		transmission.toMobilizers(q, state.updQ());
-		transmission.toMobilizers(qdot, state.updU());
-		system.realize(state, SimTK::Stage::Position);
-	}
-
 	void reset()
 	{
 		state.setTime(0);
 		stops.clear();
-		drives.clearAllMobilityForces(state);
-		writeJoints(options.q_init, Vector6d::Zero());
+		joints.clearDrives();
+		joints.writeJoints(options.q_init, Vector6d::Zero());
 	}
 
 	/// fMc of the realized state.
@@ -143,120 +126,29 @@ struct Gantry::Impl
 	Matrix6d jointJacobian(const Matrix6d& J_u) const;
 
 	StepReport step(const Vector6d& qdot_cmd, double dt);
-	void stepIdeal(const Vector6d& qdot_cmd, double dt, StepReport& report);
-	void stepDynamic(const Vector6d& qdot_cmd, double dt, StepReport& report);
-	void integrateRK4(double h);
-	Vector6d driveEffort(const Vector6d& qdot_cmd);
 };
 
 StepReport Gantry::Impl::step(const Vector6d& qdot_cmd, double dt)
 {
-	if (!qdot_cmd.allFinite()) throw std::invalid_argument("Gantry::step: non-finite joint velocity");
-	if (!(dt > 0)) throw std::invalid_argument("Gantry::step: dt must be > 0");
-
 	StepReport report;
-	report.saturation_scale = saturateVelocity(qdot_cmd, options.dq_max, report.qdot_applied);
-	if (stops.halted)
+	if (!beginStep<kJoints>("Gantry", qdot_cmd, dt, options.dq_max, stops, report))
 	{
-		report.halted = true;
-		report.qdot_applied.setZero();
 		state.setTime(state.getTime() + dt);
 		return report;
 	}
-	stops.release(report.qdot_applied);
-
 	if (options.servo == ServoModel::Ideal)
-		stepIdeal(report.qdot_applied, dt, report);
+	{
+		Vector6d q_new, qdot_new;
+		idealStep<kJoints>(
+			options.limits, options.on_joint_limit, stops, joints.q(), report.qdot_applied, dt, q_new, qdot_new,
+			report);
+		state.setTime(state.getTime() + dt);
+		joints.writeJoints(q_new, qdot_new);
+	}
 	else
-		stepDynamic(report.qdot_applied, dt, report);
+		joints.stepDynamic(drive, options.limits, options.on_joint_limit, stops, report.qdot_applied, dt, report);
 	report.halted = stops.halted;
 	return report;
-}
-
-void Gantry::Impl::stepIdeal(const Vector6d& qdot_cmd, double dt, StepReport& report)
-{
-	const Vector6d q_old = q;
-	Vector6d q_new = q + dt * qdot_cmd;
-	Vector6d qdot_new = qdot_cmd;
-	stops.apply(options.limits, options.on_joint_limit, q_old, q_new, qdot_new, qdot_cmd, 0.0, dt, report);
-	state.setTime(state.getTime() + dt);
-	writeJoints(q_new, qdot_new);
-}
-
-Vector6d Gantry::Impl::driveEffort(const Vector6d& qdot_cmd)
-{
-	// Computed-torque velocity loop: the drive asks for the joint
-	// acceleration that closes the velocity error at the loop bandwidth,
-	// Simbody's inverse dynamics (inertia, Coriolis, gravity) turns it into
-	// an effort, and the drive saturates that effort per axis.
-	system.realize(state, SimTK::Stage::Velocity);
-	Vector6d qddot = (2 * M_PI * options.dynamic_bandwidth_hz.array() * (qdot_cmd - qdot).array()).matrix();
-	for (int i = 0; i < kJoints; ++i)
-		if (stops.held[i] != 0) qddot[i] = 0;
-
-	SimTK::Vector udot(kJoints), residual(kJoints);
-	transmission.toMobilizers(qddot, udot);
-	matter.calcResidualForceIgnoringConstraints(
-		state, SimTK::Vector(kJoints, 0.0), gravity.getBodyForces(state), udot, residual);
-	Vector6d effort = transmission.effortToJoints(residual);
-	return effort.cwiseMax(-options.dynamic_effort_max).cwiseMin(options.dynamic_effort_max);
-}
-
-void Gantry::Impl::integrateRK4(double h)
-{
-	// Classic RK4 on (Q, U) with the drive efforts held for the substep, as a
-	// digital drive holds its output over one control period.
-	const SimTK::Vector Q0 = state.getQ(), U0 = state.getU();
-	const double t0 = state.getTime();
-	SimTK::Vector kq[4], ku[4];
-	const double weights[4] = {0.0, 0.5, 0.5, 1.0};
-	for (int k = 0; k < 4; ++k)
-	{
-		if (k > 0)
-		{
-			state.setTime(t0 + weights[k] * h);
-			state.updQ() = Q0 + weights[k] * h * kq[k - 1];
-			state.updU() = U0 + weights[k] * h * ku[k - 1];
-		}
-		system.realize(state, SimTK::Stage::Acceleration);
-		kq[k] = state.getQDot();
-		ku[k] = state.getUDot();
-	}
-	state.setTime(t0 + h);
-	state.updQ() = Q0 + (h / 6) * (kq[0] + 2 * kq[1] + 2 * kq[2] + kq[3]);
-	state.updU() = U0 + (h / 6) * (ku[0] + 2 * ku[1] + 2 * ku[2] + ku[3]);
-}
-
-void Gantry::Impl::stepDynamic(const Vector6d& qdot_cmd, double dt, StepReport& report)
-{
-	// The schema keeps frame_period_s / dynamic_substep_s far below this;
-	// a caller outside it gets an error, not an undefined conversion.
-	const double n = std::ceil(dt / options.dynamic_substep_s - 1e-9);
-	if (!(n <= std::numeric_limits<int>::max()))
-		throw std::invalid_argument(
-			"Gantry: a step of " + formatDouble(dt) + " s in substeps of " + formatDouble(options.dynamic_substep_s) +
-			" s is more than " + std::to_string(std::numeric_limits<int>::max()) + " substeps");
-	const int substeps = std::max(1, static_cast<int>(n));
-	const double h = dt / substeps;
-	const double t_end = state.getTime() + dt;
-	SimTK::Vector f(kJoints);
-	for (int s = 0; s < substeps && !stops.halted; ++s)
-	{
-		transmission.effortToMobilizers(driveEffort(qdot_cmd), f);
-		drives.setAllMobilityForces(state, f);
-
-		const Vector6d q_old = q;
-		integrateRK4(h);
-		Vector6d q_new = transmission.toJoints(state.getQ());
-		Vector6d qdot_new = transmission.toJoints(state.getU());
-		// toJoints maps coordinates; rates map the same linear way.
-		stops.apply(options.limits, options.on_joint_limit, q_old, q_new, qdot_new, qdot_cmd, s * h, h, report);
-		for (int i = 0; i < kJoints; ++i)
-			if (stops.held[i] != 0) qdot_new[i] = 0;
-		writeJoints(q_new, qdot_new);
-	}
-	state.setTime(t_end);
-	system.realize(state, SimTK::Stage::Position);
 }
 
 Gantry::Gantry(const GantryOptions& options) : impl_(std::make_unique<Impl>(options)) {}
@@ -274,11 +166,11 @@ void Gantry::setJointPositions(const Vector6d& q)
 		throw std::invalid_argument("Gantry::setJointPositions: q outside the joint limits");
 	// A robot placed anew starts afresh: not halted, no axis held.
 	impl_->stops.clear();
-	impl_->writeJoints(q, Vector6d::Zero());
+	impl_->joints.writeJoints(q, Vector6d::Zero());
 }
 
-const Vector6d& Gantry::jointPositions() const { return impl_->q; }
-Vector6d Gantry::jointVelocities() const { return impl_->qdot; }
+const Vector6d& Gantry::jointPositions() const { return impl_->joints.q(); }
+Vector6d Gantry::jointVelocities() const { return impl_->joints.qdot(); }
 double Gantry::time() const { return impl_->state.getTime(); }
 bool Gantry::halted() const { return impl_->stops.halted; }
 
@@ -306,7 +198,7 @@ Matrix6d Gantry::Impl::jointJacobian(const Matrix6d& J_u) const
 {
 	// u = A qdot: only u6 = qdot6 - gamma qdot5 differs from qdot.
 	Matrix6d J = J_u;
-	J.col(4) -= transmission.gamma * J_u.col(5);
+	J.col(4) -= joints.transmission().gamma * J_u.col(5);
 	return J;
 }
 
@@ -325,7 +217,7 @@ KinematicSnapshot Gantry::kinematics(bool determinant_gradient) const
 	// J = J_u A with det A = 1, so det J = det J_u as a function of the
 	// Simbody coordinates Q = A q, and its gradient, a covector, maps to the
 	// joints as an effort does: A^T.
-	k.ddet_dq = m.transmission.effortToJoints(chainDeterminantGradient(J_u));
+	k.ddet_dq = m.joints.transmission().effortToJoints(chainDeterminantGradient(J_u));
 	return k;
 }
 

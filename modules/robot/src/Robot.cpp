@@ -71,28 +71,31 @@ class GantryRobot final : public Robot
 	JointVectorX q_;
 };
 
-/// A URDF arm under an ideal servo: q(k+1) = q(k) + T qdot, exactly.
+/// A URDF arm, under an ideal servo (q(k+1) = q(k) + T qdot, exactly) or
+/// Simbody's dynamics (UrdfArm::stepDynamic).
 class ArmRobot final : public Robot
 {
    public:
-	explicit ArmRobot(const RobotOptions& o) : options_(o), arm_(*o.chain, o.cameraMount())
+	explicit ArmRobot(const RobotOptions& o)
+		: options_(o), drive_(o.drives()), arm_(*o.chain, o.cameraMount(), o.dynamic_gravity_mps2)
 	{
-		if (o.servo != ServoModel::Ideal)
-			throw std::invalid_argument("a URDF arm has servo = ideal only (" + o.chain->file + ")");
+		if (o.servo == ServoModel::Dynamic)
+		{
+			if (const std::string gap = missingInertial(*o.chain); !gap.empty())
+				throw std::invalid_argument("servo = dynamic with " + o.chain->file + ": " + gap);
+			if (!o.dynamic_effort_max.allFinite())
+				throw std::invalid_argument(
+					"servo = dynamic with " + o.chain->file + ": a finite drive limit per joint");
+		}
 		reset();
 	}
 
-	void reset() override
-	{
-		q_ = options_.q_init;
-		stops_.clear();
-	}
+	void reset() override { place(options_.q_init); }
 	void setJointPositions(const JointVectorX& q) override
 	{
 		if (q.size() != q_.size() || !q.allFinite() || !options_.limits.contains(q))
 			throw std::invalid_argument("UrdfArm: q outside the joint limits of " + options_.chain->file);
-		q_ = q;
-		stops_.clear();
+		place(q);
 	}
 	const JointVectorX& jointPositions() const override { return q_; }
 	bool halted() const override { return stops_.halted; }
@@ -118,30 +121,35 @@ class ArmRobot final : public Robot
 
 	StepReportX step(const JointVectorX& qdot_cmd, double dt) override
 	{
-		if (qdot_cmd.size() != q_.size() || !qdot_cmd.allFinite())
-			throw std::invalid_argument("UrdfArm step: the command must hold one finite rate per joint");
-		if (!(dt > 0)) throw std::invalid_argument("UrdfArm step: dt must be > 0");
 		StepReportX report;
-		report.saturation_scale = saturateVelocity<Eigen::Dynamic>(qdot_cmd, options_.dq_max, report.qdot_applied);
-		if (stops_.halted)
+		if (!beginStep<Eigen::Dynamic>("UrdfArm", qdot_cmd, dt, options_.dq_max, stops_, report)) return report;
+		if (options_.servo == ServoModel::Ideal)
 		{
-			report.halted = true;
-			report.qdot_applied.setZero();
-			return report;
+			JointVectorX q_new, qdot_new;
+			idealStep<Eigen::Dynamic>(
+				options_.limits, options_.on_joint_limit, stops_, q_, report.qdot_applied, dt, q_new, qdot_new, report);
+			q_ = q_new;
 		}
-		stops_.release(report.qdot_applied);
-		const JointVectorX q_old = q_;
-		JointVectorX q_new = q_ + dt * report.qdot_applied;
-		JointVectorX qdot_new = report.qdot_applied;
-		stops_.apply<Eigen::Dynamic>(
-			options_.limits, options_.on_joint_limit, q_old, q_new, qdot_new, report.qdot_applied, 0.0, dt, report);
-		q_ = q_new;
+		else
+		{
+			arm_.stepDynamic(drive_, options_.limits, options_.on_joint_limit, stops_, report.qdot_applied, dt, report);
+			q_ = arm_.drivenPositions();
+		}
 		report.halted = stops_.halted;
 		return report;
 	}
 
    private:
+	/// At rest at q, not halted.
+	void place(const JointVectorX& q)
+	{
+		q_ = q;
+		stops_.clear();
+		if (options_.servo == ServoModel::Dynamic) arm_.placeAtRest(q);
+	}
+
 	RobotOptions options_;
+	DriveSettings<Eigen::Dynamic> drive_;
 	UrdfArm arm_;
 	JointVectorX q_;
 	HardStops stops_;

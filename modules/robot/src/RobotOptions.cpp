@@ -1,5 +1,7 @@
 #include "tfservo/robot/RobotOptions.h"
 
+#include <tfservo/robot/UrdfArm.h>
+
 #include <cmath>
 
 namespace tfservo::robot
@@ -13,6 +15,10 @@ RobotOptions::RobotOptions()
 	camera_mount_t_m = afma6.camera_mount_t_m;
 	on_joint_limit = afma6.on_joint_limit;
 	servo = afma6.servo;
+	dynamic_bandwidth_hz = afma6.dynamic_bandwidth_hz;
+	dynamic_effort_max = afma6.dynamic_effort_max;
+	dynamic_substep_s = afma6.dynamic_substep_s;
+	dynamic_gravity_mps2 = afma6.dynamic_gravity_mps2;
 }
 
 Eigen::Isometry3d RobotOptions::cameraMount() const
@@ -30,7 +36,16 @@ GantryOptions RobotOptions::gantry() const
 	g.camera_mount_t_m = camera_mount_t_m;
 	g.on_joint_limit = on_joint_limit;
 	g.servo = servo;
+	g.dynamic_bandwidth_hz = dynamic_bandwidth_hz;
+	g.dynamic_effort_max = dynamic_effort_max;
+	g.dynamic_substep_s = dynamic_substep_s;
+	g.dynamic_gravity_mps2 = dynamic_gravity_mps2;
 	return g;
+}
+
+DriveSettings<Eigen::Dynamic> RobotOptions::drives() const
+{
+	return {dynamic_bandwidth_hz, dynamic_effort_max, dynamic_substep_s};
 }
 
 std::string RobotOptions::jointName(int i) const
@@ -48,6 +63,9 @@ void RobotOptions::adoptChain(std::shared_ptr<const UrdfChain> c)
 	limits.q_max.resize(n);
 	q_init.resize(n);
 	dq_max.resize(n);
+	dynamic_effort_max.resize(n);
+	// The gantry's loops, whose default the shipped arms keep.
+	dynamic_bandwidth_hz = JointVectorX::Constant(n, afma6.dynamic_bandwidth_hz[0]);
 	for (int i = 0; i < n; ++i)
 	{
 		const UrdfJoint& j = chain->joints[static_cast<std::size_t>(i)];
@@ -57,9 +75,12 @@ void RobotOptions::adoptChain(std::shared_ptr<const UrdfChain> c)
 		q_init[i] = std::isfinite(j.lower) && std::isfinite(j.upper) ? 0.5 * (j.lower + j.upper) : 0.0;
 		// URDF's velocity 0 means "not given": no speed limit then.
 		dq_max[i] = j.velocity > 0 ? j.velocity : std::numeric_limits<double>::infinity();
+		// Its effort 0 likewise: servo = dynamic then wants dynamic_effort_max.
+		dynamic_effort_max[i] = j.effort > 0 ? j.effort : std::numeric_limits<double>::infinity();
 	}
 	camera_mount_rxyz_rad.setZero();
 	camera_mount_t_m.setZero();
+	dynamic_gravity_mps2 = kArmGravity_mps2;
 }
 
 }  // namespace tfservo::robot

@@ -26,51 +26,73 @@ std::string displayValue(const O& o, int joint, double si)
 
 ElementRule positive(const char* what) { return {Range::positive(), what}; }
 
-/// The file's unit of joint i: m or deg, m/s or deg/s.
-config::Unit jointUnit(const O& o, int i, bool rate)
+/// How a joint-space key writes its numbers: each in the unit of its
+/// joint's kind.
+struct JointQuantity
 {
-	if (o.units.isPrismatic(i)) return rate ? units::m_per_s : units::m;
-	return rate ? units::deg_per_s : units::deg;
+	config::Unit prismatic, revolute;
+	const char* per_joint;	///< the unit column of the docs
+	const char* afma6;	///< the gantry's units, q1..q6
+};
+const JointQuantity kPosition{units::m, units::deg, "m or deg per joint", "m m m deg deg deg"};
+const JointQuantity kRate{units::m_per_s, units::deg_per_s, "m/s or deg/s per joint", "m/s m/s m/s deg/s deg/s deg/s"};
+const JointQuantity kBandwidth{units::hz, units::hz, "Hz per joint", "Hz Hz Hz Hz Hz Hz"};
+const JointQuantity kEffort{config::Unit{"N"}, config::Unit{"N.m"}, "N or N.m per joint", "N N N N.m N.m N.m"};
+
+config::Unit jointUnit(const O& o, int i, const JointQuantity& quantity)
+{
+	return o.units.isPrismatic(i) ? quantity.prismatic : quantity.revolute;
 }
 
-std::string unitsText(const O& o, bool rate)
+std::string unitsText(const O& o, const JointQuantity& quantity)
 {
 	std::string t;
-	for (int i = 0; i < o.joints(); ++i) t += (i ? " " : "") + std::string(jointUnit(o, i, rate).name);
+	for (int i = 0; i < o.joints(); ++i) t += (i ? " " : "") + std::string(jointUnit(o, i, quantity).name);
 	return t;
 }
 
 /// A joint-space key: one number per joint of the robot, in the robot's
-/// units (m or deg, m/s or deg/s), as many as it has joints.
+/// units (m or deg, m/s or deg/s, ...), as many as it has joints.
 template <class Get>
 void jointVector(
-	config::Schema<O>& s, const std::string& key, Get get, const std::string& doc, bool rate, bool positive_only)
+	config::Schema<O>& s, const std::string& key, Get get, const std::string& doc, const JointQuantity& quantity,
+	bool positive_only)
 {
-	const std::string unit = rate ? "m/s or deg/s per joint" : "m or deg per joint";
 	s.custom(
-		key, unit,
-		std::string("one number per joint") + (positive_only ? ", > 0" : "") +
-			" (afma6: " + (rate ? "m/s m/s m/s deg/s deg/s deg/s" : "m m m deg deg deg") + ")",
-		doc,
+		key, quantity.per_joint,
+		std::string("one number per joint") + (positive_only ? ", > 0" : "") + " (afma6: " + quantity.afma6 + ")", doc,
 		[=](O& o, const std::string& text) {
 			const int n = o.joints();
 			const auto v = config::parseVector(text, static_cast<std::size_t>(n));
 			const std::string expected =
-				std::to_string(n) + (positive_only ? " positive" : "") + " numbers (" + unitsText(o, rate) + ")";
+				std::to_string(n) + (positive_only ? " positive" : "") + " numbers (" + unitsText(o, quantity) + ")";
 			if (!v) throw config::Schema<O>::InvalidValue{expected};
 			JointVectorX& out = get(o);
 			for (int i = 0; i < n; ++i)
 			{
 				if (positive_only && !((*v)[i] > 0)) throw config::Schema<O>::InvalidValue{expected};
-				out[i] = jointUnit(o, i, rate).toSI((*v)[i]);
+				out[i] = jointUnit(o, i, quantity).toSI((*v)[i]);
 			}
 		},
 		[=](const O& o) {
 			const JointVectorX& v = get(o);
 			std::vector<double> file(static_cast<std::size_t>(v.size()));
-			for (int i = 0; i < v.size(); ++i) file[static_cast<std::size_t>(i)] = jointUnit(o, i, rate).fromSI(v[i]);
+			for (int i = 0; i < v.size(); ++i)
+				file[static_cast<std::size_t>(i)] = jointUnit(o, i, quantity).fromSI(v[i]);
 			return config::formatVector(file.data(), file.size());
 		});
+}
+
+/// A key of the gantry's own, which says nothing of an arm: set with
+/// model = urdf it would be ignored, and the user misled. `differs` tells
+/// whether the file changed it from the gantry's default.
+void afma6Only(
+	config::Schema<O>& s, const std::string& key, bool (*differs)(const GantryOptions&, const GantryOptions&))
+{
+	s.check(key, [key, differs](const O& o) -> std::optional<std::string> {
+		if (o.model != RobotModel::Urdf || !differs(o.afma6, GantryOptions())) return std::nullopt;
+		return "no " + key + " with model = urdf (an afma6 key: the arm's geometry and masses are its URDF's)";
+	});
 }
 
 /// The chains loaded so far, by file, its time and size, and the two links:
@@ -154,10 +176,10 @@ const config::Schema<RobotOptions>& robotSchema()
 		s.derive(loadChain);
 		jointVector(
 			s, "q_min", field(&O::limits, &JointLimitsX::q_min),
-			"lower joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", false, false);
+			"lower joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", kPosition, false);
 		jointVector(
 			s, "q_max", field(&O::limits, &JointLimitsX::q_max),
-			"upper joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", false, false);
+			"upper joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", kPosition, false);
 		s.check("q_max", [](const O& o) -> std::optional<std::string> {
 			for (int i = 0; i < o.joints(); ++i)
 				if (!std::isfinite(o.limits.q_min[i]) || !std::isfinite(o.limits.q_max[i]))
@@ -173,7 +195,7 @@ const config::Schema<RobotOptions>& robotSchema()
 		});
 		jointVector(
 			s, "q_init", field(&O::q_init), "joint position at the start (urdf: the middle of the limits by default)",
-			false, false);
+			kPosition, false);
 		s.check("q_init", [](const O& o) -> std::optional<std::string> {
 			const JointLimitsX& l = o.limits;
 			for (int i = 0; i < o.joints(); ++i)
@@ -185,7 +207,7 @@ const config::Schema<RobotOptions>& robotSchema()
 		});
 		jointVector(
 			s, "dq_max", field(&O::dq_max),
-			"speed limit per joint; a faster command is scaled down whole (urdf: its <limit> velocity)", true, true);
+			"speed limit per joint; a faster command is scaled down whole (urdf: its <limit> velocity)", kRate, true);
 		// Bounds of the robot's size: beyond them Simbody's inertia
 		// arithmetic overflows (NaN inertia: an exception in the run).
 		s.number(
@@ -205,38 +227,56 @@ const config::Schema<RobotOptions>& robotSchema()
 			"on_joint_limit", field(&O::on_joint_limit), "a joint at a hard stop halts the robot, or stays clamped");
 		s.choice(
 			"servo", field(&O::servo),
-			"exact zero-order hold, or Simbody dynamics under a velocity loop (afma6 only so far)");
-		s.check("servo", [](const O& o) -> std::optional<std::string> {
-			if (o.model == RobotModel::Urdf && o.servo != ServoModel::Ideal)
-				return std::string("servo = ideal with model = urdf (the arms' drives are not modelled yet)");
-			return std::nullopt;
-		});
+			"exact zero-order hold, or Simbody dynamics under a velocity loop per joint (urdf: with its <inertial>s)");
 		s.vector<6>(
 			"dynamic_masses_kg", field(&O::afma6, &GantryOptions::dynamic_masses_kg),
-			"afma6, servo = dynamic: x carriage, y carriage, z column, wrist links",
+			"afma6, servo = dynamic: x carriage, y carriage, z column, wrist links (urdf: its <inertial>s)",
 			{units::kg, units::kg, units::kg, units::kg, units::kg, units::kg}, positive("6 positive masses (kg)"));
 		s.number(
 			"dynamic_body_radius_m", field(&O::afma6, &GantryOptions::dynamic_body_radius_m),
 			"afma6, servo = dynamic: inertia of a sphere of this radius", Range::closed(1e-3, 10), units::m);
-		s.vector<6>(
-			"dynamic_bandwidth_hz", field(&O::afma6, &GantryOptions::dynamic_bandwidth_hz),
-			"afma6, servo = dynamic: velocity-loop bandwidth per axis",
-			{units::hz, units::hz, units::hz, units::hz, units::hz, units::hz}, positive("6 positive bandwidths (Hz)"));
-		s.vector<6>(
-			"dynamic_effort_max", field(&O::afma6, &GantryOptions::dynamic_effort_max),
-			"afma6, servo = dynamic: drive limit per axis",
-			{config::Unit{"N"}, config::Unit{"N"}, config::Unit{"N"}, config::Unit{"N.m"}, config::Unit{"N.m"},
-			 config::Unit{"N.m"}},
-			positive("6 positive drive limits (N N N N.m N.m N.m)"));
+		afma6Only(s, "wrist_offset_m", [](const GantryOptions& a, const GantryOptions& d) {
+			return a.wrist_offset_m != d.wrist_offset_m;
+		});
+		afma6Only(s, "coupling_56", [](const GantryOptions& a, const GantryOptions& d) {
+			return a.coupling_56 != d.coupling_56;
+		});
+		afma6Only(s, "dynamic_masses_kg", [](const GantryOptions& a, const GantryOptions& d) {
+			return a.dynamic_masses_kg != d.dynamic_masses_kg;
+		});
+		afma6Only(s, "dynamic_body_radius_m", [](const GantryOptions& a, const GantryOptions& d) {
+			return a.dynamic_body_radius_m != d.dynamic_body_radius_m;
+		});
+		jointVector(
+			s, "dynamic_bandwidth_hz", field(&O::dynamic_bandwidth_hz),
+			"servo = dynamic: velocity-loop bandwidth per joint (urdf: 8 Hz each by default)", kBandwidth, true);
+		jointVector(
+			s, "dynamic_effort_max", field(&O::dynamic_effort_max),
+			"servo = dynamic: drive limit per joint (urdf: its <limit> effort)", kEffort, true);
 		s.number(
-			"dynamic_substep_s", field(&O::afma6, &GantryOptions::dynamic_substep_s),
-			"afma6, servo = dynamic: drive period = integration step", Range::closed(kMinDynamicSubstep_s, 0.1),
-			units::s);
+			"dynamic_substep_s", field(&O::dynamic_substep_s), "servo = dynamic: drive period = integration step",
+			Range::closed(kMinDynamicSubstep_s, 0.1), units::s);
 		s.vector<3>(
-			"dynamic_gravity_mps2", field(&O::afma6, &GantryOptions::dynamic_gravity_mps2),
-			"afma6, servo = dynamic: gravity in the base frame (z down)",
+			"dynamic_gravity_mps2", field(&O::dynamic_gravity_mps2),
+			"servo = dynamic: gravity in the base frame (afma6: z down; urdf: z up, 0 0 -9.81 by default)",
 			{config::Unit{"m/s^2"}, config::Unit{"m/s^2"}, config::Unit{"m/s^2"}},
 			{Range::closed(-1000, 1000), "3 numbers in [-1000, 1000] (m/s^2, 100 g)"});
+		s.check("dynamic_effort_max", [](const O& o) -> std::optional<std::string> {
+			if (o.servo != ServoModel::Dynamic) return std::nullopt;
+			for (int i = 0; i < o.joints(); ++i)
+				if (!std::isfinite(o.dynamic_effort_max[i]))
+					return "a drive limit for every joint with servo = dynamic (" + o.jointName(i) +
+						   " has no effort in its <limit>)";
+			return std::nullopt;
+		});
+		s.check("servo", [](const O& o) -> std::optional<std::string> {
+			if (o.servo != ServoModel::Dynamic || !o.chain) return std::nullopt;
+			if (const std::string gap = missingInertial(*o.chain); !gap.empty())
+				return "servo = ideal, or an <inertial> with a mass and a positive-definite inertia on every moving "
+					   "body of the arm (" +
+					   gap + ")";
+			return std::nullopt;
+		});
 		return s;
 	}();
 	return schema;

@@ -6,6 +6,7 @@
 #include <stdexcept>
 #include <vector>
 
+#include "driven_chain.h"
 #include "simbody_frames.h"
 
 namespace tfservo::robot
@@ -36,11 +37,18 @@ struct UrdfArm::Impl
 	Eigen::Isometry3d tip_to_camera;
 	SimTK::MultibodySystem system;
 	SimTK::SimbodyMatterSubsystem matter{system};
-	std::vector<SimTK::MobilizedBody> bodies;
+	SimTK::GeneralForceSubsystem forces{system};
 	SimTK::State state;
+	DrivenChain<Eigen::Dynamic, IdentityTransmission<Eigen::Dynamic>> joints;
+	std::vector<SimTK::MobilizedBody> bodies;
 
-	Impl(UrdfChain c, const Eigen::Isometry3d& mount)
-		: chain(std::move(c)), camera_mount(mount), tip_to_camera(chain.tip_to_camera * mount)
+	Impl(UrdfChain c, const Eigen::Isometry3d& mount, const Eigen::Vector3d& gravity_mps2)
+		: chain(std::move(c)),
+		  camera_mount(mount),
+		  tip_to_camera(chain.tip_to_camera * mount),
+		  joints(
+			  system, matter, forces, state, gravity_mps2, IdentityTransmission<Eigen::Dynamic>{chain.jointCount()},
+			  chain.jointCount())
 	{
 		const int n = chain.jointCount();
 		if (n < kMinUrdfJoints || n > kMaxUrdfJoints)
@@ -84,8 +92,8 @@ struct UrdfArm::Impl
 	bool prismatic(int j) const { return chain.joints[static_cast<std::size_t>(j)].type == UrdfJointType::Prismatic; }
 };
 
-UrdfArm::UrdfArm(UrdfChain chain, const Eigen::Isometry3d& camera_mount)
-	: impl_(std::make_unique<Impl>(std::move(chain), camera_mount))
+UrdfArm::UrdfArm(UrdfChain chain, const Eigen::Isometry3d& camera_mount, const Eigen::Vector3d& gravity_mps2)
+	: impl_(std::make_unique<Impl>(std::move(chain), camera_mount, gravity_mps2))
 {}
 UrdfArm::~UrdfArm() = default;
 UrdfArm::UrdfArm(UrdfArm&&) noexcept = default;
@@ -134,5 +142,28 @@ std::vector<Eigen::Isometry3d> UrdfArm::bodyPoses(const ArmVector& q)
 	for (const SimTK::MobilizedBody& body : m.bodies) poses.push_back(toEigen(body.getBodyTransform(m.state)));
 	return poses;
 }
+
+void UrdfArm::placeAtRest(const ArmVector& q)
+{
+	Impl& m = *impl_;
+	m.realizeAt(q, "UrdfArm::placeAtRest");
+	m.state.setTime(0);
+	m.joints.clearDrives();
+	m.joints.writeJoints(q, ArmVector::Zero(q.size()));
+}
+
+void UrdfArm::stepDynamic(
+	const DriveSettings<Eigen::Dynamic>& drive, const JointLimitsX& limits, JointLimitPolicy policy, HardStops& stops,
+	const ArmVector& qdot_cmd, double dt, StepReportX& report)
+{
+	Impl& m = *impl_;
+	// kinematics() and bodyPoses() may have moved the model's Q since: the
+	// dynamics start from the driven state.
+	m.joints.writeJoints(m.joints.q(), m.joints.qdot());
+	m.joints.stepDynamic(drive, limits, policy, stops, qdot_cmd, dt, report);
+}
+
+const ArmVector& UrdfArm::drivenPositions() const { return impl_->joints.q(); }
+const ArmVector& UrdfArm::drivenVelocities() const { return impl_->joints.qdot(); }
 
 }  // namespace tfservo::robot

@@ -362,6 +362,21 @@ struct ModelReleaser
 };
 }  // namespace
 
+std::string missingInertial(const UrdfChain& chain)
+{
+	for (const UrdfJoint& joint : chain.joints)
+	{
+		const UrdfInertial& in = joint.inertial;
+		const double least_moment =
+			Eigen::SelfAdjointEigenSolver<Eigen::Matrix3d>(in.inertia, Eigen::EigenvaluesOnly).eigenvalues()[0];
+		if (!(in.mass > 0 && least_moment > 0))
+			return "<link name=\"" + joint.child_link + "\"> (with the links fixed to it) has " +
+				   (in.mass > 0 ? "an inertia with a zero principal moment" : "no mass") +
+				   ": the mass matrix would be singular";
+	}
+	return {};
+}
+
 UrdfChain loadUrdfChain(const std::string& file, const std::string& base_link, const std::string& camera_link)
 {
 	const urdf::ModelInterfaceSharedPtr model = parseFile(file);

@@ -53,7 +53,8 @@ class Robot
 };
 
 /// The robot `options` describe: model = afma6 the Gantry, model = urdf the
-/// arm of options.chain (servo = ideal).
+/// arm of options.chain. Throws std::invalid_argument for servo = dynamic
+/// with an arm whose bodies lack inertials or whose drives lack limits.
 std::unique_ptr<Robot> makeRobot(const RobotOptions& options);
 
 /// det J and d(det J)/dq as the measure asked for: det itself, or the

@@ -10,6 +10,7 @@
 #include <tfservo/core/joints.h>
 #include <tfservo/robot/GantryOptions.h>
 #include <tfservo/robot/UrdfChain.h>
+#include <tfservo/robot/joint_stepping.h>
 
 #include <memory>
 #include <string>
@@ -45,8 +46,15 @@ struct RobotOptions
 	Eigen::Vector3d camera_mount_rxyz_rad, camera_mount_t_m;
 	JointLimitPolicy on_joint_limit = JointLimitPolicy::Stop;
 	ServoModel servo = ServoModel::Ideal;
-	/// model = afma6: the gantry's own keys (its geometry and dynamics);
-	/// its joint space, mount, policy and servo are the members above.
+	/// servo = dynamic: each joint's velocity-loop bandwidth (Hz) and drive
+	/// limit (N or N m; urdf: its <limit> effort), the drives' period (s),
+	/// gravity in the base frame (afma6: z down; urdf: z up).
+	JointVectorX dynamic_bandwidth_hz, dynamic_effort_max;
+	double dynamic_substep_s = 0.001;
+	Eigen::Vector3d dynamic_gravity_mps2;
+	/// model = afma6: the gantry's own keys (its geometry, its bodies'
+	/// masses); its joint space, mount, policy and servo are the members
+	/// above.
 	GantryOptions afma6;
 
 	/// The gantry's defaults (Table 1 of the paper).
@@ -57,11 +65,13 @@ struct RobotOptions
 	Eigen::Isometry3d cameraMount() const;
 	/// model = afma6: the Gantry's options.
 	GantryOptions gantry() const;
+	/// servo = dynamic: the drives.
+	DriveSettings<Eigen::Dynamic> drives() const;
 	/// Joint i's name: the URDF's, or "axis i+1" for the gantry.
 	std::string jointName(int i) const;
-	/// The joint space of `chain`: its units, its <limit>s, the middle of
-	/// each range as the start (0 for a continuous joint); the camera at
-	/// camera_link.
+	/// The joint space of `chain`: its units, its <limit>s (position,
+	/// velocity, effort), the middle of each range as the start (0 for a
+	/// continuous joint); the camera at camera_link; gravity along -z.
 	void adoptChain(std::shared_ptr<const UrdfChain> chain);
 };
 

@@ -7,6 +7,7 @@
 
 #include <tfservo/robot/UrdfChain.h>
 #include <tfservo/robot/chain_gradients.h>
+#include <tfservo/robot/joint_stepping.h>
 
 #include <limits>
 #include <memory>
@@ -14,6 +15,9 @@
 
 namespace tfservo::robot
 {
+/// Gravity in an arm's base frame by default: URDF bases have z up.
+inline const Eigen::Vector3d kArmGravity_mps2{0, 0, -9.81};
+
 /// The arm's kinematics at one joint position, all from the Simbody
 /// model's realized mobilizer frames.
 struct ArmKinematics
@@ -34,9 +38,13 @@ struct ArmKinematics
 class UrdfArm
 {
    public:
-	/// The camera frame is camera_link composed with `camera_mount`. Throws
-	/// std::invalid_argument for a chain of other than 6 or 7 joints.
-	explicit UrdfArm(UrdfChain chain, const Eigen::Isometry3d& camera_mount = Eigen::Isometry3d::Identity());
+	/// The camera frame is camera_link composed with `camera_mount`;
+	/// `gravity_mps2` (in the base frame) is what the drives of stepDynamic
+	/// work against. Throws std::invalid_argument for a chain of other than
+	/// 6 or 7 joints.
+	explicit UrdfArm(
+		UrdfChain chain, const Eigen::Isometry3d& camera_mount = Eigen::Isometry3d::Identity(),
+		const Eigen::Vector3d& gravity_mps2 = kArmGravity_mps2);
 	~UrdfArm();
 	UrdfArm(UrdfArm&&) noexcept;
 	UrdfArm& operator=(UrdfArm&&) noexcept;
@@ -57,6 +65,20 @@ class UrdfArm
 	/// joint j (its URDF link frame), from the same realized state as
 	/// kinematics(). For drawing: it allocates. Throws as kinematics().
 	std::vector<Eigen::Isometry3d> bodyPoses(const ArmVector& q);
+
+	/// servo = dynamic: the arm at rest at q, the drives idle, time 0.
+	/// Throws as kinematics().
+	void placeAtRest(const ArmVector& q);
+	/// servo = dynamic: qdot_cmd (already saturated) for dt seconds from
+	/// the state of the last step or placeAtRest, under Simbody's forward
+	/// dynamics with the URDF's inertials, the drives' velocity loops and
+	/// the hard stops (HardStops::apply after each substep).
+	void stepDynamic(
+		const DriveSettings<Eigen::Dynamic>& drive, const JointLimitsX& limits, JointLimitPolicy policy,
+		HardStops& stops, const ArmVector& qdot_cmd, double dt, StepReportX& report);
+	/// The joint state of the last placeAtRest or stepDynamic.
+	const ArmVector& drivenPositions() const;
+	const ArmVector& drivenVelocities() const;
 
    private:
 	struct Impl;

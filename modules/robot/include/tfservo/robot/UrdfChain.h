@@ -110,6 +110,12 @@ struct UrdfChain
 /// The joint counts the controller supports.
 constexpr int kMinUrdfJoints = 6, kMaxUrdfJoints = 7;
 
+/// What servo = dynamic needs of the chain and it lacks: the first moving
+/// body (a joint's child link and the links fixed to it) without a mass > 0
+/// and a positive-definite inertia, for which the arm's mass matrix would be
+/// singular, as words naming the link; empty when every body has them.
+std::string missingInertial(const UrdfChain& chain);
+
 /// Reads `file` (URDF, parsed by liburdfdom) and returns the chain from
 /// `base_link` to `camera_link`. Throws UrdfError for a missing or
 /// unreadable file, a document that is not XML or not URDF (urdfdom's own

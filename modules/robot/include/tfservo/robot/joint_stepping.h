@@ -11,6 +11,8 @@
 #include <array>
 #include <cstdint>
 #include <limits>
+#include <stdexcept>
+#include <string>
 
 namespace tfservo::robot
 {
@@ -35,6 +37,16 @@ struct StepReportTpl
 };
 using StepReport = StepReportTpl<kJoints>;
 using StepReportX = StepReportTpl<Eigen::Dynamic>;
+
+/// The drives of servo = dynamic for N joints: per joint a velocity loop
+/// whose effort is limited.
+template <int N>
+struct DriveSettings
+{
+	JointVector<N> bandwidth_hz;  ///< closed-loop bandwidth of each velocity loop
+	JointVector<N> effort_max;	///< per joint: N (prismatic), N m (revolute)
+	double substep_s = 0.001;  ///< the drives' control period = integration step
+};
 
 /// Scales the whole vector by min_i(dq_max_i / |qdot_i|) when any component
 /// exceeds its limit, so the direction of motion is kept. Returns the scale.
@@ -70,5 +82,44 @@ struct HardStops
 		const JointLimitsTpl<N>& limits, JointLimitPolicy policy, const JointVector<N>& q_old, JointVector<N>& q_new,
 		JointVector<N>& qdot_new, const JointVector<N>& qdot_cmd, double t0, double h, StepReportTpl<N>& report);
 };
+
+/// What every step starts with: the command checked (one finite rate per
+/// joint, dt > 0; std::invalid_argument naming `robot` otherwise) and
+/// saturated into report.qdot_applied, the held joints it pulls away from
+/// released. Returns false when the robot is halted: nothing moves then
+/// (qdot_applied zero, report.halted set).
+template <int N>
+bool beginStep(
+	const char* robot, const JointVector<N>& qdot_cmd, double dt, const JointVector<N>& dq_max, HardStops& stops,
+	StepReportTpl<N>& report)
+{
+	if (qdot_cmd.size() != dq_max.size() || !qdot_cmd.allFinite())
+		throw std::invalid_argument(
+			std::string(robot) + " step: the command must hold " + std::to_string(dq_max.size()) +
+			" finite joint rates");
+	if (!(dt > 0)) throw std::invalid_argument(std::string(robot) + " step: dt must be > 0");
+	report.saturation_scale = saturateVelocity(qdot_cmd, dq_max, report.qdot_applied);
+	if (stops.halted)
+	{
+		report.halted = true;
+		report.qdot_applied.setZero();
+		return false;
+	}
+	stops.release(report.qdot_applied);
+	return true;
+}
+
+/// servo = ideal: q + dt qdot_cmd exactly, then the hard stops; the
+/// position and rates after the step in q_new, qdot_new.
+template <int N>
+void idealStep(
+	const JointLimitsTpl<N>& limits, JointLimitPolicy policy, HardStops& stops, const JointVector<N>& q,
+	const JointVector<N>& qdot_cmd, double dt, JointVector<N>& q_new, JointVector<N>& qdot_new,
+	StepReportTpl<N>& report)
+{
+	q_new = q + dt * qdot_cmd;
+	qdot_new = qdot_cmd;
+	stops.apply(limits, policy, q, q_new, qdot_new, qdot_cmd, 0.0, dt, report);
+}
 
 }  // namespace tfservo::robot

@@ -2,15 +2,18 @@
 /// KDL's model of a URDF file, the tests' independent reference for the
 /// arms: the chain built here from urdfdom's model (not from tfservo's
 /// loadUrdfChain), its forward kinematics, camera Jacobian (in the camera
-/// frame, as tfservo's), manipulability and det J. For the tests only:
-/// liborocos-kdl is a test dependency.
+/// frame, as tfservo's), manipulability and det J, and its rigid-body
+/// dynamics (mass matrix, gravity torques) from the links' <inertial>s. For
+/// the tests only: liborocos-kdl is a test dependency.
 
 #include <tfservo/core/joints.h>
 
+#include <Eigen/Cholesky>
 #include <Eigen/Geometry>
 #include <Eigen/LU>
 #include <Eigen/QR>
 #include <kdl/chain.hpp>
+#include <kdl/chaindynparam.hpp>
 #include <kdl/chainfksolverpos_recursive.hpp>
 #include <kdl/chainjnttojacsolver.hpp>
 #include <urdf_parser/urdf_parser.h>
@@ -47,9 +50,28 @@ inline Eigen::Matrix4d toEigen(const KDL::Frame& F)
 	return T;
 }
 
+/// A link's <inertial> as KDL holds it: the centre of mass in the link frame
+/// and the inertia about it in the link's axes (the URDF gives it in the
+/// axes of the inertial's own origin: R I R^T).
+inline KDL::RigidBodyInertia kdlInertia(const urdf::Link& link)
+{
+	if (!link.inertial) return KDL::RigidBodyInertia::Zero();
+	const urdf::Inertial& in = *link.inertial;
+	const urdf::Rotation& r = in.origin.rotation;
+	const Eigen::Matrix3d R = Eigen::Quaterniond(r.w, r.x, r.y, r.z).toRotationMatrix();
+	Eigen::Matrix3d I;
+	I << in.ixx, in.ixy, in.ixz, in.ixy, in.iyy, in.iyz, in.ixz, in.iyz, in.izz;
+	const Eigen::Matrix3d I_link = R * I * R.transpose();
+	const urdf::Vector3& c = in.origin.position;
+	return KDL::RigidBodyInertia(
+		in.mass, KDL::Vector(c.x, c.y, c.z),
+		KDL::RotationalInertia(I_link(0, 0), I_link(1, 1), I_link(2, 2), I_link(0, 1), I_link(0, 2), I_link(1, 2)));
+}
+
 /// KDL's chain from `base` to `tip` of urdfdom's model, one segment per URDF
 /// joint (as kdl_parser builds it: the joint's axis and origin in the parent
-/// frame, the segment's tip frame the joint origin), then the camera mount.
+/// frame, the segment's tip frame the joint origin, the child link's
+/// inertia), then the camera mount.
 inline KDL::Chain kdlChain(
 	const std::string& file, const std::string& base, const std::string& tip, const Eigen::Isometry3d& camera_mount)
 {
@@ -68,7 +90,7 @@ inline KDL::Chain kdlChain(
 			joint = KDL::Joint(j->name, F.p, axis / axis.Norm(), KDL::Joint::RotAxis);
 		else if (j->type == urdf::Joint::PRISMATIC)
 			joint = KDL::Joint(j->name, F.p, axis / axis.Norm(), KDL::Joint::TransAxis);
-		chain.addSegment(KDL::Segment(j->child_link_name, joint, F));
+		chain.addSegment(KDL::Segment(j->child_link_name, joint, F, kdlInertia(*model->getLink(j->child_link_name))));
 	}
 	chain.addSegment(KDL::Segment("camera", KDL::Joint(KDL::Joint::Fixed), toKdl(camera_mount)));
 	return chain;
@@ -119,6 +141,19 @@ struct KdlModel
 		Eigen::MatrixXd J;
 		at(q, fMc, J);
 		return J.determinant();
+	}
+	/// The joint accelerations of the arm let go at rest at q: M(q) qddot =
+	/// -g(q), gravity `gravity_mps2` in the base frame.
+	Eigen::VectorXd freeFallAcceleration(const JointVectorX& q, const Eigen::Vector3d& gravity_mps2)
+	{
+		KDL::ChainDynParam dynamics(chain, KDL::Vector(gravity_mps2.x(), gravity_mps2.y(), gravity_mps2.z()));
+		const unsigned n = chain.getNrOfJoints();
+		KDL::JntArray jq(n), g(n);
+		for (int i = 0; i < q.size(); ++i) jq(i) = q[i];
+		KDL::JntSpaceInertiaMatrix M(n);
+		if (dynamics.JntToMass(jq, M) < 0 || dynamics.JntToGravity(jq, g) < 0)
+			throw std::runtime_error("KDL dynamics failed");
+		return M.data.ldlt().solve(-g.data);
 	}
 };
 
