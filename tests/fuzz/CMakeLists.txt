@@ -72,7 +72,7 @@ target_include_directories(tfservo-fuzz-controller PRIVATE ${CMAKE_CURRENT_SOURC
 target_link_libraries(tfservo-fuzz-controller PRIVATE Eigen3::Eigen)
 
 tfservo_fuzz_target(tfservo-fuzz-urdf fuzz_urdf.cpp
-  SOURCES robot/src/UrdfChain.cpp robot/src/UrdfArm.cpp robot/src/chain_gradients.cpp
+  SOURCES robot/src/UrdfChain.cpp robot/src/UrdfArm.cpp robot/src/chain_gradients.cpp robot/src/joint_stepping.cpp
   MODULES core robot)
 # Simbody's headers must see Debian's build setting (modules/robot/CMakeLists.txt).
 set_source_files_properties(${modules}/robot/src/UrdfArm.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)

@@ -65,7 +65,7 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 		const bool dynamic = missingInertial(chain).empty();
 		DriveSettings<Eigen::Dynamic> drive{
 			ArmVector::Constant(chain.jointCount(), 8.0), ArmVector(chain.jointCount()), 0.001};
-		JointLimitsX limits;
+		tfservo::JointLimitsX limits;
 		limits.q_min = limits.q_max = q;
 		for (int i = 0; i < chain.jointCount(); ++i)
 		{
