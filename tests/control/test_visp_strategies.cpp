@@ -230,6 +230,7 @@ MareyOutcome compareMarey(unsigned seed, int cases)
 		c.p.marey.rho = rnd.uniform(0.05, 0.3);
 		c.p.marey.rho1 = rnd.uniform(0.1, 1.0);
 		c.p.marey.lambda_tune = rnd.uniform(0, 1);
+		c.p.marey.variant = MareyVariant::Visp35;  // what ViSP 3.5 computes
 		int zones[N];
 		c.robot.q = jointsInZones<N>(rnd, lim, c.p.marey, zones);
 		for (int z : zones) ++zone_count[z];

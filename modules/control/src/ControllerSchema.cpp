@@ -72,6 +72,10 @@ const config::Schema<ControllerParams>& controllerSchema()
 			if (p.large.e1 > p.large.e0) return std::nullopt;
 			return Range{p.large.e0, std::nullopt, true, false}.describe() + " (large_e0)";
 		});
+		s.choice(
+			"marey_variant", field(&P::marey, &MareyParams::variant),
+			"secondary = marey: continuous in q (the paper's guarantee), ViSP's since 2026, or ViSP 3.5's (its b >= 1 "
+			"bypass)");
 		s.number(
 			"marey_rho", field(&P::marey, &MareyParams::rho),
 			"secondary = marey: inner thresholds at this fraction of each range", Range::open(0.0, 0.5));

@@ -20,6 +20,8 @@ template <int N>
 std::string strategyName(const ControllerParamsTpl<N>& p)
 {
 	std::string s = toString(p.secondary.joint);
+	if (p.secondary.joint == JointCost::Marey && p.marey.variant != MareyVariant::Continuous)
+		s += std::string(" (") + toString(p.marey.variant) + ")";
 	if (p.projection == Projection::Large) s += " + large";
 	if (p.limits == LimitMode::Sns) s += " + sns";
 	return s;

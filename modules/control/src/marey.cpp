@@ -1,9 +1,46 @@
 #include "tfservo/control/marey.h"
 
 #include <cmath>
+#include <limits>
 
 namespace tfservo::control
 {
+namespace
+{
+/// The large projection operator's sigmoid over the transition zone, d = 0
+/// at q_l0 and 1 at q_l1.
+double sigmoid(double d) { return 1.0 / (1.0 + std::exp(-12.0 * d + 6.0)); }
+
+/// lambda_l and the ratio b the term of a joint `depth` past q_l0 (in
+/// units of the transition zone's width) is scaled by, given its b; a
+/// lambda_l of 0 for a joint the variant does not activate.
+struct MareyGain
+{
+	double lambda_l = 0, b = 0;
+};
+
+MareyGain mareyGain(MareyVariant variant, double depth, double b)
+{
+	switch (variant)
+	{
+		case MareyVariant::Visp35:
+			// NaN or infinite b (P_ii = 0) is not < 1: not activated either.
+			if (!(b < 1.0)) return {};
+			return {depth > 1.0 ? 1.0 : sigmoid(depth), b};
+		case MareyVariant::Visp2026:
+			return depth > 1.0 ? MareyGain{1.0, b} : MareyGain{sigmoid(depth), std::min(b, 1.0)};
+		case MareyVariant::Continuous: break;
+	}
+	if (depth >= 1.0) return {1.0, b};
+	// The sigmoid rescaled to go from 0 at q_l0 to 1 at q_l1, and b blended
+	// from min(b, 1) to b with the same weight: both rise monotonically, so
+	// their product does, from 0 to b, whatever b.
+	const double weight = (sigmoid(depth) - sigmoid(0.0)) / (sigmoid(1.0) - sigmoid(0.0));
+	const double bounded = std::min(b, 1.0);
+	return {weight, bounded + weight * (b - bounded)};
+}
+}  // namespace
+
 template <int N>
 JointVector<N> mareyJointLimitAvoidance(
 	const JointLimitsTpl<N>& lim, const MareyParams& p, const JointMatrix<N>& P, const JointsOf<N>& q,
@@ -13,6 +50,8 @@ JointVector<N> mareyJointLimitAvoidance(
 	for (int i = 0; i < N; ++i)
 	{
 		const double r = lim.q_max[i] - lim.q_min[i];
+		// A joint without limits has nothing to avoid.
+		if (!std::isfinite(r)) continue;
 		const double l0_min = lim.q_min[i] + p.rho * r;
 		const double l0_max = lim.q_max[i] - p.rho * r;
 		const double width = p.rho * p.rho1 * r;  // from q_l0 to q_l1
@@ -29,11 +68,15 @@ JointVector<N> mareyJointLimitAvoidance(
 		}
 		else
 			continue;
-		// (P g_i)_i = sign P_ii; NaN or infinite b (P_ii = 0) is not < 1.
-		const double b = std::abs(dq1[i]) / std::abs(P(i, i));
-		if (!(b < 1.0)) continue;
-		const double lambda_l = depth > 1.0 ? 1.0 : 1.0 / (1.0 + std::exp(-12.0 * depth + 6.0));
-		q2 -= (lambda_l * (1.0 + p.lambda_tune) * b * sign) * P.col(i);
+		// (P g_i)_i = sign P_ii. Where it vanishes b is 1 (ViSP since 2026),
+		// not the NaN or infinity of the division (ViSP 3.5).
+		const double Pii = std::abs(P(i, i));
+		const bool degenerate =
+			p.variant != MareyVariant::Visp35 && !(Pii >= 10 * std::numeric_limits<double>::epsilon());
+		const double b = degenerate ? 1.0 : std::abs(dq1[i]) / Pii;
+		const MareyGain g = mareyGain(p.variant, depth, b);
+		if (g.lambda_l == 0.0) continue;
+		q2 -= (g.lambda_l * (1.0 + p.lambda_tune) * g.b * sign) * P.col(i);
 	}
 	return q2;
 }

@@ -177,7 +177,8 @@ struct ControllerParamsTpl : ControllerParamsCommon
 using ControllerParams = ControllerParamsTpl<kJoints>;
 
 /// The redundancy strategy in words: the secondary word, then "+ large"
-/// and "+ sns" when set (e.g. "thresholds", "marey + large", "none + sns").
+/// and "+ sns" when set, marey's variant when not the default (e.g.
+/// "thresholds", "marey + large", "marey (visp_3.5) + large", "none + sns").
 template <int N>
 std::string strategyName(const ControllerParamsTpl<N>& p);
 
