@@ -195,13 +195,16 @@ TEST(CampaignResume, CrashedAndNeverStartedRunsAreOnceAfterResume)
 
 TEST(CampaignResume, StoppedRunsAreOnceAfterResume)
 {
-	// ~0.4 s runs: the SIGTERM after the first record finds the workers busy.
+	// ~0.4 s runs: the SIGTERM 0.1 s after the first record finds the
+	// workers busy. Not at once: the runs are equally long, so the two
+	// workers finish theirs together and, between one record and the next
+	// run's start, may both be idle (seen under the sanitizers).
 	const path file = campaignFile(
 		"stoponce",
 		pairedBody("summary", "output.images=none experiment.max_frames=800 experiment.stop_error_px=1e-9"));
 	const path out = test::scratch("out_stoponce");
 	const int status = test::signalledCampaign(
-		file, out, [&] { return !lines(out / "runs.jsonl").empty(); }, SIGTERM);
+		file, out, [&] { return !lines(out / "runs.jsonl").empty(); }, SIGTERM, std::chrono::milliseconds(100));
 	ASSERT_TRUE(WIFEXITED(status));
 	ASSERT_EQ(WEXITSTATUS(status), 130);
 	ASSERT_GE(count(test::readFile(out / "runs.jsonl"), "\"interrupted\""), 1u);
