@@ -142,6 +142,13 @@ BENCHMARK_CAPTURE(BM_StrategyStep, point_large, false, Strategy{Projection::Larg
 BENCHMARK_CAPTURE(BM_StrategyStep, point_line_large, true, Strategy{Projection::Large}, kFree);
 BENCHMARK_CAPTURE(BM_StrategyStep, point_marey, false, Strategy{Projection::Large, JointCost::Marey}, kFree);
 BENCHMARK_CAPTURE(BM_StrategyStep, point_line_marey, true, Strategy{Projection::Large, JointCost::Marey}, kFree);
+// MoveIt Servo's rules beside the paper's step (BM_ControllerStep).
+BENCHMARK_CAPTURE(
+	BM_StrategyStep, point_moveit_servo, false, Strategy{Projection::Classic, JointCost::None, LimitMode::MoveitServo},
+	kFree);
+BENCHMARK_CAPTURE(
+	BM_StrategyStep, point_line_moveit_servo, true,
+	Strategy{Projection::Classic, JointCost::None, LimitMode::MoveitServo}, kFree);
 BENCHMARK_CAPTURE(
 	BM_StrategyStep, point_sns_saturate_all, false,
 	Strategy{Projection::Classic, JointCost::Thresholds, LimitMode::Sns}, 1e-4);

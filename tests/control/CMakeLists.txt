@@ -9,6 +9,7 @@ tfservo_add_test(test_no_alloc.cpp LIBS tfservo::control tfservo::robot)
 tfservo_add_test(test_options.cpp LIBS tfservo::control_config)
 tfservo_add_test(test_sns.cpp LIBS tfservo::control)
 tfservo_add_test(test_marey.cpp LIBS tfservo::control)
+tfservo_add_test(test_moveit_servo.cpp LIBS tfservo::control)
 tfservo_add_test(test_contract.cpp LIBS tfservo::control tfservo::robot)
 
 if(VISP_FOUND)

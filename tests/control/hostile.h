@@ -87,7 +87,10 @@ HostileCase<N> hostileCase(ByteSource& in)
 	auto& p = c.params;
 	p.secondary.joint = static_cast<JointCost>(in.byte() % 5);
 	p.projection = in.byte() % 2 ? Projection::Large : Projection::Classic;
-	p.limits = in.byte() % 2 ? LimitMode::Sns : LimitMode::Soft;
+	p.limits = static_cast<LimitMode>(in.byte() % 3);
+	p.marey.variant = static_cast<MareyVariant>(in.byte() % 3);
+	p.moveit.lower_singularity_threshold = maybe(in, p.moveit.lower_singularity_threshold, -1, 40);
+	p.moveit.halt_all_joints = in.byte() % 2 == 0;
 	p.gain = in.byte() % 2 ? GainMode::Adaptive : GainMode::Constant;
 	p.interaction = static_cast<InteractionMode>(in.byte() % 3);
 	p.depth_source = in.byte() % 2 ? DepthSource::True : DepthSource::Config;

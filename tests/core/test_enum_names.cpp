@@ -40,7 +40,8 @@ TEST(EnumNames, EveryTableIsABijection)
 	expectBijective<control::TargetMotion>(2);
 	expectBijective<control::JointCost>(5);
 	expectBijective<control::Projection>(2);
-	expectBijective<control::LimitMode>(2);
+	expectBijective<control::LimitMode>(3);
+	expectBijective<control::MareyVariant>(3);
 	expectBijective<vision::TargetType>(3);
 	expectBijective<vision::PoseFrame>(2);
 	expectBijective<vision::Background>(2);

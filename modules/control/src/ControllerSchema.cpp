@@ -85,7 +85,9 @@ const config::Schema<ControllerParams>& controllerSchema()
 		s.number(
 			"marey_lambda_tune", field(&P::marey, &MareyParams::lambda_tune),
 			"secondary = marey: how far the term outruns the primary motion", Range::closed(0.0, 1.0));
-		s.choice("limits", field(&P::limits), "joint limits through the secondary task only, or hard bounds by SNS");
+		s.choice(
+			"limits", field(&P::limits),
+			"joint limits through the secondary task only, hard bounds by SNS, or MoveIt Servo's slowing and halting");
 		s.check("limits", [](const P& p) -> std::optional<std::string> {
 			if (p.limits != LimitMode::Sns) return std::nullopt;
 			if (p.projection != Projection::Classic)
@@ -103,6 +105,32 @@ const config::Schema<ControllerParams>& controllerSchema()
 		s.number(
 			"sns_margin", field(&P::sns, &SnsParams::margin),
 			"limits = sns: fraction of each range kept free at both ends", Range{0.0, 0.5, false, true});
+		s.number(
+			"moveit_lower_singularity_threshold", field(&P::moveit, &MoveitServoParams::lower_singularity_threshold),
+			"limits = moveit_servo: condition number of J where the slowing starts (MoveIt's default)",
+			Range::positive());
+		s.number(
+			"moveit_hard_stop_singularity_threshold",
+			field(&P::moveit, &MoveitServoParams::hard_stop_singularity_threshold),
+			"limits = moveit_servo: condition number of J where the robot halts", Range::positive());
+		s.check("moveit_hard_stop_singularity_threshold", [](const P& p) -> std::optional<std::string> {
+			if (p.moveit.hard_stop_singularity_threshold > p.moveit.lower_singularity_threshold) return std::nullopt;
+			return Range{p.moveit.lower_singularity_threshold, std::nullopt, true, false}.describe() +
+				   " (moveit_lower_singularity_threshold)";
+		});
+		s.number(
+			"moveit_leaving_singularity_threshold_multiplier",
+			field(&P::moveit, &MoveitServoParams::leaving_singularity_threshold_multiplier),
+			"limits = moveit_servo: the slowing band this many times wider when leaving the singularity",
+			Range::positive());
+		s.vector<6>(
+			"moveit_joint_limit_margins", field(&P::moveit_joint_limit_margins),
+			"limits = moveit_servo: a joint heading into this margin of its bound is halted (MoveIt's 0.1 m or rad)",
+			{units::m, units::m, units::m, units::deg, units::deg, units::deg},
+			{Range::nonNegative(), "6 numbers >= 0 (m m m deg deg deg)"});
+		s.flag(
+			"moveit_halt_all_joints", field(&P::moveit, &MoveitServoParams::halt_all_joints),
+			"limits = moveit_servo: halt every joint when one is halted (MoveIt's default), or only that one");
 		return s;
 	}();
 	return schema;

@@ -24,6 +24,7 @@ std::string strategyName(const ControllerParamsTpl<N>& p)
 		s += std::string(" (") + toString(p.marey.variant) + ")";
 	if (p.projection == Projection::Large) s += " + large";
 	if (p.limits == LimitMode::Sns) s += " + sns";
+	if (p.limits == LimitMode::MoveitServo) s += " + moveit_servo";
 	return s;
 }
 
@@ -90,6 +91,14 @@ void validateController(
 	require("marey_lambda_tune", p.marey.lambda_tune, {0.0, 1.0, false, false});
 	requireEach<N>("sns_ddq_max", p.sns.ddq_max, Interval::positive());
 	require("sns_margin", p.sns.margin, {0.0, 0.5, false, true});
+	require("moveit_lower_singularity_threshold", p.moveit.lower_singularity_threshold, Interval::positive());
+	require(
+		"moveit_hard_stop_singularity_threshold", p.moveit.hard_stop_singularity_threshold,
+		{p.moveit.lower_singularity_threshold, INFINITY, true, true});
+	require(
+		"moveit_leaving_singularity_threshold_multiplier", p.moveit.leaving_singularity_threshold_multiplier,
+		Interval::positive());
+	requireEach<N>("moveit_joint_limit_margins", p.moveit_joint_limit_margins, Interval::nonNegative());
 	if (p.limits == LimitMode::Sns && (p.projection != Projection::Classic || p.secondary.joint == JointCost::Marey))
 		throw std::invalid_argument(
 			"controller parameter limits = sns needs projection = classic and a secondary cost other than marey");
@@ -132,6 +141,7 @@ void TaskFunctionControllerTpl<N>::reset(const Vector& q0, double t0)
 	kalman_.reset();
 	has_previous_ = false;
 	qdot_prev_.setZero();
+	condition_prev_ = std::numeric_limits<double>::quiet_NaN();
 	r_ = Report{};
 }
 
@@ -418,7 +428,10 @@ const StepReportTpl<N>& TaskFunctionControllerTpl<N>::step(const Task& task, con
 		r_.qdot += r_.q2;
 	}
 	if (p_.limits == LimitMode::Sns) limitBySns(robot);
+	if (p_.limits == LimitMode::MoveitServo) scaleForSingularity(robot);
 	if (const char* what = boundRates()) return fail(StepStatus::NumericalFailure, what);
+	// As MoveIt: the halting sees the command after its rate scaling.
+	if (p_.limits == LimitMode::MoveitServo) haltAtJointLimits(robot);
 
 	has_previous_ = true;
 	t_prev_ = t;
@@ -426,6 +439,32 @@ const StepReportTpl<N>& TaskFunctionControllerTpl<N>::step(const Task& task, con
 	H_prev_ = r_.H;
 	qdot_prev_ = r_.qdot;
 	return r_;
+}
+
+template <int N>
+void TaskFunctionControllerTpl<N>::scaleForSingularity(const Robot& robot)
+{
+	r_.condition_number = conditionNumber<N>(robot.J);
+	// MoveIt probes the least responsive direction; the condition number
+	// falling since the last step is what "leaving" means here.
+	const bool leaving = std::isfinite(condition_prev_) && r_.condition_number < condition_prev_;
+	r_.singularity_scale = singularityVelocityScale(p_.moveit, r_.condition_number, leaving);
+	r_.qdot *= r_.singularity_scale;
+	condition_prev_ = r_.condition_number;
+}
+
+template <int N>
+void TaskFunctionControllerTpl<N>::haltAtJointLimits(const Robot& robot)
+{
+	r_.halted = jointsToHalt<N>(limits_, p_.moveit_joint_limit_margins, robot.q, r_.qdot, bounds_.period_s);
+	if (r_.halted == 0) return;
+	if (p_.moveit.halt_all_joints)
+	{
+		r_.qdot.setZero();
+		return;
+	}
+	for (int i = 0; i < N; ++i)
+		if ((r_.halted >> i) & 1u) r_.qdot[i] = 0.0;
 }
 
 template <int N>

@@ -108,7 +108,8 @@ class ControlLawOf final : public ControlLaw
    public:
 	explicit ControlLawOf(const ExperimentConfig& c)
 		: controller_(
-			  params(c), JointLimitsTpl<N>(c.robot.limits), c.kalman, {c.robot.dq_max, c.experiment.frame_period_s})
+			  params(c), JointLimitsTpl<N>(c.robot.limits), c.kalman, {c.robot.dq_max, c.experiment.frame_period_s}),
+		  limits_(c.controller.limits)
 	{
 		controller_.reset(c.robot.q_init, 0.0);
 	}
@@ -126,7 +127,9 @@ class ControlLawOf final : public ControlLaw
 		else
 			state_.ddet_dq.setZero();
 		const auto& r = controller_.step(task, state_, t);
-		return {r.error, r.qdot, r.cost.h, r.task_scale, r.status, r.failure};
+		// What slowed the task down: SNS's scale, or MoveIt's singularity scale.
+		const double scale = limits_ == control::LimitMode::MoveitServo ? r.singularity_scale : r.task_scale;
+		return {r.error, r.qdot, r.cost.h, scale, r.status, r.failure};
 	}
 
    private:
@@ -140,6 +143,7 @@ class ControlLawOf final : public ControlLaw
 	}
 
 	control::TaskFunctionControllerTpl<N> controller_;
+	control::LimitMode limits_;
 	control::RobotStateTpl<N> state_;
 };
 
@@ -158,11 +162,11 @@ class Recorder
 		: config_(c), start_(start)
 	{
 		if (out_dir.empty()) return;  // a summary-only run records nothing
-		// task_scale only with sns: the other traces keep their columns.
+		// task_scale only with sns or moveit_servo: the other traces keep their columns.
 		if (c.output.csv)
 			trace_ = std::make_unique<record::TraceWriter>(
 				(fs::path(out_dir) / "trace.csv").string(), isCorners(c) ? 8 : 2,
-				c.controller.limits == control::LimitMode::Sns, c.robot.limits, manipulability(c));
+				c.controller.limits != control::LimitMode::Soft, c.robot.limits, manipulability(c));
 		if (c.output.rawlog)
 		{
 			rawlog_ = std::make_unique<record::RawlogWriter>(
@@ -366,7 +370,7 @@ struct ExperimentSession::Impl
 		summary.frames = k + 1;
 		// 0 on the halted frame: the axes that hit sit exactly on their stop.
 		summary.min_limit_margin = std::min(summary.min_limit_margin, c.robot.limits.margin(f.q).minCoeff());
-		if (c.controller.limits == control::LimitMode::Sns && std::isfinite(f.task_scale))
+		if (c.controller.limits != control::LimitMode::Soft && std::isfinite(f.task_scale))
 			summary.task_scale_min = std::fmin(summary.task_scale_min, f.task_scale);
 		if (targetMovesAt(c.target, f.t) && f.found)
 		{

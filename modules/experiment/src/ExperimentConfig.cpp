@@ -50,6 +50,12 @@ void checkControllerForRobot(const ExperimentConfig& c, const ConfigText& text)
 			text.name(), "controller", "sns_ddq_max", config::rawValue(text, "controller", "sns_ddq_max").value_or(""),
 			"the default with model = urdf (the arms brake at 1 m/s^2 per prismatic and 180 deg/s^2 per revolute "
 			"joint; the key is the gantry's)");
+	if (c.robot.model == robot::RobotModel::Urdf &&
+		c.controller.moveit_joint_limit_margins != Vector6d::Constant(control::kMoveitJointLimitMargin))
+		throw ConfigError(
+			text.name(), "controller", "moveit_joint_limit_margins",
+			config::rawValue(text, "controller", "moveit_joint_limit_margins").value_or(""),
+			"the default with model = urdf (MoveIt's 0.1 m or rad per joint; the key is the gantry's)");
 }
 
 ExperimentConfig parse(const ConfigText& text)

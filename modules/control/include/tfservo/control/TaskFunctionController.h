@@ -36,7 +36,11 @@
 ///   acceleration bounds by SNS (sns.h): the task W qdot = W qdot1 (the
 ///   row space of H) at the largest scale s <= 1, the secondary motion
 ///   -(lambda g_s + d(g_s)/dt) at lower priority; the law above, when it is
-///   within the bounds, unchanged.
+///   within the bounds, unchanged;
+/// - limits = moveit_servo: the industrial baseline, MoveIt Servo's rules
+///   (moveit_servo.h): qdot scaled down near a singularity of J by its
+///   condition number, then the joints that would end the period within a
+///   margin of a bound, moving toward it, halted.
 ///
 /// A step allocates nothing: every matrix is fixed-size (at most 8 rows, N
 /// columns) and lives in the controller's workspace (the StepReport).
@@ -52,6 +56,7 @@
 #include <tfservo/control/TargetMotionKalman.h>
 #include <tfservo/control/features.h>
 #include <tfservo/control/marey.h>
+#include <tfservo/control/moveit_servo.h>
 #include <tfservo/control/projection.h>
 #include <tfservo/control/secondary.h>
 #include <tfservo/control/sns.h>
@@ -60,6 +65,7 @@
 
 #include <Eigen/SVD>
 
+#include <limits>
 #include <string>
 
 namespace tfservo::control
@@ -156,16 +162,20 @@ struct ControllerParamsCommon
 	LargeProjectionParams large;
 	MareyParams marey;	///< secondary.joint = marey
 	LimitMode limits = LimitMode::Soft;
+	MoveitServoParams moveit;  ///< limits = moveit_servo
 };
 
 template <int N>
 struct ControllerParamsTpl : ControllerParamsCommon
 {
 	SnsParamsTpl<N> sns;  ///< limits = sns
+	/// limits = moveit_servo: per joint (m or rad).
+	JointVector<N> moveit_joint_limit_margins = JointVector<N>::Constant(kMoveitJointLimitMargin);
 
 	ControllerParamsTpl() = default;
 	/// The parameters of one joint count for another robot's: the SNS
-	/// acceleration bound is the default of `units`.
+	/// acceleration bound is the default of `units`, the MoveIt margins
+	/// MoveIt's default.
 	template <int M>
 	ControllerParamsTpl(const ControllerParamsTpl<M>& other, const JointUnits& units)
 		: ControllerParamsCommon(other), sns{defaultAccelerationBound<N>(units), other.sns.margin}
@@ -176,9 +186,10 @@ struct ControllerParamsTpl : ControllerParamsCommon
 };
 using ControllerParams = ControllerParamsTpl<kJoints>;
 
-/// The redundancy strategy in words: the secondary word, then "+ large"
-/// and "+ sns" when set, marey's variant when not the default (e.g.
-/// "thresholds", "marey + large", "marey (visp_3.5) + large", "none + sns").
+/// The redundancy strategy in words: the secondary word, then "+ large",
+/// "+ sns" and "+ moveit_servo" when set, marey's variant when not the
+/// default (e.g. "thresholds", "marey + large", "marey (visp_3.5) + large",
+/// "none + sns", "none + moveit_servo").
 template <int N>
 std::string strategyName(const ControllerParamsTpl<N>& p);
 
@@ -241,6 +252,11 @@ struct StepReportTpl
 	double task_scale = 1.0;
 	double secondary_scale = 1.0;
 	std::uint8_t saturated = 0;	 ///< bit i: joint i at an SNS bound
+	/// limits = moveit_servo: J's condition number (NaN otherwise), the
+	/// scale it gave qdot, and the joints halted (bit i).
+	double condition_number = std::numeric_limits<double>::quiet_NaN();
+	double singularity_scale = 1.0;
+	std::uint8_t halted = 0;
 	Vector qdot = Vector::Zero();  ///< eq. (6), with the strategies above
 	/// The factor that brought qdot within the rate limits (1: it was).
 	double rate_scale = 1.0;
@@ -296,6 +312,10 @@ class TaskFunctionControllerTpl
    private:
 	/// limits = sns: r_.qdot within this frame's bounds (r_.bounds).
 	void limitBySns(const Robot& robot);
+	/// limits = moveit_servo: r_.qdot scaled by J's condition number.
+	void scaleForSingularity(const Robot& robot);
+	/// limits = moveit_servo: the joints heading into their margins halted.
+	void haltAtJointLimits(const Robot& robot);
 	/// r_.qdot within the rate limits; the failure, or nullptr.
 	const char* boundRates();
 	/// The failed step's report: zero rates, and no previous step for the
@@ -326,6 +346,8 @@ class TaskFunctionControllerTpl
 	TaskVector error_prev_;
 	TaskJacobian<N> H_prev_;
 	Vector qdot_prev_ = Vector::Zero();
+	/// limits = moveit_servo: the last step's condition number (NaN: none).
+	double condition_prev_ = std::numeric_limits<double>::quiet_NaN();
 };
 /// The gantry's controller.
 using TaskFunctionController = TaskFunctionControllerTpl<kJoints>;

@@ -52,11 +52,12 @@ namespace tfservo::control
 enum class LimitMode
 {
 	Soft,  ///< only through the secondary task (the paper)
-	Sns	 ///< hard bounds on position, velocity and acceleration (SNS)
+	Sns,  ///< hard bounds on position, velocity and acceleration (SNS)
+	MoveitServo	 ///< MoveIt Servo's singularity scaling and joint halting (moveit_servo.h)
 };
-constexpr EnumTable<LimitMode, 2> enumNames(LimitMode)
+constexpr EnumTable<LimitMode, 3> enumNames(LimitMode)
 {
-	return {{{LimitMode::Soft, "soft"}, {LimitMode::Sns, "sns"}}};
+	return {{{LimitMode::Soft, "soft"}, {LimitMode::Sns, "sns"}, {LimitMode::MoveitServo, "moveit_servo"}}};
 }
 using tfservo::toString;
 
