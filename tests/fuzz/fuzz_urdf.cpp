@@ -56,24 +56,21 @@ extern "C" int LLVMFuzzerTestOneInput(const std::uint8_t* data, std::size_t size
 	}
 	try
 	{
-		ArmVector q(chain.jointCount());
-		for (int i = 0; i < chain.jointCount(); ++i)
+		const int n = chain.jointCount();
+		ArmVector q(n);
+		tfservo::JointLimitsX limits;
+		limits.q_min.resize(n);
+		limits.q_max.resize(n);
+		DriveSettings<Eigen::Dynamic> drive{ArmVector::Constant(n, 8.0), ArmVector(n), 0.001};
+		for (int i = 0; i < n; ++i)
 		{
 			const UrdfJoint& j = chain.joints[static_cast<std::size_t>(i)];
 			q[i] = j.type == UrdfJointType::Continuous ? 0.0 : 0.5 * (j.lower + j.upper);
-		}
-		const bool dynamic = missingInertial(chain).empty();
-		DriveSettings<Eigen::Dynamic> drive{
-			ArmVector::Constant(chain.jointCount(), 8.0), ArmVector(chain.jointCount()), 0.001};
-		tfservo::JointLimitsX limits;
-		limits.q_min = limits.q_max = q;
-		for (int i = 0; i < chain.jointCount(); ++i)
-		{
-			const UrdfJoint& j = chain.joints[static_cast<std::size_t>(i)];
-			drive.effort_max[i] = j.effort > 0 ? j.effort : 100.0;
 			limits.q_min[i] = std::isfinite(j.lower) ? j.lower : -M_PI;
 			limits.q_max[i] = std::isfinite(j.upper) ? j.upper : M_PI;
+			drive.effort_max[i] = j.effort > 0 ? j.effort : 100.0;
 		}
+		const bool dynamic = missingInertial(chain).empty();
 		UrdfArm arm(std::move(chain));
 		const ArmKinematics k = arm.kinematics(q);
 		if (!k.fMc.matrix().allFinite() || !k.J.allFinite() || !std::isfinite(k.manipulability) ||

@@ -108,8 +108,7 @@ class ControlLawOf final : public ControlLaw
    public:
 	explicit ControlLawOf(const ExperimentConfig& c)
 		: controller_(
-			  params(c), JointLimitsTpl<N>(c.robot.limits), c.kalman, {c.robot.dq_max, c.experiment.frame_period_s}),
-		  limits_(c.controller.limits)
+			  params(c), JointLimitsTpl<N>(c.robot.limits), c.kalman, {c.robot.dq_max, c.experiment.frame_period_s})
 	{
 		controller_.reset(c.robot.q_init, 0.0);
 	}
@@ -128,7 +127,8 @@ class ControlLawOf final : public ControlLaw
 			state_.ddet_dq.setZero();
 		const auto& r = controller_.step(task, state_, t);
 		// What slowed the task down: SNS's scale, or MoveIt's singularity scale.
-		const double scale = limits_ == control::LimitMode::MoveitServo ? r.singularity_scale : r.task_scale;
+		const double scale =
+			controller_.params().limits == control::LimitMode::MoveitServo ? r.singularity_scale : r.task_scale;
 		return {r.error, r.qdot, r.cost.h, scale, r.status, r.failure};
 	}
 
@@ -143,7 +143,6 @@ class ControlLawOf final : public ControlLaw
 	}
 
 	control::TaskFunctionControllerTpl<N> controller_;
-	control::LimitMode limits_;
 	control::RobotStateTpl<N> state_;
 };
 
