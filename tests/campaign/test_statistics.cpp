@@ -138,6 +138,7 @@ TEST(Statistics, GroupsPairsAndFailuresCountedByHand)
 	EXPECT_DOUBLE_EQ(ga.frames_p90, 280.0);
 	EXPECT_DOUBLE_EQ(ga.frames_max, 300.0);
 	EXPECT_DOUBLE_EQ(ga.margin_median, 0.05);  // 0, 0, 0.1, 0.2
+	EXPECT_DOUBLE_EQ(ga.margin_min, 0.0);
 	EXPECT_EQ(ga.task_scale_runs, 0);
 	EXPECT_EQ(ga.counts.at(RunStatus::Error), 1);
 	EXPECT_EQ(ga.first_failures, (std::vector<std::size_t>{1, 2}));	 // at most 2

@@ -1,6 +1,7 @@
 /// Every enum's {value, name} table: names unique, each value named once,
 /// and fromString(toString(v)) == v, so a saved configuration reloads.
 
+#include <tfservo/campaign/RandomStarts.h>
 #include <tfservo/experiment/Experiment.h>
 
 #include <gtest/gtest.h>
@@ -42,6 +43,7 @@ TEST(EnumNames, EveryTableIsABijection)
 	expectBijective<control::Projection>(2);
 	expectBijective<control::LimitMode>(3);
 	expectBijective<control::MareyVariant>(3);
+	expectBijective<campaign::StartKind>(3);
 	expectBijective<vision::TargetType>(3);
 	expectBijective<vision::PoseFrame>(2);
 	expectBijective<vision::Background>(2);

@@ -83,6 +83,12 @@ TEST(CampaignScale, SetOverridesTheCampaignFile)
 	const auto plan = campaign::CampaignPlan::load(file.string(), {"random.m.count=2", "campaign.run_outputs=summary"});
 	EXPECT_EQ(plan.runs.size(), 4u);
 	EXPECT_EQ(plan.run_outputs, campaign::RunOutputs::Summary);
+	// random.* sets the key in every [random.NAME] section.
+	const path two = campaignFile(
+		"set_all", pairedBody("summary") + "[random.n]\nbase = " + test::paperIni("table1_thresholds") +
+					   "\ncount = 3\nset = [features.source=projection]\n");
+	EXPECT_EQ(campaign::CampaignPlan::load(two.string()).runs.size(), 11u);
+	EXPECT_EQ(campaign::CampaignPlan::load(two.string(), {"random.*.count=2"}).runs.size(), 6u);
 	for (const auto& [set, expected] : std::vector<std::pair<std::string, std::string>>{
 			 {"nosuch.count=2", "--set: 'nosuch.count=2': expected SECTION.KEY=VALUE with SECTION one of the sections"},
 			 {"campaign.run_outputs=fast", "[campaign] run_outputs = 'fast': expected one of full | summary"},

@@ -14,6 +14,8 @@
 #include <random>
 #include <utility>
 
+#include "tfservo/campaign/RandomStarts.h"
+
 namespace tfservo::campaign
 {
 using experiment::ExperimentConfig;
@@ -72,9 +74,7 @@ struct CampaignSection
 struct VariedSection
 {
 	std::string base;
-	int count = 0;
-	int seed = 1;
-	double margin = 0.05;
+	StartOptions starts;
 	std::vector<std::string> set;
 };
 
@@ -139,12 +139,38 @@ const config::Schema<VariedSection>& variedSchema(bool random)
 		s.require("base", "the experiment file to vary");
 		if (with_count)
 		{
-			s.integer("count", config::field(&V::count), "the number of random starts", config::Range{1.0, 100000.0});
+			using S = StartOptions;
+			s.integer(
+				"count", config::field(&V::starts, &S::count), "the number of random starts",
+				config::Range{1.0, 100000.0});
 			s.require("count", "the number of random starts");
-			s.integer("seed", config::field(&V::seed), "seed of the random starts", config::Range::nonNegative());
+			s.integer(
+				"seed", config::field(&V::starts, &S::seed), "seed of the random starts", config::Range::nonNegative());
 			s.number(
-				"margin", config::field(&V::margin), "fraction of each joint range kept from its limits",
+				"margin", config::field(&V::starts, &S::margin),
+				"fraction of each joint range kept from its limits (the uniformly drawn joints)",
 				config::Range{0.0, 0.5, false, true});
+			s.choice(
+				"starts", config::field(&V::starts, &S::kind),
+				"where q_init is drawn: uniform in the limits; near_limits, near_limits_joints joints within the "
+				"base's rho of a limit; near_singularity, near the robot's singular set");
+			s.integer(
+				"near_limits_joints", config::field(&V::starts, &S::near_limits_joints),
+				"starts = near_limits: how many joints start inside their activation zone", config::Range{1.0, 64.0});
+			s.number(
+				"singularity_band", config::field(&V::starts, &S::singularity_band),
+				"starts = near_singularity on the gantry: q5 within this of 90 deg (default 5)",
+				config::Range{0.0, 90.0, true, false}, config::units::deg);
+			s.number(
+				"singularity_quantile", config::field(&V::starts, &S::singularity_quantile),
+				"starts = near_singularity: keep the starts whose singularity measure is in this lowest fraction "
+				"of its values over uniform starts (any robot; default 0.05 for an arm)",
+				config::Range{0.0, 0.5, true, false});
+			s.number(
+				"target_in_view_margin_px", config::field(&V::starts, &S::target_in_view_margin_px),
+				"draw the target's position in each start's image, the whole tag at least this far inside it "
+				"(not set: the base's target pose)",
+				config::Range::nonNegative(), config::units::px);
 		}
 		addList(s, "set", &V::set, "fixed overrides of this section's runs", kOverrides, isOverride);
 		return s;
@@ -370,35 +396,22 @@ void addRandom(
 	variedSchema(true).load(v, text, section, isSweptKey);
 	const Grid grid(text, section);
 	const std::size_t points = grid.points();
-	checkRunCount(text, section, "count", checkedProduct(points, static_cast<std::size_t>(v.count)), planned, max_runs);
+	checkRunCount(
+		text, section, "count", checkedProduct(points, static_cast<std::size_t>(v.starts.count)), planned, max_runs);
 	const std::string base = baseFile(text, section, v, dir);
-	const int count = v.count;
-	const double margin = v.margin;
+	const int count = v.starts.count;
 	const std::vector<std::string>& fixed = v.set;
 
-	// The limits come from the base file with the campaign's overrides; the
-	// swept keys do not move the starts, so that every grid point gets the
-	// same ones (a swept limit can leave some outside: those runs fail).
+	// The starts come from the base file with the campaign's overrides; the
+	// swept keys do not move them, so that every grid point gets the same
+	// ones (a swept limit can leave some outside: those runs fail).
 	std::vector<std::string> base_overrides = common;
 	base_overrides.insert(base_overrides.end(), fixed.begin(), fixed.end());
-	const robot::RobotOptions robot = ExperimentConfig::load(base, base_overrides).robot;
-	const JointLimitsX& limits = robot.limits;
-	std::mt19937 rng(static_cast<unsigned>(v.seed));
-	std::vector<std::string> starts;
+	const ExperimentConfig base_config = ExperimentConfig::load(base, base_overrides);
+	std::vector<std::vector<std::string>> starts;
+	for (const Start& start : drawStarts(v.starts, base_config, text.name(), section))
+		starts.push_back(start.overrides(base_config.robot.units));
 	const std::string label = sectionLabel(text, section, std::string("random.").size());
-	for (int i = 0; i < count; ++i)
-	{
-		std::vector<double> q(static_cast<std::size_t>(robot.joints()));
-		for (int a = 0; a < robot.joints(); ++a)
-		{
-			const double lo = limits.q_min[a] + margin * limits.range()[a];
-			const double hi = limits.q_max[a] - margin * limits.range()[a];
-			const double v = std::uniform_real_distribution<double>(lo, hi)(rng);
-			q[static_cast<std::size_t>(a)] =
-				robot.units.isPrismatic(a) ? v : config::degreesFromRadians(v);	 // INI units
-		}
-		starts.push_back("robot.q_init=" + config::formatVector(q.data(), q.size()));
-	}
 
 	for (std::size_t p = 0; p < points; ++p)
 	{
@@ -414,7 +427,8 @@ void addRandom(
 			run.overrides = base_overrides;
 			run.overrides.insert(run.overrides.end(), point.begin(), point.end());
 			for (const auto& o : point) run.point += (run.point.empty() ? "" : " ") + o;
-			run.overrides.push_back(starts[static_cast<std::size_t>(i)]);
+			const auto& start = starts[static_cast<std::size_t>(i)];
+			run.overrides.insert(run.overrides.end(), start.begin(), start.end());
 			plan.runs.push_back(std::move(run));
 		}
 	}
@@ -422,25 +436,43 @@ void addRandom(
 
 /// tfservo-campaign --set SECTION.KEY=VALUE on the campaign file: SECTION
 /// is the longest of its sections that the name begins with, so that
-/// random.starts.count and random.starts.controller.rho both resolve.
+/// random.starts.count and random.starts.controller.rho both resolve;
+/// random.* (sweep.*) is every [random.NAME] ([sweep.NAME]) section.
 void applyCampaignOverride(config::ConfigText& text, const std::string& assignment)
 {
 	const auto eq = assignment.find('=');
 	const std::string lhs = eq == std::string::npos ? "" : assignment.substr(0, eq);
-	std::string section;
-	for (const auto& s : text.sections())
-		if (lhs.size() > s.size() + 1 && lhs.compare(0, s.size(), s) == 0 && lhs[s.size()] == '.' &&
-			s.size() > section.size())
-			section = s;
-	if (section.empty())
+	std::vector<std::string> targets;
+	std::string key;
+	for (const char* kind : {"random.", "sweep."})
+		if (const std::string every = std::string(kind) + "*."; lhs.size() > every.size() && lhs.rfind(every, 0) == 0)
+		{
+			key = lhs.substr(every.size());
+			for (const auto& s : text.sections())
+				if (s.rfind(kind, 0) == 0) targets.push_back(s);
+		}
+	if (key.empty())
+	{
+		std::string section;
+		for (const auto& s : text.sections())
+			if (lhs.size() > s.size() + 1 && lhs.compare(0, s.size(), s) == 0 && lhs[s.size()] == '.' &&
+				s.size() > section.size())
+				section = s;
+		if (!section.empty())
+		{
+			targets.push_back(section);
+			key = lhs.substr(section.size() + 1);
+		}
+	}
+	if (targets.empty())
 		throw ConfigError(
 			"--set", "", "", assignment,
 			"SECTION.KEY=VALUE with SECTION one of the sections of " + text.name() +
-				" (e.g. random.starts.count=10000)");
+				", or random.* or sweep.* for all of a kind (e.g. random.starts.count=10000, random.*.count=10000)");
 	std::string value = assignment.substr(eq + 1);
 	value.erase(0, value.find_first_not_of(" \t"));
 	value.erase(value.find_last_not_of(" \t") + 1);
-	text.write(section, lhs.substr(section.size() + 1), value);
+	for (const auto& section : targets) text.write(section, key, value);
 }
 }  // namespace
 

@@ -350,7 +350,7 @@ void statisticsSection(
 		  "(quantiles of type 7).\n\n";
 	std::vector<std::string> columns = {"group",		"runs",			 "finished",	  "solved",
 										"success rate", "95 % interval", "frames median", "frames p90",
-										"frames max",	"margin p5",	 "margin median"};
+										"frames max",	"margin min",	 "margin p5",	  "margin median"};
 	if (scales) columns.insert(columns.end(), {"task scale min", "task scale p5", "task scale median"});
 	columns.push_back("statuses");
 	md << "| " + joined(columns, " | ") + " |\n|";
@@ -369,8 +369,8 @@ void statisticsSection(
 				  (g.finished ? "[" + percent(g.success_interval.low) + ", " + percent(g.success_interval.high) + "]"
 							  : "") +
 				  " | " + fmt(g.frames_median, "%.1f") + " | " + fmt(g.frames_p90, "%.1f") + " | " +
-				  fmt(g.frames_max, "%.0f") + " | " + fmt(g.margin_p5, "%.4f") + " | " + fmt(g.margin_median, "%.4f") +
-				  " | " +
+				  fmt(g.frames_max, "%.0f") + " | " + fmt(g.margin_min, "%.3g") + " | " + fmt(g.margin_p5, "%.4f") +
+				  " | " + fmt(g.margin_median, "%.4f") + " | " +
 				  (scales ? fmt(g.task_scale_min, "%.4f") + " | " + fmt(g.task_scale_p5, "%.4f") + " | " +
 								fmt(g.task_scale_median, "%.4f") + " | "
 						  : std::string()) +

@@ -86,6 +86,7 @@ CampaignStatistics campaignStatistics(
 		g.frames_median = quantile(frames, 0.5);
 		g.frames_p90 = quantile(frames, 0.9);
 		g.frames_max = quantile(frames, 1.0);
+		g.margin_min = quantile(margins, 0.0);
 		g.margin_p5 = quantile(margins, 0.05);
 		g.margin_median = quantile(margins, 0.5);
 		g.task_scale_runs = static_cast<int>(scales.size());

@@ -21,6 +21,11 @@
 ///   count = 100                        ; required
 ///   seed = 1
 ///   margin = 0.05                      ; fraction of each range kept from its limits
+///   starts = uniform                   ; | near_limits | near_singularity (RandomStarts.h)
+///   near_limits_joints = 2
+///   singularity_band = 5               ; deg, the gantry
+///   singularity_quantile = 0.05        ; any robot
+///   target_in_view_margin_px = 40      ; px; not set: the base's target pose
 ///   set = [...]
 ///   controller.secondary = none thresholds  ; swept keys: every grid point
 ///                                      ; gets the same count starts (paired)

@@ -8,7 +8,7 @@
 ///   with its 95 % Wilson score interval; error, interrupted and not_run
 ///   runs are counted per status only;
 /// - frames to converge (median, p90, max) over the converged runs; the
-///   min limit margin (p5, median) and, for runs that have one, the
+///   min limit margin (min, p5, median) and, for runs that have one, the
 ///   smallest task scale (min, p5, median) over the finished runs;
 /// - the first failures (plan order), to be rerun one by one;
 /// - paired groups, those with the same random starts (same q_init at each
@@ -54,7 +54,7 @@ struct GroupStatistics
 	double success_rate = std::nan("");	 ///< NaN without finished runs
 	Interval success_interval{std::nan(""), std::nan("")};
 	double frames_median = std::nan(""), frames_p90 = std::nan(""), frames_max = std::nan("");
-	double margin_p5 = std::nan(""), margin_median = std::nan("");
+	double margin_min = std::nan(""), margin_p5 = std::nan(""), margin_median = std::nan("");
 	/// Over the finished runs that have a task scale; 0 runs: none has.
 	int task_scale_runs = 0;
 	double task_scale_min = std::nan(""), task_scale_p5 = std::nan(""), task_scale_median = std::nan("");
