@@ -71,6 +71,17 @@ TEST(MoveitServo, ConditionNumberIsTheSingularValuesRatio)
 		const Vector6d s7 = Eigen::JacobiSVD<Eigen::Matrix<double, 6, 7>>(J7).singularValues();
 		EXPECT_NEAR(conditionNumber<7>(J7), s7[0] / s7[5], 1e-8 * s7[0] / s7[5]);
 	}
+	// Repeated singular values (the extreme ones included) and ratios up to
+	// 10^4: U diag(s) V^T with U, V orthogonal.
+	for (const Vector6d& sv :
+		 {Vector6d::Ones().eval(), (Vector6d() << 2, 2, 2, 1, 1, 1).finished(),
+		  (Vector6d() << 30, 30, 5, 1, 1, 1).finished(), (Vector6d() << 1e4, 3, 3, 2, 1, 1).finished()})
+	{
+		const Matrix6d U = Eigen::HouseholderQR<Matrix6d>(rnd.matrix<6, 6>()).householderQ();
+		const Matrix6d V = Eigen::HouseholderQR<Matrix6d>(rnd.matrix<6, 6>()).householderQ();
+		const double kappa = sv.maxCoeff() / sv.minCoeff();
+		EXPECT_NEAR(conditionNumber<6>(U * sv.asDiagonal() * V.transpose()), kappa, 1e-8 * kappa) << sv.transpose();
+	}
 	Matrix6d rank5 = rnd.matrix<6, 6>();
 	rank5.col(5) = rank5.col(0);
 	EXPECT_TRUE(std::isinf(conditionNumber<6>(rank5)) || conditionNumber<6>(rank5) > 1e7);
