@@ -279,9 +279,24 @@ TEST(RandomStarts, ACampaignSectionPlansThemAndPairsItsGridPoints)
 		"starts_plan", "run_outputs = summary\n[random.near]\nbase = " + std::string(TFSERVO_SOURCE_DIR) +
 						   "/ini/paper-guessed/table1_thresholds.ini\n"
 						   "count = 5\nstarts = near_limits\ntarget_in_view_margin_px = 40\n"
-						   "set = [features.source=projection]\ncontroller.secondary = none thresholds\n");
+						   "set = [features.source=projection]\ncontroller.secondary = none thresholds\n"
+						   "[random.near_sns]\nbase = " +
+						   std::string(TFSERVO_SOURCE_DIR) +
+						   "/ini/paper-guessed/table1_thresholds.ini\n"
+						   "count = 5\nstarts = near_limits\ntarget_in_view_margin_px = 40\n"
+						   "set = [features.source=projection]\ncontroller.limits = sns\n");
 	const auto plan = campaign::CampaignPlan::load(file.string());
-	ASSERT_EQ(plan.runs.size(), 10u);
+	ASSERT_EQ(plan.runs.size(), 15u);
+	// Another section of the same keys (another method) gets the same starts.
+	for (int i = 0; i < 5; ++i)
+	{
+		const auto& a = plan.runs[static_cast<std::size_t>(i)];
+		const auto& c = plan.runs[static_cast<std::size_t>(i + 10)];
+		ASSERT_TRUE(c.config) << c.config_error;
+		EXPECT_EQ(c.group, "random.near_sns");
+		EXPECT_EQ(a.config->robot.q_init, c.config->robot.q_init);
+		EXPECT_EQ(a.config->target.pose, c.config->target.pose);
+	}
 	for (int i = 0; i < 5; ++i)
 	{
 		const auto& a = plan.runs[static_cast<std::size_t>(i)];

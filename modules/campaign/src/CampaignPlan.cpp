@@ -388,9 +388,25 @@ void addSweep(
 	}
 }
 
+/// The starts of the sections planned so far, as their overrides, by what
+/// draws them (base file, its overrides, the start keys): sections of the
+/// same starts (every method of a comparison) draw them once.
+using StartCache = std::map<std::string, std::vector<std::vector<std::string>>>;
+
+std::string startKey(const std::string& base, const std::vector<std::string>& overrides, const StartOptions& o)
+{
+	std::string key = base;
+	for (const auto& s : overrides) key += '\n' + s;
+	char numbers[256];
+	std::snprintf(
+		numbers, sizeof(numbers), "\n%d %d %d %.17g %d %.17g %.17g %.17g", static_cast<int>(o.kind), o.count, o.seed,
+		o.margin, o.near_limits_joints, o.singularity_band, o.singularity_quantile, o.target_in_view_margin_px);
+	return key + numbers;
+}
+
 void addRandom(
 	CampaignPlan& plan, const config::ConfigText& text, const std::string& section, const fs::path& dir,
-	const std::vector<std::string>& common, std::size_t& planned, int max_runs)
+	const std::vector<std::string>& common, std::size_t& planned, int max_runs, StartCache& cache)
 {
 	VariedSection v;
 	variedSchema(true).load(v, text, section, isSweptKey);
@@ -407,10 +423,14 @@ void addRandom(
 	// ones (a swept limit can leave some outside: those runs fail).
 	std::vector<std::string> base_overrides = common;
 	base_overrides.insert(base_overrides.end(), fixed.begin(), fixed.end());
-	const ExperimentConfig base_config = ExperimentConfig::load(base, base_overrides);
-	std::vector<std::vector<std::string>> starts;
-	for (const Start& start : drawStarts(v.starts, base_config, text.name(), section))
-		starts.push_back(start.overrides(base_config.robot.units));
+	auto [cached, missing] = cache.try_emplace(startKey(base, base_overrides, v.starts));
+	std::vector<std::vector<std::string>>& starts = cached->second;
+	if (missing)
+	{
+		const ExperimentConfig base_config = ExperimentConfig::load(base, base_overrides);
+		for (const Start& start : drawStarts(v.starts, base_config, text.name(), section))
+			starts.push_back(start.overrides(base_config.robot.units));
+	}
 	const std::string label = sectionLabel(text, section, std::string("random.").size());
 
 	for (std::size_t p = 0; p < points; ++p)
@@ -500,6 +520,7 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 	const std::vector<std::string>& common = c.set;
 	std::size_t planned = 0;
 	checkRunCount(text, "campaign", "experiments", c.experiments.size(), planned, c.max_runs);
+	StartCache start_cache;
 
 	for (const auto& file : c.experiments)
 	{
@@ -518,7 +539,7 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 		if (section.rfind("sweep.", 0) == 0 && section.size() > 6)
 			addSweep(plan, text, section, dir, common, planned, c.max_runs);
 		else if (section.rfind("random.", 0) == 0 && section.size() > 7)
-			addRandom(plan, text, section, dir, common, planned, c.max_runs);
+			addRandom(plan, text, section, dir, common, planned, c.max_runs, start_cache);
 		else if (section.rfind("reference.", 0) == 0 && section.size() > 10)
 			plan.references.push_back(readReference(text, section));
 		else
