@@ -20,6 +20,7 @@
 #include <memory>
 #include <mutex>
 #include <optional>
+#include <random>
 
 namespace tfservo::experiment
 {
@@ -216,6 +217,14 @@ class Recorder
 	std::unique_ptr<viz::RunScene> scene_;
 	std::string scene_path_;
 };
+
+/// frame_drop_rate's random stream, apart from the image noise's.
+std::mt19937_64 dropStream(std::uint64_t seed)
+{
+	std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), 0xd5u};
+	return std::mt19937_64(sequence);
+}
+
 }  // namespace
 
 /// The closed loop's state between frames: what run() used to keep on its
@@ -248,6 +257,13 @@ struct ExperimentSession::Impl
 	control::Task task;
 	/// The rates the robot applied in the last step (the controller's q dot).
 	JointVectorX qdot_applied = JointVectorX::Zero(c.robot.joints());
+	/// latency_frames: the commands on their way, frame k's in slot
+	/// k % (latency + 1); zero until the first arrives.
+	std::vector<JointVectorX> commands_in_flight{
+		static_cast<std::size_t>(c.experiment.latency_frames + 1), JointVectorX::Zero(c.robot.joints())};
+	/// frame_drop_rate: its own stream, so that the image noise is the same.
+	std::mt19937_64 drops = dropStream(c.experiment.seed);
+	const vision::FeatureMeasurement dropped{};
 	int k = 0;	///< the next frame
 	bool ended = false;
 	/// What a StopDeadline writes from its thread while a frame is under
@@ -333,6 +349,9 @@ struct ExperimentSession::Impl
 		f.singularity = kin.singularity;
 		f.fMt = c.target.poseInBase(fMc_init, f.t);
 		m = &extractor.measure(f.fMc.inverse() * f.fMt);
+		if (c.experiment.frame_drop_rate > 0 &&
+			std::uniform_real_distribution<double>(0.0, 1.0)(drops) < c.experiment.frame_drop_rate)
+			m = &dropped;
 		f.found = m->found;
 		f.s = measured(*m);
 		f.qdot.setZero(f.q.size());
@@ -382,7 +401,10 @@ struct ExperimentSession::Impl
 		}
 		if (f.status != RunStatus::Running) return false;
 
-		qdot_applied = robot->step(f.qdot, dt).qdot_applied;
+		const std::size_t slots = commands_in_flight.size();
+		commands_in_flight[static_cast<std::size_t>(k) % slots] = f.qdot;
+		// The slot after frame k's holds frame k - latency's command.
+		qdot_applied = robot->step(commands_in_flight[static_cast<std::size_t>(k + 1) % slots], dt).qdot_applied;
 		// logFmt formats (and allocates) before it looks at the level.
 		if (k % 100 == 0 && log.getMinLoggingLevel() <= mrpt::system::LVL_DEBUG)
 			log.logFmt(mrpt::system::LVL_DEBUG, "frame %d: err %.3f px", k, f.err_px);

@@ -47,7 +47,18 @@ const config::Schema<ExperimentOptions>& experimentSchema()
 		s.integer(
 			"lost_frames_max", field(&E::lost_frames_max),
 			"the target lost longer than this many frames: status target_lost", Range::nonNegative());
-		s.integer("seed", field(&E::seed), "image noise and background texture", Range::nonNegative());
+		s.integer("seed", field(&E::seed), "image noise, background texture, frame drops", Range::nonNegative());
+		s.integer(
+			"latency_frames", field(&E::latency_frames),
+			"the command computed at frame k acts from frame k + latency_frames (0: at once)", Range::nonNegative());
+		s.check("latency_frames", [](const E& o) -> std::optional<std::string> {
+			if (o.latency_frames < o.max_frames) return std::nullopt;
+			return "fewer frames than max_frames = " + std::to_string(o.max_frames) + " (no command would ever act)";
+		});
+		s.number(
+			"frame_drop_rate", field(&E::frame_drop_rate),
+			"the probability that a frame's image is lost: the detector sees nothing on it (seeded)",
+			Range{0.0, 1.0, false, true});
 		return s;
 	}();
 	return schema;

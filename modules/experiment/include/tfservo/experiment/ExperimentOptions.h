@@ -40,6 +40,12 @@ struct ExperimentOptions
 	/// run with status target_lost.
 	int lost_frames_max = 5;
 	std::uint64_t seed = 1;
+	/// The command computed at frame k acts from frame k + latency_frames
+	/// (the robot holds still before the first one arrives).
+	int latency_frames = 0;
+	/// The probability that a frame's image is lost (seeded): the detector
+	/// sees nothing on it.
+	double frame_drop_rate = 0.0;
 };
 
 struct OutputOptions
