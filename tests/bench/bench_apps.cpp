@@ -153,11 +153,17 @@ BENCHMARK_CAPTURE(BM_ClosedLoopFrame, line_record_images_overlay, "line_threshol
 /// One closed-loop frame in projection mode, no recording: the robot's
 /// kinematics, the projection, the controller (thresholds), the step. The
 /// run never converges and restarts, outside the timing, after 1000 frames.
-void BM_ProjectionFrame(benchmark::State& st, const char* robot)
+/// `perturbed`: a real cell's conditions on top (2 frames of latency, 5 %
+/// of the images lost), against the same frame without them.
+void BM_ProjectionFrame(benchmark::State& st, const char* robot, bool perturbed)
 {
-	const std::vector<std::string> ov = {
+	std::vector<std::string> ov = {
 		"features.source=projection", "output.rawlog=false",		   "output.csv=false",
 		"output.scene3d=false",		  "experiment.stop_error_px=1e-9", "experiment.max_frames=1000"};
+	if (perturbed)
+		ov.insert(
+			ov.end(),
+			{"experiment.latency_frames=2", "experiment.frame_drop_rate=0.05", "experiment.lost_frames_max=1000"});
 	const experiment::ExperimentConfig config =
 		std::string(robot) == "afma6" ? paperConfig("table1_thresholds.ini", ov) : armConfig(robot, ov);
 	auto session = std::make_unique<experiment::ExperimentSession>(config, "", nullptr, quietLogger());
@@ -174,11 +180,12 @@ void BM_ProjectionFrame(benchmark::State& st, const char* robot)
 		}
 	allocs.stop();
 }
-BENCHMARK_CAPTURE(BM_ProjectionFrame, afma6, "afma6");
-BENCHMARK_CAPTURE(BM_ProjectionFrame, viper850, "viper850");
-BENCHMARK_CAPTURE(BM_ProjectionFrame, ur5e, "ur5e");
-BENCHMARK_CAPTURE(BM_ProjectionFrame, panda, "panda");
-BENCHMARK_CAPTURE(BM_ProjectionFrame, iiwa14, "iiwa14");
+BENCHMARK_CAPTURE(BM_ProjectionFrame, afma6, "afma6", false);
+BENCHMARK_CAPTURE(BM_ProjectionFrame, afma6_latency_drops, "afma6", true);
+BENCHMARK_CAPTURE(BM_ProjectionFrame, viper850, "viper850", false);
+BENCHMARK_CAPTURE(BM_ProjectionFrame, ur5e, "ur5e", false);
+BENCHMARK_CAPTURE(BM_ProjectionFrame, panda, "panda", false);
+BENCHMARK_CAPTURE(BM_ProjectionFrame, iiwa14, "iiwa14", false);
 
 /// A whole experiment of exactly 1000 frames with exact projection (the
 /// run cannot converge: stop error 1e-12 px), from the configuration to
