@@ -1,5 +1,6 @@
 #include "tfservo/campaign/CampaignPlan.h"
 
+#include <tfservo/campaign/RandomStarts.h>
 #include <tfservo/config/ConfigText.h>
 #include <tfservo/config/Schema.h>
 #include <tfservo/config/readers.h>
@@ -13,8 +14,6 @@
 #include <optional>
 #include <random>
 #include <utility>
-
-#include "tfservo/campaign/RandomStarts.h"
 
 namespace tfservo::campaign
 {

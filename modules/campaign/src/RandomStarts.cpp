@@ -36,13 +36,23 @@ std::string number(double v)
 	return buf;
 }
 
+/// Where joint `a` is drawn: its limits with `margin` of its range kept clear.
+std::pair<double, double> drawRange(const JointLimitsX& limits, double margin, Eigen::Index a)
+{
+	const double range = limits.q_max[a] - limits.q_min[a];
+	return {limits.q_min[a] + margin * range, limits.q_max[a] - margin * range};
+}
+
 /// The uniform draw of every tfservo before near_limits: joint by joint,
-/// inside the limits with `margin` of each range kept clear.
+/// inside drawRange.
 JointVectorX uniformJoints(const JointLimitsX& limits, double margin, std::mt19937& rng)
 {
 	JointVectorX q(limits.q_min.size());
 	for (Eigen::Index a = 0; a < q.size(); ++a)
-		q[a] = uniform(rng, limits.q_min[a] + margin * limits.range()[a], limits.q_max[a] - margin * limits.range()[a]);
+	{
+		const auto [lo, hi] = drawRange(limits, margin, a);
+		q[a] = uniform(rng, lo, hi);
+	}
 	return q;
 }
 
@@ -107,8 +117,8 @@ class StartDrawer
 		if (o_.kind == StartKind::NearSingularity && useBand())
 		{
 			const double band = singularityBand();
-			if (!(limits_.q_min[4] + o_.margin * limits_.range()[4] <= kGantrySingularQ5 + band &&
-				  limits_.q_max[4] - o_.margin * limits_.range()[4] >= kGantrySingularQ5 - band))
+			const auto [lo, hi] = drawRange(limits_, o_.margin, 4);
+			if (!(lo <= kGantrySingularQ5 + band && hi >= kGantrySingularQ5 - band))
 				refuse(
 					"singularity_band", number(band * 180 / M_PI),
 					"a band around q5 = 90 deg that meets q5's limits with the margin kept clear");
@@ -166,27 +176,23 @@ class StartDrawer
 	{
 		const double rho = base_.controller.secondary.rho;
 		std::vector<int> order(static_cast<std::size_t>(joints()));
+		const auto near_begin = order.begin(), near_end = near_begin + o_.near_limits_joints;
 		for (int t = 0; t < kMaxStartTries; ++t)
 		{
 			JointVectorX q = uniformJoints(limits_, o_.margin, rng_);
 			std::iota(order.begin(), order.end(), 0);
 			std::shuffle(order.begin(), order.end(), rng_);
-			order.resize(static_cast<std::size_t>(o_.near_limits_joints));
 			JointVectorX depth = JointVectorX::Zero(q.size());
-			for (const int a : order)
+			for (auto a = near_begin; a != near_end; ++a)
 				// (0, rho] of the range from the limit: never on it.
-				depth[a] = rho * limits_.range()[a] * (1.0 - uniform(rng_, 0.0, 1.0));
+				depth[*a] = rho * limits_.range()[*a] * (1.0 - uniform(rng_, 0.0, 1.0));
 			const JointVectorX heading = firstCommand(q, target_pose);
-			auto place = [&](int a, double rate) {
-				q[a] = rate > 0 ? limits_.q_max[a] - depth[a] : limits_.q_min[a] + depth[a];
-			};
-			for (const int a : order) place(a, heading[a]);
+			for (auto a = near_begin; a != near_end; ++a)
+				q[*a] = heading[*a] > 0 ? limits_.q_max[*a] - depth[*a] : limits_.q_min[*a] + depth[*a];
 			const JointVectorX placed = firstCommand(q, target_pose);
-			const bool toward = std::all_of(order.begin(), order.end(), [&](int a) {
-				return placed[a] != 0 && (placed[a] > 0) == (heading[a] > 0);
-			});
-			order.resize(static_cast<std::size_t>(joints()));
-			if (toward) return q;
+			if (std::all_of(
+					near_begin, near_end, [&](int a) { return placed[a] != 0 && (placed[a] > 0) == (heading[a] > 0); }))
+				return q;
 		}
 		refuse(
 			"starts", "near_limits",
@@ -198,9 +204,8 @@ class StartDrawer
 	{
 		JointVectorX q = uniformJoints(limits_, o_.margin, rng_);
 		const double band = singularityBand();
-		const double lo = std::max(kGantrySingularQ5 - band, limits_.q_min[4] + o_.margin * limits_.range()[4]);
-		const double hi = std::min(kGantrySingularQ5 + band, limits_.q_max[4] - o_.margin * limits_.range()[4]);
-		q[4] = uniform(rng_, lo, hi);
+		const auto [lo, hi] = drawRange(limits_, o_.margin, 4);
+		q[4] = uniform(rng_, std::max(kGantrySingularQ5 - band, lo), std::min(kGantrySingularQ5 + band, hi));
 		return q;
 	}
 
