@@ -33,6 +33,14 @@ const config::Schema<ControllerParams>& controllerSchema()
 			"depth_m", field(&P::depth_m), "depth Z the controller assumes (paper: 2 m, true about 1 m)",
 			Range::positive(), units::m);
 		s.choice("depth_source", field(&P::depth_source), "the depth_m above, or the scene's true depth");
+		s.number(
+			"depth_scale", field(&P::depth_scale),
+			"depth_source = true: the scene's depths times this (a depth estimate off by a factor)",
+			Range::closed(0.01, 100));
+		s.check("depth_scale", [](const P& p) -> std::optional<std::string> {
+			if (p.depth_scale == 1 || p.depth_source == DepthSource::True) return std::nullopt;
+			return std::string("1 with depth_source = config (the assumed depth is depth_m itself)");
+		});
 		s.choice(
 			"secondary", field(&P::secondary, &SecondaryParams::joint),
 			"joint-limit avoidance: a cost of section 3.1, or Marey & Chaumette's term (marey)");

@@ -1,6 +1,7 @@
 #include "tfservo/experiment/Experiment.h"
 
 #include <tfservo/control/TaskFunctionController.h>
+#include <tfservo/core/random.h>
 #include <tfservo/core/text.h>
 #include <tfservo/experiment/FeatureExtractor.h>
 #include <tfservo/experiment/OutputFolder.h>
@@ -8,6 +9,7 @@
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceWriter.h>
 #include <tfservo/record/atomic_file.h>
+#include <tfservo/robot/ControllerBelief.h>
 #include <tfservo/robot/Robot.h>
 #include <tfservo/viz/Overlay.h>
 #include <tfservo/viz/RunScene.h>
@@ -39,10 +41,10 @@ bool manipulability(const ExperimentConfig& c)
 
 /// The stop test's image error of a found target into f.err_px and
 /// f.err_theta_rad: point |P - Pd| in pixels, line |rho - rho*| fx and the
-/// theta error, corners the largest |P - Pd| of the four.
-void setImageError(const ExperimentConfig& c, FrameRecord& f)
+/// theta error, corners the largest |P - Pd| of the four; in the pixels of
+/// the controller's intrinsics K, where its goal is.
+void setImageError(const ExperimentConfig& c, const vision::Intrinsics& K, FrameRecord& f)
 {
-	const auto& K = c.camera.intrinsics;
 	const auto& error = f.error;
 	if (isLine(c))
 	{
@@ -218,13 +220,6 @@ class Recorder
 	std::string scene_path_;
 };
 
-/// frame_drop_rate's random stream, apart from the image noise's.
-std::mt19937_64 dropStream(std::uint64_t seed)
-{
-	std::seed_seq sequence{static_cast<std::uint32_t>(seed), static_cast<std::uint32_t>(seed >> 32), 0xd5u};
-	return std::mt19937_64(sequence);
-}
-
 }  // namespace
 
 /// The closed loop's state between frames: what run() used to keep on its
@@ -262,7 +257,9 @@ struct ExperimentSession::Impl
 	std::vector<JointVectorX> commands_in_flight{
 		static_cast<std::size_t>(c.experiment.latency_frames + 1), JointVectorX::Zero(c.robot.joints())};
 	/// frame_drop_rate: its own stream, so that the image noise is the same.
-	std::mt19937_64 drops = dropStream(c.experiment.seed);
+	std::mt19937_64 drops = seededStream(c.experiment.seed, 0xd5u);
+	robot::ControllerBelief belief{c.robot, c.experiment.seed};
+	const vision::Intrinsics controller_K = c.camera.controllerIntrinsics();
 	const vision::FeatureMeasurement dropped{};
 	int k = 0;	///< the next frame
 	bool ended = false;
@@ -303,15 +300,21 @@ struct ExperimentSession::Impl
 	void buildTask(const vision::FeatureMeasurement& m)
 	{
 		task.clear();
+		// depth_scale: every depth the controller is given, off by that factor.
+		const double scale = c.controller.depth_scale;
 		if (isLine(c))
-			task.add(control::Feature::line(m.s, s_star, m.plane, m.plane));
+		{
+			const Eigen::Vector4d plane(m.plane[0], m.plane[1], m.plane[2], scale * m.plane[3]);
+			task.add(control::Feature::line(m.s, s_star, plane, plane));
+		}
 		else if (!isCorners(c))
-			task.add(control::Feature::point(m.s, s_star, m.depth_m, m.depth_m));
+			task.add(control::Feature::point(m.s, s_star, scale * m.depth_m, scale * m.depth_m));
 		else
 			for (int i = 0; i < 4; ++i)
 			{
 				const double Z = m.corner_depth_m[i], Z_star = corners_star.depth_m[i];
-				task.add(control::Feature::point(m.corners[i], corners_star.s[i], Z, std::isnan(Z_star) ? Z : Z_star));
+				task.add(control::Feature::point(
+					m.corners[i], corners_star.s[i], scale * Z, scale * (std::isnan(Z_star) ? Z : Z_star)));
 			}
 	}
 
@@ -363,12 +366,16 @@ struct ExperimentSession::Impl
 		{
 			f.lost_frames = 0;
 			buildTask(*m);
-			const ControlLaw::Result rep = controller->step(task, kin, f.q, qdot_applied, f.t);
+			const JointVectorX& q_read = belief.readJoints(f.q);
+			const robot::RobotKinematics& believed = belief.kinematics(
+				*robot, q_read, kin, c.controller.secondary.singularity_measure,
+				c.controller.secondary.singularity_K != 0.0);
+			const ControlLaw::Result rep = controller->step(task, believed, q_read, qdot_applied, f.t);
 			f.error = rep.error;
 			f.qdot = rep.qdot;
 			f.h_s = rep.h_s;
 			f.task_scale = rep.task_scale;
-			setImageError(c, f);
+			setImageError(c, controller_K, f);
 			if (rep.status != control::StepStatus::Ok)
 				summary.error = "frame " + std::to_string(k) + ": the controller's step failed (" +
 								toString(rep.status) + ": " + rep.failure + "), the robot stopped";

@@ -24,6 +24,10 @@ void checkFeaturesForTarget(const ExperimentConfig& c, const ConfigText& text)
 		throw ConfigError(
 			text.name(), "features", key, found, expected + " with [target] type = " + type + " (" + why + ")");
 	};
+	if (c.target.type == vision::TargetType::Line && f.noise_px != 0)
+		throw ConfigError(
+			text.name(), "features", "noise_px", text.read_string("features", "noise_px", ""),
+			"0 with [target] type = line (a line's noise is the image's: [camera] noise_std)");
 	if (c.target.type != vision::TargetType::Corners)
 	{
 		if (f.desired.size() != 2) fail("desired", "2 numbers", "8 are the corners of type = corners");
@@ -207,6 +211,31 @@ std::string ExperimentConfig::effectiveIni() const
 		"# `tfservo-run` on this file reproduces the run.\n";
 	forEachSection(*this, [&](const auto& options, const auto& schema) { out += "\n" + schema.text(options); });
 	return out;
+}
+
+std::vector<std::pair<std::string, std::string>> ExperimentConfig::perturbations() const
+{
+	const std::vector<std::pair<std::string, bool>> on = {
+		{"experiment.latency_frames", experiment.latency_frames != 0},
+		{"experiment.frame_drop_rate", experiment.frame_drop_rate != 0},
+		{"robot.controller_mount_error_rxyz_deg", !robot.controller_mount_error_rxyz_rad.isZero(0)},
+		{"robot.controller_mount_error_t_m", !robot.controller_mount_error_t_m.isZero(0)},
+		{"robot.joint_encoder_noise", !robot.joint_encoder_noise.isZero(0)},
+		{"robot.joint_encoder_bias", !robot.joint_encoder_bias.isZero(0)},
+		{"controller.depth_scale", controller.depth_scale != 1},
+		{"camera.controller_intrinsics_error", !camera.controller_intrinsics_error.isZero(0)},
+		{"camera.noise_std", camera.noise_std != 0},
+		{"camera.blur_sigma_px", camera.blur_sigma_px != 0},
+		{"camera.gain", camera.gain != 1},
+		{"camera.offset", camera.offset != 0},
+		{"features.noise_px", features.noise_px != 0}};
+	std::vector<std::pair<std::string, std::string>> list;
+	forEachSection(*this, [&](const auto& options, const auto& schema) {
+		for (const auto& [name, active] : on)
+			if (active && name.rfind(schema.section() + ".", 0) == 0)
+				list.emplace_back(name, *schema.value(options, name.substr(schema.section().size() + 1)));
+	});
+	return list;
 }
 
 std::string ExperimentConfig::keyList()

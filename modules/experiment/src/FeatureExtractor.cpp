@@ -1,5 +1,6 @@
 #include "tfservo/experiment/FeatureExtractor.h"
 
+#include <tfservo/core/random.h>
 #include <tfservo/vision/projection.h>
 
 namespace tfservo::experiment
@@ -19,7 +20,10 @@ FeatureExtractor::FeatureExtractor(
 	: target_(target),
 	  features_(features),
 	  scene_(camera, target, seed),
-	  unwrap_(features.desiredFeature(TargetType::Line).y())
+	  unwrap_(features.desiredFeature(TargetType::Line).y()),
+	  controller_K_(camera.controllerIntrinsics()),
+	  controller_K_differs_(camera.controller_intrinsics_error != Eigen::Vector4d::Zero()),
+	  pixel_noise_(seededStream(seed, 0xf0u))
 {
 	if (features_.source != FeatureSource::Image) return;
 	if (isTag(target_.type))
@@ -54,17 +58,33 @@ const FeatureMeasurement& FeatureExtractor::measure(const Eigen::Isometry3d& cMt
 			m_.s = normalizedFromPixelLine(*l, K);
 		}
 	}
-	if (!point)
+	if (point)
 	{
-		if (m_.found)
-		{
-			m_.s = unwrap_.apply(m_.s);
-			m_.s_px = pixelRhoTheta(m_.s, K);
-		}
-		else
-			unwrap_.reset();
+		if (m_.found) controllerView(m_);
 	}
+	else if (m_.found)
+	{
+		if (controller_K_differs_) m_.s = normalizedFromPixelLine(pixelLineFromNormalized(m_.s, K), controller_K_);
+		m_.s = unwrap_.apply(m_.s);
+		m_.s_px = pixelRhoTheta(m_.s, controller_K_);
+	}
+	else
+		unwrap_.reset();
 	return m_;
+}
+
+void FeatureExtractor::controllerView(FeatureMeasurement& m)
+{
+	if (features_.noise_px > 0)
+	{
+		std::normal_distribution<double> noise(0.0, features_.noise_px);
+		m.s_px += Eigen::Vector2d(noise(pixel_noise_), noise(pixel_noise_));
+		for (auto& corner : m.corners_px) corner += Eigen::Vector2d(noise(pixel_noise_), noise(pixel_noise_));
+	}
+	else if (!controller_K_differs_)
+		return;
+	m.s = controller_K_.normalized(m.s_px);
+	for (std::size_t i = 0; i < m.corners.size(); ++i) m.corners[i] = controller_K_.normalized(m.corners_px[i]);
 }
 
 }  // namespace tfservo::experiment

@@ -42,6 +42,13 @@ nlohmann::ordered_json summaryJson(const RunSummary& s, const ExperimentConfig& 
 		for (int i = 0; i < c.robot.joints(); ++i) names.push_back(c.robot.jointName(i));
 		o["joints"] = names;
 	}
+	// Only for a run with perturbations: the ideal runs' summaries keep their bytes.
+	if (const auto perturbations = c.perturbations(); !perturbations.empty())
+	{
+		nlohmann::ordered_json p;
+		for (const auto& [key, value] : perturbations) p[key] = value;
+		o["perturbations"] = p;
+	}
 	// Only where there is one (limits = sns): the other summaries keep their bytes.
 	if (std::isfinite(s.task_scale_min)) o["task_scale_min"] = s.task_scale_min;
 	o["wall_time_s"] = s.wall_time_s;

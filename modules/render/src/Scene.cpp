@@ -39,6 +39,7 @@ void Scene::render(const Eigen::Isometry3d& cMt, cv::Mat& image)
 		TagRaster(face_, camera_.intrinsics, cMt).draw(background_, image, corner_rows_);
 	else
 		drawStripe(camera_.intrinsics, target_, cMt, image);
+	if (camera_.gain != 1 || camera_.offset != 0) image.convertTo(image, -1, camera_.gain, camera_.offset);
 	if (camera_.blur_sigma_px > 0) cv::GaussianBlur(image, image, cv::Size(0, 0), camera_.blur_sigma_px);
 	noise_.add(image);
 }

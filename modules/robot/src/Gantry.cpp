@@ -59,6 +59,8 @@ struct Gantry::Impl
 	SimTK::SimbodyMatterSubsystem matter{system};
 	SimTK::GeneralForceSubsystem forces{system};
 	SimTK::State state;
+	/// kinematicsAt's state: the model at a joint position the robot is not at.
+	SimTK::State probe;
 	DrivenChain<kJoints, Transmission> joints;
 	std::array<SimTK::MobilizedBody, kJoints> axes;
 	HardStops stops;
@@ -72,6 +74,7 @@ struct Gantry::Impl
 		buildMultibody();
 		system.realizeTopology();
 		state = system.getDefaultState();
+		probe = state;
 		reset();
 	}
 
@@ -118,10 +121,11 @@ struct Gantry::Impl
 		joints.writeJoints(options.q_init, Vector6d::Zero());
 	}
 
-	/// fMc of the realized state.
-	Eigen::Isometry3d cameraPose() const;
+	/// fMc of a realized state.
+	Eigen::Isometry3d cameraPose(const SimTK::State& s) const;
 	/// The camera Jacobian per mobility u (Simbody's speeds), given fMc.
-	Matrix6d mobilityJacobian(const Eigen::Isometry3d& f_M_c) const;
+	Matrix6d mobilityJacobian(const SimTK::State& s, const Eigen::Isometry3d& f_M_c) const;
+	KinematicSnapshot kinematics(const SimTK::State& s, bool determinant_gradient) const;
 	/// The camera Jacobian per joint rate: J_q = J_u A.
 	Matrix6d jointJacobian(const Matrix6d& J_u) const;
 
@@ -174,9 +178,12 @@ Vector6d Gantry::jointVelocities() const { return impl_->joints.qdot(); }
 double Gantry::time() const { return impl_->state.getTime(); }
 bool Gantry::halted() const { return impl_->stops.halted; }
 
-Eigen::Isometry3d Gantry::Impl::cameraPose() const { return toEigen(axes[5].getBodyTransform(state)) * geometry.eMc; }
+Eigen::Isometry3d Gantry::Impl::cameraPose(const SimTK::State& s) const
+{
+	return toEigen(axes[5].getBodyTransform(s)) * geometry.eMc;
+}
 
-Matrix6d Gantry::Impl::mobilityJacobian(const Eigen::Isometry3d& f_M_c) const
+Matrix6d Gantry::Impl::mobilityJacobian(const SimTK::State& s, const Eigen::Isometry3d& f_M_c) const
 {
 	// Column j is the camera twist per unit mobility u_j, built from the
 	// mobilizer frames M of the state Simbody has realized: a Slider moves
@@ -190,7 +197,7 @@ Matrix6d Gantry::Impl::mobilityJacobian(const Eigen::Isometry3d& f_M_c) const
 
 	Matrix6d J_u;
 	for (int j = 0; j < kJoints; ++j)
-		J_u.col(j) = mobilizerTwist(axes[j], state, kGantryUnits.isPrismatic(j), camera_origin, cRf);
+		J_u.col(j) = mobilizerTwist(axes[j], s, kGantryUnits.isPrismatic(j), camera_origin, cRf);
 	return J_u;
 }
 
@@ -202,13 +209,12 @@ Matrix6d Gantry::Impl::jointJacobian(const Matrix6d& J_u) const
 	return J;
 }
 
-KinematicSnapshot Gantry::kinematics(bool determinant_gradient) const
+KinematicSnapshot Gantry::Impl::kinematics(const SimTK::State& s, bool determinant_gradient) const
 {
-	const Impl& m = *impl_;
 	KinematicSnapshot k;
-	k.fMc = m.cameraPose();
-	const Matrix6d J_u = m.mobilityJacobian(k.fMc);
-	k.J = m.jointJacobian(J_u);
+	k.fMc = cameraPose(s);
+	const Matrix6d J_u = mobilityJacobian(s, k.fMc);
+	k.J = jointJacobian(J_u);
 	k.det_J = k.J.determinant();
 	if (!determinant_gradient) return k;
 	// The chain formula wants the chain's own twists, the columns of J_u
@@ -217,13 +223,29 @@ KinematicSnapshot Gantry::kinematics(bool determinant_gradient) const
 	// J = J_u A with det A = 1, so det J = det J_u as a function of the
 	// Simbody coordinates Q = A q, and its gradient, a covector, maps to the
 	// joints as an effort does: A^T.
-	k.ddet_dq = m.joints.transmission().effortToJoints(chainDeterminantGradient(J_u));
+	k.ddet_dq = joints.transmission().effortToJoints(chainDeterminantGradient(J_u));
 	return k;
 }
 
-Eigen::Isometry3d Gantry::cameraPose() const { return impl_->cameraPose(); }
+KinematicSnapshot Gantry::kinematics(bool determinant_gradient) const
+{
+	return impl_->kinematics(impl_->state, determinant_gradient);
+}
 
-Matrix6d Gantry::cameraJacobian() const { return impl_->jointJacobian(impl_->mobilityJacobian(impl_->cameraPose())); }
+KinematicSnapshot Gantry::kinematicsAt(const Vector6d& q, bool determinant_gradient) const
+{
+	Impl& m = *impl_;
+	m.joints.transmission().toMobilizers(q, m.probe.updQ());
+	m.system.realize(m.probe, SimTK::Stage::Position);
+	return m.kinematics(m.probe, determinant_gradient);
+}
+
+Eigen::Isometry3d Gantry::cameraPose() const { return impl_->cameraPose(impl_->state); }
+
+Matrix6d Gantry::cameraJacobian() const
+{
+	return impl_->jointJacobian(impl_->mobilityJacobian(impl_->state, impl_->cameraPose(impl_->state)));
+}
 
 StepReport Gantry::step(const Vector6d& qdot_cmd, double dt) { return impl_->step(qdot_cmd, dt); }
 

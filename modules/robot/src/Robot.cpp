@@ -44,13 +44,11 @@ class GantryRobot final : public Robot
 
 	RobotKinematics kinematics(SingularityMeasure measure, bool gradient) override
 	{
-		const KinematicSnapshot s = gantry_.kinematics(gradient);
-		RobotKinematics k;
-		k.fMc = s.fMc;
-		k.J = s.J;
-		k.det_J = s.det_J;
-		singularityFromDeterminant(measure, s.det_J, gradient ? JointVectorX(s.ddet_dq) : JointVectorX(), k);
-		return k;
+		return fromSnapshot(gantry_.kinematics(gradient), measure, gradient);
+	}
+	RobotKinematics kinematicsAt(const JointVectorX& q, SingularityMeasure measure, bool gradient) override
+	{
+		return fromSnapshot(gantry_.kinematicsAt(q, gradient), measure, gradient);
 	}
 
 	StepReportX step(const JointVectorX& qdot_cmd, double dt) override
@@ -67,6 +65,16 @@ class GantryRobot final : public Robot
 	}
 
    private:
+	static RobotKinematics fromSnapshot(const KinematicSnapshot& s, SingularityMeasure measure, bool gradient)
+	{
+		RobotKinematics k;
+		k.fMc = s.fMc;
+		k.J = s.J;
+		k.det_J = s.det_J;
+		singularityFromDeterminant(measure, s.det_J, gradient ? JointVectorX(s.ddet_dq) : JointVectorX(), k);
+		return k;
+	}
+
 	Gantry gantry_;
 	JointVectorX q_;
 };
@@ -102,7 +110,11 @@ class ArmRobot final : public Robot
 
 	RobotKinematics kinematics(SingularityMeasure measure, bool gradient) override
 	{
-		const ArmKinematics a = arm_.kinematics(q_, gradient);
+		return kinematicsAt(q_, measure, gradient);
+	}
+	RobotKinematics kinematicsAt(const JointVectorX& q, SingularityMeasure measure, bool gradient) override
+	{
+		const ArmKinematics a = arm_.kinematics(q, gradient);
 		RobotKinematics k;
 		k.fMc = a.fMc;
 		k.J = a.J;

@@ -19,12 +19,25 @@ RobotOptions::RobotOptions()
 	dynamic_effort_max = afma6.dynamic_effort_max;
 	dynamic_substep_s = afma6.dynamic_substep_s;
 	dynamic_gravity_mps2 = afma6.dynamic_gravity_mps2;
+	joint_encoder_noise = joint_encoder_bias = JointVectorX::Zero(q_init.size());
 }
 
 Eigen::Isometry3d RobotOptions::cameraMount() const
 {
 	return GantryGeometry::mountFromRxyz(camera_mount_rxyz_rad, camera_mount_t_m);
 }
+
+Eigen::Isometry3d RobotOptions::controllerMountError() const
+{
+	return GantryGeometry::mountFromRxyz(controller_mount_error_rxyz_rad, controller_mount_error_t_m);
+}
+
+bool RobotOptions::controllerMountDiffers() const
+{
+	return !controller_mount_error_rxyz_rad.isZero(0) || !controller_mount_error_t_m.isZero(0);
+}
+
+bool RobotOptions::encoderErrors() const { return !joint_encoder_noise.isZero(0) || !joint_encoder_bias.isZero(0); }
 
 GantryOptions RobotOptions::gantry() const
 {
@@ -64,6 +77,7 @@ void RobotOptions::adoptChain(std::shared_ptr<const UrdfChain> c)
 	q_init.resize(n);
 	dq_max.resize(n);
 	dynamic_effort_max.resize(n);
+	joint_encoder_noise = joint_encoder_bias = JointVectorX::Zero(n);
 	// The gantry's loops, whose default the shipped arms keep.
 	dynamic_bandwidth_hz = JointVectorX::Constant(n, afma6.dynamic_bandwidth_hz[0]);
 	for (int i = 0; i < n; ++i)

@@ -51,27 +51,39 @@ std::string unitsText(const O& o, const JointQuantity& quantity)
 	return t;
 }
 
+/// What a joint vector's elements may be.
+enum class JointSign
+{
+	Any,
+	Positive,
+	NonNegative
+};
+
 /// A joint-space key: one number per joint of the robot, in the robot's
 /// units (m or deg, m/s or deg/s, ...), as many as it has joints.
 template <class Get>
 void jointVector(
 	config::Schema<O>& s, const std::string& key, Get get, const std::string& doc, const JointQuantity& quantity,
-	bool positive_only)
+	JointSign sign)
 {
+	const char* rule = sign == JointSign::Positive ? ", > 0" : sign == JointSign::NonNegative ? ", >= 0" : "";
+	const char* kind = sign == JointSign::Positive		? " positive"
+					   : sign == JointSign::NonNegative ? " non-negative"
+														: "";
 	s.custom(
-		key, quantity.per_joint,
-		std::string("one number per joint") + (positive_only ? ", > 0" : "") + " (afma6: " + quantity.afma6 + ")", doc,
+		key, quantity.per_joint, std::string("one number per joint") + rule + " (afma6: " + quantity.afma6 + ")", doc,
 		[=](O& o, const std::string& text) {
 			const int n = o.joints();
 			const auto v = config::parseVector(text, static_cast<std::size_t>(n));
-			const std::string expected =
-				std::to_string(n) + (positive_only ? " positive" : "") + " numbers (" + unitsText(o, quantity) + ")";
+			const std::string expected = std::to_string(n) + kind + " numbers (" + unitsText(o, quantity) + ")";
 			if (!v) throw config::Schema<O>::InvalidValue{expected};
 			JointVectorX& out = get(o);
 			for (int i = 0; i < n; ++i)
 			{
-				if (positive_only && !((*v)[i] > 0)) throw config::Schema<O>::InvalidValue{expected};
-				out[i] = jointUnit(o, i, quantity).toSI((*v)[i]);
+				const double x = (*v)[i];
+				if ((sign == JointSign::Positive && !(x > 0)) || (sign == JointSign::NonNegative && !(x >= 0)))
+					throw config::Schema<O>::InvalidValue{expected};
+				out[i] = jointUnit(o, i, quantity).toSI(x);
 			}
 		},
 		[=](const O& o) {
@@ -176,10 +188,10 @@ const config::Schema<RobotOptions>& robotSchema()
 		s.derive(loadChain);
 		jointVector(
 			s, "q_min", field(&O::limits, &JointLimitsX::q_min),
-			"lower joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", kPosition, false);
+			"lower joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", kPosition, JointSign::Any);
 		jointVector(
 			s, "q_max", field(&O::limits, &JointLimitsX::q_max),
-			"upper joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", kPosition, false);
+			"upper joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", kPosition, JointSign::Any);
 		s.check("q_max", [](const O& o) -> std::optional<std::string> {
 			for (int i = 0; i < o.joints(); ++i)
 				if (!std::isfinite(o.limits.q_min[i]) || !std::isfinite(o.limits.q_max[i]))
@@ -195,7 +207,7 @@ const config::Schema<RobotOptions>& robotSchema()
 		});
 		jointVector(
 			s, "q_init", field(&O::q_init), "joint position at the start (urdf: the middle of the limits by default)",
-			kPosition, false);
+			kPosition, JointSign::Any);
 		s.check("q_init", [](const O& o) -> std::optional<std::string> {
 			const JointLimitsX& l = o.limits;
 			for (int i = 0; i < o.joints(); ++i)
@@ -207,7 +219,8 @@ const config::Schema<RobotOptions>& robotSchema()
 		});
 		jointVector(
 			s, "dq_max", field(&O::dq_max),
-			"speed limit per joint; a faster command is scaled down whole (urdf: its <limit> velocity)", kRate, true);
+			"speed limit per joint; a faster command is scaled down whole (urdf: its <limit> velocity)", kRate,
+			JointSign::Positive);
 		// Bounds of the robot's size: beyond them Simbody's inertia
 		// arithmetic overflows (NaN inertia: an exception in the run).
 		s.number(
@@ -223,6 +236,22 @@ const config::Schema<RobotOptions>& robotSchema()
 		s.vector<3>(
 			"camera_mount_t_m", field(&O::camera_mount_t_m),
 			"end effector (urdf: camera_link) -> camera translation (urdf: 0 0 0 by default)", units::metres3);
+		s.vector<3>(
+			"controller_mount_error_rxyz_deg", field(&O::controller_mount_error_rxyz_rad),
+			"what the controller believes: the camera mount composed with this rotation, R = Rx Ry Rz (its camera "
+			"Jacobian; the robot moves the true camera)",
+			units::degrees3);
+		s.vector<3>(
+			"controller_mount_error_t_m", field(&O::controller_mount_error_t_m),
+			"what the controller believes: the camera mount composed with this translation (in the camera frame)",
+			units::metres3);
+		jointVector(
+			s, "joint_encoder_noise", field(&O::joint_encoder_noise),
+			"Gaussian noise (sd) on each joint position the controller reads, drawn per frame", kPosition,
+			JointSign::NonNegative);
+		jointVector(
+			s, "joint_encoder_bias", field(&O::joint_encoder_bias),
+			"constant error of each joint position the controller reads", kPosition, JointSign::Any);
 		s.choice(
 			"on_joint_limit", field(&O::on_joint_limit), "a joint at a hard stop halts the robot, or stays clamped");
 		s.choice(
@@ -249,10 +278,11 @@ const config::Schema<RobotOptions>& robotSchema()
 		});
 		jointVector(
 			s, "dynamic_bandwidth_hz", field(&O::dynamic_bandwidth_hz),
-			"servo = dynamic: velocity-loop bandwidth per joint (urdf: 8 Hz each by default)", kBandwidth, true);
+			"servo = dynamic: velocity-loop bandwidth per joint (urdf: 8 Hz each by default)", kBandwidth,
+			JointSign::Positive);
 		jointVector(
 			s, "dynamic_effort_max", field(&O::dynamic_effort_max),
-			"servo = dynamic: drive limit per joint (urdf: its <limit> effort)", kEffort, true);
+			"servo = dynamic: drive limit per joint (urdf: its <limit> effort)", kEffort, JointSign::Positive);
 		s.number(
 			"dynamic_substep_s", field(&O::dynamic_substep_s), "servo = dynamic: drive period = integration step",
 			Range::closed(kMinDynamicSubstep_s, 0.1), units::s);

@@ -2,6 +2,16 @@
 
 namespace tfservo::vision
 {
+Intrinsics CameraOptions::controllerIntrinsics() const
+{
+	Intrinsics K = intrinsics;
+	K.fx *= 1 + controller_intrinsics_error[0];
+	K.fy *= 1 + controller_intrinsics_error[1];
+	K.cx += controller_intrinsics_error[2];
+	K.cy += controller_intrinsics_error[3];
+	return K;
+}
+
 mrpt::img::TCamera CameraOptions::toTCamera() const
 {
 	mrpt::img::TCamera cam;

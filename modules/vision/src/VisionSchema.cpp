@@ -138,6 +138,22 @@ const config::Schema<CameraOptions>& cameraSchema()
 		s.number(
 			"blur_sigma_px", field(&C::blur_sigma_px), "Gaussian optical blur, 0 = sharp", Range::closed(0, 20),
 			units::px);
+		s.number(
+			"gain", field(&C::gain), "illumination: each grey level g is rendered gain g + offset",
+			Range::closed(0, 10));
+		s.number(
+			"offset", field(&C::offset), "illumination: added to each grey level after the gain",
+			Range::closed(-255, 255), units::grey);
+		s.vector<4>(
+			"controller_intrinsics_error", field(&C::controller_intrinsics_error),
+			"what the controller believes: fx (1 + e1), fy (1 + e2), cx + e3, cy + e4; the camera renders with the "
+			"true ones",
+			{units::percent, units::percent, units::px, units::px},
+			{Range::closed(-1e6, 1e6), "4 numbers: errors of fx and fy (%), of cx and cy (px)"});
+		s.check("controller_intrinsics_error", [](const C& o) -> std::optional<std::string> {
+			if (o.controller_intrinsics_error[0] > -1 && o.controller_intrinsics_error[1] > -1) return std::nullopt;
+			return std::string("errors of fx and fy above -100 % (the controller's K must stay invertible)");
+		});
 		return s;
 	}();
 	return schema;
@@ -276,6 +292,10 @@ const config::Schema<FeatureOptions>& featuresSchema()
 		s.number(
 			"line_min_length_px", field(&F::line_min_length_px), "a visible line shorter than this is lost",
 			Range::positive(), units::px);
+		s.number(
+			"noise_px", field(&F::noise_px),
+			"Gaussian noise (sd) on each measured pixel coordinate of a point or corners, either source",
+			Range::closed(0, 100), units::px);
 		return s;
 	}();
 	return schema;

@@ -41,15 +41,20 @@ struct Unit
 {
 	const char* name = "";
 	bool degrees = false;
+	/// The file writes a fraction in percent.
+	bool percent = false;
 
-	double toSI(double file_value) const { return degrees ? radiansFromDegrees(file_value) : file_value; }
-	double fromSI(double si) const { return degrees ? degreesFromRadians(si) : si; }
+	double toSI(double file_value) const
+	{
+		return degrees ? radiansFromDegrees(file_value) : percent ? file_value / 100 : file_value;
+	}
+	double fromSI(double si) const { return degrees ? degreesFromRadians(si) : percent ? si * 100 : si; }
 };
 
 namespace units
 {
 inline constexpr Unit m{"m"}, m_per_s{"m/s"}, s{"s"}, per_s{"1/s"}, px{"px"}, hz{"Hz"}, kg{"kg"}, grey{"grey level"},
-	deg{"deg", true}, deg_per_s{"deg/s", true};
+	deg{"deg", true}, deg_per_s{"deg/s", true}, percent{"%", false, true};
 /// The paper's joint vectors: q1..q3 prismatic, q4..q6 revolute.
 inline constexpr std::array<Unit, 6> joints{m, m, m, deg, deg, deg};
 inline constexpr std::array<Unit, 6> joint_rates{m_per_s, m_per_s, m_per_s, deg_per_s, deg_per_s, deg_per_s};
@@ -308,6 +313,14 @@ class Schema
 		return mem.getContent();
 	}
 	std::string text(const T& options) const { return text(options, section_); }
+
+	/// One key's value as the file writes it; nullopt for a key it lacks.
+	std::optional<std::string> value(const T& options, const std::string& key) const
+	{
+		for (const Step& step : steps_)
+			if (step.read && !step.derived && step.key == key) return step.write(options);
+		return std::nullopt;
+	}
 
 	std::vector<std::string> keys() const
 	{

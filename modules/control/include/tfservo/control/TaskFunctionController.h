@@ -153,6 +153,9 @@ struct ControllerParamsCommon
 	InteractionMode interaction = InteractionMode::Desired;
 	double depth_m = 2.0;  ///< paper: 2 m assumed, about 1 m true
 	DepthSource depth_source = DepthSource::Config;
+	/// depth_source = true: the loop hands the controller the scene's depths
+	/// times this (a depth estimate off by a factor; 1 = exact).
+	double depth_scale = 1.0;
 	SecondaryParams secondary;
 	TargetMotion target_motion = TargetMotion::None;
 	/// A singular value of H counts when it exceeds this fraction of the

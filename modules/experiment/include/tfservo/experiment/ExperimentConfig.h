@@ -13,6 +13,7 @@
 
 #include <optional>
 #include <string>
+#include <utility>
 #include <vector>
 
 namespace tfservo::experiment
@@ -52,6 +53,11 @@ struct ExperimentConfig
 	/// Every section and key, defaults included, exactly reloadable:
 	/// `tfservo-run effective.ini` reproduces the run.
 	std::string effectiveIni() const;
+	/// The conditions of a real cell this run has on ("section.key", value
+	/// as the file writes it), in the order of the sections: what the
+	/// controller believes apart from the truth, the camera's and the
+	/// loop's defects. Empty for an ideal run.
+	std::vector<std::pair<std::string, std::string>> perturbations() const;
 
 	/// The section names of an experiment file, in file order.
 	static const std::vector<std::string>& sectionNames();

@@ -3,7 +3,10 @@
 /// out, by the configured source (features.source): the simulated camera
 /// (render::Scene) and a detector, or exact projection. Both give the same
 /// convention (vision::FeatureMeasurement, line_convention.h), and both fill
-/// the scene's truth (depth, plane).
+/// the scene's truth (depth, plane). The measurement is the controller's:
+/// pixels with [features] noise_px added, normalized with the intrinsics it
+/// believes ([camera] controller_intrinsics_error); the scene renders with
+/// the true ones.
 
 #include <tfservo/render/Scene.h>
 #include <tfservo/vision/CameraOptions.h>
@@ -17,6 +20,7 @@
 #include <Eigen/Geometry>
 
 #include <memory>
+#include <random>
 
 namespace tfservo::experiment
 {
@@ -39,12 +43,19 @@ class FeatureExtractor
 	const vision::Intrinsics& intrinsics() const { return scene_.intrinsics(); }
 
    private:
+	/// The pixels' noise and the controller's normalization of a point or
+	/// corners measurement.
+	void controllerView(vision::FeatureMeasurement& m);
+
 	vision::TargetOptions target_;
 	vision::FeatureOptions features_;
 	render::Scene scene_;
 	std::unique_ptr<vision::TagDetector> tag_;
 	std::unique_ptr<vision::LineDetector> line_;
 	vision::LineUnwrapper unwrap_;
+	vision::Intrinsics controller_K_;
+	bool controller_K_differs_;
+	std::mt19937_64 pixel_noise_;
 	vision::FeatureMeasurement m_;
 	cv::Mat image_;
 };

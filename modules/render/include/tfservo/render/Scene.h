@@ -3,8 +3,8 @@
 /// in front of a background, drawn by the exact perspective of the target's
 /// plane (the homography H = K [r1 r2 t]) with each pixel the average of
 /// the target over its square (box-filter antialiasing: TagRaster.h for a
-/// tag, StripeRaster.h for the stripe), then blurred and corrupted by
-/// Gaussian pixel noise as configured ([camera]).
+/// tag, StripeRaster.h for the stripe), then lit (gain and offset),
+/// blurred and corrupted by Gaussian pixel noise as configured ([camera]).
 
 #include <tfservo/render/PixelNoise.h>
 #include <tfservo/render/TagRaster.h>

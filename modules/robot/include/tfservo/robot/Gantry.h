@@ -52,6 +52,9 @@ class Gantry
 	/// determinants are a fifth of a projection-mode frame, and only the
 	/// singularity cost (singularity_K > 0) reads them. Allocation-free.
 	KinematicSnapshot kinematics(bool determinant_gradient = true) const;
+	/// kinematics() of the model at q, which the gantry is not at (it does
+	/// not move; q need not be within the limits). Allocation-free.
+	KinematicSnapshot kinematicsAt(const Vector6d& q, bool determinant_gradient) const;
 	/// kinematics().fMc alone.
 	Eigen::Isometry3d cameraPose() const;
 	/// kinematics().J alone (no determinant gradient). Allocation-free.

@@ -47,6 +47,10 @@ class Robot
 	/// At the current joint position; the gradient only with `gradient`
 	/// (the singularity cost reads it). Allocation-free.
 	virtual RobotKinematics kinematics(SingularityMeasure measure, bool gradient) = 0;
+	/// kinematics() of the model at q, where the robot is not (it does not
+	/// move): what a controller that reads its joints wrong believes. q has
+	/// the robot's size and need not be within the limits. Allocation-free.
+	virtual RobotKinematics kinematicsAt(const JointVectorX& q, SingularityMeasure measure, bool gradient) = 0;
 	/// Applies qdot_cmd for dt seconds: velocity saturation, the servo
 	/// model, the hard stops (no joint ever leaves [q_min, q_max]).
 	virtual StepReportX step(const JointVectorX& qdot_cmd, double dt) = 0;

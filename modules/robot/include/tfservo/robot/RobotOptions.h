@@ -44,6 +44,13 @@ struct RobotOptions
 	JointVectorX q_init, dq_max;
 	/// Flange (afma6) or camera_link (urdf) -> camera, R = Rx Ry Rz.
 	Eigen::Vector3d camera_mount_rxyz_rad, camera_mount_t_m;
+	/// What the controller believes, apart from the truth the robot moves:
+	/// the mount composed with this error (R = Rx Ry Rz, then t, in the
+	/// camera frame), and each joint read with a constant bias plus
+	/// Gaussian noise of sd joint_encoder_noise (SI).
+	Eigen::Vector3d controller_mount_error_rxyz_rad = Eigen::Vector3d::Zero();
+	Eigen::Vector3d controller_mount_error_t_m = Eigen::Vector3d::Zero();
+	JointVectorX joint_encoder_noise, joint_encoder_bias;
 	JointLimitPolicy on_joint_limit = JointLimitPolicy::Stop;
 	ServoModel servo = ServoModel::Ideal;
 	/// servo = dynamic: each joint's velocity-loop bandwidth (Hz) and drive
@@ -63,6 +70,10 @@ struct RobotOptions
 	int joints() const { return static_cast<int>(q_init.size()); }
 	/// The camera in the flange or camera_link frame.
 	Eigen::Isometry3d cameraMount() const;
+	/// The camera the controller believes in, in the true camera's frame.
+	Eigen::Isometry3d controllerMountError() const;
+	bool controllerMountDiffers() const;
+	bool encoderErrors() const;
 	/// model = afma6: the Gantry's options.
 	GantryOptions gantry() const;
 	/// servo = dynamic: the drives.

@@ -34,7 +34,16 @@ struct CameraOptions
 	Intrinsics intrinsics;
 	double noise_std = 0;  ///< Gaussian pixel noise, grey levels
 	double blur_sigma_px = 0;  ///< Gaussian optical blur, px (0 = sharp)
+	/// The scene's illumination: each pixel's grey level g becomes
+	/// gain g + offset (saturated) before blur and noise.
+	double gain = 1, offset = 0;
+	/// What the controller believes of the intrinsics, apart from the truth
+	/// the camera renders with: relative errors of fx and fy (fractions),
+	/// absolute errors of cx and cy (px).
+	Eigen::Vector4d controller_intrinsics_error = Eigen::Vector4d::Zero();
 
+	/// The intrinsics the controller normalizes the measured pixels with.
+	Intrinsics controllerIntrinsics() const;
 	mrpt::img::TCamera toTCamera() const;
 };
 
