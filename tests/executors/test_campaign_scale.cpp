@@ -19,7 +19,9 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <map>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "campaign_runner.h"
@@ -141,6 +143,56 @@ TEST(CampaignScale, SummaryRunsRecordWhatFullRunsDo)
 	{
 		EXPECT_GT(test::fs::file_size(summary / "plots" / (std::string(figure) + ".png")), 1000u) << figure;
 		EXPECT_TRUE(test::fs::exists(summary / "plots" / (std::string(figure) + ".svg"))) << figure;
+	}
+}
+
+TEST(CampaignScale, ANumericGridKeyGetsASuccessFigureAgainstItsLevels)
+{
+	// Latency swept in two sections: one figure against it, a curve per
+	// method (the sections' shared "lag" dropped from the legend), each
+	// point the rate counted by hand from runs.jsonl.
+	const std::string common = "\ncount = 6\nseed = 3\nset = [features.source=projection]\n";
+	const path file = campaignFile(
+		"sweep_figure", "run_outputs = summary\n\n[random.lag]\nbase = " + base("table1_thresholds") + common +
+							"controller.secondary = none thresholds\nexperiment.latency_frames = 0 2 4\n" +
+							"\n[random.lag_sns]\nbase = " + base("table1_thresholds") + common +
+							"controller.limits = sns\nexperiment.latency_frames = 0 2 4\n");
+	const path out = test::scratch("out_sweep_figure");
+	ASSERT_EQ(runCampaignCommand(file, out, "-j 2 --quiet").exit_code, 0);
+	std::map<std::string, std::pair<int, int>> solved;	// group: solved, finished
+	for (const auto& line : lines(out / "runs.jsonl"))
+	{
+		const auto j = nlohmann::json::parse(line);
+		auto& [ok, n] = solved[j["group"].get<std::string>()];
+		++n;
+		ok += j["status"] == "converged" && j["min_limit_margin"].get<double>() > 0;
+	}
+	ASSERT_EQ(solved.size(), 9u);
+	const std::string script = test::readFile(out / "plots" / "figures.gp");
+	EXPECT_GT(test::fs::file_size(out / "plots" / "success_vs_experiment_latency_frames.png"), 1000u);
+	EXPECT_TRUE(test::fs::exists(out / "plots" / "frames_ecdf_experiment_latency_frames.png"));
+	for (const char* title : {"\"secondary=none\"", "\"secondary=thresholds\"", "\"sns limits=sns\""})
+		EXPECT_NE(script.find("title " + std::string(title)), std::string::npos) << title << "\n" << script;
+	const std::vector<std::string> methods = {
+		"random.lag controller.secondary=none", "random.lag controller.secondary=thresholds",
+		"random.lag_sns controller.limits=sns"};
+	for (std::size_t m = 0; m < methods.size(); ++m)
+	{
+		// The method's block: one row per level, x then the rate.
+		const std::string head = "$experiment_latency_frames_" + std::to_string(m) + " << EOD\n";
+		const auto at = script.find(head);
+		ASSERT_NE(at, std::string::npos) << head;
+		std::istringstream rows(script.substr(at + head.size()));
+		for (const int d : {0, 2, 4})
+		{
+			double x, rate;
+			rows >> x >> rate;
+			rows.ignore(1000, '\n');
+			const std::string label = methods[m] + " experiment.latency_frames=" + std::to_string(d);
+			ASSERT_TRUE(solved.count(label)) << label;
+			EXPECT_EQ(x, d);
+			EXPECT_DOUBLE_EQ(rate, static_cast<double>(solved[label].first) / solved[label].second) << label;
+		}
 	}
 }
 

@@ -25,11 +25,7 @@ using experiment::validNameExpected;
 namespace fs = std::filesystem;
 using config::ConfigError;
 
-namespace
-{
-/// Space-separated tokens; a bracketed group "[0 0]" is one token. The
-/// outer brackets of a list value "[a b]" are dropped first.
-std::vector<std::string> tokens(std::string text, bool outer_brackets)
+std::vector<std::string> gridTokens(std::string text, bool outer_brackets)
 {
 	if (outer_brackets && text.size() >= 2 && text.front() == '[' && text.back() == ']')
 		text = text.substr(1, text.size() - 2);
@@ -52,6 +48,8 @@ std::vector<std::string> tokens(std::string text, bool outer_brackets)
 	return out;
 }
 
+namespace
+{
 std::string resolve(const fs::path& campaign_dir, const std::string& file)
 {
 	return fs::absolute(campaign_dir / file).lexically_normal().string();
@@ -86,7 +84,7 @@ void addList(
 	s.custom(
 		key, "", accepted, doc,
 		[=](T& o, const std::string& text) {
-			std::vector<std::string> words = tokens(text, true);
+			std::vector<std::string> words = gridTokens(text, true);
 			for (const auto& w : words)
 				if (!valid(w)) throw typename config::Schema<T>::InvalidValue{};
 			o.*member = std::move(words);
@@ -315,7 +313,7 @@ class Grid
 		{
 			if (key.find('.') == std::string::npos) continue;
 			const std::string value = config::rawValue(text, section, key).value_or("");
-			const auto values = tokens(value, false);
+			const auto values = gridTokens(value, false);
 			if (values.empty())
 				throw ConfigError(text.name(), section, key, "", "one or more values separated by spaces");
 			axes_.emplace_back(key, values);

@@ -233,6 +233,188 @@ std::string figureLabel(std::string label)
 	return label;
 }
 
+/// The frames-to-converge ECDF of a group as a gnuplot block: the fraction
+/// of its finished runs converged within f frames (a run that did not
+/// converge counts as never).
+std::string ecdfBlock(const GroupStatistics& g, const std::vector<RunSummary>& records)
+{
+	std::map<int, int> converged;
+	for (const std::size_t i : g.runs)
+		if (records[i].status == RunStatus::Converged) ++converged[records[i].frames];
+	std::string block = "0 0\n";
+	int cumulated = 0;
+	for (const auto& [frames, count] : converged)
+	{
+		cumulated += count;
+		block +=
+			std::to_string(frames) + " " + config::formatDouble(static_cast<double>(cumulated) / g.finished) + "\n";
+	}
+	return block;
+}
+
+/// A grid value as a figure's abscissa: the number, or a vector's first.
+std::optional<double> level(std::string value)
+{
+	if (value.size() >= 2 && value.front() == '[' && value.back() == ']') value = value.substr(1, value.size() - 2);
+	const auto words = gridTokens(value, false);
+	if (words.empty()) return std::nullopt;
+	char* end = nullptr;
+	const double x = std::strtod(words[0].c_str(), &end);
+	if (end != words[0].c_str() + words[0].size() || !std::isfinite(x)) return std::nullopt;
+	return x;
+}
+
+/// A numeric grid key and its groups: per method (the group's label
+/// without that key), the group index at each level.
+struct Sweep
+{
+	std::string key;
+	bool vector = false;  ///< its values are vectors: the abscissa is their first number
+	std::map<std::string, std::map<double, std::size_t>> methods;
+	std::vector<double> levels() const
+	{
+		std::vector<double> all;
+		for (const auto& [method, at] : methods)
+			for (const auto& [x, k] : at) all.push_back(x);
+		std::sort(all.begin(), all.end());
+		all.erase(std::unique(all.begin(), all.end()), all.end());
+		return all;
+	}
+};
+
+/// The keys swept over 3 levels or more by some method, in key order.
+std::vector<Sweep> numericSweeps(const CampaignStatistics& stats)
+{
+	std::map<std::string, Sweep> by_key;
+	for (std::size_t k = 0; k < stats.groups.size(); ++k)
+	{
+		const auto& g = stats.groups[k];
+		if (!g.finished) continue;
+		const auto words = gridTokens(g.label, false);
+		for (std::size_t i = 1; i < words.size(); ++i)
+		{
+			const auto eq = words[i].find('=');
+			if (eq == std::string::npos) continue;
+			const std::string value = words[i].substr(eq + 1);
+			const auto x = level(value);
+			if (!x) continue;
+			std::string method;
+			for (std::size_t j = 0; j < words.size(); ++j)
+				if (j != i) method += (method.empty() ? "" : " ") + words[j];
+			Sweep& sweep = by_key[words[i].substr(0, eq)];
+			sweep.key = words[i].substr(0, eq);
+			sweep.vector = sweep.vector || value.front() == '[';
+			sweep.methods[method][*x] = k;
+		}
+	}
+	std::vector<Sweep> out;
+	for (auto& [key, sweep] : by_key)
+	{
+		std::size_t most = 0;
+		for (const auto& [method, at] : sweep.methods) most = std::max(most, at.size());
+		if (most >= 3) out.push_back(std::move(sweep));
+	}
+	return out;
+}
+
+/// The methods' names in a sweep's legend: figureLabel without the start
+/// of the section names they all share (a section named that start, then
+/// "latency" of latency and latency_marey: "marey ...").
+std::map<std::string, std::string> legendNames(const Sweep& sweep)
+{
+	std::vector<std::string> labels;
+	for (const auto& [method, at] : sweep.methods) labels.push_back(figureLabel(method));
+	auto section = [](const std::string& label) { return label.substr(0, label.find(' ')); };
+	std::string common = section(labels.front());
+	for (const auto& l : labels)
+	{
+		const std::string name = section(l);
+		std::size_t n = 0;
+		while (n < common.size() && n < name.size() && common[n] == name[n]) ++n;
+		common.resize(n);
+	}
+	std::map<std::string, std::string> names;
+	std::size_t i = 0;
+	for (const auto& [method, at] : sweep.methods)
+	{
+		const std::string& label = labels[i++];
+		const std::string name = section(label);
+		std::string rest = label.substr(common.size());
+		if (labels.size() < 2 || !(name == common || name[common.size()] == '_'))
+			rest = label;  // no whole word to drop
+		else if (!rest.empty() && (rest[0] == '_' || rest[0] == ' '))
+			rest.erase(0, 1);
+		names[method] = rest.empty() ? label : rest;
+	}
+	return names;
+}
+
+/// Per swept numeric key: the success rate against its level, one curve
+/// per method with its Wilson interval, the axis zoomed to the data; and
+/// the frames-to-converge ECDF of each method at the middle level.
+std::vector<Figure> sweepFigures(
+	const CampaignStatistics& stats, const std::vector<RunSummary>& records,
+	std::vector<std::pair<std::string, std::string>>& data)
+{
+	std::vector<Figure> figures;
+	const std::string common = "set termoption noenhanced\n";
+	for (const Sweep& sweep : numericSweeps(stats))
+	{
+		std::string id = sweep.key;
+		std::replace(id.begin(), id.end(), '.', '_');
+		const auto names = legendNames(sweep);
+		const std::vector<double> levels = sweep.levels();
+		const double middle = levels[levels.size() / 2];
+		std::string rate_plot = "plot ", ecdf_plot = "plot ";
+		double low = 1, high = 0;
+		std::size_t m = 0;
+		for (const auto& [method, at] : sweep.methods)
+		{
+			std::string block;
+			for (const auto& [x, k] : at)
+			{
+				const auto& g = stats.groups[k];
+				block += config::formatDouble(x) + " " + config::formatDouble(g.success_rate) + " " +
+						 config::formatDouble(g.success_interval.low) + " " +
+						 config::formatDouble(g.success_interval.high) + "\n";
+				low = std::min(low, g.success_interval.low);
+				high = std::max(high, g.success_interval.high);
+			}
+			const std::string name = id + "_" + std::to_string(m++);
+			data.emplace_back(name, block);
+			const std::string title = " title " + gnuplotString(names.at(method));
+			rate_plot += std::string(rate_plot.size() > 5 ? ", " : "") + "$" + name +
+						 " using 1:2:3:4 with yerrorlines lw 2 pt 7" + title;
+			if (const auto it = at.find(middle); it != at.end())
+			{
+				data.emplace_back(name + "_ecdf", ecdfBlock(stats.groups[it->second], records));
+				ecdf_plot += std::string(ecdf_plot.size() > 5 ? ", " : "") + "$" + name +
+							 "_ecdf using 1:2 with steps lw 2" + title;
+			}
+		}
+		const double pad = std::max(0.01, 0.05 * (high - low));
+		const std::string x_label = sweep.key + (sweep.vector ? " (its first number)" : "");
+		figures.push_back(
+			{"success_vs_" + id, common + "set title 'Success rate against " + sweep.key +
+									 ", 95 % Wilson interval'\nset xlabel " + gnuplotString(x_label) +
+									 "\nset ylabel 'success rate'\n" + "set yrange [" +
+									 config::formatDouble(std::max(0.0, low - pad)) + ":" +
+									 config::formatDouble(std::min(1.0, high + pad)) +
+									 "]\nset offsets graph 0.03, graph 0.03, 0, 0\n" + "set key below\n" + rate_plot});
+		if (ecdf_plot.size() > 5)
+			figures.push_back(
+				{"frames_ecdf_" + id,
+				 common + "set title " +
+					 gnuplotString(
+						 "Frames to converge at " + sweep.key + " = " + config::formatDouble(middle) +
+						 (sweep.vector ? " (first)" : "")) +
+					 "\nset xlabel 'frames'\nset ylabel 'fraction of the finished runs'\nset yrange [0:1.05]\n"
+					 "set key below\n" +
+					 ecdf_plot});
+	}
+	return figures;
+}
+
 /// The groups a figure shows at most: beyond, its curves are no longer
 /// told apart (and gnuplot takes minutes); the table has them all.
 constexpr std::size_t kFigureGroups = 40;
@@ -254,8 +436,6 @@ std::string campaignFigures(
 				config::formatDouble(g.success_interval.low) + " " + config::formatDouble(g.success_interval.high) +
 				" " + gnuplotString(figureLabel(g.label)) + "\n";
 	}
-	// ECDF: the fraction of the finished runs converged within f frames
-	// (a run that did not converge counts as never), one block per group.
 	std::vector<std::pair<std::string, std::string>> data = {{"rate", rate}};
 	std::string ecdf_plot = "plot ", margin_plot = "plot ";
 	const double bin = 0.01;
@@ -265,24 +445,13 @@ std::string campaignFigures(
 	{
 		const auto& g = stats.groups[k];
 		if (!g.finished) continue;
-		std::map<int, int> converged;
 		for (const std::size_t i : g.runs)
 		{
 			const RunSummary& r = records[i];
-			if (!isFinal(r.status)) continue;
-			if (r.status == RunStatus::Converged) ++converged[r.frames];
-			if (std::isfinite(r.min_limit_margin))
+			if (isFinal(r.status) && std::isfinite(r.min_limit_margin))
 				histogram[k][std::clamp(static_cast<int>(r.min_limit_margin / bin), 0, bins - 1)] += 1.0 / g.finished;
 		}
-		std::string block = "0 0\n";
-		int cumulated = 0;
-		for (const auto& [frames, count] : converged)
-		{
-			cumulated += count;
-			block +=
-				std::to_string(frames) + " " + config::formatDouble(static_cast<double>(cumulated) / g.finished) + "\n";
-		}
-		data.emplace_back("ecdf" + std::to_string(k), block);
+		data.emplace_back("ecdf" + std::to_string(k), ecdfBlock(g, records));
 		const std::string title = " title " + gnuplotString(figureLabel(g.label));
 		ecdf_plot += std::string(ecdf_plot.size() > 5 ? ", " : "") + "$ecdf" + std::to_string(k) +
 					 " using 1:2 with steps lw 2" + title;
@@ -300,7 +469,7 @@ std::string campaignFigures(
 	if (rate.empty()) return "";
 
 	const std::string common = "set termoption noenhanced\n";
-	const std::vector<Figure> figures = {
+	std::vector<Figure> figures = {
 		{"success_rate",
 		 common +
 			 "set title 'Success rate per group (converged, no joint at a hard stop), 95 % Wilson interval'\n"
@@ -318,6 +487,7 @@ std::string campaignFigures(
 							 "set xlabel 'min over time and joints of the distance to the nearest limit / range'\n"
 							 "set ylabel 'fraction of the runs'\nset xrange [0:0.5]\nset key inside top right\n" +
 							 margin_plot}};
+	for (Figure& f : sweepFigures(stats, records, data)) figures.push_back(std::move(f));
 	std::string md = "\n## Figures\n\n";
 	if (n < stats.groups.size())
 		md += "The first " + std::to_string(n) + " of the " + std::to_string(stats.groups.size()) +

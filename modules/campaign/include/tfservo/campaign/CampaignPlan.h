@@ -64,6 +64,11 @@ using tfservo::toString;
 /// a run, fit in the memory of a workstation (3.2 GB).
 constexpr int kDefaultMaxRuns = 1000000;
 
+/// Space-separated tokens; a bracketed group "[0 0]" is one token. The
+/// outer brackets of a list value "[a b]" are dropped first. How a grid key's
+/// values, a set list and a group's label split.
+std::vector<std::string> gridTokens(std::string text, bool outer_brackets);
+
 /// One run of a campaign, fully resolved.
 struct PlannedRun
 {
