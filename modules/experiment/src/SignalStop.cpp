@@ -67,13 +67,15 @@ StopDeadline::StopDeadline(
 		// Polled: a signal handler cannot notify a condition variable.
 		constexpr std::chrono::milliseconds period{10};
 		std::chrono::steady_clock::time_point asked{};
-		for (; !done_; std::this_thread::sleep_for(period))
+		for (std::unique_lock<std::mutex> lock(mutex_); !done_;
+			 ended_.wait_for(lock, period, [this] { return done_.load(); }))
 		{
 			if (!stop.requested()) continue;
 			const auto now = std::chrono::steady_clock::now();
 			if (asked == std::chrono::steady_clock::time_point{}) asked = now;
 			if (stop.signals() < 2 && (answered_ || now - asked < grace)) continue;
 			if (done_) return;
+			lock.unlock();
 			try
 			{
 				last_words();
@@ -89,7 +91,11 @@ StopDeadline::StopDeadline(
 
 StopDeadline::~StopDeadline()
 {
-	done_ = true;
+	{
+		const std::lock_guard<std::mutex> lock(mutex_);
+		done_ = true;
+	}
+	ended_.notify_all();
 	thread_.join();
 }
 

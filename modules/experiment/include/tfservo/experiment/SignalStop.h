@@ -11,7 +11,9 @@
 
 #include <atomic>
 #include <chrono>
+#include <condition_variable>
 #include <functional>
+#include <mutex>
 #include <thread>
 
 namespace tfservo::experiment
@@ -71,6 +73,10 @@ class StopDeadline
 
    private:
 	std::atomic<bool> done_{false}, answered_{false};
+	/// Wakes the thread from its poll when the run ends, so that a
+	/// campaign's worker does not wait out the period after every run.
+	std::mutex mutex_;
+	std::condition_variable ended_;
 	std::thread thread_;
 };
 
