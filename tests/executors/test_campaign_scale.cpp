@@ -196,6 +196,30 @@ TEST(CampaignScale, ANumericGridKeyGetsASuccessFigureAgainstItsLevels)
 	}
 }
 
+TEST(CampaignScale, EveryShippedCampaignPlansAndPairsItsMethods)
+{
+	// Two starts a section: every shipped file plans without an error; in
+	// the robustness files, whose sections differ by their grids alone,
+	// every section on a base draws the same starts.
+	for (const auto& entry : test::fs::directory_iterator(path(TFSERVO_SOURCE_DIR) / "ini" / "campaigns"))
+	{
+		const bool random = test::readFile(entry.path()).find("\n[random.") != std::string::npos;
+		const auto plan = campaign::CampaignPlan::load(
+			entry.path().string(), random ? std::vector<std::string>{"random.*.count=2"} : std::vector<std::string>{});
+		const bool paired = entry.path().filename().string().rfind("robustness", 0) == 0;
+		std::map<std::string, std::set<std::string>> starts;  // base: its q_init overrides
+		for (const auto& run : plan.runs)
+		{
+			EXPECT_TRUE(run.config.has_value()) << entry.path() << " " << run.name << ": " << run.config_error;
+			if (!paired || run.start < 0) continue;
+			for (const auto& o : run.overrides)
+				if (o.rfind("robot.q_init=", 0) == 0) starts[run.ini + " " + std::to_string(run.start)].insert(o);
+		}
+		for (const auto& [start, q] : starts) EXPECT_EQ(q.size(), 1u) << entry.path() << " " << start;
+		if (paired) EXPECT_FALSE(starts.empty()) << entry.path();
+	}
+}
+
 TEST(CampaignScale, ResumeKeepsTheLinesAndRedoesATornOne)
 {
 	const path file = campaignFile("torn", pairedBody("summary"));
