@@ -153,8 +153,10 @@ BENCHMARK_CAPTURE(BM_ClosedLoopFrame, line_record_images_overlay, "line_threshol
 /// One closed-loop frame in projection mode, no recording: the robot's
 /// kinematics, the projection, the controller (thresholds), the step. The
 /// run never converges and restarts, outside the timing, after 1000 frames.
-/// `perturbed`: a real cell's conditions on top (2 frames of latency, 5 %
-/// of the images lost), against the same frame without them.
+/// `perturbed`: every condition of a real cell on top (2 frames of
+/// latency, 5 % of the images lost, the controller's intrinsics, mount,
+/// encoders and depths off, pixel noise), against the same frame without
+/// them.
 void BM_ProjectionFrame(benchmark::State& st, const char* robot, bool perturbed)
 {
 	std::vector<std::string> ov = {
@@ -163,7 +165,12 @@ void BM_ProjectionFrame(benchmark::State& st, const char* robot, bool perturbed)
 	if (perturbed)
 		ov.insert(
 			ov.end(),
-			{"experiment.latency_frames=2", "experiment.frame_drop_rate=0.05", "experiment.lost_frames_max=1000"});
+			{"experiment.latency_frames=2", "experiment.frame_drop_rate=0.05", "experiment.lost_frames_max=1000",
+			 "camera.controller_intrinsics_error=[5 -5 4 -4]", "robot.controller_mount_error_rxyz_deg=[1 -2 3]",
+			 "robot.controller_mount_error_t_m=[0.005 0 -0.005]",
+			 "robot.joint_encoder_noise=[1e-4 1e-4 1e-4 0.01 0.01 0.01]",
+			 "robot.joint_encoder_bias=[1e-4 0 0 0.01 0 0]", "controller.depth_source=true",
+			 "controller.depth_scale=1.2", "features.noise_px=0.5"});
 	const experiment::ExperimentConfig config =
 		std::string(robot) == "afma6" ? paperConfig("table1_thresholds.ini", ov) : armConfig(robot, ov);
 	auto session = std::make_unique<experiment::ExperimentSession>(config, "", nullptr, quietLogger());
@@ -181,7 +188,7 @@ void BM_ProjectionFrame(benchmark::State& st, const char* robot, bool perturbed)
 	allocs.stop();
 }
 BENCHMARK_CAPTURE(BM_ProjectionFrame, afma6, "afma6", false);
-BENCHMARK_CAPTURE(BM_ProjectionFrame, afma6_latency_drops, "afma6", true);
+BENCHMARK_CAPTURE(BM_ProjectionFrame, afma6_perturbed, "afma6", true);
 BENCHMARK_CAPTURE(BM_ProjectionFrame, viper850, "viper850", false);
 BENCHMARK_CAPTURE(BM_ProjectionFrame, ur5e, "ur5e", false);
 BENCHMARK_CAPTURE(BM_ProjectionFrame, panda, "panda", false);

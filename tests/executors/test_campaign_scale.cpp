@@ -216,7 +216,10 @@ TEST(CampaignScale, EveryShippedCampaignPlansAndPairsItsMethods)
 				if (o.rfind("robot.q_init=", 0) == 0) starts[run.ini + " " + std::to_string(run.start)].insert(o);
 		}
 		for (const auto& [start, q] : starts) EXPECT_EQ(q.size(), 1u) << entry.path() << " " << start;
-		if (paired) EXPECT_FALSE(starts.empty()) << entry.path();
+		if (paired)
+		{
+			EXPECT_FALSE(starts.empty()) << entry.path();
+		}
 	}
 }
 

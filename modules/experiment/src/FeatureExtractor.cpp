@@ -77,9 +77,12 @@ void FeatureExtractor::controllerView(FeatureMeasurement& m)
 {
 	if (features_.noise_px > 0)
 	{
+		// On the pixels the task reads: the centre, or the four corners.
 		std::normal_distribution<double> noise(0.0, features_.noise_px);
-		m.s_px += Eigen::Vector2d(noise(pixel_noise_), noise(pixel_noise_));
-		for (auto& corner : m.corners_px) corner += Eigen::Vector2d(noise(pixel_noise_), noise(pixel_noise_));
+		if (target_.type == TargetType::Corners)
+			for (auto& corner : m.corners_px) corner += Eigen::Vector2d(noise(pixel_noise_), noise(pixel_noise_));
+		else
+			m.s_px += Eigen::Vector2d(noise(pixel_noise_), noise(pixel_noise_));
 	}
 	else if (!controller_K_differs_)
 		return;

@@ -30,8 +30,7 @@ ControllerBelief::ControllerBelief(const RobotOptions& options, std::uint64_t se
 const JointVectorX& ControllerBelief::readJoints(const JointVectorX& q)
 {
 	if (!encoder_errors_) return q;
-	std::normal_distribution<double> unit(0.0, 1.0);
-	for (int i = 0; i < q.size(); ++i) q_read_[i] = q[i] + bias_[i] + (sd_[i] > 0 ? sd_[i] * unit(noise_) : 0.0);
+	for (int i = 0; i < q.size(); ++i) q_read_[i] = q[i] + bias_[i] + (sd_[i] > 0 ? sd_[i] * unit_(noise_) : 0.0);
 	return q_read_;
 }
 
@@ -41,7 +40,11 @@ const RobotKinematics& ControllerBelief::kinematics(
 	if (exact()) return truth;
 	believed_ = encoder_errors_ ? robot.kinematicsAt(q_read, measure, gradient) : truth;
 	believed_.fMc = truth.fMc;
-	if (mount_error_) believed_.J = believed_from_true_ * believed_.J;
+	if (mount_error_)
+	{
+		J_true_ = believed_.J;
+		believed_.J.noalias() = believed_from_true_ * J_true_;
+	}
 	return believed_;
 }
 

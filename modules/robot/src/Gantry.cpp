@@ -1,5 +1,7 @@
 #include "tfservo/robot/Gantry.h"
 
+#include <tfservo/robot/afma6_closed_form.h>
+
 #include <Simbody.h>
 
 #include <stdexcept>
@@ -59,8 +61,6 @@ struct Gantry::Impl
 	SimTK::SimbodyMatterSubsystem matter{system};
 	SimTK::GeneralForceSubsystem forces{system};
 	SimTK::State state;
-	/// kinematicsAt's state: the model at a joint position the robot is not at.
-	SimTK::State probe;
 	DrivenChain<kJoints, Transmission> joints;
 	std::array<SimTK::MobilizedBody, kJoints> axes;
 	HardStops stops;
@@ -74,7 +74,6 @@ struct Gantry::Impl
 		buildMultibody();
 		system.realizeTopology();
 		state = system.getDefaultState();
-		probe = state;
 		reset();
 	}
 
@@ -121,11 +120,10 @@ struct Gantry::Impl
 		joints.writeJoints(options.q_init, Vector6d::Zero());
 	}
 
-	/// fMc of a realized state.
-	Eigen::Isometry3d cameraPose(const SimTK::State& s) const;
+	/// fMc of the realized state.
+	Eigen::Isometry3d cameraPose() const;
 	/// The camera Jacobian per mobility u (Simbody's speeds), given fMc.
-	Matrix6d mobilityJacobian(const SimTK::State& s, const Eigen::Isometry3d& f_M_c) const;
-	KinematicSnapshot kinematics(const SimTK::State& s, bool determinant_gradient) const;
+	Matrix6d mobilityJacobian(const Eigen::Isometry3d& f_M_c) const;
 	/// The camera Jacobian per joint rate: J_q = J_u A.
 	Matrix6d jointJacobian(const Matrix6d& J_u) const;
 
@@ -178,12 +176,9 @@ Vector6d Gantry::jointVelocities() const { return impl_->joints.qdot(); }
 double Gantry::time() const { return impl_->state.getTime(); }
 bool Gantry::halted() const { return impl_->stops.halted; }
 
-Eigen::Isometry3d Gantry::Impl::cameraPose(const SimTK::State& s) const
-{
-	return toEigen(axes[5].getBodyTransform(s)) * geometry.eMc;
-}
+Eigen::Isometry3d Gantry::Impl::cameraPose() const { return toEigen(axes[5].getBodyTransform(state)) * geometry.eMc; }
 
-Matrix6d Gantry::Impl::mobilityJacobian(const SimTK::State& s, const Eigen::Isometry3d& f_M_c) const
+Matrix6d Gantry::Impl::mobilityJacobian(const Eigen::Isometry3d& f_M_c) const
 {
 	// Column j is the camera twist per unit mobility u_j, built from the
 	// mobilizer frames M of the state Simbody has realized: a Slider moves
@@ -197,7 +192,7 @@ Matrix6d Gantry::Impl::mobilityJacobian(const SimTK::State& s, const Eigen::Isom
 
 	Matrix6d J_u;
 	for (int j = 0; j < kJoints; ++j)
-		J_u.col(j) = mobilizerTwist(axes[j], s, kGantryUnits.isPrismatic(j), camera_origin, cRf);
+		J_u.col(j) = mobilizerTwist(axes[j], state, kGantryUnits.isPrismatic(j), camera_origin, cRf);
 	return J_u;
 }
 
@@ -209,12 +204,13 @@ Matrix6d Gantry::Impl::jointJacobian(const Matrix6d& J_u) const
 	return J;
 }
 
-KinematicSnapshot Gantry::Impl::kinematics(const SimTK::State& s, bool determinant_gradient) const
+KinematicSnapshot Gantry::kinematics(bool determinant_gradient) const
 {
+	const Impl& m = *impl_;
 	KinematicSnapshot k;
-	k.fMc = cameraPose(s);
-	const Matrix6d J_u = mobilityJacobian(s, k.fMc);
-	k.J = jointJacobian(J_u);
+	k.fMc = m.cameraPose();
+	const Matrix6d J_u = m.mobilityJacobian(k.fMc);
+	k.J = m.jointJacobian(J_u);
 	k.det_J = k.J.determinant();
 	if (!determinant_gradient) return k;
 	// The chain formula wants the chain's own twists, the columns of J_u
@@ -223,29 +219,24 @@ KinematicSnapshot Gantry::Impl::kinematics(const SimTK::State& s, bool determina
 	// J = J_u A with det A = 1, so det J = det J_u as a function of the
 	// Simbody coordinates Q = A q, and its gradient, a covector, maps to the
 	// joints as an effort does: A^T.
-	k.ddet_dq = joints.transmission().effortToJoints(chainDeterminantGradient(J_u));
+	k.ddet_dq = m.joints.transmission().effortToJoints(chainDeterminantGradient(J_u));
 	return k;
-}
-
-KinematicSnapshot Gantry::kinematics(bool determinant_gradient) const
-{
-	return impl_->kinematics(impl_->state, determinant_gradient);
 }
 
 KinematicSnapshot Gantry::kinematicsAt(const Vector6d& q, bool determinant_gradient) const
 {
-	Impl& m = *impl_;
-	m.joints.transmission().toMobilizers(q, m.probe.updQ());
-	m.system.realize(m.probe, SimTK::Stage::Position);
-	return m.kinematics(m.probe, determinant_gradient);
+	const GantryGeometry& g = impl_->geometry;
+	KinematicSnapshot k;
+	k.J = afma6::cameraJacobian(g, q);
+	k.fMc = afma6::fMc(g, q);
+	k.det_J = afma6::jacobianDeterminant(q);
+	if (determinant_gradient) k.ddet_dq = afma6::jacobianDeterminantGradient(q);
+	return k;
 }
 
-Eigen::Isometry3d Gantry::cameraPose() const { return impl_->cameraPose(impl_->state); }
+Eigen::Isometry3d Gantry::cameraPose() const { return impl_->cameraPose(); }
 
-Matrix6d Gantry::cameraJacobian() const
-{
-	return impl_->jointJacobian(impl_->mobilityJacobian(impl_->state, impl_->cameraPose(impl_->state)));
-}
+Matrix6d Gantry::cameraJacobian() const { return impl_->jointJacobian(impl_->mobilityJacobian(impl_->cameraPose())); }
 
 StepReport Gantry::step(const Vector6d& qdot_cmd, double dt) { return impl_->step(qdot_cmd, dt); }
 

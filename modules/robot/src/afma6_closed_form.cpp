@@ -45,8 +45,9 @@ Matrix6d cameraJacobian(const GantryGeometry& g, const Vector6d& q)
 
 	// Move the linear velocity to the camera origin, then express both in the
 	// camera frame.
-	const Eigen::Isometry3d f_M_c = fMc(g, q);
-	const Eigen::Vector3d e_to_c = f_M_c.translation() - fMe(g, q).translation();
+	const Eigen::Isometry3d f_M_e = fMe(g, q);
+	const Eigen::Isometry3d f_M_c = f_M_e * g.eMc;
+	const Eigen::Vector3d e_to_c = f_M_c.translation() - f_M_e.translation();
 	const Eigen::Matrix3d cRf = f_M_c.linear().transpose();
 
 	Matrix6d J;

@@ -47,7 +47,9 @@ class ControllerBelief
 	bool encoder_errors_, mount_error_;
 	Matrix6d believed_from_true_;
 	std::mt19937_64 noise_;
+	std::normal_distribution<double> unit_{0.0, 1.0};
 	RobotKinematics believed_;
+	ArmJacobian J_true_;
 };
 
 }  // namespace tfservo::robot

@@ -52,8 +52,10 @@ class Gantry
 	/// determinants are a fifth of a projection-mode frame, and only the
 	/// singularity cost (singularity_K > 0) reads them. Allocation-free.
 	KinematicSnapshot kinematics(bool determinant_gradient = true) const;
-	/// kinematics() of the model at q, which the gantry is not at (it does
-	/// not move; q need not be within the limits). Allocation-free.
+	/// The kinematics at q, which the gantry is not at (it does not move; q
+	/// need not be within the limits), by the closed form of the same
+	/// geometry (afma6_closed_form.h): a controller's own model, at a fifth
+	/// of the cost of realizing the Simbody model there. Allocation-free.
 	KinematicSnapshot kinematicsAt(const Vector6d& q, bool determinant_gradient) const;
 	/// kinematics().fMc alone.
 	Eigen::Isometry3d cameraPose() const;

@@ -59,8 +59,9 @@ struct FeatureOptions
 	/// this is reported lost (px).
 	double line_min_length_px = 40;
 
-	/// Gaussian noise on each measured pixel coordinate (point, corners),
-	/// after the detector or the projection: sd, px (0 = none).
+	/// Gaussian noise on each measured pixel coordinate the task reads (a
+	/// point's centre, the four corners), after the detector or the
+	/// projection: sd, px (0 = none).
 	double noise_px = 0;
 
 	/// `desired` in SI: point (x, y); line (rho, theta rad).
