@@ -227,8 +227,7 @@ KinematicSnapshot Gantry::kinematicsAt(const Vector6d& q, bool determinant_gradi
 {
 	const GantryGeometry& g = impl_->geometry;
 	KinematicSnapshot k;
-	k.J = afma6::cameraJacobian(g, q);
-	k.fMc = afma6::fMc(g, q);
+	k.J = afma6::cameraJacobian(g, q, &k.fMc);
 	k.det_J = afma6::jacobianDeterminant(q);
 	if (determinant_gradient) k.ddet_dq = afma6::jacobianDeterminantGradient(q);
 	return k;

@@ -20,7 +20,7 @@ Eigen::Isometry3d fMe(const GantryGeometry& g, const Vector6d& q)
 
 Eigen::Isometry3d fMc(const GantryGeometry& g, const Vector6d& q) { return fMe(g, q) * g.eMc; }
 
-Matrix6d cameraJacobian(const GantryGeometry& g, const Vector6d& q)
+Matrix6d cameraJacobian(const GantryGeometry& g, const Vector6d& q, Eigen::Isometry3d* f_M_c_out)
 {
 	// Base-frame twist of the end effector, derived from the chain: q1..q3
 	// translate the carriage; q4 turns about the vertical z; q5 about the
@@ -48,6 +48,7 @@ Matrix6d cameraJacobian(const GantryGeometry& g, const Vector6d& q)
 	const Eigen::Isometry3d f_M_e = fMe(g, q);
 	const Eigen::Isometry3d f_M_c = f_M_e * g.eMc;
 	const Eigen::Vector3d e_to_c = f_M_c.translation() - f_M_e.translation();
+	if (f_M_c_out) *f_M_c_out = f_M_c;
 	const Eigen::Matrix3d cRf = f_M_c.linear().transpose();
 
 	Matrix6d J;

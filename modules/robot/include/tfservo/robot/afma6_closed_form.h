@@ -16,8 +16,9 @@ Eigen::Isometry3d fMe(const GantryGeometry& g, const Vector6d& q);
 Eigen::Isometry3d fMc(const GantryGeometry& g, const Vector6d& q);
 
 /// 6x6 camera Jacobian: camera twist (v, omega) expressed in the camera
-/// frame, v first, per joint rate qdot.
-Matrix6d cameraJacobian(const GantryGeometry& g, const Vector6d& q);
+/// frame, v first, per joint rate qdot. `f_M_c` (optional) receives fMc,
+/// which the Jacobian computes on the way.
+Matrix6d cameraJacobian(const GantryGeometry& g, const Vector6d& q, Eigen::Isometry3d* f_M_c = nullptr);
 
 /// det of cameraJacobian: cos q5 (the wrist singularity is q5 = +-90 deg).
 inline double jacobianDeterminant(const Vector6d& q) { return std::cos(q[4]); }
