@@ -8,9 +8,11 @@
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <unistd.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
+#include <filesystem>
 #include <fstream>
 #include <sstream>
 
@@ -202,6 +204,24 @@ std::string loadError(const std::string& file, const std::string& base, const st
 	return message;
 }
 }  // namespace
+
+TEST(UrdfChain, AHugeAxisIsItsDirection)
+{
+	// Found by the URDF fuzzer: the norm of (1e308 1e308 0) overflowed, the
+	// axis became NaN and Simbody refused the arm's inertia.
+	std::ifstream in(kData + "urdf/mixed7.urdf");
+	std::stringstream text;
+	text << in.rdbuf();
+	std::string urdf = text.str();
+	const std::string axis = "<axis xyz=\"1 1 0\"/>";
+	ASSERT_NE(urdf.find(axis), std::string::npos);
+	urdf.replace(urdf.find(axis), axis.size(), "<axis xyz=\"1e308 1e308 0\"/>");
+	const auto path = std::filesystem::temp_directory_path() / ("huge_axis_" + std::to_string(::getpid()) + ".urdf");
+	std::ofstream(path) << urdf;
+	const robot::UrdfChain chain = robot::loadUrdfChain(path.string(), "base_link", "camera_link");
+	std::filesystem::remove(path);
+	EXPECT_LE((chain.joints[3].axis - Eigen::Vector3d(1, 1, 0) / std::sqrt(2.0)).norm(), 1e-15);
+}
 
 TEST(UrdfChain, EveryBadFileIsOneLineNamingFileElementValueAndExpectation)
 {

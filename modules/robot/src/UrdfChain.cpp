@@ -191,12 +191,13 @@ void checkOrigin(const urdf::Joint& joint, const std::string& file)
 
 Eigen::Vector3d unitAxis(const urdf::Joint& joint, const std::string& file)
 {
+	// stableNorm: the norm of a direction such as (1e308 -1 0) overflows.
 	const Eigen::Vector3d axis(joint.axis.x, joint.axis.y, joint.axis.z);
-	if (!axis.allFinite() || !(axis.norm() > 1e-9))
+	if (!axis.allFinite() || !(axis.stableNorm() > 1e-9))
 		throw UrdfError(
 			file, jointElement(joint.name) + " <axis> xyz", numbers({axis.x(), axis.y(), axis.z()}),
 			"a finite, non-zero direction");
-	return axis.normalized();
+	return axis.stableNormalized();
 }
 
 UrdfJoint movingJoint(const urdf::Joint& joint, const std::string& file)
