@@ -14,50 +14,48 @@ namespace
 void number(std::FILE* f, double v) { std::fprintf(f, "%.17g", v); }
 }  // namespace
 
-std::vector<TraceWriter::Column> TraceWriter::columns(
-	int feature_count, bool task_scale, const JointLimitsX& limits, bool manipulability)
+std::vector<TraceColumn> traceColumns(const TraceLayout& layout)
 {
-	const int joints = limits.joints();
-	std::vector<Column> c;
-	c.push_back({"frame", [](std::FILE* f, const FrameRecord& r) { std::fprintf(f, "%d", r.k); }});
-	c.push_back({"t", [](std::FILE* f, const FrameRecord& r) { number(f, r.t); }});
+	using Kind = TraceColumn::Kind;
+	const int joints = layout.limits.joints();
+	std::vector<TraceColumn> c;
+	c.push_back({"frame", Kind::Integer, [](const FrameRecord& r) { return double(r.k); }});
+	c.push_back({"t", Kind::Number, [](const FrameRecord& r) { return r.t; }});
 	for (int i = 0; i < joints; ++i)
-		c.push_back({"q" + std::to_string(i + 1), [i](std::FILE* f, const FrameRecord& r) { number(f, r.q[i]); }});
+		c.push_back({"q" + std::to_string(i + 1), Kind::Number, [i](const FrameRecord& r) { return r.q[i]; }});
 	for (int i = 0; i < joints; ++i)
-		c.push_back({"dq" + std::to_string(i + 1), [i](std::FILE* f, const FrameRecord& r) { number(f, r.qdot[i]); }});
-	c.push_back({"err_px", [](std::FILE* f, const FrameRecord& r) { number(f, r.err_px); }});
-	c.push_back({"h_s", [](std::FILE* f, const FrameRecord& r) { number(f, r.h_s); }});
-	c.push_back({"det_j", [](std::FILE* f, const FrameRecord& r) { number(f, r.det_j); }});
+		c.push_back({"dq" + std::to_string(i + 1), Kind::Number, [i](const FrameRecord& r) { return r.qdot[i]; }});
+	c.push_back({"err_px", Kind::Number, [](const FrameRecord& r) { return r.err_px; }});
+	c.push_back({"h_s", Kind::Number, [](const FrameRecord& r) { return r.h_s; }});
+	c.push_back({"det_j", Kind::Number, [](const FrameRecord& r) { return r.det_j; }});
 	for (int i = 0; i < joints; ++i)
-		c.push_back({"jl" + std::to_string(i + 1), [i, limits](std::FILE* f, const FrameRecord& r) {
-						 number(f, limits.normalized(r.q)[i]);
+		c.push_back({"jl" + std::to_string(i + 1), Kind::Number, [i, limits = layout.limits](const FrameRecord& r) {
+						 return limits.normalized(r.q)[i];
 					 }});
-	c.push_back({"status", [](std::FILE* f, const FrameRecord& r) { std::fputs(toString(r.status), f); }});
-	for (int i = 0; i < feature_count; ++i)
-		c.push_back({"s" + std::to_string(i + 1), [i](std::FILE* f, const FrameRecord& r) { number(f, r.s[i]); }});
-	for (int i = 0; i < feature_count; ++i)
-		c.push_back(
-			{"sd" + std::to_string(i + 1), [i](std::FILE* f, const FrameRecord& r) { number(f, r.s_star[i]); }});
-	if (task_scale) c.push_back({"task_scale", [](std::FILE* f, const FrameRecord& r) { number(f, r.task_scale); }});
-	if (manipulability)
-		c.push_back({"manipulability", [](std::FILE* f, const FrameRecord& r) { number(f, r.singularity); }});
+	c.push_back({"status", Kind::Status, [](const FrameRecord& r) { return double(static_cast<int>(r.status)); }});
+	for (int i = 0; i < layout.feature_count; ++i)
+		c.push_back({"s" + std::to_string(i + 1), Kind::Number, [i](const FrameRecord& r) { return r.s[i]; }});
+	for (int i = 0; i < layout.feature_count; ++i)
+		c.push_back({"sd" + std::to_string(i + 1), Kind::Number, [i](const FrameRecord& r) { return r.s_star[i]; }});
+	if (layout.task_scale) c.push_back({"task_scale", Kind::Number, [](const FrameRecord& r) { return r.task_scale; }});
+	if (layout.manipulability)
+		c.push_back({"manipulability", Kind::Number, [](const FrameRecord& r) { return r.singularity; }});
 	return c;
 }
 
 std::string TraceWriter::header(int feature_count, bool task_scale, int joints, bool manipulability)
 {
 	std::string h;
-	JointLimitsX limits;
-	limits.q_min.setZero(joints);
-	limits.q_max.setZero(joints);
-	for (const auto& column : columns(feature_count, task_scale, limits, manipulability))
-		h += (h.empty() ? "" : ",") + column.name;
+	TraceLayout layout{feature_count, task_scale, {}, manipulability};
+	layout.limits.q_min.setZero(joints);
+	layout.limits.q_max.setZero(joints);
+	for (const auto& column : traceColumns(layout)) h += (h.empty() ? "" : ",") + column.name;
 	return h;
 }
 
 TraceWriter::TraceWriter(
 	const std::string& path, int feature_count, bool task_scale, const JointLimitsX& limits, bool manipulability)
-	: path_(path), columns_(columns(feature_count, task_scale, limits, manipulability))
+	: path_(path), columns_(traceColumns({feature_count, task_scale, limits, manipulability}))
 {
 	// O_NOFOLLOW: a symlink left at `path` is an error, never written through.
 	const int fd = ::open(path.c_str(), O_WRONLY | O_CREAT | O_TRUNC | O_NOFOLLOW | O_CLOEXEC, 0666);
@@ -88,7 +86,13 @@ void TraceWriter::write(const FrameRecord& frame)
 	for (std::size_t i = 0; i < columns_.size(); ++i)
 	{
 		if (i > 0) std::fputc(',', file_);
-		columns_[i].cell(file_, frame);
+		const TraceColumn& column = columns_[i];
+		switch (column.kind)
+		{
+			case TraceColumn::Kind::Integer: std::fprintf(file_, "%d", static_cast<int>(column.value(frame))); break;
+			case TraceColumn::Kind::Number: number(file_, column.value(frame)); break;
+			case TraceColumn::Kind::Status: std::fputs(toString(frame.status), file_); break;
+		}
 	}
 	std::fputc('\n', file_);
 	flush();

@@ -6,14 +6,14 @@
 /// (SI units; N the robot's joints, 6 for the gantry; jl = (q - q_end) /
 /// (q_max - q_end); det_j NaN for N != 6), then task_scale when asked for
 /// (limits = sns), then manipulability when it is the singularity measure:
-/// new columns go at the end, so that a trace without them keeps its bytes. The columns are one table (TraceWriter.cpp:
-/// traceColumns), a header word and a cell each.
+/// new columns go at the end, so that a trace without them keeps its bytes.
+/// The columns are one table (TraceColumns.h), a header word and a cell each.
 
 #include <tfservo/core/FrameRecord.h>
 #include <tfservo/core/joints.h>
+#include <tfservo/record/TraceColumns.h>
 
 #include <cstdio>
-#include <functional>
 #include <string>
 #include <vector>
 
@@ -46,14 +46,7 @@ class TraceWriter
 
 	std::FILE* file_ = nullptr;
 	std::string path_;
-	struct Column
-	{
-		std::string name;
-		std::function<void(std::FILE*, const FrameRecord&)> cell;
-	};
-	static std::vector<Column> columns(
-		int feature_count, bool task_scale, const JointLimitsX& limits, bool manipulability);
-	std::vector<Column> columns_;
+	std::vector<TraceColumn> columns_;
 };
 
 }  // namespace tfservo::record
