@@ -93,7 +93,7 @@ CampaignResult runLocal(const CampaignPlan& plan, const CampaignOptions& options
 	fs::create_directories(store.dir());
 
 	std::vector<RunSummary> records(plan.runs.size());
-	Progress progress(plan.runs.size(), options.quiet);
+	Progress progress(plan.runs.size(), options.quiet, true, options.on_finished);
 	std::vector<std::size_t> queue;
 	for (std::size_t i = 0; i < plan.runs.size(); ++i)
 	{

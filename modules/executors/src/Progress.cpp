@@ -22,12 +22,13 @@ constexpr double kLineInterval_s = 5;
 constexpr double kRedraw_s = 0.1;
 }  // namespace
 
-Progress::Progress(std::size_t total, bool quiet, bool per_run_lines)
+Progress::Progress(std::size_t total, bool quiet, bool per_run_lines, Observer on_finished)
 	: total_(total),
 	  quiet_(quiet),
 	  tty_(isatty(STDERR_FILENO)),
 	  per_run_lines_(per_run_lines),
-	  start_(std::chrono::steady_clock::now())
+	  start_(std::chrono::steady_clock::now()),
+	  on_finished_(std::move(on_finished))
 {}
 
 void Progress::finished(const std::string& name, const campaign::RunSummary& r, bool reused)
@@ -37,6 +38,7 @@ void Progress::finished(const std::string& name, const campaign::RunSummary& r, 
 		++reused_;
 	else
 		++counts_[r.status];
+	if (on_finished_) on_finished_(done_, total_, name, r);
 	if (quiet_) return;
 	if (tty_)
 		tick();

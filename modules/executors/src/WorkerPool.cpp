@@ -241,7 +241,7 @@ CampaignResult runLocalSummary(
 	const campaign::RunStore store(options.out_dir, warnOfRecord);
 	fs::create_directories(store.dir());
 	std::vector<RunSummary> records(plan.runs.size());
-	Progress progress(plan.runs.size(), options.quiet, false);
+	Progress progress(plan.runs.size(), options.quiet, false, options.on_finished);
 	std::vector<std::optional<RunSummary>> logged;
 	if (options.resume) logged = store.loggedRecords(plan);
 	std::vector<std::size_t> todo;

@@ -164,11 +164,13 @@ class Recorder
 		: config_(c), start_(start)
 	{
 		if (out_dir.empty()) return;  // a summary-only run records nothing
-		// task_scale only with sns or moveit_servo: the other traces keep their columns.
 		if (c.output.csv)
+		{
+			const record::TraceLayout layout = traceLayout(c);
 			trace_ = std::make_unique<record::TraceWriter>(
-				(fs::path(out_dir) / "trace.csv").string(), isCorners(c) ? 8 : 2,
-				c.controller.limits != control::LimitMode::Soft, c.robot.limits, manipulability(c));
+				(fs::path(out_dir) / "trace.csv").string(), layout.feature_count, layout.task_scale, layout.limits,
+				layout.manipulability);
+		}
 		if (c.output.rawlog)
 		{
 			rawlog_ = std::make_unique<record::RawlogWriter>(
@@ -261,6 +263,8 @@ struct ExperimentSession::Impl
 	robot::ControllerBelief belief{c.robot, c.experiment.seed};
 	const vision::Intrinsics controller_K = c.camera.controllerIntrinsics();
 	const vision::FeatureMeasurement dropped{};
+	ExperimentSession::MeasurementFilter filter;
+	vision::FeatureMeasurement filtered;
 	int k = 0;	///< the next frame
 	bool ended = false;
 	/// What a StopDeadline writes from its thread while a frame is under
@@ -355,6 +359,13 @@ struct ExperimentSession::Impl
 		if (c.experiment.frame_drop_rate > 0 &&
 			std::uniform_real_distribution<double>(0.0, 1.0)(drops) < c.experiment.frame_drop_rate)
 			m = &dropped;
+		if (filter && m->found)
+		{
+			filtered = *m;
+			filter(filtered);
+			if (!filtered.found) filtered.setLost();
+			m = &filtered;
+		}
 		f.found = m->found;
 		f.s = measured(*m);
 		f.qdot.setZero(f.q.size());
@@ -489,6 +500,8 @@ bool ExperimentSession::step()
 	return !impl_->ended;
 }
 
+void ExperimentSession::setMeasurementFilter(MeasurementFilter filter) { impl_->filter = std::move(filter); }
+
 RunSummary ExperimentSession::finish() { return impl_->finish(); }
 
 void ExperimentSession::writeInterrupted() { impl_->writeInterrupted(); }
@@ -496,6 +509,12 @@ void ExperimentSession::writeInterrupted() { impl_->writeInterrupted(); }
 const RunSummary& ExperimentSession::summary() const { return impl_->summary; }
 
 viz::FrameView ExperimentSession::lastFrame() const { return {impl_->f, *impl_->m, impl_->extractor.image()}; }
+
+record::TraceLayout traceLayout(const ExperimentConfig& c)
+{
+	// task_scale only with sns or moveit_servo: the other traces keep their columns.
+	return {isCorners(c) ? 8 : 2, c.controller.limits != control::LimitMode::Soft, c.robot.limits, manipulability(c)};
+}
 
 viz::RunSetup runSetup(const ExperimentConfig& c)
 {
@@ -516,20 +535,22 @@ viz::RunSetup runSetup(const ExperimentConfig& c)
 
 Experiment::Experiment(ExperimentConfig config) : config_(std::move(config)) {}
 
-RunSummary Experiment::run(const std::string& out_dir, const std::atomic<bool>* stop, mrpt::system::COutputLogger& log)
+RunSummary Experiment::run(
+	const std::string& out_dir, const std::atomic<bool>* stop, mrpt::system::COutputLogger& log,
+	const FrameObserver& on_frame)
 {
-	return run(out_dir, stop, nullptr, log, 0);
+	return run(out_dir, stop, nullptr, log, 0, on_frame);
 }
 
 RunSummary Experiment::run(
 	const std::string& out_dir, const SignalStop& stop, mrpt::system::COutputLogger& log, int cut_exit_code)
 {
-	return run(out_dir, &stop.flag(), &stop, log, cut_exit_code);
+	return run(out_dir, &stop.flag(), &stop, log, cut_exit_code, {});
 }
 
 RunSummary Experiment::run(
 	const std::string& out_dir, const std::atomic<bool>* stop, const SignalStop* deadline_of,
-	mrpt::system::COutputLogger& log, int cut_exit_code)
+	mrpt::system::COutputLogger& log, int cut_exit_code, const FrameObserver& on_frame)
 {
 	std::unique_ptr<ExperimentSession> session;
 	try
@@ -539,8 +560,11 @@ RunSummary Experiment::run(
 		if (deadline_of)
 			deadline.emplace(
 				*deadline_of, [&] { session->writeInterrupted(); }, cut_exit_code);
-		while (session->step())
-		{}
+		for (bool running = true; running;)
+		{
+			running = session->step();
+			if (on_frame) on_frame(session->lastFrame());
+		}
 		if (deadline) deadline->answered();
 		return session->finish();
 	}

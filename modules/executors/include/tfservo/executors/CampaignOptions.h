@@ -3,6 +3,7 @@
 /// Slurm array task).
 
 #include <tfservo/campaign/CampaignPlan.h>
+#include <tfservo/campaign/CampaignResult.h>
 
 #include <functional>
 #include <string>
@@ -23,6 +24,11 @@ struct CampaignOptions
 	/// before each run starts, e.g. by a test to make chosen runs crash; a
 	/// run whose process ends here is recorded as the crash it is.
 	std::function<void(const campaign::PlannedRun&)> before_run;
+	/// Called in the campaign's process each time a run ends or is found
+	/// complete (the progress display's moments): runs done so far, of
+	/// `total`, the run's name and record (the Python package's callback).
+	std::function<void(std::size_t done, std::size_t total, const std::string& name, const campaign::RunSummary&)>
+		on_finished;
 };
 
 }  // namespace tfservo::executors

@@ -8,6 +8,7 @@
 #include <tfservo/campaign/CampaignResult.h>
 
 #include <chrono>
+#include <functional>
 #include <string>
 
 namespace tfservo::executors
@@ -15,7 +16,9 @@ namespace tfservo::executors
 class Progress
 {
    public:
-	Progress(std::size_t total, bool quiet, bool per_run_lines = true);
+	/// `on_finished` (may be empty) is told of every finished run, quiet or not.
+	using Observer = std::function<void(std::size_t, std::size_t, const std::string&, const campaign::RunSummary&)>;
+	Progress(std::size_t total, bool quiet, bool per_run_lines = true, Observer on_finished = {});
 
 	/// A run ended, or was found complete (`reused`, counted apart).
 	void finished(const std::string& name, const campaign::RunSummary& r, bool reused = false);
@@ -36,6 +39,7 @@ class Progress
 	double last_line_s_ = 0;  ///< the last line or redraw
 	campaign::StatusCounts counts_;
 	int reused_ = 0;  ///< counted apart from their status
+	Observer on_finished_;
 };
 
 }  // namespace tfservo::executors

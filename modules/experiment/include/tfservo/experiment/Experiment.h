@@ -21,11 +21,14 @@
 #include <tfservo/experiment/RunSummary.h>
 #include <tfservo/experiment/SignalStop.h>
 #include <tfservo/experiment/StopRule.h>
+#include <tfservo/record/TraceColumns.h>
+#include <tfservo/vision/FeatureMeasurement.h>
 #include <tfservo/viz/FrameView.h>
 
 #include <mrpt/system/COutputLogger.h>
 
 #include <atomic>
+#include <functional>
 #include <memory>
 #include <stdexcept>
 #include <string>
@@ -62,6 +65,12 @@ class ExperimentSession
 
 	/// One frame; false when the run has ended (then a no-op).
 	bool step();
+	/// Called on each found measurement before the controller reads it
+	/// (after [features] noise_px and the controller's intrinsics), to
+	/// change it: a caller's own perturbation. Setting found = false loses
+	/// the frame's target. Empty: none (the default).
+	using MeasurementFilter = std::function<void(vision::FeatureMeasurement&)>;
+	void setMeasurementFilter(MeasurementFilter filter);
 	/// Completes the summary (final state, wall time) and writes summary.json.
 	RunSummary finish();
 	/// For a StopDeadline's thread, while a frame may be under way:
@@ -89,7 +98,11 @@ class Experiment
 	/// summary.json. `stop` (may be null) is polled once per frame. Every
 	/// frame is on disk as soon as it is recorded. A failure throws RunError
 	/// after writing summary.json with status error and the message.
-	RunSummary run(const std::string& out_dir, const std::atomic<bool>* stop, mrpt::system::COutputLogger& log);
+	/// `on_frame`, when given, sees every frame as it is recorded.
+	using FrameObserver = std::function<void(const viz::FrameView&)>;
+	RunSummary run(
+		const std::string& out_dir, const std::atomic<bool>* stop, mrpt::system::COutputLogger& log,
+		const FrameObserver& on_frame = {});
 	/// The run of a process that `stop` stops: a stop request the run has
 	/// not answered within StopDeadline::kGrace (a slow frame), or a second
 	/// signal, ends the process with exit code 0 and summary.json of the
@@ -103,10 +116,13 @@ class Experiment
    private:
 	RunSummary run(
 		const std::string& out_dir, const std::atomic<bool>* stop, const SignalStop* deadline_of,
-		mrpt::system::COutputLogger& log, int cut_exit_code);
+		mrpt::system::COutputLogger& log, int cut_exit_code, const FrameObserver& on_frame);
 
 	ExperimentConfig config_;
 };
+
+/// The columns of the run's trace.csv.
+record::TraceLayout traceLayout(const ExperimentConfig& config);
 
 /// What the views (overlay, 3D scene, live window) need of a configuration.
 viz::RunSetup runSetup(const ExperimentConfig& config);
