@@ -19,6 +19,33 @@ option(TFSERVO_SOURCE_TREE_FALLBACK
 
 include(GNUInstallDirs)
 
+# The Python package (modules/python, Debian's pybind11-dev and
+# python3-numpy): on for a top-level build that finds both. Its extension
+# links the static module libraries into a shared object, so they are then
+# compiled as position-independent code.
+# Debian's interpreter, whose packages these are, even when another one
+# (pyenv, a virtualenv) comes first in PATH.
+if(NOT DEFINED Python3_EXECUTABLE AND EXISTS /usr/bin/python3)
+  set(Python3_EXECUTABLE /usr/bin/python3)
+endif()
+find_package(Python3 COMPONENTS Interpreter Development.Module NumPy)
+find_package(pybind11 CONFIG QUIET)
+if(PROJECT_IS_TOP_LEVEL AND pybind11_FOUND AND Python3_NumPy_FOUND)
+  set(python_default ON)
+else()
+  set(python_default OFF)
+endif()
+option(TFSERVO_BUILD_PYTHON "Build the Python package tfservo (needs pybind11 and numpy)" ${python_default})
+if(TFSERVO_BUILD_PYTHON)
+  if(NOT pybind11_FOUND OR NOT Python3_NumPy_FOUND)
+    message(FATAL_ERROR "TFSERVO_BUILD_PYTHON needs pybind11 (pybind11-dev) and numpy (python3-numpy)")
+  endif()
+  set(CMAKE_POSITION_INDEPENDENT_CODE ON)
+  # Nothing of tfservo is interposed at run time: GCC may still inline and
+  # clone across functions as in the executables' own code.
+  add_compile_options(-fno-semantic-interposition)
+endif()
+
 # Warnings apply to our targets only, never to the (noisy) dependency headers,
 # which are all included as SYSTEM through their imported targets.
 add_library(tfservo_warnings INTERFACE)

@@ -7,7 +7,8 @@
 #                 commands, share/tfservo, the libraries and their CMake package
 #   make test     build with the ViSP cross-checks required, run ctest
 #   make bench    build and run the Google Benchmark suite, 5 repetitions,
-#                 medians in build/bench.json (docs/performance.md)
+#                 medians in build/bench.json, then the Python package's
+#                 costs (tests/bench/bench_python.py; docs/performance.md)
 #   make bench-ci a short run of every benchmark (what ctest's "bench" runs)
 #   make test-sanitize  AddressSanitizer + UndefinedBehaviorSanitizer build
 #                 (float-cast-overflow included) of the libraries, commands and
@@ -16,7 +17,8 @@
 #   make fuzz     the libFuzzer targets (INI text, controller inputs, URDF text), built
 #                 with clang in build-fuzz/, each run FUZZ_SECONDS (60) seconds
 #                 (tests/fuzz/run.sh; docs/reliability.md: longer runs)
-#   make check    everything CI runs: test, test-sanitize and fuzz
+#   make check    everything CI runs: test (the Python package's pytest
+#                 suite included), test-sanitize and fuzz
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
@@ -69,6 +71,8 @@ BENCH_ARGS ?= --benchmark_repetitions=5 --benchmark_report_aggregates_only=true
 bench: build
 	$(BUILD_DIR)/tests/bench/tfservo-bench $(BENCH_ARGS) \
 		--benchmark_out=$(BUILD_DIR)/bench.json --benchmark_out_format=json
+	PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 tests/bench/bench_python.py \
+		--bench $(BUILD_DIR)/tests/bench/tfservo-bench --run $(BUILD_DIR)/apps/tfservo-run/tfservo-run
 
 bench-ci: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L bench
@@ -86,7 +90,7 @@ test-sanitize:
 	cmake -S . -B $(SANITIZE_DIR) -DCMAKE_BUILD_TYPE=Release \
 		"-DCMAKE_CXX_FLAGS_RELEASE=$(SANITIZE_FLAGS)" "-DCMAKE_C_FLAGS_RELEASE=$(SANITIZE_FLAGS)" \
 		"-DCMAKE_EXE_LINKER_FLAGS=$(SANITIZERS)" -DTFSERVO_BUILD_TESTS=ON -DTFSERVO_BUILD_BENCHMARKS=OFF \
-		-DCMAKE_DISABLE_FIND_PACKAGE_VISP=ON $(CMAKE_FLAGS) $(SANITIZE_CMAKE_FLAGS)
+		-DCMAKE_DISABLE_FIND_PACKAGE_VISP=ON -DTFSERVO_BUILD_PYTHON=OFF $(CMAKE_FLAGS) $(SANITIZE_CMAKE_FLAGS)
 	cmake --build $(SANITIZE_DIR) -j$(JOBS) --target tfservo_unit_tests tfservo-run
 	bash tests/sanitize/run.sh $(SANITIZE_DIR) $(JOBS)
 

@@ -117,6 +117,11 @@ foreach(module IN ITEMS ${TFSERVO_MODULES})
   endif()
 endforeach()
 
+# The Python package (not a library of the C++ package: it links them).
+if(TFSERVO_BUILD_PYTHON)
+  add_subdirectory(python)
+endif()
+
 # The package: tfservoConfig.cmake loads the components asked for (all of
 # them by default) and their dependencies; a version file beside it.
 include(CMakePackageConfigHelpers)

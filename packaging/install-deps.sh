@@ -8,9 +8,10 @@
 # single-node Slurm (slurm-wlm, munge); clang and its runtime (libFuzzer) for
 # `make fuzz`; clang-format and python3 for the lint test (ctest -L lint);
 # liburdfdom-dev for the URDF arms and liborocos-kdl-dev (KDL, their tests'
-# reference); pybind11-dev, python3-numpy, python3-pytest and chromium for
-# the steps that follow the URDF loader, listed now so that CI's package
-# list stays in this one place.
+# reference); pybind11-dev, python3-dev and python3-numpy for the Python
+# package, dh-python to package it, python3-pytest for its tests,
+# python3-matplotlib for its examples and python3-pandas for to_pandas();
+# chromium for the report's browser test.
 # Idempotent: when everything is present it installs nothing.
 set -euo pipefail
 
@@ -33,7 +34,8 @@ packages=(
   xvfb xauth xdotool xclip imagemagick libgl1-mesa-dri
   librsvg2-bin poppler-utils libxml2-utils
   slurm-wlm munge
-  pybind11-dev python3-numpy python3-pytest chromium
+  pybind11-dev python3-dev python3-numpy python3-pytest python3-matplotlib python3-pandas dh-python
+  chromium
 )
 
 missing=()

@@ -16,4 +16,6 @@ if(VISP_FOUND)
   foreach(file IN ITEMS test_visp_features.cpp test_visp_servo.cpp test_visp_strategies.cpp)
     tfservo_add_test(${file} LIBS tfservo::control tfservo::robot ${VISP_LIBRARIES} LABELS visp)
   endforeach()
+  # Its cases written for the Python package's cross-check (controller_cases.h).
+  target_link_libraries(test_control_visp_servo PRIVATE tfservo::control_config nlohmann_json::nlohmann_json)
 endif()

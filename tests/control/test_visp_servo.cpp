@@ -15,6 +15,7 @@
 
 #include <gtest/gtest.h>
 
+#include "controller_cases.h"
 #include "helpers.h"
 #include "seven_joints.h"
 #include "visp_peer.h"
@@ -79,7 +80,8 @@ Outcome compareOne(test::Random& rnd, bool with_line, InteractionMode mode, int 
 	const double t = rnd.uniform(0, 5);
 
 	TaskFunctionControllerTpl<N> c(p, lim);
-	c.reset(rnd.jointsWithin(lim), 0.0);
+	const JointVector<N> q0 = rnd.jointsWithin(lim);
+	c.reset(q0, 0.0);
 	const auto& r = c.step(task, robot, t);
 
 	// ViSP on identical inputs.
@@ -96,6 +98,8 @@ Outcome compareOne(test::Random& rnd, bool with_line, InteractionMode mode, int 
 		o.scale = std::max(o.scale, std::abs(r.qdot[i]));
 	}
 	o.secondary = (r.I_WpW * (r.lambda * r.cost.g + r.cost.dg_dt)).norm();
+	if (test::controllerCasesFile())
+		test::writeControllerCase<N>(p, lim, task, robot, t, q0, std::vector<double>(v.data, v.data + v.size()));
 	EXPECT_EQ(static_cast<int>(servo.getTaskRank()), r.rank);
 	return o;
 }

@@ -1,0 +1,262 @@
+/// tfservo.run_campaign, tfservo.load_runs and the statistics: a campaign
+/// file run on this machine exactly as tfservo-campaign runs it, and its
+/// records as numpy arrays.
+
+#include <tfservo/campaign/CampaignStatistics.h>
+#include <tfservo/campaign/RunStore.h>
+#include <tfservo/config/ConfigError.h>
+#include <tfservo/executors/Campaign.h>
+#include <tfservo/experiment/OutputFolder.h>
+
+#include <nlohmann/json.hpp>
+
+#include <csignal>
+#include <fstream>
+#include <map>
+
+#include "arrays.h"
+#include "bindings.h"
+
+namespace tfservo::python
+{
+namespace
+{
+using campaign::CampaignPlan;
+using campaign::GroupStatistics;
+
+py::dict groupDict(const GroupStatistics& g)
+{
+	py::dict d;
+	d["group"] = g.label;
+	d["runs"] = g.runs.size();
+	d["finished"] = g.finished;
+	d["successes"] = g.successes;
+	d["success_rate"] = g.success_rate;
+	d["success_interval"] = py::make_tuple(g.success_interval.low, g.success_interval.high);
+	d["frames_median"] = g.frames_median;
+	d["frames_p90"] = g.frames_p90;
+	d["frames_max"] = g.frames_max;
+	d["margin_min"] = g.margin_min;
+	d["margin_p5"] = g.margin_p5;
+	d["margin_median"] = g.margin_median;
+	d["task_scale_runs"] = g.task_scale_runs;
+	d["task_scale_min"] = g.task_scale_min;
+	d["task_scale_p5"] = g.task_scale_p5;
+	d["task_scale_median"] = g.task_scale_median;
+	py::dict counts;
+	for (const auto& [word, n] : campaign::byName(g.counts)) counts[word.c_str()] = n;
+	d["statuses"] = counts;
+	return d;
+}
+
+py::list statisticsList(const CampaignPlan& plan, const std::vector<campaign::RunSummary>& records)
+{
+	const campaign::CampaignStatistics stats = campaign::campaignStatistics(plan, records);
+	py::list groups;
+	for (const auto& g : stats.groups) groups.append(groupDict(g));
+	return groups;
+}
+
+/// The callback of run_campaign, called with the GIL held; the first
+/// exception it raises stops the campaign (as a SIGINT would) and is raised
+/// again once the campaign has ended.
+class ProgressCallback
+{
+   public:
+	explicit ProgressCallback(py::object callback) : callback_(std::move(callback)) {}
+
+	void operator()(std::size_t done, std::size_t total, const std::string& name, const campaign::RunSummary& r)
+	{
+		const py::gil_scoped_acquire locked;
+		if (failure_) return;
+		try
+		{
+			callback_(done, total, name, toString(r.status));
+		}
+		catch (py::error_already_set& e)
+		{
+			failure_.emplace(std::move(e));
+			std::raise(SIGINT);
+		}
+	}
+
+	void rethrow()
+	{
+		if (failure_) throw std::move(*failure_);
+	}
+
+   private:
+	py::object callback_;
+	std::optional<py::error_already_set> failure_;
+};
+
+py::tuple runCampaign(
+	const std::string& ini, const std::vector<std::string>& overrides, const std::string& out, int jobs, bool resume,
+	bool resume_changed, bool quiet, py::object progress)
+{
+	const CampaignPlan plan = CampaignPlan::load(ini, overrides);
+	executors::CampaignOptions options;
+	options.out_dir = out.empty() ? (std::filesystem::path("out") / plan.name).string() : out;
+	experiment::checkOutputFolder(options.out_dir, "out");
+	if (jobs < 1) throw config::ConfigError("tfservo.run_campaign", "", "jobs", std::to_string(jobs), "at least 1");
+	options.jobs = jobs;
+	options.resume = resume || resume_changed;
+	options.resume_changed = resume_changed;
+	options.quiet = quiet;
+	std::optional<ProgressCallback> callback;
+	if (!progress.is_none())
+	{
+		callback.emplace(progress);
+		options.on_finished = [&](std::size_t done, std::size_t total, const std::string& name,
+								  const campaign::RunSummary& r) { (*callback)(done, total, name, r); };
+	}
+	campaign::CampaignResult result;
+	{
+		const py::gil_scoped_release unlocked;
+		const experiment::OutputLock lock(options.out_dir, "out");
+		result = executors::runCampaign(plan, options);
+	}
+	if (callback) callback->rethrow();
+	py::tuple outcome = py::make_tuple(options.out_dir, statisticsList(plan, result.records), result.wall_time_s);
+	if (result.interrupted) raiseInterrupted(outcome);
+	return outcome;
+}
+
+/// Every runs.jsonl line of a campaign folder (runs.jsonl, then the Slurm
+/// tasks' files), the last line of each run name kept, in order of first
+/// appearance; as columns.
+py::dict loadRuns(const std::string& dir)
+{
+	const campaign::RunStore store(dir);
+	const auto files = store.logFiles();
+	if (files.empty())
+		throw config::ConfigError(
+			dir, "", "", "", "a campaign folder with runs.jsonl (a run_outputs = summary campaign)");
+	std::vector<nlohmann::json> lines;
+	std::map<std::string, std::size_t> index;
+	{
+		const py::gil_scoped_release unlocked;
+		for (const auto& file : files)
+		{
+			std::ifstream in(file);
+			std::string line;
+			while (std::getline(in, line))
+			{
+				auto j = nlohmann::json::parse(line, nullptr, false);
+				if (j.is_discarded() || !j.is_object() || !j.contains("name") || !j["name"].is_string()) continue;
+				const std::string name = j["name"];
+				const auto [it, added] = index.emplace(name, lines.size());
+				if (added)
+					lines.push_back(std::move(j));
+				else
+					lines[it->second] = std::move(j);
+			}
+		}
+	}
+	const auto n = static_cast<py::ssize_t>(lines.size());
+	std::size_t joints = 0;
+	for (const auto& j : lines)
+		if (j.contains("q_init") && j["q_init"].contains("si")) joints = std::max(joints, j["q_init"]["si"].size());
+
+	const auto text = [&](const char* key) {
+		std::vector<std::string> v;
+		v.reserve(lines.size());
+		for (const auto& j : lines) v.push_back(j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "");
+		return v;
+	};
+	const auto number = [&](const char* key) {
+		py::array_t<double> a(n);
+		double* data = a.mutable_data();
+		for (py::ssize_t i = 0; i < n; ++i)
+		{
+			const auto& j = lines[static_cast<std::size_t>(i)];
+			data[i] = j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
+		}
+		return a;
+	};
+	py::array_t<std::int64_t> frames(n);
+	py::array_t<double> q_init({n, static_cast<py::ssize_t>(joints)});
+	std::vector<std::string> overrides, at_limit;
+	for (py::ssize_t i = 0; i < n; ++i)
+	{
+		const auto& j = lines[static_cast<std::size_t>(i)];
+		frames.mutable_data()[i] =
+			j.contains("frames") && j["frames"].is_number() ? j["frames"].get<std::int64_t>() : -1;
+		for (std::size_t k = 0; k < joints; ++k)
+		{
+			const auto& si = j.contains("q_init") ? j["q_init"].value("si", nlohmann::json::array()) : nlohmann::json();
+			q_init.mutable_at(i, static_cast<py::ssize_t>(k)) =
+				si.is_array() && k < si.size() && si[k].is_number() ? si[k].get<double>() : std::nan("");
+		}
+		std::string o, l;
+		if (j.contains("overrides") && j["overrides"].is_array())
+			for (const auto& w : j["overrides"])
+				if (w.is_string()) o += (o.empty() ? "" : " ") + w.get<std::string>();
+		if (j.contains("joints_at_limit") && j["joints_at_limit"].is_array())
+			for (const auto& w : j["joints_at_limit"])
+				if (w.is_number_integer()) l += (l.empty() ? "" : " ") + std::to_string(w.get<int>());
+		overrides.push_back(std::move(o));
+		at_limit.push_back(std::move(l));
+	}
+	const py::module_ numpy = py::module_::import("numpy");
+	const auto strings = [&](const std::vector<std::string>& v) { return numpy.attr("array")(py::cast(v), "U"); };
+	py::dict d;
+	d["name"] = strings(text("name"));
+	d["group"] = strings(text("group"));
+	d["status"] = strings(text("status"));
+	d["frames"] = frames;
+	d["final_err_px"] = number("final_err_px");
+	d["min_limit_margin"] = number("min_limit_margin");
+	d["task_scale_min"] = number("task_scale_min");
+	d["wall_time_s"] = number("wall_time_s");
+	d["joints_at_limit"] = strings(at_limit);
+	d["overrides"] = strings(overrides);
+	d["q_init"] = q_init;
+	d["error"] = strings(text("error"));
+	d["config"] = strings(text("config"));
+	return d;
+}
+}  // namespace
+
+void bindCampaigns(py::module_& m)
+{
+	m.def(
+		"_run_campaign", &runCampaign, py::arg("ini"), py::arg("overrides"), py::arg("out"), py::arg("jobs"),
+		py::arg("resume"), py::arg("resume_changed"), py::arg("quiet"), py::arg("progress"));
+	m.def("_load_runs", &loadRuns, py::arg("dir"));
+	m.def(
+		"wilson_interval",
+		[](int successes, int n, double z) {
+			if (n <= 0 || successes < 0 || successes > n)
+				throw py::value_error(
+					"wilson_interval: expected 0 <= successes <= n and n > 0, got " + std::to_string(successes) +
+					" of " + std::to_string(n));
+			const campaign::Interval i = campaign::wilsonInterval(successes, n, z);
+			return py::make_tuple(i.low, i.high);
+		},
+		py::arg("successes"), py::arg("n"), py::arg("z") = campaign::kZ95,
+		R"doc(The Wilson score interval of a binomial proportion: (low, high) for successes of n,
+at the normal quantile z (default 1.959963984540054, 95 % two-sided). The interval the
+campaign reports give every success rate.)doc");
+	m.def(
+		"campaign_statistics",
+		[](const std::string& ini, const std::vector<std::string>& overrides, const std::string& out) {
+			const CampaignPlan plan = CampaignPlan::load(ini, overrides);
+			const campaign::RunStore store(out.empty() ? (std::filesystem::path("out") / plan.name).string() : out);
+			std::vector<campaign::RunSummary> records(plan.runs.size());
+			const auto logged = store.loggedRecords(plan);
+			for (std::size_t i = 0; i < plan.runs.size(); ++i)
+			{
+				if (logged[i])
+					records[i] = *logged[i];
+				else if (const auto r = store.folderRecord(plan.runs[i]))
+					records[i] = *r;
+				else
+					records[i].status = RunStatus::NotRun;
+			}
+			return statisticsList(plan, records);
+		},
+		py::arg("ini"), py::arg("overrides"), py::arg("out"));
+}
+
+}  // namespace tfservo::python

@@ -1,0 +1,349 @@
+"""tfservo from Python: task-function visual servoing with joint-limit and
+singularity avoidance (Marchand, Chaumette, Rizzo 1996, and its successors).
+
+Everything the commands do, with numpy arrays in and out (SI units: m, rad,
+s; pixels for image errors):
+
+- run(ini, set=..., out=...)       one experiment: its summary and trace
+- Session(ini, set=..., out=...)   an experiment stepped frame by frame
+- Controller(joints, q_min, q_max, settings=...)   the controller alone
+- Robot(ini, set=...)              a robot's kinematics and limits
+- run_campaign(ini, out=..., jobs=..., progress=...)   a campaign file
+- load_runs(dir)                   a campaign's runs.jsonl as numpy arrays
+- wilson_interval(successes, n), campaign_statistics(ini, out=...)
+
+Settings are the keys of an experiment file: set={"features.source":
+"projection", "controller.secondary": "thresholds"} is the command line's
+--set features.source=projection --set controller.secondary=thresholds, with
+the file's units (mm and deg for the gantry's joints, as the INI writes
+them). Bad input raises ConfigError (a ValueError) naming the file, section
+and key; Ctrl-C during a run or campaign raises KeyboardInterrupt once what
+was recorded is complete, its `result` attribute holding it. docs/python.md
+has the whole guide.
+"""
+
+import json as _json
+import os as _os
+
+from . import _tfservo
+from ._tfservo import ConfigError, Kinematics, RunError, StepReport, wilson_interval
+
+__version__ = _tfservo.__version__
+__all__ = [
+    "ConfigError", "RunError", "StepReport", "Kinematics", "Run", "Session", "Controller", "Robot",
+    "CampaignResult", "Runs", "run", "run_campaign", "load_runs", "wilson_interval", "campaign_statistics",
+    "share_dir",
+]
+
+#: The folder of tfservo's shared files (ini/, robots/, gnuplot/).
+share_dir = _tfservo.share_dir
+
+
+def _value_text(value):
+    """A Python value as an INI file writes it."""
+    if isinstance(value, bool):
+        return "true" if value else "false"
+    if isinstance(value, str):
+        return value
+    if hasattr(value, "tolist"):
+        value = value.tolist()
+    if isinstance(value, (list, tuple)):
+        return "[" + " ".join(_value_text(v) for v in value) + "]"
+    if isinstance(value, float):
+        return repr(value)
+    return str(value)
+
+
+def _overrides(settings, section=None):
+    """{"section.key": value} (or {"key": value} within `section`), or a
+    list of "section.key=value" strings, as --set overrides."""
+    if settings is None:
+        return []
+    if isinstance(settings, (list, tuple)):
+        return [str(s) for s in settings]
+    if not isinstance(settings, dict):
+        raise ValueError("set: expected a dict {'section.key': value} or a list of 'section.key=value' strings, "
+                         "got " + type(settings).__name__)
+    out = []
+    for key, value in settings.items():
+        name = key if section is None or "." in key else section + "." + key
+        out.append(name + "=" + _value_text(value))
+    return out
+
+
+def _path(path):
+    return "" if path is None else _os.fspath(path)
+
+
+def _pandas():
+    try:
+        import pandas
+    except ImportError as e:
+        raise ImportError("to_pandas() needs pandas (Debian: python3-pandas)") from e
+    return pandas
+
+
+def _structured(columns):
+    """A dict of equal-length 1-D arrays as one numpy structured array."""
+    import numpy
+    names = [n for n, a in columns.items() if a.ndim == 1]
+    out = numpy.empty(len(columns[names[0]]) if names else 0,
+                      dtype=[(n, columns[n].dtype) for n in names])
+    for n in names:
+        out[n] = columns[n]
+    return out
+
+
+class Run:
+    """One experiment's outcome, as tfservo-run writes it.
+
+    summary       dict: the fields of summary.json (status, frames, final_err_px,
+                  q_init and q_final in "si" and "mm_deg", min_limit_margin, ...)
+    trace         dict: one numpy array per trace.csv column, in its order
+                  (frame int64, status str, the others float64, SI)
+    effective_ini str: every key of the configuration; tfservo-run reruns it
+    out           the output folder, or None when nothing was written
+    """
+
+    def __init__(self, summary_text, trace, effective_ini, out):
+        self.summary = _json.loads(summary_text)
+        self.trace = trace
+        self.effective_ini = effective_ini
+        self.out = out
+
+    @property
+    def status(self):
+        """How the run ended: converged, joint_limit, target_lost, max_frames, interrupted or error."""
+        return self.summary["status"]
+
+    def trace_array(self):
+        """The trace as one numpy structured array, a field per column."""
+        return _structured(self.trace)
+
+    def to_pandas(self):
+        """The trace as a pandas DataFrame (needs pandas)."""
+        return _pandas().DataFrame(self.trace)
+
+    def __repr__(self):
+        return "<tfservo.Run %s: %s after %d frames>" % (
+            self.summary.get("name"), self.status, self.summary.get("frames", 0))
+
+
+def run(ini, set=None, out=None):
+    """Runs one experiment file and returns its Run (summary and trace).
+
+    ini   an experiment file; a relative path not found from here is looked
+          up in the shipped ini/ folder ("paper/table1_thresholds.ini")
+    set   overrides, {"section.key": value} or ["section.key=value", ...]
+    out   the output folder (effective.ini, trace.csv, the rawlog,
+          summary.json, as the file's [output] says), or None to write nothing
+
+    The trace and summary equal what tfservo-run writes for the same file
+    (the trace bit for bit). The GIL is released while the run runs. Ctrl-C
+    ends the run after its frame and raises KeyboardInterrupt; its `result`
+    attribute is the Run, status interrupted, whose files are complete.
+    Raises ConfigError for bad input, RunError for a run that failed.
+    """
+    out_text = _path(out)
+    try:
+        return Run(*_tfservo._run(_path(ini), _overrides(set), out_text), out)
+    except KeyboardInterrupt as e:
+        if isinstance(getattr(e, "result", None), tuple):
+            e.result = Run(*e.result, out)
+        raise
+
+
+class Session(_tfservo._Session):
+    """An experiment stepped frame by frame, for a loop of one's own.
+
+        s = tfservo.Session("paper/table1_thresholds.ini",
+                            set={"features.source": "projection"})
+        while s.step(perturb=lambda px: px + numpy.random.normal(0, 0.5, px.shape)):
+            if s.err_px < 0.5: s.stop()          # a stop rule of one's own
+        result = s.finish()                       # a Run
+
+    step(perturb=None) runs one frame and returns False once the run has
+    ended. perturb, when given, is called with the pixels the controller
+    is about to read (n x 2: a point's centre, or a tag's four corners) and
+    returns the pixels it reads instead, or None to lose the target in this
+    frame. After a step: frame, t, q, qdot, features, desired, error, err_px,
+    h_s, found, fMc and status describe it; trace holds the frames so far.
+    stop() ends the run at the next step (status interrupted); finish()
+    writes summary.json (with out) and returns the Run.
+    """
+
+    def __init__(self, ini=None, set=None, out=None):
+        super().__init__(_path(ini), _overrides(set), _path(out))
+        self._out = out
+
+    def finish(self):
+        """Ends the run (summary.json written with out) and returns its Run."""
+        return Run(*super().finish(), self._out)
+
+    def __enter__(self):
+        return self
+
+    def __exit__(self, *exc):
+        self.finish()
+        return False
+
+
+class Controller(_tfservo._Controller):
+    """The task-function controller alone, for a robot of 6 or 7 joints.
+
+        c = tfservo.Controller(6, q_min, q_max, settings={"secondary": "thresholds"})
+        c.reset(q0)
+        qdot, report = c.step(features, desired, J, q, depth=1.0)
+
+    q_min, q_max  the joint limits (SI: m and rad), N values each
+    settings      [controller] keys ({"secondary": "thresholds", "rho": 0.1,
+                  "limits": "sns"}) and "kalman.KEY" keys, in the INI's words
+    dq_max        the rate limits (N values), or None for none
+    period        the control period T (s)
+    prismatic     N booleans (default: the gantry's q1-q3 for 6 joints, none
+                  for 7): the units of SNS's default acceleration bound
+
+    step(features, desired, J, q, depth=1.0, desired_depth=None, kinds=None,
+    planes=None, desired_planes=None, qdot=None, t=0.0, det_J=1.0,
+    ddet_dq=None) returns (qdot, StepReport):
+      features, desired  (n, 2) or (2n,): each feature's (x, y) normalized, or
+                         a line's (rho, theta); 1 to 4 features
+      J                  the camera Jacobian, 6 x N
+      q                  the joint position (N); qdot the rate executed last
+      depth              the point depths Z (one number, or n), desired_depth Z*
+      kinds              "point" or "line" per feature (default: all points)
+      planes             (n, 4): a line's plane A X + B Y + C Z + D = 0
+      det_J, ddet_dq     the singularity measure at q and its gradient
+    Inputs are read without a copy when they hold float64; a wrong shape or
+    dtype raises ValueError naming the argument. A NaN or infinite input is
+    no error: the controller answers qdot = 0 with report.status
+    "invalid_input" and report.failure naming it, as in C++.
+    """
+
+    def __init__(self, joints, q_min, q_max, settings=None, dq_max=None, period=0.04, prismatic=None):
+        super().__init__(joints, q_min, q_max, _overrides(settings, "controller"), dq_max, period, prismatic)
+
+    def __repr__(self):
+        return "<tfservo.Controller %d joints, %s>" % (self.joints, self.strategy)
+
+
+class Robot(_tfservo._Robot):
+    """The robot of an experiment file's [robot] section: the Afma6 gantry
+    (the default) or a URDF arm ({"robot.model": "urdf", "robot.urdf":
+    "ur5e.urdf", ...}, or an arm's file such as "arms/ur5e.ini").
+
+    kinematics(q, measure=None) -> Kinematics: fMc (4 x 4, base -> camera),
+    J (6 x N camera Jacobian), det_J, singularity and gradient (the measure,
+    "det" for 6 joints by default or "manipulability", and d/dq). The model
+    at q, where the robot is not: q need not be within the limits.
+    q_min, q_max, dq_max, q_init (SI), prismatic, joints, model.
+    """
+
+    def __init__(self, ini=None, set=None):
+        super().__init__(_path(ini), _overrides(set))
+
+    def kinematics(self, q, measure=None):
+        """The Kinematics at q (N values, SI); measure "det" (6 joints) or
+        "manipulability", by default the robot's (default_measure)."""
+        return super().kinematics(q, measure or "")
+
+    def __repr__(self):
+        return "<tfservo.Robot %s, %d joints>" % (self.model, self.joints)
+
+
+class Runs:
+    """A campaign's records (runs.jsonl) as columns: name, group, status,
+    overrides, joints_at_limit, error, config (str arrays); frames (int64);
+    final_err_px, min_limit_margin, task_scale_min, wall_time_s (float64,
+    NaN when unknown); q_init (runs x joints, SI)."""
+
+    def __init__(self, columns):
+        self.columns = columns
+
+    def __len__(self):
+        return len(self.columns["name"])
+
+    def __getitem__(self, name):
+        return self.columns[name]
+
+    def keys(self):
+        return self.columns.keys()
+
+    def solved(self):
+        """Converged with no joint ever at a hard stop (the reports' success)."""
+        return (self.columns["status"] == "converged") & (self.columns["min_limit_margin"] > 0)
+
+    def to_array(self):
+        """The 1-D columns as one numpy structured array."""
+        return _structured(self.columns)
+
+    def to_pandas(self):
+        """A pandas DataFrame, a row per run; q_init as columns q_init1..N (needs pandas)."""
+        pandas = _pandas()
+        data = {n: a for n, a in self.columns.items() if a.ndim == 1}
+        q = self.columns["q_init"]
+        for j in range(q.shape[1]):
+            data["q_init%d" % (j + 1)] = q[:, j]
+        return pandas.DataFrame(data)
+
+    def __repr__(self):
+        return "<tfservo.Runs %d runs>" % len(self)
+
+
+def load_runs(dir):
+    """The records of a campaign folder's runs.jsonl (and its Slurm tasks'
+    files), the last record of each run, as Runs."""
+    return Runs(_tfservo._load_runs(_path(dir)))
+
+
+class CampaignResult:
+    """A campaign run: out (its folder: report.md, campaign.csv, the
+    records), groups (per group the statistics of report.md: success_rate,
+    success_interval (Wilson, 95 %), frames and margin quantiles, statuses),
+    wall_time_s; runs() loads its runs.jsonl."""
+
+    def __init__(self, out, groups, wall_time_s):
+        self.out = out
+        self.groups = groups
+        self.wall_time_s = wall_time_s
+
+    def runs(self):
+        return load_runs(self.out)
+
+    def __repr__(self):
+        return "<tfservo.CampaignResult %s: %d groups>" % (self.out, len(self.groups))
+
+
+def run_campaign(ini, out=None, jobs=1, set=None, resume=False, resume_changed=False, quiet=True, progress=None):
+    """Runs a campaign file on this machine, as tfservo-campaign does (the
+    same folders, runs.jsonl, campaign.csv and report.md), and returns its
+    CampaignResult.
+
+    out       the output folder (default out/<campaign name>)
+    jobs      runs at a time (processes)
+    set       campaign overrides, {"random.starts.count": 100} ("SECTION.KEY")
+    resume    keep the runs already complete in out (--resume);
+              resume_changed also accepts an edited plan (--resume-changed)
+    quiet     no progress display on stderr
+    progress  called as progress(done, total, name, status) after each run;
+              an exception it raises stops the campaign and is raised again
+    The GIL is released while it runs. Ctrl-C stops it (runs under way end
+    interrupted, the tables are written) and raises KeyboardInterrupt, its
+    `result` the CampaignResult.
+    """
+    try:
+        return CampaignResult(*_tfservo._run_campaign(_path(ini), _overrides(set), _path(out), int(jobs),
+                                                      bool(resume), bool(resume_changed), bool(quiet), progress))
+    except KeyboardInterrupt as e:
+        if isinstance(getattr(e, "result", None), tuple):
+            e.result = CampaignResult(*e.result)
+        raise
+
+
+def campaign_statistics(ini, out=None, set=None):
+    """The statistics of report.md per group, from a campaign file and its
+    output folder's records (default out/<campaign name>): a list of dicts
+    (group, runs, finished, successes, success_rate, success_interval,
+    frames_median, frames_p90, frames_max, margin_min, margin_p5,
+    margin_median, task_scale_*, statuses)."""
+    return _tfservo.campaign_statistics(_path(ini), _overrides(set), _path(out))

@@ -1,0 +1,138 @@
+"""tfservo.run_campaign against tfservo-campaign (the same runs.jsonl but
+for wall times), load_runs against the file's lines, and the statistics
+against their closed forms."""
+
+import math
+import os
+
+import numpy
+import pytest
+
+import tfservo
+from conftest import DATA_DIR, command, read_runs_jsonl, run_cli
+
+SMALL = os.path.join(DATA_DIR, "small_campaign.ini")
+
+
+def without_wall_time(lines):
+    return {line["name"]: {k: v for k, v in line.items() if k != "wall_time_s"} for line in lines}
+
+
+@pytest.fixture(scope="module")
+def campaigns(tmp_path_factory):
+    root = tmp_path_factory.mktemp("campaigns")
+    run_cli([command("TFSERVO_CAMPAIGN"), SMALL, "--out", str(root / "cli"), "-j", "2", "--quiet"])
+    calls = []
+    result = tfservo.run_campaign(SMALL, out=root / "py", jobs=2,
+                                  progress=lambda done, total, name, status: calls.append((done, total, name, status)))
+    return root, result, calls
+
+
+def test_the_same_runs_jsonl_as_tfservo_campaign(campaigns):
+    root, result, _ = campaigns
+    cli = read_runs_jsonl(root / "cli" / "runs.jsonl")
+    py = read_runs_jsonl(root / "py" / "runs.jsonl")
+    assert len(py) == len(cli) == 120
+    assert without_wall_time(py) == without_wall_time(cli)
+    assert sorted(os.listdir(root / "py")) == sorted(os.listdir(root / "cli"))
+
+
+def test_progress_is_called_once_per_run(campaigns):
+    _, _, calls = campaigns
+    assert [c[0] for c in calls] == list(range(1, 121))
+    assert {c[1] for c in calls} == {120}
+    assert len({c[2] for c in calls}) == 120
+    assert {c[3] for c in calls} <= {"converged", "joint_limit", "target_lost", "max_frames"}
+
+
+def test_load_runs_holds_the_lines(campaigns):
+    root, result, _ = campaigns
+    lines = read_runs_jsonl(root / "py" / "runs.jsonl")
+    runs = result.runs()
+    assert len(runs) == len(lines)
+    by_name = {line["name"]: line for line in lines}
+    for i, name in enumerate(runs["name"]):
+        line = by_name[name]
+        assert runs["status"][i] == line["status"]
+        assert runs["frames"][i] == line["frames"]
+        assert runs["group"][i] == line["group"]
+        assert runs["min_limit_margin"][i] == line["min_limit_margin"]
+        assert runs["q_init"][i].tolist() == line["q_init"]["si"]
+        assert runs["overrides"][i] == " ".join(line["overrides"])
+        assert runs["joints_at_limit"][i] == " ".join(str(j) for j in line["joints_at_limit"])
+    assert runs["q_init"].shape == (120, 6)
+    assert runs.to_array()["frames"].tolist() == runs["frames"].tolist()
+
+
+def test_to_pandas(campaigns):
+    pandas = pytest.importorskip("pandas")
+    root, result, _ = campaigns
+    frame = result.runs().to_pandas()
+    assert isinstance(frame, pandas.DataFrame)
+    assert len(frame) == 120 and "q_init6" in frame.columns
+    assert frame.groupby("group").size().tolist() == [40, 40, 40]
+
+
+def wilson(k, n, z=1.959963984540054):
+    p = k / n
+    centre = p + z * z / (2 * n)
+    half = z * math.sqrt(p * (1 - p) / n + z * z / (4 * n * n))
+    return (centre - half) / (1 + z * z / n), (centre + half) / (1 + z * z / n)
+
+
+def test_group_statistics_from_the_records(campaigns):
+    root, result, _ = campaigns
+    runs = result.runs()
+    assert [g["group"] for g in result.groups] == sorted(set(runs["group"]), key=list(runs["group"]).index)
+    for g in result.groups:
+        mine = runs["group"] == g["group"]
+        solved = runs.solved() & mine
+        assert g["runs"] == mine.sum() == 40
+        assert g["successes"] == solved.sum()
+        assert g["success_rate"] == pytest.approx(solved.sum() / g["finished"])
+        assert g["success_interval"] == pytest.approx(wilson(int(solved.sum()), g["finished"]), abs=1e-12)
+        frames = runs["frames"][mine & (runs["status"] == "converged")]
+        assert g["frames_median"] == pytest.approx(numpy.quantile(frames, 0.5))
+        assert g["frames_p90"] == pytest.approx(numpy.quantile(frames, 0.9))
+        assert sum(g["statuses"].values()) == 40
+    # repr: NaN (no task scale) is equal to itself there.
+    assert repr(tfservo.campaign_statistics(SMALL, out=root / "py")) == repr(result.groups)
+    # The report's table says the same.
+    report = (root / "py" / "report.md").read_text()
+    for g in result.groups:
+        assert "%.1f %%" % (100 * g["success_rate"]) in report
+
+
+@pytest.mark.parametrize("k, n", [(0, 1), (1, 1), (3, 10), (57, 100), (990, 1000)])
+def test_wilson_interval_closed_form(k, n):
+    assert tfservo.wilson_interval(k, n) == pytest.approx(wilson(k, n), abs=1e-15)
+    assert tfservo.wilson_interval(k, n, z=1.0) == pytest.approx(wilson(k, n, 1.0), abs=1e-15)
+    with pytest.raises(ValueError):
+        tfservo.wilson_interval(2, 1)
+
+
+def test_an_exception_in_progress_stops_the_campaign(tmp_path):
+    def progress(done, total, name, status):
+        if done == 5:
+            raise RuntimeError("enough")
+
+    with pytest.raises(RuntimeError, match="enough"):
+        tfservo.run_campaign(SMALL, out=tmp_path, jobs=2, progress=progress)
+    lines = read_runs_jsonl(tmp_path / "runs.jsonl")
+    assert 5 <= len(lines) < 120
+    # What it recorded is there to resume from.
+    result = tfservo.run_campaign(SMALL, out=tmp_path, jobs=2, resume=True)
+    assert len(read_runs_jsonl(tmp_path / "runs.jsonl")) == 120
+    assert sum(g["runs"] for g in result.groups) == 120
+
+
+def test_bad_campaign_input(tmp_path):
+    with pytest.raises(tfservo.ConfigError) as e:
+        tfservo.run_campaign(SMALL, out=tmp_path, set={"random.near_limits.count": "many"})
+    assert (e.value.section, e.value.key) == ("random.near_limits", "count")
+    assert e.value.file.endswith("small_campaign.ini")
+    with pytest.raises(tfservo.ConfigError, match="jobs"):
+        tfservo.run_campaign(SMALL, out=tmp_path, jobs=0)
+    with pytest.raises(tfservo.ConfigError, match="runs.jsonl"):
+        tfservo.load_runs(tmp_path)
+    assert not (tmp_path / "runs.jsonl").exists()

@@ -1,0 +1,137 @@
+"""The error paths: ConfigError's attributes, a run that fails, a callback
+that raises, and Ctrl-C (a real SIGINT sent to a Python process) during a
+run and during a campaign: KeyboardInterrupt, with what was recorded
+complete."""
+
+import json
+import os
+import signal
+import subprocess
+import sys
+import textwrap
+import time
+
+import pytest
+
+import tfservo
+from conftest import DATA_DIR, read_json, read_runs_jsonl, read_trace
+
+
+def test_a_config_error_is_a_value_error_naming_file_section_and_key():
+    with pytest.raises(tfservo.ConfigError) as e:
+        tfservo.run("paper/table1_thresholds.ini", set={"controller.secondary": "sideways"})
+    error = e.value
+    assert isinstance(error, ValueError)
+    assert error.file.endswith("table1_thresholds.ini (--set controller.secondary=sideways)")
+    assert (error.section, error.key, error.found) == ("controller", "secondary", "sideways")
+    assert "thresholds" in error.expected
+    assert str(error) == error.message and "secondary" in str(error)
+
+
+def test_a_missing_file_and_an_unknown_key():
+    with pytest.raises(tfservo.ConfigError) as e:
+        tfservo.run("no/such/file.ini")
+    assert e.value.file == "no/such/file.ini"
+    with pytest.raises(tfservo.ConfigError) as e:
+        tfservo.Session("paper/table1_thresholds.ini", set={"controller.rhoo": 0.1})
+    assert (e.value.section, e.value.key) == ("controller", "rhoo")
+    assert "rho" in str(e.value)  # did you mean
+
+
+def test_a_bad_override_and_a_bad_out_write_nothing(tmp_path):
+    with pytest.raises(ValueError):
+        tfservo.run("paper/table1_thresholds.ini", set="controller.rho=0.1")
+    with pytest.raises(tfservo.ConfigError):
+        tfservo.run("paper/table1_thresholds.ini", set=["controller.rho"], out=tmp_path / "out")
+    assert not (tmp_path / "out").exists()
+    blocker = tmp_path / "file"
+    blocker.write_text("")
+    with pytest.raises(tfservo.ConfigError) as e:
+        tfservo.run("paper/table1_thresholds.ini", out=blocker / "out")
+    assert e.value.file == "out"
+
+
+def test_a_perturbation_that_raises_raises_and_the_interpreter_goes_on():
+    s = tfservo.Session("paper/table1_thresholds.ini", set={"features.source": "projection"})
+
+    def perturb(px):
+        raise ArithmeticError("mine")
+
+    with pytest.raises(ArithmeticError, match="mine"):
+        s.step(perturb=perturb)
+    with pytest.raises(ValueError, match="perturb's result"):
+        tfservo.Session("paper/table1_thresholds.ini", set={"features.source": "projection"}).step(
+            perturb=lambda px: px[:, :1])
+    assert tfservo.run("paper/table1_none.ini", set={"features.source": "projection"}).status == "joint_limit"
+
+
+def test_the_gil_is_released_while_a_run_runs():
+    import threading
+    ticks = []
+    done = threading.Event()
+
+    def count():
+        while not done.is_set():
+            ticks.append(1)
+            time.sleep(0.001)
+
+    thread = threading.Thread(target=count)
+    thread.start()
+    start = time.perf_counter()
+    tfservo.run("paper/table1_thresholds.ini")  # rendered images: about a second
+    wall = time.perf_counter() - start
+    done.set()
+    thread.join()
+    # A thread that waited for the GIL would tick once or twice; this one ticks every few ms.
+    assert len(ticks) > 0.1 * wall / 0.001
+
+
+def interrupted(script, tmp_path, after_s):
+    """Runs `script` in a Python process of its own, sends it SIGINT once it
+    has printed 'started' and after_s seconds more, and returns what it printed last."""
+    path = tmp_path / "script.py"
+    path.write_text(textwrap.dedent(script))
+    process = subprocess.Popen([sys.executable, str(path)], stdout=subprocess.PIPE, text=True, cwd=tmp_path)
+    assert process.stdout.readline().strip() == "started"
+    time.sleep(after_s)
+    process.send_signal(signal.SIGINT)
+    out, _ = process.communicate(timeout=120)
+    assert process.returncode == 0, out
+    return json.loads(out.strip().splitlines()[-1])
+
+
+def test_ctrl_c_in_a_run_raises_keyboard_interrupt_with_its_outputs_complete(tmp_path):
+    said = interrupted("""
+        import json, tfservo
+        print("started", flush=True)
+        try:
+            tfservo.run("paper/table1_thresholds.ini", out="run",
+                        set={"experiment.max_frames": 1000000, "experiment.stop_error_px": 1e-9})
+            print(json.dumps({"raised": False}))
+        except KeyboardInterrupt as e:
+            print(json.dumps({"raised": True, "status": e.result.status, "frames": e.result.summary["frames"],
+                              "trace": len(e.result.trace["frame"])}))
+        """, tmp_path, 2.0)
+    assert said["raised"] and said["status"] == "interrupted"
+    assert said["frames"] == said["trace"] > 10
+    summary = read_json(tmp_path / "run" / "summary.json")
+    assert summary["status"] == "interrupted" and summary["frames"] == said["frames"]
+    assert len(read_trace(tmp_path / "run" / "trace.csv")["frame"]) == said["frames"]
+
+
+def test_ctrl_c_in_a_campaign_raises_keyboard_interrupt_with_its_tables(tmp_path):
+    said = interrupted("""
+        import json, tfservo
+        print("started", flush=True)
+        try:
+            tfservo.run_campaign(%r, out="campaign", jobs=2,
+                                 set={"campaign.set": "[features.source=image output.images=none]"})
+            print(json.dumps({"raised": False}))
+        except KeyboardInterrupt as e:
+            print(json.dumps({"raised": True, "groups": len(e.result.groups), "out": e.result.out}))
+        """ % os.path.join(DATA_DIR, "small_campaign.ini"), tmp_path, 3.0)
+    assert said["raised"] and said["groups"] == 3
+    lines = read_runs_jsonl(tmp_path / "campaign" / "runs.jsonl")
+    assert 0 < len(lines) < 120
+    assert (tmp_path / "campaign" / "report.md").exists()
+    assert (tmp_path / "campaign" / "campaign.csv").exists()
