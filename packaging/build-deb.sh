@@ -2,8 +2,9 @@
 # Builds the Debian package of this source tree:
 #   packaging/build-deb.sh [OUTDIR]     (default OUTDIR: build-deb/)
 # OUTDIR receives tfservo_<version>_<arch>.deb (the commands and their
-# shared files) and libtfservo-dev_<version>_<arch>.deb (static libraries,
-# headers, CMake package, examples), plus the -dbgsym package, .buildinfo and
+# shared files), libtfservo-dev_<version>_<arch>.deb (static libraries,
+# headers, CMake package, examples) and python3-tfservo_<version>_<arch>.deb
+# (the Python module and its examples), plus the -dbgsym packages, .buildinfo and
 # .changes, and lintian.txt, lintian's report on them. Fails if lintian
 # reports an error.
 #
@@ -57,7 +58,7 @@ if grep -q '^E: ' "$out/lintian.txt" || [ "$status" -ne 0 ]; then
   echo "build-deb: lintian reports errors (exit status $status)" >&2
   exit 1
 fi
-for deb in tfservo libtfservo-dev; do
+for deb in tfservo libtfservo-dev python3-tfservo; do
   deb=${deb}_${version}_${arch}.deb
   echo "build-deb: $out/$deb ($(du -k "$out/$deb" | cut -f1) KiB)"
 done

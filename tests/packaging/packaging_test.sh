@@ -1,12 +1,13 @@
 #!/usr/bin/env bash
 # packaging_test.sh SOURCE_DIR OUT_DIR
 # Builds the Debian packages (packaging/build-deb.sh, lintian included) into
-# OUT_DIR/deb, installs tfservo and libtfservo-dev with apt-get, runs the
+# OUT_DIR/deb, installs tfservo, libtfservo-dev and python3-tfservo with apt-get, runs the
 # installed commands on the installed experiments (tfservo-run, -gantry,
 # -plot with the installed gnuplot templates, -target, the bash completion),
 # builds and runs the installed examples from a copy outside the source tree
-# against the installed CMake package, checks the installed files, then
-# purges both packages, on failure too. Any tfservo package installed before
+# against the installed CMake package, imports the installed Python module
+# from outside the source tree and runs its examples, checks the installed
+# files, then purges the packages, on failure too. Any tfservo package installed before
 # is replaced, then purged. Exit 77 (skipped) when not root or without
 # apt-get / dpkg-buildpackage.
 set -euo pipefail
@@ -31,7 +32,8 @@ arch=$(dpkg-architecture -qDEB_HOST_ARCH)
 multiarch=$(dpkg-architecture -qDEB_HOST_MULTIARCH)
 deb=tfservo_${version}_${arch}.deb
 dev=libtfservo-dev_${version}_${arch}.deb
-for f in "$deb" "$dev"; do
+py=python3-tfservo_${version}_${arch}.deb
+for f in "$deb" "$dev" "$py"; do
   test -f "$out/deb/$f" || fail "no $f in $out/deb"
   echo "--- dpkg-deb --info $f"
   dpkg-deb --info "$out/deb/$f"
@@ -41,6 +43,10 @@ dpkg-deb --contents "$out/deb/$dev" > "$out/deb/contents-dev.txt"
 depends=$(dpkg-deb -f "$out/deb/$deb" Depends)
 recommends=$(dpkg-deb -f "$out/deb/$deb" Recommends)
 dev_depends=$(dpkg-deb -f "$out/deb/$dev" Depends)
+py_depends=$(dpkg-deb -f "$out/deb/$py" Depends)
+for p in python3-numpy "python3 (" "tfservo (= $version)"; do
+  grep -qF "$p" <<< "$py_depends" || fail "$p not in python3-tfservo's Depends: $py_depends"
+done
 if grep -qi visp <<< "$depends $dev_depends"; then fail "ViSP in Depends: $depends / $dev_depends"; fi
 for p in gnuplot-nox mrpt-apps; do
   grep -q "$p" <<< "$recommends" || fail "$p not in Recommends: $recommends"
@@ -50,19 +56,19 @@ for p in libeigen3-dev libmrpt-config-dev libsimbody-dev liburdfdom-dev libopenc
   grep -q "$p" <<< "$dev_depends" || fail "$p not in libtfservo-dev's Depends: $dev_depends"
 done
 
-for p in tfservo libtfservo-dev; do
+for p in tfservo libtfservo-dev python3-tfservo; do
   if dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed"; then
     echo "NOTE: $p $(dpkg-query -W -f='${Version}' "$p") was installed: replaced, then purged"
   fi
 done
 purge() {
-  echo "--- apt-get purge -y tfservo libtfservo-dev"
-  DEBIAN_FRONTEND=noninteractive apt-get purge -y tfservo libtfservo-dev || true
+  echo "--- apt-get purge -y tfservo libtfservo-dev python3-tfservo"
+  DEBIAN_FRONTEND=noninteractive apt-get purge -y tfservo libtfservo-dev python3-tfservo || true
 }
 trap purge EXIT
 
-echo "--- apt-get install -y ./$deb ./$dev"
-(cd "$out/deb" && DEBIAN_FRONTEND=noninteractive apt-get install -y "./$deb" "./$dev")
+echo "--- apt-get install -y ./$deb ./$dev ./$py"
+(cd "$out/deb" && DEBIAN_FRONTEND=noninteractive apt-get install -y "./$deb" "./$dev" "./$py")
 
 dpkg -L tfservo > "$out/deb/installed.txt"
 dpkg -L libtfservo-dev > "$out/deb/installed-dev.txt"
@@ -185,15 +191,40 @@ tail -n 2 own-robot.txt
 cat run-experiment.txt
 grep -q "table1_thresholds: converged" run-experiment.txt || fail "run-experiment did not converge"
 
+# The Python module, imported from outside the source tree by Debian's
+# python3 (no PYTHONPATH): the installed one, finding the installed shared
+# files; then its installed examples, copied away and run.
+dpkg -L python3-tfservo > "$out/deb/installed-py.txt"
+grep -q '^/usr/lib/python3/dist-packages/tfservo/_tfservo\.cpython-.*\.so$' "$out/deb/installed-py.txt" ||
+  fail "no extension module in python3-tfservo"
+(cd "$out/run" && env -u PYTHONPATH -u TFSERVO_SHARE_DIR /usr/bin/python3 -c "
+import tfservo
+assert tfservo.__file__.startswith('/usr/lib/python3/dist-packages/tfservo/'), tfservo.__file__
+assert tfservo.share_dir == '/usr/share/tfservo', tfservo.share_dir
+r = tfservo.run('paper/table1_thresholds.ini', set={'features.source': 'projection'})
+assert r.status == 'converged', r.summary
+print('import tfservo: %s, %s after %d frames' % (tfservo.__version__, r.status, r.summary['frames']))
+") > python.txt || fail "import tfservo failed: $(cat python.txt)"
+cat python.txt
+rm -rf "$out/pyexamples"
+cp -r /usr/share/doc/python3-tfservo/examples "$out/pyexamples"
+(cd "$out/pyexamples" && env -u PYTHONPATH MPLBACKEND=Agg /usr/bin/python3 compare_strategies.py --count 20 --out cmp &&
+   env -u PYTHONPATH MPLBACKEND=Agg /usr/bin/python3 custom_loop.py --out loop) > pyexamples.txt ||
+  fail "the Python examples failed: $(cat pyexamples.txt)"
+for f in cmp/success_rate.png loop/error.png; do
+  test -s "$out/pyexamples/$f" || fail "the Python examples wrote no $f"
+done
+
 trap - EXIT
 purge
-for p in tfservo libtfservo-dev; do
+for p in tfservo libtfservo-dev python3-tfservo; do
   if dpkg-query -W -f='${Status}' "$p" 2>/dev/null | grep -q "ok installed"; then
     fail "$p still installed after purge"
   fi
 done
 for f in /usr/bin/tfservo-run /usr/share/tfservo /usr/share/doc/tfservo /usr/include/tfservo \
-         "/usr/lib/$multiarch/cmake/tfservo" /usr/share/bash-completion/completions/tfservo; do
+         "/usr/lib/$multiarch/cmake/tfservo" /usr/share/bash-completion/completions/tfservo \
+         /usr/lib/python3/dist-packages/tfservo; do
   test ! -e "$f" || fail "$f left after purge"
 done
-echo "PASS: $deb ($(du -k "$out/deb/$deb" | cut -f1) KiB) and $dev ($(du -k "$out/deb/$dev" | cut -f1) KiB) built, installed, run (converged), examples built against them, purged"
+echo "PASS: $deb ($(du -k "$out/deb/$deb" | cut -f1) KiB), $dev ($(du -k "$out/deb/$dev" | cut -f1) KiB) and $py ($(du -k "$out/deb/$py" | cut -f1) KiB) built, installed, run (converged), examples built and run against them, purged"
