@@ -5,7 +5,7 @@
 # so that PYTHONPATH=build/python imports it; the install puts it in
 # TFSERVO_PYTHON_INSTALL_DIR (Debian's dist-packages).
 pybind11_add_module(tfservo_python MODULE
-  src/module.cpp src/arrays.cpp src/controller.cpp src/robots.cpp src/runs.cpp src/campaigns.cpp)
+  src/module.cpp src/arrays.cpp src/controller.cpp src/robots.cpp src/runs.cpp src/campaigns.cpp src/runs_jsonl.cpp)
 set_target_properties(tfservo_python PROPERTIES
   OUTPUT_NAME _tfservo
   LIBRARY_OUTPUT_DIRECTORY ${PROJECT_BINARY_DIR}/python/tfservo)

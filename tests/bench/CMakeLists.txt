@@ -26,3 +26,13 @@ add_test(NAME bench
     --benchmark_out=${CMAKE_BINARY_DIR}/bench-ci.json --benchmark_out_format=json)
 set_tests_properties(bench PROPERTIES LABELS bench TIMEOUT 300
   FAIL_REGULAR_EXPRESSION "ERROR OCCURRED")
+
+# The Python package's costs beside their C++ figures (bench_python.py;
+# `make bench` runs it in full): a short run here too.
+if(TFSERVO_BUILD_PYTHON)
+  add_test(NAME bench_python
+    COMMAND ${Python3_EXECUTABLE} ${CMAKE_CURRENT_SOURCE_DIR}/bench_python.py --quick
+      --bench $<TARGET_FILE:tfservo-bench> --run $<TARGET_FILE:tfservo-run>)
+  set_tests_properties(bench_python PROPERTIES LABELS bench TIMEOUT 300
+    ENVIRONMENT "PYTHONPATH=${PROJECT_BINARY_DIR}/python;PYTHONDONTWRITEBYTECODE=1")
+endif()

@@ -2,6 +2,7 @@
 for wall times), load_runs against the file's lines, and the statistics
 against their closed forms."""
 
+import json
 import math
 import os
 
@@ -136,3 +137,24 @@ def test_bad_campaign_input(tmp_path):
     with pytest.raises(tfservo.ConfigError, match="runs.jsonl"):
         tfservo.load_runs(tmp_path)
     assert not (tmp_path / "runs.jsonl").exists()
+
+
+def test_load_runs_reads_any_json_line_and_skips_torn_ones(tmp_path):
+    """Lines RunStore would not write still read as JSON says (an escape,
+    other spacing, unknown members); a torn line is skipped; a later line of
+    the same name replaces the earlier one in its place."""
+    lines = [
+        {"name": "a", "status": "converged", "frames": 10, "min_limit_margin": 0.1, "q_init": {"si": [1, 2]}},
+        {"name": "b", "status": "error", "error": "bad \"quote\" \u00e9\n", "frames": 0, "extra": {"x": [1, {}]}},
+        {"name": "a", "status": "max_frames", "frames": 20, "final_err_px": None, "q_init": {"mm_deg": [], "si": [3, 4]}},
+    ]
+    text = "\n".join(json.dumps(l, indent=None, separators=(",", ":") if i else (", ", ": "))
+                     for i, l in enumerate(lines))
+    (tmp_path / "runs.jsonl").write_text(text.replace('"frames":0', '"frames" : 0') + '\n{"name": "c", "stat')
+    runs = tfservo.load_runs(tmp_path)
+    assert runs["name"].tolist() == ["a", "b"]
+    assert runs["status"].tolist() == ["max_frames", "error"]
+    assert runs["frames"].tolist() == [20, 0]
+    assert runs["error"].tolist() == ["", "bad \"quote\" \u00e9\n"]
+    assert numpy.isnan(runs["final_err_px"]).all()
+    assert runs["q_init"][0].tolist() == [3, 4] and numpy.isnan(runs["q_init"][1]).all()

@@ -50,6 +50,22 @@ py::array readableCopy(py::array a)
 }
 }  // namespace
 
+py::array textArray(const std::vector<std::string_view>& strings)
+{
+	const std::vector<py::ssize_t> shape{static_cast<py::ssize_t>(strings.size())};
+	py::array out(py::dtype("O"), shape);
+	auto** slots = static_cast<PyObject**>(out.mutable_data());
+	for (std::size_t i = 0; i < strings.size(); ++i)
+	{
+		PyObject* text =
+			PyUnicode_DecodeUTF8(strings[i].data(), static_cast<py::ssize_t>(strings[i].size()), "replace");
+		if (!text) throw py::error_already_set();
+		Py_XDECREF(slots[i]);
+		slots[i] = text;
+	}
+	return out;
+}
+
 std::string shapeText(const std::vector<Eigen::Index>& shape)
 {
 	std::string text = "(";

@@ -10,6 +10,7 @@
 #include <pybind11/pybind11.h>
 
 #include <string>
+#include <string_view>
 #include <vector>
 
 namespace tfservo::python
@@ -43,6 +44,12 @@ class ArrayArg
 	py::array array_;  ///< keeps the data alive
 	View view_;
 };
+
+/// A numpy array of str objects (dtype object, as pandas keeps text) from
+/// UTF-8 strings, made here rather than through a list: a fixed-width
+/// '<Un' array of a campaign's overrides would take 80 MB. A byte that is
+/// no UTF-8 becomes U+FFFD.
+py::array textArray(const std::vector<std::string_view>& strings);
 
 /// The shape as Python writes it: "(6, 7)", "(12,)", "(n, 2)".
 std::string shapeText(const std::vector<Eigen::Index>& shape);

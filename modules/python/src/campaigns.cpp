@@ -8,14 +8,11 @@
 #include <tfservo/executors/Campaign.h>
 #include <tfservo/experiment/OutputFolder.h>
 
-#include <nlohmann/json.hpp>
-
 #include <csignal>
-#include <fstream>
-#include <map>
 
 #include "arrays.h"
 #include "bindings.h"
+#include "runs_jsonl.h"
 
 namespace tfservo::python
 {
@@ -132,88 +129,49 @@ py::dict loadRuns(const std::string& dir)
 	if (files.empty())
 		throw config::ConfigError(
 			dir, "", "", "", "a campaign folder with runs.jsonl (a run_outputs = summary campaign)");
-	std::vector<nlohmann::json> lines;
-	std::map<std::string, std::size_t> index;
+	std::vector<RunRecord> records;
 	{
 		const py::gil_scoped_release unlocked;
-		for (const auto& file : files)
-		{
-			std::ifstream in(file);
-			std::string line;
-			while (std::getline(in, line))
-			{
-				auto j = nlohmann::json::parse(line, nullptr, false);
-				if (j.is_discarded() || !j.is_object() || !j.contains("name") || !j["name"].is_string()) continue;
-				const std::string name = j["name"];
-				const auto [it, added] = index.emplace(name, lines.size());
-				if (added)
-					lines.push_back(std::move(j));
-				else
-					lines[it->second] = std::move(j);
-			}
-		}
+		records = readRunsFiles(files);
 	}
-	const auto n = static_cast<py::ssize_t>(lines.size());
+	const auto n = static_cast<py::ssize_t>(records.size());
 	std::size_t joints = 0;
-	for (const auto& j : lines)
-		if (j.contains("q_init") && j["q_init"].contains("si")) joints = std::max(joints, j["q_init"]["si"].size());
+	for (const auto& r : records) joints = std::max(joints, r.q_init.size());
 
-	const auto text = [&](const char* key) {
-		std::vector<std::string> v;
-		v.reserve(lines.size());
-		for (const auto& j : lines) v.push_back(j.contains(key) && j[key].is_string() ? j[key].get<std::string>() : "");
-		return v;
+	const auto text = [&](std::string RunRecord::*member) {
+		std::vector<std::string_view> v;
+		v.reserve(records.size());
+		for (const auto& r : records) v.emplace_back(r.*member);
+		return textArray(v);
 	};
-	const auto number = [&](const char* key) {
+	const auto number = [&](double RunRecord::*member) {
 		py::array_t<double> a(n);
-		double* data = a.mutable_data();
-		for (py::ssize_t i = 0; i < n; ++i)
-		{
-			const auto& j = lines[static_cast<std::size_t>(i)];
-			data[i] = j.contains(key) && j[key].is_number() ? j[key].get<double>() : std::nan("");
-		}
+		for (py::ssize_t i = 0; i < n; ++i) a.mutable_data()[i] = records[static_cast<std::size_t>(i)].*member;
 		return a;
 	};
 	py::array_t<std::int64_t> frames(n);
 	py::array_t<double> q_init({n, static_cast<py::ssize_t>(joints)});
-	std::vector<std::string> overrides, at_limit;
 	for (py::ssize_t i = 0; i < n; ++i)
 	{
-		const auto& j = lines[static_cast<std::size_t>(i)];
-		frames.mutable_data()[i] =
-			j.contains("frames") && j["frames"].is_number() ? j["frames"].get<std::int64_t>() : -1;
+		const RunRecord& r = records[static_cast<std::size_t>(i)];
+		frames.mutable_data()[i] = r.frames;
 		for (std::size_t k = 0; k < joints; ++k)
-		{
-			const auto& si = j.contains("q_init") ? j["q_init"].value("si", nlohmann::json::array()) : nlohmann::json();
-			q_init.mutable_at(i, static_cast<py::ssize_t>(k)) =
-				si.is_array() && k < si.size() && si[k].is_number() ? si[k].get<double>() : std::nan("");
-		}
-		std::string o, l;
-		if (j.contains("overrides") && j["overrides"].is_array())
-			for (const auto& w : j["overrides"])
-				if (w.is_string()) o += (o.empty() ? "" : " ") + w.get<std::string>();
-		if (j.contains("joints_at_limit") && j["joints_at_limit"].is_array())
-			for (const auto& w : j["joints_at_limit"])
-				if (w.is_number_integer()) l += (l.empty() ? "" : " ") + std::to_string(w.get<int>());
-		overrides.push_back(std::move(o));
-		at_limit.push_back(std::move(l));
+			q_init.mutable_at(i, static_cast<py::ssize_t>(k)) = k < r.q_init.size() ? r.q_init[k] : RunRecord::kNaN;
 	}
-	const py::module_ numpy = py::module_::import("numpy");
-	const auto strings = [&](const std::vector<std::string>& v) { return numpy.attr("array")(py::cast(v), "U"); };
 	py::dict d;
-	d["name"] = strings(text("name"));
-	d["group"] = strings(text("group"));
-	d["status"] = strings(text("status"));
+	d["name"] = text(&RunRecord::name);
+	d["group"] = text(&RunRecord::group);
+	d["status"] = text(&RunRecord::status);
 	d["frames"] = frames;
-	d["final_err_px"] = number("final_err_px");
-	d["min_limit_margin"] = number("min_limit_margin");
-	d["task_scale_min"] = number("task_scale_min");
-	d["wall_time_s"] = number("wall_time_s");
-	d["joints_at_limit"] = strings(at_limit);
-	d["overrides"] = strings(overrides);
+	d["final_err_px"] = number(&RunRecord::final_err_px);
+	d["min_limit_margin"] = number(&RunRecord::min_limit_margin);
+	d["task_scale_min"] = number(&RunRecord::task_scale_min);
+	d["wall_time_s"] = number(&RunRecord::wall_time_s);
+	d["joints_at_limit"] = text(&RunRecord::joints_at_limit);
+	d["overrides"] = text(&RunRecord::overrides);
 	d["q_init"] = q_init;
-	d["error"] = strings(text("error"));
-	d["config"] = strings(text("config"));
+	d["error"] = text(&RunRecord::error);
+	d["config"] = text(&RunRecord::config);
 	return d;
 }
 }  // namespace

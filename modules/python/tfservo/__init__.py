@@ -253,7 +253,8 @@ class Robot(_tfservo._Robot):
 
 class Runs:
     """A campaign's records (runs.jsonl) as columns: name, group, status,
-    overrides, joints_at_limit, error, config (str arrays); frames (int64);
+    overrides, joints_at_limit, error, config (arrays of str, dtype object,
+    as pandas keeps text); frames (int64);
     final_err_px, min_limit_margin, task_scale_min, wall_time_s (float64,
     NaN when unknown); q_init (runs x joints, SI)."""
 
