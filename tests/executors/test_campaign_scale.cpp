@@ -19,6 +19,7 @@
 #include <sys/wait.h>
 
 #include <chrono>
+#include <cstdio>
 #include <map>
 #include <set>
 #include <sstream>
@@ -173,6 +174,41 @@ TEST(CampaignScale, ANumericGridKeyGetsASuccessFigureAgainstItsLevels)
 	EXPECT_TRUE(test::fs::exists(out / "plots" / "frames_ecdf_experiment_latency_frames.png"));
 	for (const char* title : {"\"secondary=none\"", "\"secondary=thresholds\"", "\"sns limits=sns\""})
 		EXPECT_NE(script.find("title " + std::string(title)), std::string::npos) << title << "\n" << script;
+	// The groups' figure: each group by its short name (the sections' shared
+	// "lag" dropped, and lag_sns's one limits value), the axis zoomed to the
+	// intervals it shows.
+	const auto rate_at = script.find("$rate << EOD\n");
+	ASSERT_NE(rate_at, std::string::npos);
+	std::istringstream rate_rows(script.substr(rate_at + 13, script.find("EOD", rate_at + 13) - rate_at - 13));
+	double lowest = 1, highest = 0;
+	std::vector<std::string> names;
+	for (std::string row; std::getline(rate_rows, row);)
+	{
+		std::istringstream cells(row);
+		int k;
+		double rate, low, high;
+		cells >> k >> rate >> low >> high;
+		lowest = std::min(lowest, low);
+		highest = std::max(highest, high);
+		names.push_back(row.substr(row.find('"')));
+	}
+	ASSERT_EQ(names.size(), 9u);
+	EXPECT_EQ(names[0], "\"secondary=none experiment.latency_frames=0\"");
+	EXPECT_EQ(names[8], "\"sns experiment.latency_frames=4\"");
+	const auto title_at = script.find("set title 'Success rate per group");
+	ASSERT_NE(title_at, std::string::npos);
+	double x_low, x_high;
+	ASSERT_EQ(
+		std::sscanf(script.c_str() + script.find("set xrange [", title_at), "set xrange [%lf:%lf]", &x_low, &x_high),
+		2);
+	EXPECT_LE(x_low, lowest);
+	EXPECT_GE(x_high, highest);
+	EXPECT_LE(x_high - x_low, 1.1 * (highest - lowest) + 0.02 + 1e-12);
+	// One row per group, its name on the axis (no name cut: a margin for the longest).
+	EXPECT_NE(script.find("set yrange [9 - 0.5:-0.5]", title_at), std::string::npos);
+	std::size_t longest = 0;
+	for (const auto& name : names) longest = std::max(longest, name.size() - 2);  // without the quotes
+	EXPECT_NE(script.find("set lmargin " + std::to_string(longest + 2) + "\n", title_at), std::string::npos);
 	const std::vector<std::string> methods = {
 		"random.lag controller.secondary=none", "random.lag controller.secondary=thresholds",
 		"random.lag_sns controller.limits=sns"};

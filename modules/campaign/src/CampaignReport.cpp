@@ -13,6 +13,7 @@
 #include <filesystem>
 #include <map>
 #include <optional>
+#include <set>
 
 namespace tfservo::campaign
 {
@@ -317,13 +318,12 @@ std::vector<Sweep> numericSweeps(const CampaignStatistics& stats)
 	return out;
 }
 
-/// The methods' names in a sweep's legend: figureLabel without the start
-/// of the section names they all share (a section named that start, then
-/// "latency" of latency and latency_marey: "marey ...").
-std::map<std::string, std::string> legendNames(const Sweep& sweep)
+/// Labels (figureLabel's) without the start of the section names they all
+/// share (a section named that start, then "latency" of latency and
+/// latency_marey: "marey ..."): the names a figure's axis or legend shows.
+std::vector<std::string> shortNames(const std::vector<std::string>& labels)
 {
-	std::vector<std::string> labels;
-	for (const auto& [method, at] : sweep.methods) labels.push_back(figureLabel(method));
+	if (labels.empty()) return {};
 	auto section = [](const std::string& label) { return label.substr(0, label.find(' ')); };
 	std::string common = section(labels.front());
 	for (const auto& l : labels)
@@ -333,20 +333,40 @@ std::map<std::string, std::string> legendNames(const Sweep& sweep)
 		while (n < common.size() && n < name.size() && common[n] == name[n]) ++n;
 		common.resize(n);
 	}
-	std::map<std::string, std::string> names;
-	std::size_t i = 0;
-	for (const auto& [method, at] : sweep.methods)
+	std::vector<std::string> names;
+	for (const auto& label : labels)
 	{
-		const std::string& label = labels[i++];
 		const std::string name = section(label);
 		std::string rest = label.substr(common.size());
 		if (labels.size() < 2 || !(name == common || name[common.size()] == '_'))
 			rest = label;  // no whole word to drop
 		else if (!rest.empty() && (rest[0] == '_' || rest[0] == ' '))
 			rest.erase(0, 1);
-		names[method] = rest.empty() ? label : rest;
+		names.push_back(rest.empty() ? label : rest);
 	}
 	return names;
+}
+
+/// The methods' names in a sweep's legend.
+std::map<std::string, std::string> legendNames(const Sweep& sweep)
+{
+	std::vector<std::string> labels;
+	for (const auto& [method, at] : sweep.methods) labels.push_back(figureLabel(method));
+	const std::vector<std::string> names = shortNames(labels);
+	std::map<std::string, std::string> by_method;
+	std::size_t i = 0;
+	for (const auto& [method, at] : sweep.methods) by_method[method] = names[i++];
+	return by_method;
+}
+
+/// A success-rate axis ("x" or "y") zoomed to the intervals [low, high] it
+/// shows, with room around them so that a rate of 0 or 1 stays off the
+/// border.
+std::string rateRange(const char* axis, double low, double high)
+{
+	const double pad = std::max(0.01, 0.05 * (high - low));
+	return std::string("set ") + axis + "range [" + config::formatDouble(low - pad) + ":" +
+		   config::formatDouble(high + pad) + "]\n";
 }
 
 /// Per swept numeric key: the success rate against its level, one curve
@@ -392,15 +412,12 @@ std::vector<Figure> sweepFigures(
 							 "_ecdf using 1:2 with steps lw 2" + title;
 			}
 		}
-		const double pad = std::max(0.01, 0.05 * (high - low));
 		const std::string x_label = sweep.key + (sweep.vector ? " (its first number)" : "");
 		figures.push_back(
 			{"success_vs_" + id, common + "set title 'Success rate against " + sweep.key +
 									 ", 95 % Wilson interval'\nset xlabel " + gnuplotString(x_label) +
-									 "\nset ylabel 'success rate'\n" + "set yrange [" +
-									 config::formatDouble(std::max(0.0, low - pad)) + ":" +
-									 config::formatDouble(std::min(1.0, high + pad)) +
-									 "]\nset offsets graph 0.03, graph 0.03, 0, 0\n" + "set key below\n" + rate_plot});
+									 "\nset ylabel 'success rate'\n" + rateRange("y", low, high) +
+									 "set offsets graph 0.03, graph 0.03, 0, 0\n" + "set key below\n" + rate_plot});
 		if (ecdf_plot.size() > 5)
 			figures.push_back(
 				{"frames_ecdf_" + id,
@@ -415,6 +432,47 @@ std::vector<Figure> sweepFigures(
 	return figures;
 }
 
+/// The groups' labels (figureLabel's) without the keys whose value is the
+/// same in every group of their section (a section of one group is named
+/// by its section alone): "large projection=large secondary=thresholds"
+/// becomes "large" beside "paper secondary=none", "paper secondary=velocity".
+std::vector<std::string> withoutConstantKeys(const std::vector<std::string>& labels)
+{
+	std::map<std::string, std::map<std::string, std::set<std::string>>> values;	 // section: key: values
+	std::map<std::string, int> groups;
+	std::vector<std::vector<std::string>> words;
+	for (const auto& label : labels)
+	{
+		words.push_back(gridTokens(label, false));
+		if (words.back().empty()) words.back().push_back(label);
+		const std::string& section = words.back().front();
+		++groups[section];
+		for (std::size_t i = 1; i < words.back().size(); ++i)
+		{
+			const std::string& w = words.back()[i];
+			const auto eq = w.find('=');
+			values[section][w.substr(0, eq)].insert(eq == std::string::npos ? "" : w.substr(eq + 1));
+		}
+	}
+	std::vector<std::string> out;
+	for (const auto& w : words)
+	{
+		std::string name = w.front();
+		for (std::size_t i = 1; i < w.size(); ++i)
+			if (values[w.front()][w[i].substr(0, w[i].find('='))].size() > 1) name += " " + w[i];
+		out.push_back(name);
+	}
+	return out;
+}
+
+/// The left margin, in characters, that the longest name needs.
+int labelMargin(const std::vector<std::string>& names)
+{
+	std::size_t longest = 0;
+	for (const auto& name : names) longest = std::max(longest, name.size());
+	return std::clamp(static_cast<int>(longest) + 2, 10, 70);
+}
+
 /// The groups a figure shows at most: beyond, its curves are no longer
 /// told apart (and gnuplot takes minutes); the table has them all.
 constexpr std::size_t kFigureGroups = 40;
@@ -427,14 +485,20 @@ std::string campaignFigures(
 	const CampaignStatistics& stats, const std::vector<RunSummary>& records, const fs::path& out)
 {
 	const std::size_t n = std::min(stats.groups.size(), kFigureGroups);
+	std::vector<std::string> labels;
+	for (std::size_t k = 0; k < n; ++k) labels.push_back(figureLabel(stats.groups[k].label));
+	const std::vector<std::string> names = shortNames(withoutConstantKeys(labels));
 	std::string rate;
+	double low = 1, high = 0, margin_max = 0;
 	for (std::size_t k = 0; k < n; ++k)
 	{
 		const auto& g = stats.groups[k];
 		if (!g.finished) continue;
 		rate += std::to_string(k) + " " + config::formatDouble(g.success_rate) + " " +
 				config::formatDouble(g.success_interval.low) + " " + config::formatDouble(g.success_interval.high) +
-				" " + gnuplotString(figureLabel(g.label)) + "\n";
+				" " + gnuplotString(names[k]) + "\n";
+		low = std::min(low, g.success_interval.low);
+		high = std::max(high, g.success_interval.high);
 	}
 	std::vector<std::pair<std::string, std::string>> data = {{"rate", rate}};
 	std::string ecdf_plot = "plot ", margin_plot = "plot ";
@@ -449,10 +513,13 @@ std::string campaignFigures(
 		{
 			const RunSummary& r = records[i];
 			if (isFinal(r.status) && std::isfinite(r.min_limit_margin))
+			{
 				histogram[k][std::clamp(static_cast<int>(r.min_limit_margin / bin), 0, bins - 1)] += 1.0 / g.finished;
+				margin_max = std::max(margin_max, r.min_limit_margin);
+			}
 		}
 		data.emplace_back("ecdf" + std::to_string(k), ecdfBlock(g, records));
-		const std::string title = " title " + gnuplotString(figureLabel(g.label));
+		const std::string title = " title " + gnuplotString(names[k]);
 		ecdf_plot += std::string(ecdf_plot.size() > 5 ? ", " : "") + "$ecdf" + std::to_string(k) +
 					 " using 1:2 with steps lw 2" + title;
 		margin_plot += std::string(margin_plot.size() > 5 ? ", " : "") + "$margin using 1:" + std::to_string(k + 2) +
@@ -469,24 +536,36 @@ std::string campaignFigures(
 	if (rate.empty()) return "";
 
 	const std::string common = "set termoption noenhanced\n";
+	// The curves' names beside the plot, where they cover no curve, one
+	// line each: the figure as tall as they need.
+	const std::string key = "set key outside right top Left reverse samplen 2\n";
+	const int key_height = std::max(600, 140 + 17 * static_cast<int>(n));
 	std::vector<Figure> figures = {
+		// One row per group, its name on the left where it reads whole, the
+		// rate axis zoomed to the intervals, the figure as tall as its rows.
 		{"success_rate",
 		 common +
-			 "set title 'Success rate per group (converged, no joint at a hard stop), 95 % Wilson interval'\n"
-			 "set ylabel 'success rate'\nset yrange [0:1.05]\nset xrange [-0.5:" +
-			 std::to_string(n) +
-			 " - 0.5]\nset xtics rotate by -25\nset bmargin 7\nunset key\n"
-			 "plot $rate using 1:2:3:4:xticlabels(5) with yerrorbars pt 7 ps 1.5 lw 2"},
-		{"frames_ecdf", common +
-							"set title 'Frames to converge: fraction of the finished runs converged within N frames'\n"
-							"set xlabel 'frames'\nset ylabel 'fraction of the runs'\nset yrange [0:1.05]\nset key "
-							"inside bottom right\n" +
-							ecdf_plot},
-		{"limit_margin", common +
-							 "set title 'Min limit margin over each run (fraction of the finished runs per 0.01 bin)'\n"
-							 "set xlabel 'min over time and joints of the distance to the nearest limit / range'\n"
-							 "set ylabel 'fraction of the runs'\nset xrange [0:0.5]\nset key inside top right\n" +
-							 margin_plot}};
+			 "set title 'Success rate per group, 95 % Wilson interval'\n"
+			 "set xlabel 'success rate (converged, no joint at a hard stop)'\n" +
+			 rateRange("x", low, high) + "set yrange [" + std::to_string(n) +
+			 " - 0.5:-0.5]\nset ytics scale 0\nset lmargin " + std::to_string(labelMargin(names)) +
+			 "\nset grid xtics noytics\nunset key\n"
+			 "plot $rate using 2:1:3:4:yticlabels(5) with xerrorbars pt 7 ps 1.2 lw 2",
+		 std::max(600, 120 + 22 * static_cast<int>(n))},
+		{"frames_ecdf",
+		 common +
+			 "set title 'Frames to converge (ECDF of the finished runs)'\n"
+			 "set xlabel 'frames'\nset ylabel 'fraction of the finished runs converged within N frames'\nset yrange "
+			 "[0:1.05]\n" +
+			 key + ecdf_plot,
+		 key_height},
+		{"limit_margin",
+		 common +
+			 "set title 'Min limit margin per run, 0.01 bins'\n"
+			 "set xlabel 'min limit margin (of the range)'\n"
+			 "set ylabel 'fraction of the finished runs'\nset xrange [0:" +
+			 config::formatDouble(std::min(0.5, std::ceil((margin_max + bin) / bin) * bin)) + "]\n" + key + margin_plot,
+		 key_height}};
 	for (Figure& f : sweepFigures(stats, records, data)) figures.push_back(std::move(f));
 	std::string md = "\n## Figures\n\n";
 	if (n < stats.groups.size())

@@ -156,8 +156,13 @@ std::vector<std::string> drawFigures(
 	const std::string page = loadTemplate("page.gp");
 	for (const auto& f : figures)
 		for (const auto& [ext, terminal] : kFormats)
-			script +=
-				fill(page, {{"FIGURE", f.commands}, {"TERMINAL", terminal}, {"OUTPUT", f.name + "." + ext}}, "page.gp");
+			script += fill(
+				page,
+				{{"FIGURE", f.commands},
+				 {"TERMINAL", terminal},
+				 {"OUTPUT", f.name + "." + ext},
+				 {"HEIGHT", std::to_string(f.height_px)}},
+				"page.gp");
 
 	const fs::path plots(dir);
 	if (fs::is_symlink(plots)) throw PlotError(plots.string() + ": a symlink, expected the figures' own folder");

@@ -1,8 +1,8 @@
 ## One figure drawn into one file: @TERMINAL@ is pngcairo or svg, @OUTPUT@
 ## the file name (NAME.png, NAME.svg), @FIGURE@ the figure's own template
-## (error-point.gp, cost.gp, ...) filled in.
+## (error-point.gp, cost.gp, ...) filled in, @HEIGHT@ its height in pixels.
 reset
-set terminal @TERMINAL@ size 900,600 enhanced font 'Sans,11'
+set terminal @TERMINAL@ size 900,@HEIGHT@ enhanced font 'Sans,11'
 set output '@OUTPUT@'
 set grid
 set key outside right top

@@ -33,6 +33,7 @@ class PlotError : public std::runtime_error
 struct Figure
 {
 	std::string name, commands;
+	int height_px = 600;  ///< 900 px wide; taller for a figure of many rows
 };
 
 /// The head of a figures.gp that holds named data blocks inline
