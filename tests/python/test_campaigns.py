@@ -158,3 +158,12 @@ def test_load_runs_reads_any_json_line_and_skips_torn_ones(tmp_path):
     assert runs["error"].tolist() == ["", "bad \"quote\" \u00e9\n"]
     assert numpy.isnan(runs["final_err_px"]).all()
     assert runs["q_init"][0].tolist() == [3, 4] and numpy.isnan(runs["q_init"][1]).all()
+
+
+def test_a_shipped_campaign_is_found_by_its_path_under_ini(tmp_path):
+    result = tfservo.run_campaign("campaigns/methods.ini", out=tmp_path, jobs=2)
+    # A sweep is one group: its 12 runs, each in its own folder.
+    assert [(g["group"], g["runs"], g["finished"]) for g in result.groups] == [("sweep.methods", 12, 12)]
+    assert len([d for d in tmp_path.iterdir() if (d / "summary.json").exists()]) == 12
+    assert (tmp_path / "report.md").exists()
+    assert repr(tfservo.campaign_statistics("campaigns/methods.ini", out=tmp_path)) == repr(result.groups)

@@ -5,6 +5,7 @@
 #include <tfservo/campaign/CampaignStatistics.h>
 #include <tfservo/campaign/RunStore.h>
 #include <tfservo/config/ConfigError.h>
+#include <tfservo/config/paths.h>
 #include <tfservo/executors/Campaign.h>
 #include <tfservo/experiment/OutputFolder.h>
 
@@ -91,7 +92,7 @@ py::tuple runCampaign(
 	const std::string& ini, const std::vector<std::string>& overrides, const std::string& out, int jobs, bool resume,
 	bool resume_changed, bool quiet, py::object progress)
 {
-	const CampaignPlan plan = CampaignPlan::load(ini, overrides);
+	const CampaignPlan plan = CampaignPlan::load(config::resolveIniFile(ini).string(), overrides);
 	executors::CampaignOptions options;
 	options.out_dir = out.empty() ? (std::filesystem::path("out") / plan.name).string() : out;
 	experiment::checkOutputFolder(options.out_dir, "out");
@@ -199,7 +200,7 @@ campaign reports give every success rate.)doc");
 	m.def(
 		"campaign_statistics",
 		[](const std::string& ini, const std::vector<std::string>& overrides, const std::string& out) {
-			const CampaignPlan plan = CampaignPlan::load(ini, overrides);
+			const CampaignPlan plan = CampaignPlan::load(config::resolveIniFile(ini).string(), overrides);
 			const campaign::RunStore store(out.empty() ? (std::filesystem::path("out") / plan.name).string() : out);
 			std::vector<campaign::RunSummary> records(plan.runs.size());
 			const auto logged = store.loggedRecords(plan);

@@ -318,7 +318,8 @@ class CampaignResult:
 def run_campaign(ini, out=None, jobs=1, set=None, resume=False, resume_changed=False, quiet=True, progress=None):
     """Runs a campaign file on this machine, as tfservo-campaign does (the
     same folders, runs.jsonl, campaign.csv and report.md), and returns its
-    CampaignResult.
+    CampaignResult. A relative path not found from here is looked up in the
+    shipped ini/ folder ("campaigns/methods.ini").
 
     out       the output folder (default out/<campaign name>)
     jobs      runs at a time (processes)
