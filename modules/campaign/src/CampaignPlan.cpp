@@ -509,6 +509,7 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 	CampaignPlan plan;
 	plan.file = path;
 	plan.overrides = overrides;
+	text.getContent(plan.effective_ini);
 	CampaignSection c;
 	campaignSchema().load(c, text);
 	plan.name = c.name;

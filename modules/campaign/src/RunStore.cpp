@@ -67,7 +67,14 @@ std::string configHash(const std::string& effective_ini)
 
 std::string runConfigHash(const PlannedRun& run)
 {
-	return run.config ? configHash(run.config->effectiveIni()) : std::string();
+	// Two threads may compute it at once: each stores the same value.
+	auto hash = std::atomic_load(&run.config_hash);
+	if (!hash)
+	{
+		hash = std::make_shared<const std::string>(run.config ? configHash(run.config->effectiveIni()) : std::string());
+		std::atomic_store(&run.config_hash, hash);
+	}
+	return *hash;
 }
 
 std::string runsLine(const PlannedRun& run, const RunSummary& r, const std::string& config_hash)
@@ -296,6 +303,21 @@ void RunStore::compactLog(const std::vector<std::string>& lines) const
 	record::writeFileAtomically(log.string(), text, record::Durability::Synced);
 }
 
+std::vector<RunSummary> RunStore::records(const CampaignPlan& plan, std::vector<std::string>* lines) const
+{
+	const bool logged = plan.run_outputs == RunOutputs::Summary;
+	const auto from_log = logged ? loggedRecords(plan, lines) : std::vector<std::optional<RunSummary>>{};
+	std::vector<RunSummary> records(plan.runs.size());
+	for (std::size_t i = 0; i < plan.runs.size(); ++i)
+	{
+		const auto r = logged ? from_log[i] : folderRecord(plan.runs[i]);
+		if (r) records[i] = *r;
+		records[i].name = plan.runs[i].name;
+		if (!r) records[i].status = RunStatus::NotRun;
+	}
+	return records;
+}
+
 void RunStore::writePlanRecord(const CampaignPlan& plan) const
 {
 	// std::map-backed: a campaign of millions of runs inserts in log time.
@@ -306,7 +328,8 @@ void RunStore::writePlanRecord(const CampaignPlan& plan) const
 		groups[run.group] = groups.value(run.group, std::size_t{0}) + 1;
 	}
 	nlohmann::json o;
-	o["file"] = plan.file;
+	// Absolute: --report-only plans the campaign again from any folder.
+	o["file"] = fs::absolute(plan.file).lexically_normal().string();
 	o["overrides"] = plan.overrides;
 	o["groups"] = groups;
 	o["runs"] = runs;

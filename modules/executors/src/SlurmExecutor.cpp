@@ -422,18 +422,8 @@ int runSlurm(
 	if (!slurm.wait) return 0;
 
 	// The records the submission started from, for the progress.
-	std::vector<RunSummary> before(plan.runs.size());
-	if (options.resume)
-	{
-		const RunStore store(fs::absolute(options.out_dir));
-		const auto logged = plan.run_outputs == RunOutputs::Summary ? store.loggedRecords(plan)
-																	: std::vector<std::optional<RunSummary>>{};
-		for (std::size_t i = 0; i < plan.runs.size(); ++i)
-		{
-			const auto r = plan.run_outputs == RunOutputs::Summary ? logged[i] : store.folderRecord(plan.runs[i]);
-			if (r) before[i] = *r;
-		}
-	}
+	const std::vector<RunSummary> before = options.resume ? RunStore(fs::absolute(options.out_dir)).records(plan)
+														  : std::vector<RunSummary>(plan.runs.size());
 	return follow(plan, s, before, options, log);
 }
 
@@ -493,29 +483,15 @@ int collectCampaign(const std::string& out_dir, mrpt::system::COutputLogger& log
 	const CampaignPlan& plan = loaded.plan;
 	const fs::path out = fs::absolute(out_dir);
 	const RunStore store(out);
-	std::vector<RunSummary> records(plan.runs.size());
+	std::vector<std::string> lines;
+	const std::vector<RunSummary> records = store.records(plan, &lines);
 	if (plan.run_outputs == RunOutputs::Summary)
 	{
-		std::vector<std::string> lines;
-		const auto logged = store.loggedRecords(plan, &lines);
 		std::string merged;
-		for (std::size_t i = 0; i < plan.runs.size(); ++i)
-		{
-			records[i] = logged[i] ? *logged[i] : RunSummary{};
-			records[i].name = plan.runs[i].name;
-			if (!logged[i]) records[i].status = RunStatus::NotRun;
-			if (!lines[i].empty()) merged += lines[i] + "\n";
-		}
+		for (const auto& line : lines)
+			if (!line.empty()) merged += line + "\n";
 		record::writeFileAtomically((out / "runs.jsonl").string(), merged);
 	}
-	else
-		for (std::size_t i = 0; i < plan.runs.size(); ++i)
-		{
-			const auto r = store.folderRecord(plan.runs[i]);
-			records[i] = r ? *r : RunSummary{};
-			records[i].name = plan.runs[i].name;
-			if (!r) records[i].status = RunStatus::NotRun;
-		}
 	CampaignResult result;
 	result.records = records;
 	result.wall_time_s = nowSeconds() - loaded.submission.started_at;

@@ -202,18 +202,7 @@ campaign reports give every success rate.)doc");
 		[](const std::string& ini, const std::vector<std::string>& overrides, const std::string& out) {
 			const CampaignPlan plan = CampaignPlan::load(config::resolveIniFile(ini).string(), overrides);
 			const campaign::RunStore store(out.empty() ? (std::filesystem::path("out") / plan.name).string() : out);
-			std::vector<campaign::RunSummary> records(plan.runs.size());
-			const auto logged = store.loggedRecords(plan);
-			for (std::size_t i = 0; i < plan.runs.size(); ++i)
-			{
-				if (logged[i])
-					records[i] = *logged[i];
-				else if (const auto r = store.folderRecord(plan.runs[i]))
-					records[i] = *r;
-				else
-					records[i].status = RunStatus::NotRun;
-			}
-			return statisticsList(plan, records);
+			return statisticsList(plan, store.records(plan));
 		},
 		py::arg("ini"), py::arg("overrides"), py::arg("out"));
 }

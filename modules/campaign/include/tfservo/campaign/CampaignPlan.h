@@ -40,6 +40,7 @@
 
 #include <tfservo/experiment/ExperimentConfig.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <vector>
@@ -86,6 +87,10 @@ struct PlannedRun
 	/// (a bad override fails its run, not the campaign).
 	std::optional<experiment::ExperimentConfig> config;
 	std::string config_error;
+	/// runConfigHash's value once computed (RunStore.h): the plan record,
+	/// --resume, the records read back and report.html all need it, and it
+	/// costs the configuration's whole effective INI text.
+	mutable std::shared_ptr<const std::string> config_hash;
 
 	/// The group its statistics are in: `group`, then the grid point if any
 	/// ("random.starts controller.secondary=none"); campaign.csv's group.
@@ -113,6 +118,7 @@ struct CampaignPlan
 {
 	std::string file;  ///< the campaign file
 	std::vector<std::string> overrides;	 ///< applied to it (tfservo-campaign --set)
+	std::string effective_ini;	///< the campaign file's text, the overrides applied
 	std::string name, description;
 	RunOutputs run_outputs = RunOutputs::Full;
 	std::vector<PlannedRun> runs;

@@ -86,6 +86,12 @@ class RunStore
 	std::vector<std::optional<RunSummary>> loggedRecords(
 		const CampaignPlan& plan, std::vector<std::string>* lines = nullptr) const;
 
+	/// The record of every planned run, in plan order, as the reports take
+	/// them: its loggedRecords line (summary outputs) or its folderRecord
+	/// (full outputs), named as planned; status not_run for a run without
+	/// one. With `lines` (summary outputs), each record's line ("" for none).
+	std::vector<RunSummary> records(const CampaignPlan& plan, std::vector<std::string>* lines = nullptr) const;
+
 	/// Rewrites runs.jsonl with `lines` (one per planned run, "" for none)
 	/// alone, each once, in the order runs.jsonl has them: through a
 	/// temporary file in DIR, fsync'd, and a rename, so that a reader sees
