@@ -158,6 +158,8 @@ TEST(Statistics, GroupsPairsAndFailuresCountedByHand)
 	EXPECT_EQ(stats.pairs[0].starts, 4);
 	EXPECT_EQ(stats.pairs[0].a_not_b, 1);
 	EXPECT_EQ(stats.pairs[0].b_not_a, 1);
+	EXPECT_EQ(stats.pairs[0].a_only_starts, std::vector<int>{3});  // none solves 3, thresholds does not
+	EXPECT_EQ(stats.pairs[0].b_only_starts, std::vector<int>{1});  // 1 converged on a stop under none
 
 	// Other starts: no pair.
 	plan.runs[9].overrides = {"robot.q_init=[1 0 0 0 0 0]"};

@@ -57,7 +57,7 @@ done
 
 expect "--set" tfservo-run --se
 expect "--list-keys" tfservo-run --li
-expect "--resume --resume-changed" tfservo-campaign --re
+expect "--report-only --resume --resume-changed" tfservo-campaign --re
 expect "--jobs" tfservo-campaign --jo
 expect "--gnuplot" tfservo-plot --gn
 expect "--line-length-m --line-width-m" tfservo-target --line

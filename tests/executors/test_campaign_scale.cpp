@@ -120,8 +120,9 @@ TEST(CampaignScale, SummaryRunsRecordWhatFullRunsDo)
 	std::set<std::string> entries;
 	for (const auto& e : test::fs::directory_iterator(summary)) entries.insert(e.path().filename());
 	EXPECT_EQ(
-		entries, (std::set<std::string>{
-					 ".tfservo-plan.json", ".tfservo.lock", "campaign.csv", "plots", "report.md", "runs.jsonl"}));
+		entries,
+		(std::set<std::string>{
+			".tfservo-plan.json", ".tfservo.lock", "campaign.csv", "plots", "report.html", "report.md", "runs.jsonl"}));
 	const auto log = lines(summary / "runs.jsonl");
 	ASSERT_EQ(log.size(), 8u);
 	for (const auto& line : log)

@@ -1,6 +1,7 @@
 #include "tfservo/campaign/CampaignReport.h"
 
 #include <tfservo/campaign/CampaignStatistics.h>
+#include <tfservo/campaign/HtmlReport.h>
 #include <tfservo/config/ConfigText.h>
 #include <tfservo/config/readers.h>
 #include <tfservo/experiment/Plots.h>
@@ -465,6 +466,17 @@ std::vector<std::string> withoutConstantKeys(const std::vector<std::string>& lab
 	return out;
 }
 
+}  // namespace
+
+std::vector<std::string> groupNames(const std::vector<std::string>& labels)
+{
+	std::vector<std::string> shown;
+	for (const auto& label : labels) shown.push_back(figureLabel(label));
+	return shortNames(withoutConstantKeys(shown));
+}
+
+namespace
+{
 /// The left margin, in characters, that the longest name needs.
 int labelMargin(const std::vector<std::string>& names)
 {
@@ -486,8 +498,8 @@ std::string campaignFigures(
 {
 	const std::size_t n = std::min(stats.groups.size(), kFigureGroups);
 	std::vector<std::string> labels;
-	for (std::size_t k = 0; k < n; ++k) labels.push_back(figureLabel(stats.groups[k].label));
-	const std::vector<std::string> names = shortNames(withoutConstantKeys(labels));
+	for (std::size_t k = 0; k < n; ++k) labels.push_back(stats.groups[k].label);
+	const std::vector<std::string> names = groupNames(labels);
 	std::string rate;
 	double low = 1, high = 0, margin_max = 0;
 	for (std::size_t k = 0; k < n; ++k)
@@ -584,27 +596,55 @@ std::string campaignFigures(
 	return md;
 }
 
+/// report.md as it is written: streamed to its file, and kept for
+/// report.html but for the runs table, which grows with the runs (the page
+/// has a table of its own).
+class ReportText
+{
+   public:
+	explicit ReportText(const fs::path& path) : file_(path.string()) {}
+	ReportText& operator+=(const std::string& text)
+	{
+		file_ << text;
+		if (kept_) text_ += text;
+		return *this;
+	}
+	void keep(bool kept) { kept_ = kept; }
+	/// Renames the file into place; returns the text kept.
+	std::string commit()
+	{
+		file_.commit();
+		return std::move(text_);
+	}
+
+   private:
+	record::AtomicFile file_;
+	std::string text_;
+	bool kept_ = true;
+};
+
 /// report.md's statistics: per group, the paired comparisons, the first
 /// failures with the command that reruns each, the figures.
 void statisticsSection(
-	const CampaignPlan& plan, const std::vector<RunSummary>& records, const fs::path& out, record::AtomicFile& md)
+	const CampaignPlan& plan, const std::vector<RunSummary>& records, const CampaignStatistics& stats,
+	const fs::path& out, ReportText& md)
 {
-	const CampaignStatistics stats = campaignStatistics(plan, records);
 	bool scales = false;
 	for (const auto& g : stats.groups) scales = scales || g.task_scale_runs > 0;
-	md << "## Statistics per group\n\n"
-		  "Solved: converged with no joint ever at a hard stop (min limit margin > 0). The rate is over the "
-		  "runs that ended on their own (converged, joint_limit, target_lost, max_frames), with its 95 % "
-		  "Wilson score interval; frames over the converged runs, margins over the finished runs "
-		  "(quantiles of type 7).\n\n";
+	md +=
+		"## Statistics per group\n\n"
+		"Solved: converged with no joint ever at a hard stop (min limit margin > 0). The rate is over the "
+		"runs that ended on their own (converged, joint_limit, target_lost, max_frames), with its 95 % "
+		"Wilson score interval; frames over the converged runs, margins over the finished runs "
+		"(quantiles of type 7).\n\n";
 	std::vector<std::string> columns = {"group",		"runs",			 "finished",	  "solved",
 										"success rate", "95 % interval", "frames median", "frames p90",
 										"frames max",	"margin min",	 "margin p5",	  "margin median"};
 	if (scales) columns.insert(columns.end(), {"task scale min", "task scale p5", "task scale median"});
 	columns.push_back("statuses");
-	md << "| " + joined(columns, " | ") + " |\n|";
-	for (std::size_t c = 0; c < columns.size(); ++c) md << " --- |";
-	md << "\n";
+	md += "| " + joined(columns, " | ") + " |\n|";
+	for (std::size_t c = 0; c < columns.size(); ++c) md += " --- |";
+	md += "\n";
 	for (const auto& g : stats.groups)
 	{
 		std::string statuses, sep;
@@ -613,91 +653,101 @@ void statisticsSection(
 			statuses += sep + status + " " + std::to_string(count);
 			sep = ", ";
 		}
-		md << "| " + g.label + " | " + std::to_string(g.runs.size()) + " | " + std::to_string(g.finished) + " | " +
-				  std::to_string(g.successes) + " | " + percent(g.success_rate) + " | " +
-				  (g.finished ? "[" + percent(g.success_interval.low) + ", " + percent(g.success_interval.high) + "]"
-							  : "") +
-				  " | " + fmt(g.frames_median, "%.1f") + " | " + fmt(g.frames_p90, "%.1f") + " | " +
-				  fmt(g.frames_max, "%.0f") + " | " + fmt(g.margin_min, "%.3g") + " | " + fmt(g.margin_p5, "%.4f") +
-				  " | " + fmt(g.margin_median, "%.4f") + " | " +
-				  (scales ? fmt(g.task_scale_min, "%.4f") + " | " + fmt(g.task_scale_p5, "%.4f") + " | " +
-								fmt(g.task_scale_median, "%.4f") + " | "
-						  : std::string()) +
-				  statuses + " |\n";
+		md +=
+			"| " + g.label + " | " + std::to_string(g.runs.size()) + " | " + std::to_string(g.finished) + " | " +
+			std::to_string(g.successes) + " | " + percent(g.success_rate) + " | " +
+			(g.finished ? "[" + percent(g.success_interval.low) + ", " + percent(g.success_interval.high) + "]" : "") +
+			" | " + fmt(g.frames_median, "%.1f") + " | " + fmt(g.frames_p90, "%.1f") + " | " +
+			fmt(g.frames_max, "%.0f") + " | " + fmt(g.margin_min, "%.3g") + " | " + fmt(g.margin_p5, "%.4f") + " | " +
+			fmt(g.margin_median, "%.4f") + " | " +
+			(scales ? fmt(g.task_scale_min, "%.4f") + " | " + fmt(g.task_scale_p5, "%.4f") + " | " +
+						  fmt(g.task_scale_median, "%.4f") + " | "
+					: std::string()) +
+			statuses + " |\n";
 	}
 
 	if (!stats.pairs.empty())
 	{
-		md << "\n## Paired comparisons\n\n"
-			  "Groups with the same random starts, compared start by start over the starts finished in both.\n\n"
-			  "| A | B | starts | A solves, B does not | B solves, A does not |\n| --- | --- | --- | --- | --- |\n";
+		md +=
+			"\n## Paired comparisons\n\n"
+			"Groups with the same random starts, compared start by start over the starts finished in both.\n\n"
+			"| A | B | starts | A solves, B does not | B solves, A does not |\n| --- | --- | --- | --- | --- |\n";
 		for (const auto& p : stats.pairs)
-			md << "| " + stats.groups[p.a].label + " | " + stats.groups[p.b].label + " | " + std::to_string(p.starts) +
-					  " | " + std::to_string(p.a_not_b) + " | " + std::to_string(p.b_not_a) + " |\n";
-		if (stats.pairs_left_out > 0) md << "\n" + std::to_string(stats.pairs_left_out) + " more pairs are left out.\n";
+			md += "| " + stats.groups[p.a].label + " | " + stats.groups[p.b].label + " | " + std::to_string(p.starts) +
+				  " | " + std::to_string(p.a_not_b) + " | " + std::to_string(p.b_not_a) + " |\n";
+		if (stats.pairs_left_out > 0) md += "\n" + std::to_string(stats.pairs_left_out) + " more pairs are left out.\n";
 	}
 
 	bool failures = false;
 	for (const auto& g : stats.groups) failures = failures || !g.first_failures.empty();
 	if (failures)
 	{
-		md << "\n## First failures\n\nEach runs again on its own, with its files, by the command shown.\n";
+		md += "\n## First failures\n\nEach runs again on its own, with its files, by the command shown.\n";
 		for (const auto& g : stats.groups)
 		{
 			if (g.first_failures.empty()) continue;
-			md << "\n### " + g.label + "\n\n";
+			md += "\n### " + g.label + "\n\n";
 			for (const std::size_t i : g.first_failures)
 			{
 				const RunSummary& r = records[i];
-				md << "- " + plan.runs[i].name + ": " + toString(r.status) + " after " + std::to_string(r.frames) +
-						  " frames, min limit margin " + fmt(r.min_limit_margin, "%.4f") + "\n  `" +
-						  rerunCommand(plan.runs[i]) + "`\n";
+				md += "- " + plan.runs[i].name + ": " + toString(r.status) + " after " + std::to_string(r.frames) +
+					  " frames, min limit margin " + fmt(r.min_limit_margin, "%.4f") + "\n  `" +
+					  rerunCommand(plan.runs[i]) + "`\n";
 			}
 		}
 	}
-	md << campaignFigures(stats, records, out);
+	md += campaignFigures(stats, records, out);
 }
 
-void writeReport(const CampaignPlan& plan, const std::vector<RunSummary>& records, const fs::path& out, double wall_s)
+/// Writes report.md; returns its text but for the runs table.
+std::string writeReport(
+	const CampaignPlan& plan, const std::vector<RunSummary>& records, const CampaignStatistics& stats,
+	const fs::path& out, double wall_s)
 {
-	// Streamed: its runs table alone grows with the records.
-	record::AtomicFile md((out / "report.md").string());
-	md << "# Campaign " + plan.name + "\n\n";
-	if (!plan.description.empty()) md << plan.description + "\n\n";
-	md << "From `" + plan.file + "`: " + std::to_string(records.size()) + " runs (";
+	ReportText md(out / "report.md");
+	md += "# Campaign " + plan.name + "\n\n";
+	if (!plan.description.empty()) md += plan.description + "\n\n";
+	md += "From `" + plan.file + "`: " + std::to_string(records.size()) + " runs (";
 	std::string sep;
 	for (const auto& [status, n] : byName(countStatuses(records)))
 	{
-		md << sep + std::to_string(n) + " " + status;
+		md += sep + std::to_string(n) + " " + status;
 		sep = ", ";
 	}
-	md << "), " + fmt(wall_s, "%.1f") + " s wall time. One row per run in `campaign.csv`.\n\n";
-	statisticsSection(plan, records, out, md);
-	md << "\n";
+	md +=
+		(std::isfinite(wall_s) ? "), " + fmt(wall_s, "%.1f") + " s wall time."
+							   : std::string("), read back from the campaign folder (--report-only)."));
+	md += " One row per run in `campaign.csv`, every run in `report.html`.\n\n";
+	statisticsSection(plan, records, stats, out, md);
+	md += "\n";
 	if (plan.run_outputs == RunOutputs::Summary)
 	{
 		// No run folder, no trace: the runs are the lines of campaign.csv.
-		md.commit();
-		return;
+		return md.commit();
 	}
 
-	md << "## Runs\n\n| run | overrides | status | frames | final error (px) | min limit margin | wall (s) | figures "
-		  "|\n"
-		  "| --- | --- | --- | --- | --- | --- | --- | --- |\n";
+	md += "## Runs\n\n";
+	md.keep(false);
+	md +=
+		"| run | overrides | status | frames | final error (px) | min limit margin | wall (s) | figures "
+		"|\n"
+		"| --- | --- | --- | --- | --- | --- | --- | --- |\n";
 	for (std::size_t i = 0; i < records.size(); ++i)
 	{
 		const auto& run = plan.runs[i];
 		const auto& r = records[i];
 		const std::string figures = figureLinks(out, run);
-		md << "| [" + run.name + "](" + run.name + "/summary.json) | " + joined(visibleOverrides(run), ", ") + " | " +
-				  toString(r.status) + (r.error.empty() ? "" : ": " + r.error) + " | " + std::to_string(r.frames) +
-				  " | " + fmt(r.final_err_px) + " | " + fmt(r.min_limit_margin) + " | " + fmt(r.wall_time_s, "%.2f") +
-				  " | " + figures + "|\n";
+		md += "| [" + run.name + "](" + run.name + "/summary.json) | " + joined(visibleOverrides(run), ", ") + " | " +
+			  toString(r.status) + (r.error.empty() ? "" : ": " + r.error) + " | " + std::to_string(r.frames) + " | " +
+			  fmt(r.final_err_px) + " | " + fmt(r.min_limit_margin) + " | " + fmt(r.wall_time_s, "%.2f") + " | " +
+			  figures + "|\n";
 	}
+
+	md.keep(true);
 
 	// Table 1 / Table 2 of the paper: one table per start (limits, initial
 	// position, rho), the final position of each run from its trace.
-	md << "\n## Joint positions (as the paper's Tables 1 and 2, mm and deg)\n";
+	md += "\n## Joint positions (as the paper's Tables 1 and 2, mm and deg)\n";
 	std::vector<std::string> keys;
 	std::map<std::string, std::vector<std::size_t>> groups;
 	for (std::size_t i = 0; i < plan.runs.size(); ++i)
@@ -719,25 +769,25 @@ void writeReport(const CampaignPlan& plan, const std::vector<RunSummary>& record
 		const JointLimitsX& lim = c.robot.limits;
 		const JointUnits& units = c.robot.units;
 		const double rho = c.controller.secondary.rho;
-		md << "\n" + (c.robot.model == robot::RobotModel::Urdf ? c.robot.urdf_file + ":\n\n" : "") + jointHeader(units);
-		md << displayRow("Joint limit max", lim.q_max, units);
-		md << displayRow("Joint limit min", lim.q_min, units);
-		md << displayRow("Initial joint position", c.robot.q_init, units);
-		md << displayRow("Act. threshold max (rho = " + config::formatDouble(rho) + ")", lim.activationMax(rho), units);
-		md << displayRow("Act. threshold min", lim.activationMin(rho), units);
+		md += "\n" + (c.robot.model == robot::RobotModel::Urdf ? c.robot.urdf_file + ":\n\n" : "") + jointHeader(units);
+		md += displayRow("Joint limit max", lim.q_max, units);
+		md += displayRow("Joint limit min", lim.q_min, units);
+		md += displayRow("Initial joint position", c.robot.q_init, units);
+		md += displayRow("Act. threshold max (rho = " + config::formatDouble(rho) + ")", lim.activationMax(rho), units);
+		md += displayRow("Act. threshold min", lim.activationMin(rho), units);
 		for (const std::size_t i : members)
 		{
 			const auto& run = plan.runs[i];
 			const std::optional<JointVectorX> q = finalPosition(out, run.name, c.robot.joints());
 			if (!q) continue;
-			md << displayRow(
+			md += displayRow(
 				"Final position: " + run.name + " (" + control::strategyName(run.config->controller) + ", " +
 					toString(records[i].status) + ", " + std::to_string(records[i].frames) + " frames)",
 				*q, units);
 		}
 	}
-	if (!plan.references.empty()) md << referencesSection(plan, records, out);
-	md.commit();
+	if (!plan.references.empty()) md += referencesSection(plan, records, out);
+	return md.commit();
 }
 }  // namespace
 
@@ -745,7 +795,9 @@ void writeCampaignReports(const CampaignPlan& plan, const CampaignResult& result
 {
 	const fs::path out(out_dir);
 	writeCsv(plan, result.records, out / "campaign.csv");
-	writeReport(plan, result.records, out, result.wall_time_s);
+	const CampaignStatistics stats = campaignStatistics(plan, result.records);
+	const std::string md = writeReport(plan, result.records, stats, out, result.wall_time_s);
+	writeHtmlReport(plan, result.records, stats, md, out_dir);
 }
 
 }  // namespace tfservo::campaign

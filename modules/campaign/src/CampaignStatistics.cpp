@@ -132,10 +132,12 @@ CampaignStatistics campaignStatistics(
 					const RunSummary& rb = records[stats.groups[c.b].runs[s]];
 					if (!isFinal(ra.status) || !isFinal(rb.status)) continue;
 					++c.starts;
-					c.a_not_b += solved(ra) && !solved(rb);
-					c.b_not_a += solved(rb) && !solved(ra);
+					if (solved(ra) && !solved(rb)) c.a_only_starts.push_back(static_cast<int>(s));
+					if (solved(rb) && !solved(ra)) c.b_only_starts.push_back(static_cast<int>(s));
 				}
-				stats.pairs.push_back(c);
+				c.a_not_b = static_cast<int>(c.a_only_starts.size());
+				c.b_not_a = static_cast<int>(c.b_only_starts.size());
+				stats.pairs.push_back(std::move(c));
 			}
 	std::sort(stats.pairs.begin(), stats.pairs.end(), [](const auto& p, const auto& q) {
 		return std::tie(p.a, p.b) < std::tie(q.a, q.b);

@@ -24,8 +24,9 @@ void CampaignApp::initialize(int argc, const char** argv)
 		"Run a campaign of tfservo experiments (listed files, sweeps, random "
 		"starts) in parallel, on this machine or as a Slurm job array; writes "
 		"one folder per run (or one runs.jsonl line per run with run_outputs = "
-		"summary), campaign.csv and report.md with the statistics per group "
-		"and the paper's tables.",
+		"summary), campaign.csv, report.md with the statistics per group "
+		"and the paper's tables, and report.html (the same, with every run in "
+		"a table to sort and filter).",
 		' ', kVersion);
 	TCLAP::UnlabeledValueArg<std::string> ini(
 		"campaign",
@@ -65,6 +66,11 @@ void CampaignApp::initialize(int argc, const char** argv)
 	TCLAP::ValueArg<std::string> collect(
 		"", "collect", "merge the records of a Slurm campaign's finished runs in DIR into its tables", false, "", "DIR",
 		cmd);
+	TCLAP::ValueArg<std::string> report_only(
+		"", "report-only",
+		"write campaign.csv, report.md and report.html of the campaign folder DIR again from its records (a campaign "
+		"run here or collected from Slurm)",
+		false, "", "DIR", cmd);
 	TCLAP::ValueArg<std::string> slurm_task(
 		"", "slurm-task",
 		"run this Slurm array task's runs (SLURM_ARRAY_TASK_ID) of DIR/slurm/plan.json (the generated script does)",
@@ -82,13 +88,16 @@ void CampaignApp::initialize(int argc, const char** argv)
 			max_jobs);
 	options_.quiet = quiet.getValue();
 	if (quiet.getValue()) setMinLoggingLevel(mrpt::system::LVL_ERROR);
-	if (collect.isSet() || slurm_task.isSet())
+	if (collect.isSet() || slurm_task.isSet() || report_only.isSet())
 	{
-		if (ini.isSet() || collect.isSet() == slurm_task.isSet())
+		if (ini.isSet() || collect.isSet() + slurm_task.isSet() + report_only.isSet() != 1)
 			throw config::ConfigError(
-				"command line", "", "", "", "--collect DIR or --slurm-task DIR alone, without a campaign file");
-		mode_ = collect.isSet() ? Mode::Collect : Mode::SlurmTask;
-		options_.out_dir = collect.isSet() ? collect.getValue() : slurm_task.getValue();
+				"command line", "", "", "",
+				"--collect DIR, --slurm-task DIR or --report-only DIR alone, without a campaign file");
+		mode_ = collect.isSet() ? Mode::Collect : slurm_task.isSet() ? Mode::SlurmTask : Mode::ReportOnly;
+		options_.out_dir = collect.isSet()		? collect.getValue()
+						   : slurm_task.isSet() ? slurm_task.getValue()
+												: report_only.getValue();
 		if (mode_ == Mode::SlurmTask)
 		{
 			const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
@@ -152,6 +161,11 @@ int CampaignApp::run()
 		return executors::collectCampaign(options_.out_dir, *this);
 	}
 	if (mode_ == Mode::SlurmTask) return executors::runSlurmTask(options_, task_, *this);
+	if (mode_ == Mode::ReportOnly)
+	{
+		const experiment::OutputLock lock(options_.out_dir, "--report-only");
+		return executors::writeFolderReports(options_.out_dir, *this);
+	}
 	if (backend_ == Backend::Slurm)
 	{
 		logFmt(
@@ -165,9 +179,9 @@ int CampaignApp::run()
 		toString(plan_->run_outputs), options_.jobs, options_.out_dir.c_str());
 	const campaign::CampaignResult result = executors::runCampaign(*plan_, options_);
 	logFmt(
-		mrpt::system::LVL_INFO, "done:%s; tables in %s/campaign.csv and %s/report.md",
+		mrpt::system::LVL_INFO, "done:%s; tables in %s/campaign.csv and %s/report.md, every run in %s/report.html",
 		campaign::countsText(campaign::countStatuses(result.records)).c_str(), options_.out_dir.c_str(),
-		options_.out_dir.c_str());
+		options_.out_dir.c_str(), options_.out_dir.c_str());
 	return result.interrupted ? 130 : 0;
 }
 

@@ -9,11 +9,25 @@
 
 #include <nlohmann/json.hpp>
 
+#include <chrono>
+#include <cmath>
 #include <filesystem>
 #include <set>
 
 namespace tfservo::executors
 {
+namespace
+{
+/// The first changes planChanges found, as a phrase.
+std::string changeList(const std::vector<std::string>& changes)
+{
+	std::string list;
+	for (std::size_t k = 0; k < changes.size() && k < 10; ++k) list += (k ? "; " : "") + changes[k];
+	if (changes.size() > 10) list += "; " + std::to_string(changes.size() - 10) + " more";
+	return list;
+}
+}  // namespace
+
 void startCampaignFolder(const campaign::CampaignPlan& plan, const CampaignOptions& options)
 {
 	namespace fs = std::filesystem;
@@ -24,12 +38,9 @@ void startCampaignFolder(const campaign::CampaignPlan& plan, const CampaignOptio
 		const auto changes = campaign::planChanges(*recorded, plan);
 		if (!changes.empty() && !options.resume_changed)
 		{
-			std::string list;
-			for (std::size_t k = 0; k < changes.size() && k < 10; ++k) list += (k ? "; " : "") + changes[k];
-			if (changes.size() > 10) list += "; " + std::to_string(changes.size() - 10) + " more";
 			throw config::ConfigError(
 				"--resume", "", "", store.planRecordFile().string(),
-				"the plan this folder was started with, but " + list +
+				"the plan this folder was started with, but " + changeList(changes) +
 					" (--resume-changed redoes the changed runs and drops the others)");
 		}
 		// The folders of runs no longer planned, by the names recorded.
@@ -57,6 +68,50 @@ campaign::CampaignResult runCampaign(const campaign::CampaignPlan& plan, const C
 	// campaign was still interrupted.
 	result.interrupted = stop.requested();
 	return result;
+}
+
+int writeFolderReports(const std::string& out_dir, mrpt::system::COutputLogger& log)
+{
+	namespace fs = std::filesystem;
+	const campaign::RunStore store(fs::absolute(out_dir));
+	const auto recorded = store.readPlanRecord();
+	if (!recorded)
+		throw config::ConfigError(
+			"--report-only", "", "", out_dir,
+			"a campaign folder: one that holds the .tfservo-plan.json tfservo-campaign writes when a campaign starts");
+	const std::string record_file = store.planRecordFile().string();
+	const auto file = recorded->find("file");
+	const auto overrides = recorded->find("overrides");
+	if (file == recorded->end() || !file->is_string() || overrides == recorded->end() || !overrides->is_array())
+		throw config::ConfigError(record_file, "", "file", "", "the plan record tfservo-campaign writes");
+	const std::string campaign_file = file->get<std::string>();
+	if (!fs::is_regular_file(campaign_file))
+		throw config::ConfigError(
+			record_file, "", "file", campaign_file, "the campaign file this folder was started with (not found)");
+	std::vector<std::string> sets;
+	for (const auto& o : *overrides)
+		if (o.is_string()) sets.push_back(o.get<std::string>());
+	const auto started = std::chrono::steady_clock::now();
+	const campaign::CampaignPlan plan = campaign::CampaignPlan::load(campaign_file, sets);
+	const auto planned = std::chrono::steady_clock::now();
+	if (const auto changes = campaign::planChanges(*recorded, plan); !changes.empty())
+		throw config::ConfigError(
+			record_file, "", "", campaign_file,
+			"the plan this folder was started with, but " + changeList(changes) +
+				" (its records are not the runs planned now: run the campaign again with --resume-changed)");
+	campaign::CampaignResult result;
+	result.records = store.records(plan);
+	result.wall_time_s = std::nan("");
+	const auto read = std::chrono::steady_clock::now();
+	campaign::writeCampaignReports(plan, result, store.dir().string());
+	const auto seconds = [](auto from, auto to) { return std::chrono::duration<double>(to - from).count(); };
+	log.logFmt(
+		mrpt::system::LVL_INFO,
+		"%s: planned in %.2f s, %zu records read and checked in %.2f s, reports written in %.2f s:%s; %s/report.html",
+		plan.name.c_str(), seconds(started, planned), result.records.size(), seconds(planned, read),
+		seconds(read, std::chrono::steady_clock::now()),
+		campaign::countsText(campaign::countStatuses(result.records)).c_str(), store.dir().string().c_str());
+	return 0;
 }
 
 }  // namespace tfservo::executors

@@ -9,11 +9,19 @@
 #include <tfservo/campaign/CampaignResult.h>
 
 #include <string>
+#include <vector>
 
 namespace tfservo::campaign
 {
-/// Writes out_dir/campaign.csv and out_dir/report.md (each through a
-/// temporary file and a rename).
+/// Writes out_dir/campaign.csv, out_dir/report.md and out_dir/report.html
+/// (HtmlReport.h), each through a temporary file and a rename. A result
+/// whose wall time is NaN is a campaign's records read back (--report-only).
 void writeCampaignReports(const CampaignPlan& plan, const CampaignResult& result, const std::string& out_dir);
+
+/// The groups' names in the figures and report.html's runs table: each
+/// label (CampaignStatistics' groups) without its section kind, without the
+/// keys every group of its section shares, then without the start of the
+/// section names that all share.
+std::vector<std::string> groupNames(const std::vector<std::string>& labels);
 
 }  // namespace tfservo::campaign

@@ -68,6 +68,9 @@ struct PairedComparison
 	std::size_t a = 0, b = 0;
 	int starts = 0;	 ///< starts finished in both
 	int a_not_b = 0, b_not_a = 0;  ///< solved by one, not the other
+	/// The starts (0-based, PlannedRun::start) solved by a and not b, by b
+	/// and not a.
+	std::vector<int> a_only_starts, b_only_starts;
 };
 
 struct CampaignStatistics

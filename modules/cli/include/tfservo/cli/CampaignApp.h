@@ -46,6 +46,7 @@ class CampaignApp : public mrpt::system::COutputLogger
 	{
 		Campaign,
 		Collect,
+		ReportOnly,
 		SlurmTask
 	};
 	Mode mode_ = Mode::Campaign;

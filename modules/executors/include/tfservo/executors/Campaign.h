@@ -10,6 +10,10 @@
 #include <tfservo/campaign/CampaignResult.h>
 #include <tfservo/executors/CampaignOptions.h>
 
+#include <mrpt/system/COutputLogger.h>
+
+#include <string>
+
 namespace tfservo::executors
 {
 /// Before any run: records the plan in options.out_dir (RunStore's plan
@@ -24,5 +28,13 @@ void startCampaignFolder(const campaign::CampaignPlan& plan, const CampaignOptio
 /// SIGINT/SIGTERM stops the campaign (result.interrupted): running runs end
 /// as interrupted, the tables are still written.
 campaign::CampaignResult runCampaign(const campaign::CampaignPlan& plan, const CampaignOptions& options);
+
+/// tfservo-campaign --report-only: writes campaign.csv, report.md and
+/// report.html again from the records in the campaign folder out_dir (local
+/// or collected from Slurm), planned again from the campaign file and
+/// overrides its plan record names. A folder without a plan record, or whose
+/// campaign no longer plans the same runs, is refused (config::ConfigError).
+/// Returns the exit code: 0.
+int writeFolderReports(const std::string& out_dir, mrpt::system::COutputLogger& log);
 
 }  // namespace tfservo::executors
