@@ -158,6 +158,14 @@
     return mask;
   }
 
+  function pairNote() {
+    const m = /^(\d+)([ab])$/.exec(state.pair);
+    const p = m && data.pairs[+m[1]];
+    if (!p) return "";
+    const [solver, other] = m[2] === "a" ? [p.a, p.b] : [p.b, p.a];
+    return ` (the starts ${data.groups[solver].short} solves and ${data.groups[other].short} does not, in both)`;
+  }
+
   function filter() {
     const g = state.group === "" ? -1 : Number(state.group);
     const status = state.status;
@@ -247,7 +255,9 @@
     count.textContent =
       (filtered
         ? `${view.length.toLocaleString("en")} of ${n.toLocaleString("en")} runs match`
-        : `${n.toLocaleString("en")} runs`) + (view.length ? `; rows ${from + 1} to ${to} shown.` : ".");
+        : `${n.toLocaleString("en")} runs`) +
+      pairNote() +
+      (view.length ? `; rows ${from + 1} to ${to} shown.` : ".");
     $("p-page").value = page;
     $("p-page").max = pages;
     $("p-pages").textContent = `of ${pages}`;
