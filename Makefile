@@ -10,6 +10,9 @@
 #                 medians in build/bench.json, then the Python package's
 #                 costs (tests/bench/bench_python.py; docs/performance.md)
 #   make bench-ci a short run of every benchmark (what ctest's "bench" runs)
+#   make bench-report  the 80,000-run strategies campaign (once, into
+#                 build/bench-strategies/), then its report.html measured in
+#                 headless Chromium (tests/bench/bench_report.py)
 #   make test-sanitize  AddressSanitizer + UndefinedBehaviorSanitizer build
 #                 (float-cast-overflow included) of the libraries, commands and
 #                 unit tests in build-sanitize/, then the unit tests and every
@@ -35,7 +38,7 @@ COMMANDS := tfservo-run tfservo-campaign tfservo-plot tfservo-target tfservo-gan
 
 PREFIX ?= /usr/local
 
-.PHONY: all configure build run install test test-slow bench bench-ci test-sanitize fuzz check clean
+.PHONY: all configure build run install test test-slow bench bench-report bench-ci test-sanitize fuzz check clean
 
 all: build
 
@@ -73,6 +76,12 @@ bench: build
 		--benchmark_out=$(BUILD_DIR)/bench.json --benchmark_out_format=json
 	PYTHONPATH=$(BUILD_DIR)/python /usr/bin/python3 tests/bench/bench_python.py \
 		--bench $(BUILD_DIR)/tests/bench/tfservo-bench --run $(BUILD_DIR)/apps/tfservo-run/tfservo-run
+
+bench-report: build
+	[ -f $(BUILD_DIR)/bench-strategies/report.html ] || $(BUILD_DIR)/apps/tfservo-campaign/tfservo-campaign \
+		ini/campaigns/strategies.ini --out $(BUILD_DIR)/bench-strategies -j$(JOBS) --quiet
+	/usr/bin/python3 tests/bench/bench_report.py $(BUILD_DIR)/bench-strategies \
+		--campaign $(BUILD_DIR)/apps/tfservo-campaign/tfservo-campaign
 
 bench-ci: build
 	cd $(BUILD_DIR) && ctest --output-on-failure -L bench

@@ -9,8 +9,8 @@
 # Then:
 #   1. a 40-run summary-only campaign (4 methods x 10 paired random starts)
 #      with --backend slurm --slurm-array-size 4 --wait, against the same
-#      campaign on the local backend: campaign.csv, runs.jsonl and report.md
-#      identical but for the wall times;
+#      campaign on the local backend: campaign.csv, runs.jsonl, report.md
+#      and report.html's runs identical but for the wall times;
 #   2. the same campaign submitted held, array tasks 2 and 3 cancelled, the
 #      rest released: the collect job reports the 20 runs of the cancelled
 #      tasks not run, `--resume --wait` submits exactly those 20 and ends
@@ -140,12 +140,17 @@ INI
 # A campaign's results without its wall times: campaign.csv without the
 # wall_time_s column, runs.jsonl without its wall_time_s members, sorted
 # (the local backend appends in completion order), report.md without its
-# wall-time line.
+# wall-time line, report.html's runs without their wall times.
 without_wall_times() {
   local dir=$1
   cut -d, -f1-7,9- "$dir/campaign.csv"
   sed -E 's/"wall_time_s": [^,]*, //' "$dir/runs.jsonl" | sort
   grep -v ' s wall time' "$dir/report.md"
+  /usr/bin/python3 -c 'import json, sys
+page = open(sys.argv[1]).read()
+runs = json.loads(page.split("id=\"tfservo-data\">")[1].split("</script>")[0])
+runs.pop("wall")
+print(json.dumps(runs, sort_keys=True))' "$dir/report.html"
 }
 plan_field() { sed -nE "s/^ *\"$2\": \"?([^\",]*)\"?,?$/\1/p" "$1/slurm/plan.json"; }
 

@@ -76,6 +76,7 @@ for f in /usr/bin/tfservo-run /usr/bin/tfservo-gantry /usr/bin/tfservo-target \
          /usr/share/tfservo/ini/paper/table1_thresholds.ini \
          /usr/share/tfservo/ini/robot/afma6.ini \
          /usr/share/tfservo/gnuplot/page.gp /usr/share/tfservo/gnuplot/joints.gp \
+         /usr/share/tfservo/report/report.js /usr/share/tfservo/report/report.css \
          /usr/share/bash-completion/completions/tfservo \
          /usr/share/bash-completion/completions/tfservo-run \
          /usr/share/man/man1/tfservo-run.1.gz /usr/share/man/man1/tfservo-gantry.1.gz \
@@ -174,6 +175,13 @@ tfservo-target --from paper/table1_thresholds.ini -o "$out/run/target" > target.
 for f in target.svg target.pdf; do
   test -s "$out/run/$f" || fail "tfservo-target wrote no $f"
 done
+
+# A shipped campaign by its path under ini/: its reports, report.html with
+# the installed page's script and style written into it.
+echo "--- tfservo-campaign campaigns/methods.ini --out $out/run/methods"
+tfservo-campaign campaigns/methods.ini --out "$out/run/methods" --quiet
+grep -q '"use strict"' "$out/run/methods/report.html" || fail "report.html has no script"
+[ "$(grep -o '<figure' "$out/run/methods/report.html" | wc -l)" -ge 3 ] || fail "report.html lacks its figures"
 
 # The installed examples, copied away from the source tree, built against
 # the installed CMake package (found in /usr, no tfservo_DIR) and run.
