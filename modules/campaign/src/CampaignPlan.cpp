@@ -501,6 +501,8 @@ PublishedResult::PublishedResult()
 	final_q.setConstant(std::numeric_limits<double>::quiet_NaN());
 }
 
+std::string CampaignPlan::defaultOutDir() const { return (fs::path("out") / name).string(); }
+
 CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::string>& overrides)
 {
 	config::ConfigText text = config::ConfigText::fromFile(path);

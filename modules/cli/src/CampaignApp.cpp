@@ -126,7 +126,7 @@ void CampaignApp::initialize(int argc, const char** argv)
 	slurm_.wait = wait.getValue();
 
 	plan_ = campaign::CampaignPlan::load(config::resolveIniFile(ini.getValue()).string(), set.getValue());
-	options_.out_dir = out.isSet() ? out.getValue() : (std::filesystem::path("out") / plan_->name).string();
+	options_.out_dir = out.isSet() ? out.getValue() : plan_->defaultOutDir();
 	experiment::checkOutputFolder(options_.out_dir, "--out");
 	checkRunPaths();
 	options_.resume = resume.getValue() || resume_changed.getValue();

@@ -94,7 +94,7 @@ py::tuple runCampaign(
 {
 	const CampaignPlan plan = CampaignPlan::load(config::resolveIniFile(ini).string(), overrides);
 	executors::CampaignOptions options;
-	options.out_dir = out.empty() ? (std::filesystem::path("out") / plan.name).string() : out;
+	options.out_dir = out.empty() ? plan.defaultOutDir() : out;
 	experiment::checkOutputFolder(options.out_dir, "out");
 	if (jobs < 1) throw config::ConfigError("tfservo.run_campaign", "", "jobs", std::to_string(jobs), "at least 1");
 	options.jobs = jobs;
@@ -201,7 +201,7 @@ campaign reports give every success rate.)doc");
 		"campaign_statistics",
 		[](const std::string& ini, const std::vector<std::string>& overrides, const std::string& out) {
 			const CampaignPlan plan = CampaignPlan::load(config::resolveIniFile(ini).string(), overrides);
-			const campaign::RunStore store(out.empty() ? (std::filesystem::path("out") / plan.name).string() : out);
+			const campaign::RunStore store(out.empty() ? plan.defaultOutDir() : out);
 			return statisticsList(plan, store.records(plan));
 		},
 		py::arg("ini"), py::arg("overrides"), py::arg("out"));

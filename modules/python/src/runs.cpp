@@ -2,7 +2,6 @@
 /// frame, its summary as summary.json has it and its trace as trace.csv's
 /// columns.
 
-#include <tfservo/config/paths.h>
 #include <tfservo/experiment/Experiment.h>
 #include <tfservo/experiment/OutputFolder.h>
 #include <tfservo/experiment/Plots.h>
@@ -80,8 +79,11 @@ std::string summaryText(const RunSummary& s, const ExperimentConfig& c) { return
 /// The logger of the package's runs: warnings and errors on stderr.
 mrpt::system::COutputLogger& logger()
 {
-	static mrpt::system::COutputLogger log("tfservo");
-	log.setMinLoggingLevel(mrpt::system::LVL_WARN);
+	struct WarningsOnly : mrpt::system::COutputLogger
+	{
+		WarningsOnly() : COutputLogger("tfservo") { setMinLoggingLevel(mrpt::system::LVL_WARN); }
+	};
+	static WarningsOnly log;
 	return log;
 }
 

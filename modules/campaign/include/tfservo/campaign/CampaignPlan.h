@@ -129,6 +129,10 @@ struct CampaignPlan
 	/// one of its sections, e.g. random.starts.count=10000), and resolves
 	/// and validates every run.
 	static CampaignPlan load(const std::string& path, const std::vector<std::string>& overrides = {});
+
+	/// Where its outputs go when no folder is given: out/<name>, relative to
+	/// the working folder.
+	std::string defaultOutDir() const;
 };
 
 }  // namespace tfservo::campaign
