@@ -40,15 +40,6 @@ std::string joined(const std::vector<std::string>& v, const char* sep)
 	return s;
 }
 
-/// The overrides that distinguish a run (its own name is its folder).
-std::vector<std::string> visibleOverrides(const PlannedRun& run)
-{
-	std::vector<std::string> v;
-	for (const auto& o : run.overrides)
-		if (o.rfind("experiment.name=", 0) != 0) v.push_back(o);
-	return v;
-}
-
 std::string fmt(double v, const char* format = "%.3f")
 {
 	if (!std::isfinite(v)) return "";
@@ -467,6 +458,14 @@ std::vector<std::string> withoutConstantKeys(const std::vector<std::string>& lab
 }
 
 }  // namespace
+
+std::vector<std::string> visibleOverrides(const PlannedRun& run)
+{
+	std::vector<std::string> v;
+	for (const auto& o : run.overrides)
+		if (o.rfind("experiment.name=", 0) != 0) v.push_back(o);
+	return v;
+}
 
 std::vector<std::string> groupNames(const std::vector<std::string>& labels)
 {

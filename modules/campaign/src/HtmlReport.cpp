@@ -336,13 +336,28 @@ int folderFiles(const fs::path& out, const PlannedRun& run)
 		   (fs::is_regular_file(folder / (run.name + ".rawlog")) ? 2 : 0);
 }
 
+/// Each planned run's group: its index in stats.groups.
+std::vector<std::size_t> runGroups(const CampaignPlan& plan, const CampaignStatistics& stats)
+{
+	std::vector<std::size_t> group_of(plan.runs.size());
+	for (std::size_t k = 0; k < stats.groups.size(); ++k)
+		for (const std::size_t i : stats.groups[k].runs) group_of[i] = k;
+	return group_of;
+}
+
+/// The joints at a limit at the run's end, space separated.
+std::string jointsAtLimit(const RunSummary& r)
+{
+	std::string at_limit;
+	for (const int j : r.joints_at_limit) at_limit += (at_limit.empty() ? "" : " ") + std::to_string(j);
+	return at_limit;
+}
+
 /// The page's data: the runs column by column, the groups, the pairs.
 std::string runsData(
 	const CampaignPlan& plan, const std::vector<RunSummary>& records, const CampaignStatistics& stats,
-	const std::vector<std::string>& group_names, const fs::path& out)
+	const std::vector<std::size_t>& group_of, const std::vector<std::string>& group_names, const fs::path& out)
 {
-	std::map<std::string, int> group_of;
-	for (std::size_t k = 0; k < stats.groups.size(); ++k) group_of[stats.groups[k].label] = static_cast<int>(k);
 	const bool full = plan.run_outputs == RunOutputs::Full;
 	StringTable strings;
 	std::string name = "[", group = "[", status = "[", start = "[", frames = "[", err = "[", margin = "[", limits = "[",
@@ -353,15 +368,13 @@ std::string runsData(
 		const RunSummary& r = records[i];
 		const std::string sep = i ? "," : "";
 		name += sep + jsonString(run.name);
-		group += sep + std::to_string(group_of.at(run.groupLabel()));
+		group += sep + std::to_string(group_of[i]);
 		status += sep + jsonString(toString(r.status));
 		start += sep + std::to_string(run.start);
 		frames += sep + std::to_string(r.frames);
 		err += sep + jsonNumber(r.final_err_px);
 		margin += sep + jsonNumber(r.min_limit_margin);
-		std::string at_limit;
-		for (const int j : r.joints_at_limit) at_limit += (at_limit.empty() ? "" : " ") + std::to_string(j);
-		limits += sep + jsonString(at_limit);
+		limits += sep + jsonString(jointsAtLimit(r));
 		scale += sep + jsonNumber(r.task_scale_min);
 		wall += sep + jsonNumber(r.wall_time_s);
 		hash += sep + jsonString(runConfigHash(run));
@@ -415,12 +428,6 @@ std::string planSection(const CampaignPlan& plan, const CampaignStatistics& stat
 {
 	std::map<std::string, std::size_t> runs_of;
 	for (const auto& run : plan.runs) ++runs_of[run.group];
-	std::string plan_text;
-	for (const auto& run : plan.runs)
-	{
-		plan_text += run.name + '\n' + run.ini + '\n';
-		for (const auto& o : run.overrides) plan_text += o + '\n';
-	}
 	char when[32];
 	const std::time_t now = std::time(nullptr);
 	std::strftime(when, sizeof(when), "%Y-%m-%d %H:%M:%S UTC", std::gmtime(&now));
@@ -434,7 +441,7 @@ std::string planSection(const CampaignPlan& plan, const CampaignStatistics& stat
 	}
 	html += "<dt>Runs</dt><dd>" + std::to_string(plan.runs.size()) + " in " + std::to_string(stats.groups.size()) +
 			" groups, outputs " + toString(plan.run_outputs) + "</dd>\n<dt>tfservo</dt><dd>" + kVersion +
-			"</dd>\n<dt>Plan hash</dt><dd><code>" + configHash(plan_text) +
+			"</dd>\n<dt>Plan hash</dt><dd><code>" + planHash(plan) +
 			"</code> (of every run's name, file and overrides; each run's configuration hash is in its row)</dd>\n"
 			"<dt>Written</dt><dd>" +
 			when + "</dd>\n</dl>\n";
@@ -491,11 +498,9 @@ std::string pairLists(const CampaignStatistics& stats, const std::vector<std::st
 /// The runs table's first rows, written out for a reader without
 /// JavaScript (the script draws the table again, every run in reach).
 std::string staticRows(
-	const CampaignPlan& plan, const std::vector<RunSummary>& records, const CampaignStatistics& stats,
+	const CampaignPlan& plan, const std::vector<RunSummary>& records, const std::vector<std::size_t>& group_of,
 	const std::vector<std::string>& names, std::size_t count)
 {
-	std::map<std::string, std::size_t> group_of;
-	for (std::size_t k = 0; k < stats.groups.size(); ++k) group_of[stats.groups[k].label] = k;
 	auto number = [](double v, const char* format) {
 		if (!std::isfinite(v)) return std::string();
 		char buf[32];
@@ -507,17 +512,15 @@ std::string staticRows(
 	{
 		const PlannedRun& run = plan.runs[i];
 		const RunSummary& r = records[i];
-		std::string overrides, at_limit;
-		for (const auto& o : run.overrides)
-			if (!startsWith(o, "experiment.name=")) overrides += (overrides.empty() ? "" : " ") + o;
-		for (const int j : r.joints_at_limit) at_limit += (at_limit.empty() ? "" : " ") + std::to_string(j);
-		html += "<tr><th scope=\"row\">" + htmlEscaped(run.name) + "</th><td>" +
-				htmlEscaped(names[group_of.at(run.groupLabel())]) + "</td><td class=\"ovr\">" + htmlEscaped(overrides) +
-				"</td><td>" + toString(r.status) + "</td><td class=\"num\">" + std::to_string(r.frames) +
-				"</td><td class=\"num\">" + number(r.final_err_px, "%.3f") + "</td><td class=\"num\">" +
-				number(r.min_limit_margin, "%.4f") + "</td><td>" + at_limit + "</td><td class=\"num\">" +
-				number(r.task_scale_min, "%.4f") + "</td><td class=\"num\">" + number(r.wall_time_s, "%.3f") +
-				"</td><td><code>" + htmlEscaped(rerunCommand(run)) + "</code></td></tr>\n";
+		std::string overrides;
+		for (const auto& o : visibleOverrides(run)) overrides += (overrides.empty() ? "" : " ") + o;
+		html += "<tr><th scope=\"row\">" + htmlEscaped(run.name) + "</th><td>" + htmlEscaped(names[group_of[i]]) +
+				"</td><td class=\"ovr\">" + htmlEscaped(overrides) + "</td><td>" + toString(r.status) +
+				"</td><td class=\"num\">" + std::to_string(r.frames) + "</td><td class=\"num\">" +
+				number(r.final_err_px, "%.3f") + "</td><td class=\"num\">" + number(r.min_limit_margin, "%.4f") +
+				"</td><td>" + jointsAtLimit(r) + "</td><td class=\"num\">" + number(r.task_scale_min, "%.4f") +
+				"</td><td class=\"num\">" + number(r.wall_time_s, "%.3f") + "</td><td><code>" +
+				htmlEscaped(rerunCommand(run)) + "</code></td></tr>\n";
 	}
 	return html;
 }
@@ -546,6 +549,7 @@ void writeHtmlReport(
 	std::vector<std::string> labels;
 	for (const auto& g : stats.groups) labels.push_back(g.label);
 	const std::vector<std::string> names = groupNames(labels);
+	const std::vector<std::size_t> group_of = runGroups(plan, stats);
 	const auto figure = [&](const std::string& name) { return inlineFigure(out / "plots", name); };
 
 	std::string body, contents;
@@ -607,7 +611,7 @@ void writeHtmlReport(
 			"<th scope=\"col\" data-key=\"limits\">joints at limit</th>"
 			"<th scope=\"col\" data-key=\"scale\">task scale min</th><th scope=\"col\" data-key=\"wall\">wall (s)</th>"
 			"<th scope=\"col\">rerun</th></tr></thead>\n<tbody>\n";
-	html << staticRows(plan, records, stats, names, 100);
+	html << staticRows(plan, records, group_of, names, 100);
 	html << "</tbody></table></div>\n<nav id=\"pager\" class=\"pager\" aria-label=\"Pages of runs\" hidden>"
 			"<button type=\"button\" id=\"p-first\">First</button> <button type=\"button\" id=\"p-prev\">Previous"
 			"</button> <label>Page <input id=\"p-page\" type=\"number\" min=\"1\" size=\"5\"></label> "
@@ -617,7 +621,7 @@ void writeHtmlReport(
 	html << kVersion;
 	html << " beside report.md, campaign.csv and plots/.</p></footer>\n<script type=\"application/json\" "
 			"id=\"tfservo-data\">";
-	html << runsData(plan, records, stats, names, out);
+	html << runsData(plan, records, stats, group_of, names, out);
 	html << "</script>\n<script>\n" + script + "</script>\n</body>\n</html>\n";
 	html.commit();
 }

@@ -65,6 +65,17 @@ std::string configHash(const std::string& effective_ini)
 	return buf;
 }
 
+std::string planHash(const CampaignPlan& plan)
+{
+	std::string text;
+	for (const auto& run : plan.runs)
+	{
+		text += run.name + '\n' + run.ini + '\n';
+		for (const auto& o : run.overrides) text += o + '\n';
+	}
+	return configHash(text);
+}
+
 std::string runConfigHash(const PlannedRun& run)
 {
 	// Two threads may compute it at once: each stores the same value.

@@ -53,20 +53,6 @@ std::string selfExecutable()
 	return ec ? std::string("tfservo-campaign") : self.string();
 }
 
-/// A hash of every planned run (name, file, overrides): a task or a
-/// collect whose campaign file no longer plans the same runs must not mix
-/// them.
-std::string planHash(const CampaignPlan& plan)
-{
-	std::string text;
-	for (const auto& run : plan.runs)
-	{
-		text += run.name + '\n' + run.ini + '\n';
-		for (const auto& o : run.overrides) text += o + '\n';
-	}
-	return campaign::configHash(text);
-}
-
 double nowSeconds()
 {
 	return std::chrono::duration<double>(std::chrono::system_clock::now().time_since_epoch()).count();
@@ -102,7 +88,7 @@ LoadedSubmission loadSubmission(const std::string& out_dir)
 		throw config::ConfigError(file.string(), "", "", "", "a plan.json written by tfservo-campaign");
 	LoadedSubmission s;
 	s.plan = CampaignPlan::load(json["campaign"].get<std::string>(), json["set"].get<std::vector<std::string>>());
-	if (json.value("plan", std::string()) != planHash(s.plan) ||
+	if (json.value("plan", std::string()) != campaign::planHash(s.plan) ||
 		json.value("runs", std::size_t{0}) != s.plan.runs.size())
 		throw config::ConfigError(
 			file.string(), "", "", json["campaign"].get<std::string>(),
@@ -124,7 +110,7 @@ void writeSubmission(const CampaignPlan& plan, const SlurmSubmission& s)
 	o["campaign"] = fs::absolute(plan.file).lexically_normal().string();
 	o["set"] = plan.overrides;
 	o["runs"] = plan.runs.size();
-	o["plan"] = planHash(plan);
+	o["plan"] = campaign::planHash(plan);
 	o["started_at"] = s.started_at;
 	o["submission"] = s.number;
 	o["array_size"] = s.array_size;

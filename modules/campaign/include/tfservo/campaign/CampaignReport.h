@@ -18,6 +18,10 @@ namespace tfservo::campaign
 /// whose wall time is NaN is a campaign's records read back (--report-only).
 void writeCampaignReports(const CampaignPlan& plan, const CampaignResult& result, const std::string& out_dir);
 
+/// The overrides that distinguish a run, as the reports show them: all but
+/// its experiment.name (its own name is its folder).
+std::vector<std::string> visibleOverrides(const PlannedRun& run);
+
 /// The groups' names in the figures and report.html's runs table: each
 /// label (CampaignStatistics' groups) without its section kind, without the
 /// keys every group of its section shares, then without the start of the

@@ -29,6 +29,11 @@ using experiment::RunSummary;
 /// Hash of an effective configuration (FNV-1a, 64 bits, hex).
 std::string configHash(const std::string& effective_ini);
 
+/// A hash of every planned run (name, file, overrides): a Slurm task or a
+/// collect whose campaign file no longer plans the same runs must not mix
+/// them, and report.html shows it.
+std::string planHash(const CampaignPlan& plan);
+
 /// The configHash of the run's effective configuration; "" for a run
 /// without one (a bad configuration).
 std::string runConfigHash(const PlannedRun& run);
