@@ -75,7 +75,7 @@ TEST(Campaign, SweepRunsEveryRunInParallel)
 {
 	const path file = campaignFile(
 		"sweep8",
-		"set = [features.source=projection output.rawlog=false experiment.max_frames=60]\n"
+		"set = [output.images=none output.rawlog=false experiment.max_frames=60]\n"
 		"[sweep.grid]\nbase = " +
 			base("table1_thresholds") +
 			"\n"
@@ -100,7 +100,9 @@ TEST(Campaign, SweepRunsEveryRunInParallel)
 	// it ends, so with -j 2 some run starts before another has ended (the
 	// first two are forked together; later ones may wait for the pool's next
 	// poll, so that short runs of a loaded machine overlap less: at least
-	// the first pair).
+	// the first pair). The runs render and detect (about 0.1 s each): a
+	// projected run takes 5 ms, about a file time's granularity (a jiffy),
+	// and a loaded machine could end it before the second run was forked.
 	std::vector<std::pair<test::fs::file_time_type, test::fs::file_time_type>> spans;
 	for (const auto& [name, status] : rows)
 		spans.emplace_back(
