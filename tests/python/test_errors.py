@@ -122,14 +122,18 @@ def test_ctrl_c_in_a_run_raises_keyboard_interrupt_with_its_outputs_complete(tmp
 def test_ctrl_c_in_a_campaign_raises_keyboard_interrupt_with_its_tables(tmp_path):
     said = interrupted("""
         import json, tfservo
-        print("started", flush=True)
+        # Once a run has ended: the plan (near_limits starts, drawn by short
+        # runs) takes seconds on a loaded machine, before Ctrl-C is the campaign's.
+        def progress(done, total, name, status):
+            if done == 1:
+                print("started", flush=True)
         try:
-            tfservo.run_campaign(%r, out="campaign", jobs=2,
+            tfservo.run_campaign(%r, out="campaign", jobs=2, progress=progress,
                                  set={"campaign.set": "[features.source=image output.images=none]"})
             print(json.dumps({"raised": False}))
         except KeyboardInterrupt as e:
             print(json.dumps({"raised": True, "groups": len(e.result.groups), "out": e.result.out}))
-        """ % os.path.join(DATA_DIR, "small_campaign.ini"), tmp_path, 3.0)
+        """ % os.path.join(DATA_DIR, "small_campaign.ini"), tmp_path, 1.0)
     assert said["raised"] and said["groups"] == 3
     lines = read_runs_jsonl(tmp_path / "campaign" / "runs.jsonl")
     assert 0 < len(lines) < 120
