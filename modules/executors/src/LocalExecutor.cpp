@@ -8,16 +8,18 @@
 
 #include <fcntl.h>
 #include <mrpt/system/COutputLogger.h>
+#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
 #include <algorithm>
-#include <chrono>
+#include <cerrno>
 #include <csignal>
 #include <cstdio>
+#include <cstring>
 #include <fstream>
-#include <map>
-#include <thread>
+#include <stdexcept>
+#include <vector>
 
 #include "posix.h"
 
@@ -116,7 +118,16 @@ CampaignResult runLocal(const CampaignPlan& plan, const CampaignOptions& options
 		queue.push_back(i);
 	}
 
-	std::map<pid_t, std::size_t> running;
+	/// A run under way: its plan index, and the read end of a pipe whose
+	/// only write end its process holds, so that the pipe's end of file
+	/// tells at once that the run ended, however it ended.
+	struct Running
+	{
+		pid_t pid;
+		std::size_t index;
+		int ended;
+	};
+	std::vector<Running> running;
 	std::size_t next = 0;
 	// Once: a second signal would cut a run short (StopDeadline).
 	bool forwarded = false;
@@ -127,42 +138,54 @@ CampaignResult runLocal(const CampaignPlan& plan, const CampaignOptions& options
 			const std::size_t i = queue[next++];
 			const fs::path dir = store.folder(plan.runs[i]);
 			fs::remove_all(dir);  // a stale or partial folder is redone whole
+			int ends[2];
+			// Close-on-exec: a program the run starts (gnuplot) must not hold it open.
+			if (pipe2(ends, O_CLOEXEC) != 0)
+				throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
 			const pid_t pid = forkChecked();
-			if (pid == 0) runChild(plan.runs[i], dir, options, stop);
-			running[pid] = i;
+			if (pid == 0)
+			{
+				::close(ends[0]);
+				runChild(plan.runs[i], dir, options, stop);
+			}
+			::close(ends[1]);
+			running.push_back({pid, i, ends[0]});
 		}
 		if (stop.requested() && !forwarded)
 		{
-			for (const auto& [pid, i] : running) kill(pid, SIGTERM);
+			for (const auto& r : running) kill(r.pid, SIGTERM);
 			forwarded = true;
 		}
 
-		int status = 0;
-		const pid_t pid = waitpid(-1, &status, WNOHANG);
-		if (pid <= 0)
+		std::vector<pollfd> fds;
+		for (const auto& r : running) fds.push_back({r.ended, POLLIN, 0});
+		// A signal (a stop) ends the wait early: poll is never restarted.
+		const int ready = poll(fds.data(), fds.size(), 100);
+		progress.tick();
+		if (ready <= 0) continue;
+		for (std::size_t k = running.size(); k-- > 0;)
 		{
-			std::this_thread::sleep_for(std::chrono::milliseconds(50));
-			progress.tick();
-			continue;
+			if (!fds[k].revents) continue;
+			const Running ended = running[k];
+			running.erase(running.begin() + static_cast<std::ptrdiff_t>(k));
+			::close(ended.ended);
+			const int status = waitForEnd(ended.pid);
+			const std::size_t i = ended.index;
+			const fs::path dir = store.folder(plan.runs[i]);
+			const bool summarized = WIFEXITED(status) && fs::exists(dir / "summary.json");
+			RunSummary r = summarized ? experiment::readSummary(dir / "summary.json") : RunSummary{};
+			// A run that failed has written why (status error); a crash, or a
+			// failure without a summary, is told by how the child ended.
+			if (!summarized || (WEXITSTATUS(status) != 0 && r.status != RunStatus::Error))
+			{
+				r = RunSummary{};
+				r.error = endReason(status, lastLine(dir / "run.log"));
+				experiment::writeErrorSummary(dir, plan.runs[i].name, r.error);
+			}
+			r.name = plan.runs[i].name;
+			records[i] = r;
+			progress.finished(plan.runs[i].name, r);
 		}
-		const auto it = running.find(pid);
-		if (it == running.end()) continue;
-		const std::size_t i = it->second;
-		running.erase(it);
-		const fs::path dir = store.folder(plan.runs[i]);
-		const bool summarized = WIFEXITED(status) && fs::exists(dir / "summary.json");
-		RunSummary r = summarized ? experiment::readSummary(dir / "summary.json") : RunSummary{};
-		// A run that failed has written why (status error); a crash, or a
-		// failure without a summary, is told by how the child ended.
-		if (!summarized || (WEXITSTATUS(status) != 0 && r.status != RunStatus::Error))
-		{
-			r = RunSummary{};
-			r.error = endReason(status, lastLine(dir / "run.log"));
-			experiment::writeErrorSummary(dir, plan.runs[i].name, r.error);
-		}
-		r.name = plan.runs[i].name;
-		records[i] = r;
-		progress.finished(plan.runs[i].name, r);
 	}
 	progress.end();
 	for (std::size_t k = next; k < queue.size(); ++k) records[queue[k]].status = RunStatus::NotRun;

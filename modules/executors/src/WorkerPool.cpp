@@ -198,8 +198,7 @@ std::size_t runWorkers(
 				continue;
 			}
 			// End of file: the worker has ended, on its own or not.
-			int status = 0;
-			waitpid(w.pid, &status, 0);
+			const int status = waitForEnd(w.pid);
 			::close(w.results);
 			if (w.commands >= 0) ::close(w.commands);
 			if (w.current)

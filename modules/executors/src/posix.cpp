@@ -74,11 +74,17 @@ ProgramResult runProgram(const std::vector<std::string>& argv, const std::string
 		r.output.append(buf, static_cast<std::size_t>(n));
 	}
 	::close(out[0]);
+	const int status = waitForEnd(pid);
+	r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
+	return r;
+}
+
+int waitForEnd(pid_t pid)
+{
 	int status = 0;
 	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
 	{}
-	r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-	return r;
+	return status;
 }
 
 std::string endReason(int status, const std::string& failure)

@@ -26,6 +26,9 @@ struct ProgramResult
 /// Runs argv[0] (looked up on PATH) in `cwd` (empty: here), no shell.
 ProgramResult runProgram(const std::vector<std::string>& argv, const std::string& cwd = "");
 
+/// Waits for the child `pid` to end, retrying after signals; its waitpid status.
+int waitForEnd(pid_t pid);
+
 /// Why a child ended, from its waitpid status, as a run's error says it:
 /// "crashed: <signal name>", or "failed: <what>" with `failure` saying what
 /// (e.g. the last line of its log) for an exit code other than 0.
