@@ -55,7 +55,6 @@ def main():
 
     result = tfservo.run_campaign(ini, out=os.path.join(args.out, "campaign"), jobs=args.jobs, quiet=False)
     runs = result.runs()
-    # Paired starts: the same start index is the same q_init in every section.
     solved = {label: runs.solved()[runs["group"] == group] for label, group in STRATEGIES.items()}
 
     print("%-12s %9s  %s" % ("strategy", "success", "95 % Wilson interval"))
@@ -67,8 +66,11 @@ def main():
         low.append(k / n - lo)
         high.append(hi - k / n)
         print("%-12s %8.1f %%  [%.1f, %.1f] %%" % (label, 100 * k / n, 100 * lo, 100 * hi))
-    both = solved["sns"] & ~solved["marey"]
-    print("starts sns solves and marey does not: %d of %d" % (both.sum(), len(both)))
+    # Start by start (runs.jsonl is in the order the runs ended): the pairs.
+    pair = next(p for p in result.pairs if {p["a"], p["b"]} == {STRATEGIES["marey"], STRATEGIES["sns"]})
+    sns_only = pair["a_only_runs"] if pair["a"] == STRATEGIES["sns"] else pair["b_only_runs"]
+    print("starts sns solves and marey does not: %d of %d, e.g. %s" %
+          (len(sns_only), pair["starts"], ", ".join(run for run, _ in sns_only[:3]) or "none"))
 
     figure, axes = plt.subplots(figsize=(6, 3.5))
     x = numpy.arange(len(STRATEGIES))

@@ -104,6 +104,33 @@ def test_group_statistics_from_the_records(campaigns):
         assert "%.1f %%" % (100 * g["success_rate"]) in report
 
 
+def test_paired_comparisons_from_the_records(campaigns):
+    root, result, _ = campaigns
+    runs = result.runs()
+    solved = runs.solved()
+    groups = [g["group"] for g in result.groups]
+    # A group's starts in its runs' order (names end in the start's number);
+    # two groups' runs of one start begin from the same q_init.
+    members = {g: sorted((i for i in range(len(runs)) if runs["group"][i] == g), key=lambda i: runs["name"][i])
+               for g in groups}
+    assert [(p["a"], p["b"]) for p in result.pairs] == [(a, b) for k, a in enumerate(groups) for b in groups[k + 1:]]
+    for p in result.pairs:
+        a, b = members[p["a"]], members[p["b"]]
+        b_of_start = {tuple(runs["q_init"][j]): j for j in b}
+        starts = [(i, b_of_start[tuple(runs["q_init"][i])]) for i in a]
+        assert p["starts"] == len(starts) == 40
+        for side, one, other in (("a", 0, 1), ("b", 1, 0)):
+            only = [s for s, pair in enumerate(starts) if solved[pair[one]] and not solved[pair[other]]]
+            assert p[side + "_only_starts"] == only
+            assert p[side + "_only_runs"] == [(runs["name"][starts[s][0]], runs["name"][starts[s][1]]) for s in only]
+        assert (p["a_not_b"], p["b_not_a"]) == (len(p["a_only_starts"]), len(p["b_only_starts"]))
+    assert sum(p["a_not_b"] + p["b_not_a"] for p in result.pairs) > 0  # the methods differ on these starts
+    assert repr(tfservo.paired_comparisons(SMALL, out=root / "py")) == repr(result.pairs)
+    report = (root / "py" / "report.md").read_text()
+    for p in result.pairs:
+        assert "| %s | %s | %d | %d | %d |" % (p["a"], p["b"], p["starts"], p["a_not_b"], p["b_not_a"]) in report
+
+
 @pytest.mark.parametrize("k, n", [(0, 1), (1, 1), (3, 10), (57, 100), (990, 1000)])
 def test_wilson_interval_closed_form(k, n):
     assert tfservo.wilson_interval(k, n) == pytest.approx(wilson(k, n), abs=1e-15)

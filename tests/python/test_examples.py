@@ -32,6 +32,11 @@ def test_compare_strategies(tmp_path):
     # beats none, and SNS, which never lets a joint reach its stop, beats all.
     assert rates["none"] < rates["marey"] <= rates["sns"]
     assert rates["sns"] == max(rates.values())
+    # Paired: sns's successes less marey's are the starts sns alone solves
+    # less those marey alone solves.
+    said = next(line for line in out.splitlines() if line.startswith("starts sns solves and marey does not:"))
+    sns_only, of = (int(w) for w in said.split(":")[1].split(",")[0].split(" of "))
+    assert of == 40 and sns_only >= round(0.4 * (rates["sns"] - rates["marey"]))
     assert png_is_drawn(tmp_path / "cmp" / "success_rate.png")
     assert (tmp_path / "cmp" / "campaign" / "runs.jsonl").exists()
 

@@ -21,6 +21,7 @@ namespace
 {
 using campaign::CampaignPlan;
 using campaign::GroupStatistics;
+using campaign::PairedComparison;
 
 py::dict groupDict(const GroupStatistics& g)
 {
@@ -47,12 +48,41 @@ py::dict groupDict(const GroupStatistics& g)
 	return d;
 }
 
-py::list statisticsList(const CampaignPlan& plan, const std::vector<campaign::RunSummary>& records)
+/// A paired comparison of report.md, its start-by-start lists with each
+/// start's two run names.
+py::dict pairDict(const CampaignPlan& plan, const campaign::CampaignStatistics& stats, const PairedComparison& p)
+{
+	const GroupStatistics &a = stats.groups[p.a], &b = stats.groups[p.b];
+	const auto runs = [&](const std::vector<int>& starts) {
+		py::list names;
+		for (const int s : starts)
+		{
+			const auto k = static_cast<std::size_t>(s);
+			names.append(py::make_tuple(plan.runs[a.runs[k]].name, plan.runs[b.runs[k]].name));
+		}
+		return names;
+	};
+	py::dict d;
+	d["a"] = a.label;
+	d["b"] = b.label;
+	d["starts"] = p.starts;
+	d["a_not_b"] = p.a_not_b;
+	d["b_not_a"] = p.b_not_a;
+	d["a_only_starts"] = p.a_only_starts;
+	d["b_only_starts"] = p.b_only_starts;
+	d["a_only_runs"] = runs(p.a_only_starts);
+	d["b_only_runs"] = runs(p.b_only_starts);
+	return d;
+}
+
+/// report.md's statistics: (per group, the paired comparisons).
+py::tuple statisticsLists(const CampaignPlan& plan, const std::vector<campaign::RunSummary>& records)
 {
 	const campaign::CampaignStatistics stats = campaign::campaignStatistics(plan, records);
-	py::list groups;
+	py::list groups, pairs;
 	for (const auto& g : stats.groups) groups.append(groupDict(g));
-	return groups;
+	for (const auto& p : stats.pairs) pairs.append(pairDict(plan, stats, p));
+	return py::make_tuple(groups, pairs);
 }
 
 /// The callback of run_campaign, called with the GIL held; the first
@@ -115,7 +145,8 @@ py::tuple runCampaign(
 		result = executors::runCampaign(plan, options);
 	}
 	if (callback) callback->rethrow();
-	py::tuple outcome = py::make_tuple(options.out_dir, statisticsList(plan, result.records), result.wall_time_s);
+	const py::tuple statistics = statisticsLists(plan, result.records);
+	py::tuple outcome = py::make_tuple(options.out_dir, statistics[0], result.wall_time_s, statistics[1]);
 	if (result.interrupted) raiseInterrupted(outcome);
 	return outcome;
 }
@@ -198,11 +229,11 @@ void bindCampaigns(py::module_& m)
 at the normal quantile z (default 1.959963984540054, 95 % two-sided). The interval the
 campaign reports give every success rate.)doc");
 	m.def(
-		"campaign_statistics",
+		"_campaign_statistics",
 		[](const std::string& ini, const std::vector<std::string>& overrides, const std::string& out) {
 			const CampaignPlan plan = CampaignPlan::load(config::resolveIniFile(ini).string(), overrides);
 			const campaign::RunStore store(out.empty() ? plan.defaultOutDir() : out);
-			return statisticsList(plan, store.records(plan));
+			return statisticsLists(plan, store.records(plan));
 		},
 		py::arg("ini"), py::arg("overrides"), py::arg("out"));
 }

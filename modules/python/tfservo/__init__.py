@@ -10,7 +10,8 @@ s; pixels for image errors):
 - Robot(ini, set=...)              a robot's kinematics and limits
 - run_campaign(ini, out=..., jobs=..., progress=...)   a campaign file
 - load_runs(dir)                   a campaign's runs.jsonl as numpy arrays
-- wilson_interval(successes, n), campaign_statistics(ini, out=...)
+- wilson_interval(successes, n), campaign_statistics(ini, out=...),
+  paired_comparisons(ini, out=...)   report.md's statistics
 
 Settings are the keys of an experiment file: set={"features.source":
 "projection", "controller.secondary": "thresholds"} is the command line's
@@ -32,7 +33,7 @@ __version__ = _tfservo.__version__
 __all__ = [
     "ConfigError", "RunError", "StepReport", "Kinematics", "Run", "Session", "Controller", "Robot",
     "CampaignResult", "Runs", "run", "run_campaign", "load_runs", "wilson_interval", "campaign_statistics",
-    "share_dir",
+    "paired_comparisons", "share_dir",
 ]
 
 #: The folder of tfservo's shared files (ini/, robots/, gnuplot/).
@@ -301,18 +302,20 @@ class CampaignResult:
     """A campaign run: out (its folder: report.md, campaign.csv, the
     records), groups (per group the statistics of report.md: success_rate,
     success_interval (Wilson, 95 %), frames and margin quantiles, statuses),
+    pairs (its paired comparisons, as paired_comparisons gives them),
     wall_time_s; runs() loads its runs.jsonl."""
 
-    def __init__(self, out, groups, wall_time_s):
+    def __init__(self, out, groups, wall_time_s, pairs):
         self.out = out
         self.groups = groups
         self.wall_time_s = wall_time_s
+        self.pairs = pairs
 
     def runs(self):
         return load_runs(self.out)
 
     def __repr__(self):
-        return "<tfservo.CampaignResult %s: %d groups>" % (self.out, len(self.groups))
+        return "<tfservo.CampaignResult %s: %d groups, %d pairs>" % (self.out, len(self.groups), len(self.pairs))
 
 
 def run_campaign(ini, out=None, jobs=1, set=None, resume=False, resume_changed=False, quiet=True, progress=None):
@@ -348,4 +351,15 @@ def campaign_statistics(ini, out=None, set=None):
     (group, runs, finished, successes, success_rate, success_interval,
     frames_median, frames_p90, frames_max, margin_min, margin_p5,
     margin_median, task_scale_*, statuses)."""
-    return _tfservo.campaign_statistics(_path(ini), _overrides(set), _path(out))
+    return _tfservo._campaign_statistics(_path(ini), _overrides(set), _path(out))[0]
+
+
+def paired_comparisons(ini, out=None, set=None):
+    """The paired comparisons of report.md, from a campaign file and its
+    output folder's records: for every two groups drawn from the same random
+    starts (at most 1000 pairs), a dict of a and b (the groups), starts (the
+    starts finished in both), a_not_b and b_not_a (how many starts one
+    solves and the other does not), a_only_starts and b_only_starts (those
+    starts, 0-based in the groups' order) and a_only_runs and b_only_runs
+    (each such start's two run names, (a's, b's))."""
+    return _tfservo._campaign_statistics(_path(ini), _overrides(set), _path(out))[1]
