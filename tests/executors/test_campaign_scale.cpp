@@ -9,6 +9,7 @@
 /// --collect give the local tables (tests/cluster runs them under Slurm).
 
 #include <tfservo/campaign/CampaignPlan.h>
+#include <tfservo/campaign/RunStore.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/executors/Campaign.h>
 #include <tfservo/executors/SlurmExecutor.h>
@@ -66,6 +67,8 @@ TEST(CampaignScale, PairedStartsAreTheSameAtEveryGridPoint)
 			const auto whole = experiment::ExperimentConfig::load(run.ini, run.overrides);
 			ASSERT_TRUE(run.config) << run.name << ": " << run.config_error;
 			EXPECT_EQ(run.config->effectiveIni(), whole.effectiveIni()) << run.name;
+			// The plan's hash, of the sections written again, is the whole text's.
+			EXPECT_EQ(campaign::runConfigHash(run), campaign::configHash(whole.effectiveIni())) << run.name;
 		}
 		catch (const config::ConfigError& e)
 		{
@@ -78,6 +81,30 @@ TEST(CampaignScale, PairedStartsAreTheSameAtEveryGridPoint)
 	EXPECT_EQ(plan.runs[19].name, "m-004-005");
 	EXPECT_EQ(points.size(), 4u);
 	EXPECT_TRUE(points.count("controller.rho=0.1 controller.secondary=thresholds")) << *points.begin();
+}
+
+TEST(CampaignScale, StartsThatDrawTheTargetArePlannedAsAWholeLoad)
+{
+	// A start in view draws the target's pose too: a third override of its own.
+	const path file = campaignFile(
+		"inview", "[random.m]\nbase = " + std::string(TFSERVO_SOURCE_DIR) +
+					  "/ini/strategies/corners_classic_thresholds.ini" +
+					  "\ncount = 4\nseed = 3\nstarts = near_limits\ntarget_in_view_margin_px = 40\n"
+					  "set = [features.source=projection]\ncontroller.secondary = none thresholds\n");
+	const auto plan = campaign::CampaignPlan::load(file.string());
+	ASSERT_EQ(plan.runs.size(), 8u);
+	std::set<std::string> poses;
+	for (const auto& run : plan.runs)
+	{
+		ASSERT_TRUE(run.config) << run.name << ": " << run.config_error;
+		ASSERT_GE(run.overrides.size(), 3u);
+		EXPECT_EQ(run.overrides.end()[-2].rfind("target.pose=", 0), 0u) << run.name;
+		poses.insert(run.overrides.end()[-2]);
+		const auto whole = experiment::ExperimentConfig::load(run.ini, run.overrides);
+		EXPECT_EQ(run.config->effectiveIni(), whole.effectiveIni()) << run.name;
+		EXPECT_EQ(campaign::runConfigHash(run), campaign::configHash(whole.effectiveIni())) << run.name;
+	}
+	EXPECT_EQ(poses.size(), 4u) << "a pose per start, the same for both methods";
 }
 
 TEST(CampaignScale, SetOverridesTheCampaignFile)

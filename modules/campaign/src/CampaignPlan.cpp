@@ -1,6 +1,7 @@
 #include "tfservo/campaign/CampaignPlan.h"
 
 #include <tfservo/campaign/RandomStarts.h>
+#include <tfservo/campaign/RunStore.h>
 #include <tfservo/config/ConfigText.h>
 #include <tfservo/config/Schema.h>
 #include <tfservo/config/readers.h>
@@ -581,12 +582,19 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 				run.config = ExperimentConfig::load(run.ini, run.overrides);
 				continue;
 			}
-			const auto own = run.overrides.end() - 2;  // q_init, name
+			// The start's own: q_init, the target's pose if drawn (Start::overrides), the name.
+			const bool drawn_pose = run.overrides.size() >= 3 &&
+									run.overrides.end()[-2].rfind("target.pose=", 0) == 0 &&
+									run.overrides.end()[-3].rfind("robot.q_init=", 0) == 0;
+			const auto own = run.overrides.end() - (drawn_pose ? 3 : 2);
 			const std::vector<std::string> shared(run.overrides.begin(), own);
 			std::string key = run.ini;
 			for (const auto& o : shared) key += "\n" + o;
 			if (!variants || variants->first != key) variants.emplace(key, ExperimentVariants(run.ini, shared));
-			run.config = variants->second.variant({own, run.overrides.end()});
+			const std::vector<std::string> more(own, run.overrides.end());
+			run.config = variants->second.variant(more);
+			run.config_hash =
+				std::make_shared<const std::string>(configHash(variants->second.effectiveIni(*run.config, more)));
 		}
 		catch (const ConfigError& e)
 		{

@@ -120,6 +120,21 @@ std::string cell(const std::string& s)
 	for (const char c : s) out += c == '|' ? "\\|" : c == '<' ? "&lt;" : c == '>' ? "&gt;" : std::string(1, c);
 	return out;
 }
+
+/// The effective INI: its header, then each section's text as
+/// section_text(index, options, schema) gives it.
+template <typename SectionText>
+std::string effectiveText(const ExperimentConfig& c, SectionText&& section_text)
+{
+	std::string out =
+		"# tfservo effective configuration: every key, defaults included.\n"
+		"# `tfservo-run` on this file reproduces the run.\n";
+	std::size_t index = 0;
+	ExperimentConfig::forEachSection(
+		c, [&](const auto& options, const auto& schema) { out += "\n" + section_text(index++, options, schema); });
+	return out;
+}
+
 }  // namespace
 
 void ExperimentConfig::checkSections(const ConfigText& text)
@@ -165,21 +180,27 @@ ExperimentVariants::ExperimentVariants(const std::string& path, std::vector<std:
 	catch (const ConfigError&)
 	{
 		// variant() loads every variant whole and reports its own error.
+		return;
 	}
+	ExperimentConfig::forEachSection(
+		*parsed_, [&](const auto& options, const auto& schema) { section_texts_.push_back(schema.text(options)); });
+}
+
+bool ExperimentVariants::readsOnlyItsSections(const std::vector<std::string>& more) const
+{
+	const auto& known = ExperimentConfig::sectionNames();
+	return parsed_ && std::all_of(more.begin(), more.end(), [&](const std::string& o) {
+			   return std::find(known.begin(), known.end(), overrideSection(o)) != known.end();
+		   });
 }
 
 ExperimentConfig ExperimentVariants::variant(const std::vector<std::string>& more) const
 {
 	std::vector<std::string> all = overrides_;
 	all.insert(all.end(), more.begin(), more.end());
-	const auto& known = ExperimentConfig::sectionNames();
-	bool only_known_sections = parsed_.has_value();
-	for (const auto& o : more)
-		only_known_sections =
-			only_known_sections && std::find(known.begin(), known.end(), overrideSection(o)) != known.end();
 	// A section the file does not have yet, or an invalid base: the whole
 	// path, which reports the error.
-	if (!only_known_sections) return withOverrides(text_, all);
+	if (!readsOnlyItsSections(more)) return withOverrides(text_, all);
 
 	ConfigText text = text_;
 	for (const auto& o : more) text.applyOverride(o);
@@ -204,13 +225,22 @@ ExperimentConfig ExperimentVariants::variant(const std::vector<std::string>& mor
 	return c;
 }
 
+std::string ExperimentVariants::effectiveIni(
+	const ExperimentConfig& variant, const std::vector<std::string>& more) const
+{
+	if (!readsOnlyItsSections(more)) return variant.effectiveIni();
+	// The sections variant() did not read again are parsed_'s.
+	return effectiveText(variant, [&](std::size_t index, const auto& options, const auto& schema) {
+		const bool named = std::any_of(
+			more.begin(), more.end(), [&](const std::string& o) { return overrideSection(o) == schema.section(); });
+		return named ? schema.text(options) : section_texts_[index];
+	});
+}
+
 std::string ExperimentConfig::effectiveIni() const
 {
-	std::string out =
-		"# tfservo effective configuration: every key, defaults included.\n"
-		"# `tfservo-run` on this file reproduces the run.\n";
-	forEachSection(*this, [&](const auto& options, const auto& schema) { out += "\n" + schema.text(options); });
-	return out;
+	return effectiveText(
+		*this, [](std::size_t, const auto& options, const auto& schema) { return schema.text(options); });
 }
 
 std::vector<std::pair<std::string, std::string>> ExperimentConfig::perturbations() const

@@ -85,12 +85,19 @@ class ExperimentVariants
 	/// since more overrides may mend it (variant() then loads it whole).
 	ExperimentVariants(const std::string& path, std::vector<std::string> overrides);
 	ExperimentConfig variant(const std::vector<std::string>& more) const;
+	/// variant(more).effectiveIni() of the `variant` it gave, written again
+	/// only for the sections `more` names: a campaign hashes every run's.
+	std::string effectiveIni(const ExperimentConfig& variant, const std::vector<std::string>& more) const;
 
    private:
+	/// Whether variant(more) reads again only the sections `more` names.
+	bool readsOnlyItsSections(const std::vector<std::string>& more) const;
+
 	std::string path_;
 	std::vector<std::string> overrides_;
 	config::ConfigText text_;  ///< the file with overrides_ applied
 	std::optional<ExperimentConfig> parsed_;  ///< of text_, if valid
+	std::vector<std::string> section_texts_;  ///< of parsed_, in forEachSection's order
 };
 
 }  // namespace tfservo::experiment
