@@ -21,6 +21,7 @@
 /// Outputs go to a scratch folder under the system temp directory.
 
 #include <tfservo/campaign/CampaignPlan.h>
+#include <tfservo/campaign/RunStore.h>
 #include <tfservo/experiment/Experiment.h>
 #include <tfservo/experiment/ExperimentConfig.h>
 
@@ -265,13 +266,23 @@ void BM_ArmRunSummaryOnly(benchmark::State& st, const char* arm)
 BENCHMARK_CAPTURE(BM_ArmRunSummaryOnly, panda, "panda")->Unit(benchmark::kMillisecond);
 BENCHMARK_CAPTURE(BM_ArmRunSummaryOnly, ur5e, "ur5e")->Unit(benchmark::kMillisecond);
 
-/// The plan of that campaign with 10,000 starts: the file, the starts and
-/// every run's validated configuration.
+/// The plan of that campaign with 10,000 starts: the file, the starts,
+/// every run's validated configuration and its configuration hash.
 void BM_CampaignPlan10000(benchmark::State& st)
 {
 	for (auto _ : st)
 		benchmark::DoNotOptimize(campaign::CampaignPlan::load(randomStarts(), {"random.starts.count=10000"}));
 }
 BENCHMARK(BM_CampaignPlan10000)->Unit(benchmark::kMillisecond);
+
+/// The same 10,000 hashes, each from the run's whole effective INI: what
+/// the plan record paid before the plan kept the hashes of its variants.
+void BM_CampaignHashesOfWholeText10000(benchmark::State& st)
+{
+	const auto plan = campaign::CampaignPlan::load(randomStarts(), {"random.starts.count=10000"});
+	for (auto _ : st)
+		for (const auto& run : plan.runs) benchmark::DoNotOptimize(campaign::configHash(run.config->effectiveIni()));
+}
+BENCHMARK(BM_CampaignHashesOfWholeText10000)->Unit(benchmark::kMillisecond);
 
 }  // namespace
