@@ -11,6 +11,7 @@ import sys
 import textwrap
 import time
 
+import numpy
 import pytest
 
 import tfservo
@@ -63,6 +64,30 @@ def test_a_perturbation_that_raises_raises_and_the_interpreter_goes_on():
         tfservo.Session("paper/table1_thresholds.ini", set={"features.source": "projection"}).step(
             perturb=lambda px: px[:, :1])
     assert tfservo.run("paper/table1_none.ini", set={"features.source": "projection"}).status == "joint_limit"
+
+
+def test_a_frame_that_perturb_raised_in_is_not_taken():
+    def perturb(px):
+        raise ArithmeticError("mine")
+
+    s = tfservo.Session("paper/table1_thresholds.ini", set={"features.source": "projection"})
+    plain = tfservo.Session("paper/table1_thresholds.ini", set={"features.source": "projection"})
+    for _ in range(2):
+        s.step()
+        plain.step()
+    before = (s.frame, s.q.copy(), s.qdot.copy(), s.error.copy())
+    with pytest.raises(ArithmeticError):
+        s.step(perturb=perturb)
+    # The last frame is still the one complete, and so is the trace.
+    assert s.frame == before[0] == 1 and len(s.trace["frame"]) == 2
+    assert numpy.array_equal(s.q, before[1]) and numpy.array_equal(s.qdot, before[2])
+    assert numpy.array_equal(s.error, before[3])
+    # The robot did not move: the next step is frame 2 of a run without the raise.
+    s.step()
+    plain.step()
+    assert s.frame == plain.frame == 2
+    assert numpy.array_equal(s.q, plain.q) and numpy.array_equal(s.qdot, plain.qdot)
+    assert s.trace["frame"].tolist() == [0, 1, 2]
 
 
 def test_the_gil_is_released_while_a_run_runs():

@@ -165,8 +165,9 @@ class Session
 			throw;
 		}
 		session_->setMeasurementFilter({});
-		trace_.add(session_->lastFrame().frame);
-		stepped_ = true;
+		// A copy: a frame that perturb raised in leaves the session's own record half written.
+		last_ = session_->lastFrame().frame;
+		trace_.add(*last_);
 		return running;
 	}
 
@@ -187,8 +188,8 @@ class Session
 
 	const FrameRecord& frame() const
 	{
-		if (!stepped_) throw py::value_error("no frame yet: call step() first");
-		return session_->lastFrame().frame;
+		if (!last_) throw py::value_error("no frame yet: call step() first");
+		return *last_;
 	}
 	py::dict trace() const { return trace_.arrays(); }
 	std::string effectiveIni() const { return config_.effectiveIni(); }
@@ -234,7 +235,8 @@ class Session
 	std::optional<experiment::OutputLock> lock_;
 	std::unique_ptr<experiment::ExperimentSession> session_;
 	RunSummary summary_;
-	bool stepped_ = false, finished_ = false;
+	std::optional<FrameRecord> last_;  ///< the last frame complete
+	bool finished_ = false;
 };
 
 py::array_t<double> featureArray(const FeatureVector& v) { return toArray(v); }
