@@ -13,6 +13,7 @@
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceWriter.h>
 #include <tfservo/record/atomic_file.h>
+#include <tfservo/record/gzip.h>
 #include <tfservo/test/faults.h>
 
 #include <gtest/gtest.h>
@@ -101,6 +102,30 @@ JointLimits unitLimits()
 }
 
 }  // namespace
+
+TEST(Gzip, ReadsBackWithMrptsGzStream)
+{
+	// Text that compresses, then bytes that do not; empty too.
+	std::string text;
+	for (int i = 0; i < 5000; ++i) text += "frame " + std::to_string(i % 37) + "\n";
+	std::string noise(100000, '\0');
+	std::mt19937 rng(4);
+	for (auto& c : noise) c = static_cast<char>(rng());
+	for (const std::string& data : {text, noise, std::string()})
+	{
+		const std::string gz = record::gzipped(data.data(), data.size(), 1);
+		const auto file = scratch("gzip_round_trip.gz");
+		record::writeFileAtomically(file.string(), gz);
+		mrpt::io::CFileGZInputStream in(file.string());
+		std::string back(data.size() + 16, '\0');
+		const std::size_t n = in.Read(back.data(), back.size());
+		back.resize(n);
+		EXPECT_EQ(back, data) << data.size() << " bytes";
+		EXPECT_EQ(static_cast<unsigned char>(gz[0]), 0x1f);	 // the gzip magic
+		EXPECT_EQ(static_cast<unsigned char>(gz[1]), 0x8b);
+	}
+	EXPECT_LT(record::gzipped(text.data(), text.size(), 1).size(), text.size() / 10);
+}
 
 TEST(Rawlog, ReadsBackWithMrpt)
 {

@@ -26,6 +26,8 @@
 #include <mrpt/opengl/CSphere.h>
 #include <mrpt/poses/CPose3D.h>
 #include <mrpt/serialization/CArchive.h>
+#include <sys/wait.h>
+#include <unistd.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <fstream>
@@ -262,6 +264,45 @@ TEST(ArmDrawing, MeshPathsFollowTheUrdfsFolder)
 	EXPECT_EQ(viz::ArmDrawing::meshPath("/a/b/arm.urdf", "meshes/x.stl"), "/a/b/meshes/x.stl");
 	EXPECT_EQ(viz::ArmDrawing::meshPath("/a/b/arm.urdf", "/c/x.stl"), "/c/x.stl");
 	EXPECT_EQ(viz::ArmDrawing::meshPath("/a/b/arm.urdf", "file:///c/x.stl"), "/c/x.stl");
+}
+
+TEST(RunSceneArm, ScenesSavedByTwoProcessesAtOnceAllReadBack)
+{
+	// A campaign's runs save their scenes in the same second.
+	const auto chain = std::make_shared<const robot::UrdfChain>(loadArm("ur5e.urdf"));
+	robot::UrdfArm arm(*chain, Eigen::Isometry3d::Identity());
+	std::mt19937 rng(5);
+	viz::RunScene run(setupWith(chain, Eigen::Isometry3d::Identity()));
+	run.addFrame(frameAt(arm, test::randomJoints(*chain, rng), 0));
+	run.addFrame(frameAt(arm, test::randomJoints(*chain, rng), 1));
+	const fs::path dir = test::scratch("scenes_at_once");
+	fs::create_directories(dir);
+	constexpr int kScenes = 20;
+	const pid_t child = fork();
+	ASSERT_GE(child, 0);
+	const std::string who = child == 0 ? "child" : "parent";
+	int failed = 0;
+	for (int i = 0; i < kScenes; ++i) try
+		{
+			run.save((dir / (who + std::to_string(i) + ".3Dscene")).string());
+		}
+		catch (const std::exception&)
+		{
+			++failed;
+		}
+	if (child == 0) _exit(failed);
+	int status = 0;
+	ASSERT_EQ(waitpid(child, &status, 0), child);
+	EXPECT_EQ(failed, 0);
+	EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the child's saves failed";
+	for (const std::string process : {"parent", "child"})
+		for (int i = 0; i < kScenes; ++i)
+		{
+			mrpt::opengl::COpenGLScene scene;
+			const fs::path file = dir / (process + std::to_string(i) + ".3Dscene");
+			ASSERT_TRUE(scene.loadFromFile(file.string())) << file;
+			EXPECT_TRUE(scene.getByName("arm")) << file;
+		}
 }
 
 TEST(RunSceneArm, SavedSceneHoldsTheArmAtTheLastQAndItsGhostAtTheFirst)

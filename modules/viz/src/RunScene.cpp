@@ -2,10 +2,10 @@
 
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/atomic_file.h>
+#include <tfservo/record/gzip.h>
 
 #include <mrpt/img/color_maps.h>
 #include <mrpt/io/CMemoryStream.h>
-#include <mrpt/io/zip.h>
 #include <mrpt/opengl/CBox.h>
 #include <mrpt/opengl/CCamera.h>
 #include <mrpt/opengl/CFrustum.h>
@@ -208,12 +208,16 @@ void RunScene::save(const std::string& path) const
 	mrpt::io::CMemoryStream buffer;
 	auto archive = mrpt::serialization::archiveFrom(buffer);
 	archive << *scene;
-	const auto* bytes = static_cast<const uint8_t*>(buffer.getRawBufferData());
-	const std::vector<uint8_t> raw(bytes, bytes + buffer.getTotalBytesCount());
-	std::vector<uint8_t> gz;
-	if (!mrpt::io::zip::compress_gz_data_block(raw, gz, 1))
-		throw std::runtime_error(path + ": cannot compress the 3D scene");
-	record::writeFileAtomically(path, std::string(gz.begin(), gz.end()));
+	std::string gz;
+	try
+	{
+		gz = record::gzipped(buffer.getRawBufferData(), buffer.getTotalBytesCount(), 1);
+	}
+	catch (const std::runtime_error& e)
+	{
+		throw std::runtime_error(path + ": cannot compress the 3D scene (" + e.what() + ")");
+	}
+	record::writeFileAtomically(path, gz);
 }
 
 }  // namespace tfservo::viz
