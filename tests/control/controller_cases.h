@@ -35,14 +35,15 @@ void writeControllerCase(
 	const ControllerParamsTpl<N>& p, const JointLimitsTpl<N>& limits, const Task& task, const RobotStateTpl<N>& robot,
 	double t, const JointVector<N>& q0, const std::vector<double>& qdot_visp)
 {
-	ControllerParams common;
-	static_cast<ControllerParamsCommon&>(common) = p;
-	mrpt::config::CConfigFileMemory ini;
-	controllerSchema().save(common, ini, "controller");
-	ControllerParams reloaded;
-	controllerSchema().load(reloaded, ini, "controller");
+	// The joints' units tfservo.Controller assumes without `prismatic`.
 	const JointUnits units{N, static_cast<std::uint8_t>(N == 6 ? 0b000111 : 0)};
-	TaskFunctionControllerTpl<N> c(ControllerParamsTpl<N>(reloaded, units), limits);
+	ControllerOptions options(units);
+	static_cast<ControllerParamsX&>(options) = ControllerParamsX(p);
+	mrpt::config::CConfigFileMemory ini;
+	controllerSchema().save(options, ini, "controller");
+	ControllerOptions reloaded(units);
+	controllerSchema().load(reloaded, ini, "controller");
+	TaskFunctionControllerTpl<N> c(reloaded.forJoints<N>(), limits);
 	c.reset(q0, 0.0);
 	const auto& r = c.step(task, robot, t);
 

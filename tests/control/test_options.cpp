@@ -13,7 +13,7 @@
 
 using namespace tfservo;
 using namespace tfservo::control;
-using ControllerOptions = config::Loadable<ControllerParams>;
+using ControllerSection = config::Loadable<ControllerOptions>;
 using KalmanOptions = config::Loadable<KalmanParams>;
 
 namespace
@@ -32,10 +32,10 @@ singularity_epsilon = 0.1    ; eq. (21)
 target_motion = none         ; none | kalman
 )";
 
-ControllerOptions load(const std::string& text)
+ControllerSection load(const std::string& text)
 {
 	mrpt::config::CConfigFileMemory mem(text);
-	ControllerOptions o;
+	ControllerSection o;
 	o.loadFromConfigFile(mem, "controller");
 	return o;
 }
@@ -65,7 +65,7 @@ std::string badKey(const std::string& line)
 
 TEST(ControllerOptions, ReadsTheIssueExample)
 {
-	const ControllerParams p = load(kIssueExample);
+	const ControllerOptions p = load(kIssueExample);
 	EXPECT_EQ(p.lambda, 0.5);
 	EXPECT_EQ(p.interaction, InteractionMode::Desired);
 	EXPECT_EQ(p.depth_m, 2.0);
@@ -78,7 +78,7 @@ TEST(ControllerOptions, ReadsTheIssueExample)
 	EXPECT_EQ(p.secondary.singularity_epsilon, 0.1);
 	EXPECT_EQ(p.target_motion, TargetMotion::None);
 
-	const ControllerParams q = load(
+	const ControllerOptions q = load(
 		"[controller]\ninteraction = mean\ndepth_source = true\nsecondary = "
 		"velocity\ntarget_motion = kalman\ngain = adaptive\n");
 	EXPECT_EQ(q.interaction, InteractionMode::Mean);
@@ -127,7 +127,7 @@ TEST(ControllerOptions, BadValuesNameTheirKey)
 
 TEST(ControllerOptions, StrategiesAreSelectedByKeysAlone)
 {
-	const ControllerParams d = load("[controller]\n");
+	const ControllerOptions d = load("[controller]\n");
 	// The defaults are today's loop.
 	EXPECT_EQ(d.projection, Projection::Classic);
 	EXPECT_EQ(d.limits, LimitMode::Soft);
@@ -138,7 +138,7 @@ TEST(ControllerOptions, StrategiesAreSelectedByKeysAlone)
 	EXPECT_EQ(d.marey.lambda_tune, 0.7);
 	EXPECT_EQ(d.sns.ddq_max, (Vector6d() << 1, 1, 1, M_PI, M_PI, M_PI).finished());
 
-	const ControllerParams p = load(
+	const ControllerOptions p = load(
 		"[controller]\nprojection = large\nlarge_e0 = 0\nlarge_e1 = 0.3\nsecondary = marey\nmarey_rho = 0.2\n"
 		"marey_rho1 = 1\nmarey_lambda_tune = 0\n");
 	EXPECT_EQ(p.projection, Projection::Large);
@@ -149,7 +149,7 @@ TEST(ControllerOptions, StrategiesAreSelectedByKeysAlone)
 	EXPECT_EQ(p.marey.rho1, 1.0);
 	EXPECT_EQ(p.marey.lambda_tune, 0.0);
 
-	const ControllerParams s = load("[controller]\nlimits = sns\nsns_ddq_max = [2 2 2 90 90 90]\nsns_margin = 0.01\n");
+	const ControllerOptions s = load("[controller]\nlimits = sns\nsns_ddq_max = [2 2 2 90 90 90]\nsns_margin = 0.01\n");
 	EXPECT_EQ(s.limits, LimitMode::Sns);
 	EXPECT_EQ(s.sns.ddq_max, (Vector6d() << 2, 2, 2, M_PI / 2, M_PI / 2, M_PI / 2).finished());
 	EXPECT_EQ(s.sns.margin, 0.01);
@@ -157,8 +157,8 @@ TEST(ControllerOptions, StrategiesAreSelectedByKeysAlone)
 
 TEST(ControllerOptions, SaveLoadRoundTripIsBitExact)
 {
-	ControllerOptions o;
-	ControllerParams& p = o;
+	ControllerSection o;
+	ControllerOptions& p = o;
 	p.lambda = 0.1 + 0.2;
 	p.gain = GainMode::Adaptive;
 	p.lambda_at_zero = 4.0 / 3.0;
@@ -183,10 +183,10 @@ TEST(ControllerOptions, SaveLoadRoundTripIsBitExact)
 	p.marey.lambda_tune = 0.7000000000000001;
 	p.sns.ddq_max << 0.1, 0.2, 0.3, M_PI / 7, 1.0 / 3, 2.5;
 	p.sns.margin = 1.0 / 7e5;
-	ControllerOptions back;
+	ControllerSection back;
 	const mrpt::config::CConfigFileMemory mem(written(o, "controller"));
 	back.loadFromConfigFile(mem, "controller");
-	const ControllerParams& b = back;
+	const ControllerOptions& b = back;
 	EXPECT_EQ(b.lambda, p.lambda);
 	EXPECT_EQ(b.gain, p.gain);
 	EXPECT_EQ(b.lambda_at_zero, p.lambda_at_zero);

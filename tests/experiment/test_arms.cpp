@@ -81,7 +81,7 @@ TEST(Arms, SevenJointRunEqualsTheLoopOnKdlsKinematics)
 	// The reimplementation: KDL's model of the same file and link names.
 	test::KdlModel kdl(c.robot.urdf_path, c.robot.base_link, c.robot.camera_link, c.robot.cameraMount());
 	control::TaskFunctionControllerTpl<7> law(
-		control::ControllerParamsTpl<7>(c.controller, c.robot.units), JointLimitsTpl<7>(c.robot.limits), c.kalman,
+		c.controller.forJoints<7>(), JointLimitsTpl<7>(c.robot.limits), c.kalman,
 		{c.robot.dq_max, c.experiment.frame_period_s});
 	JointVector<7> q = c.robot.q_init, qdot_applied = JointVector<7>::Zero();
 	law.reset(q, 0.0);

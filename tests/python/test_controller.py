@@ -151,3 +151,38 @@ def test_seven_joints_and_every_strategy():
         assert numpy.isfinite(qdot).all()
         assert report.rank == 2
     assert "sns" in tfservo.Controller(7, q_min, q_max, settings={"limits": "sns"}, dq_max=numpy.ones(7)).strategy
+
+
+def test_joint_space_settings_are_obeyed_in_their_joints_units():
+    """sns_ddq_max bounds a first command from rest by ddq_max T per joint,
+    given in each joint's unit (deg/s^2 for a revolute joint, m/s^2 for a
+    prismatic one), where the default bound lets it go beyond; margins of the
+    whole range halt every joint; the count is the robot's."""
+    rng = numpy.random.default_rng(5)
+    for joints, prismatic in [(7, None), (6, None), (6, [False] * 6)]:
+        q_min, q_max = -numpy.ones(joints), numpy.ones(joints)
+        J = rng.normal(size=(6, joints))
+        q = rng.uniform(-0.1, 0.1, joints)
+        units = [True, True, True, False, False, False] if joints == 6 and prismatic is None else [False] * joints
+        file_ddq = numpy.linspace(0.1, 0.7, joints)
+        ddq = numpy.where(units, file_ddq, numpy.radians(file_ddq))
+
+        def first_step(settings):
+            c = tfservo.Controller(joints, q_min, q_max, settings=settings, dq_max=numpy.full(joints, 10.0),
+                                   prismatic=prismatic)
+            c.reset(q)
+            return c.step([0.2, -0.1], [0, 0], J, q, depth=1.0)[0]
+
+        vector = "[" + " ".join(repr(v) for v in file_ddq) + "]"
+        bounded = first_step({"limits": "sns", "sns_ddq_max": vector})
+        assert (numpy.abs(bounded) <= ddq * 0.04 * (1 + 1e-12)).all(), (joints, prismatic)
+        assert (numpy.abs(first_step({"limits": "sns"})) > ddq * 0.04).any(), (joints, prismatic)
+        whole = "[" + " ".join("2" if p else "114.59155902616465" for p in units) + "]"
+        halted = first_step({"limits": "moveit_servo", "moveit_joint_limit_margins": whole})
+        assert halted.tolist() == [0.0] * joints
+        free = first_step({"limits": "moveit_servo", "moveit_joint_limit_margins": "[" + "0 " * joints + "]"})
+        assert numpy.abs(free).max() > 0
+    with pytest.raises(tfservo.ConfigError) as e:
+        tfservo.Controller(7, -numpy.ones(7), numpy.ones(7), settings={"sns_ddq_max": "[1 1 1 1 1 1]"})
+    assert (e.value.key, e.value.expected) == ("sns_ddq_max", "7 positive numbers (deg/s^2 deg/s^2 deg/s^2 deg/s^2 "
+                                                              "deg/s^2 deg/s^2 deg/s^2)")

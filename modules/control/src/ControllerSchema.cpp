@@ -1,5 +1,7 @@
 #include "tfservo/control/ControllerSchema.h"
 
+#include <tfservo/config/JointKeys.h>
+
 namespace tfservo::control
 {
 namespace
@@ -7,12 +9,12 @@ namespace
 using config::field;
 using config::Range;
 namespace units = config::units;
-using P = ControllerParams;
+using P = ControllerOptions;
 }  // namespace
 
-const config::Schema<ControllerParams>& controllerSchema()
+const config::Schema<ControllerOptions>& controllerSchema()
 {
-	static const config::Schema<ControllerParams> schema = [] {
+	static const config::Schema<ControllerOptions> schema = [] {
 		config::Schema<P> s("controller");
 		s.number("lambda", field(&P::lambda), "gain of eq. (6) when gain = constant", Range::positive(), units::per_s);
 		s.choice("gain", field(&P::gain), "lambda, or ViSP's adaptive gain lambda(|W+ e1|)");
@@ -104,14 +106,13 @@ const config::Schema<ControllerParams>& controllerSchema()
 				return std::string("soft when secondary = marey (sns takes the secondary motion of a cost)");
 			return std::nullopt;
 		});
-		s.vector<6>(
-			"sns_ddq_max", field(&P::sns, &SnsParams::ddq_max),
-			"limits = sns: acceleration bound per axis (braking included)",
-			{config::Unit{"m/s^2"}, config::Unit{"m/s^2"}, config::Unit{"m/s^2"}, config::Unit{"deg/s^2", true},
-			 config::Unit{"deg/s^2", true}, config::Unit{"deg/s^2", true}},
-			{Range::positive(), "6 positive accelerations (m/s^2 m/s^2 m/s^2 deg/s^2 deg/s^2 deg/s^2)"});
+		config::jointVector(
+			s, "sns_ddq_max", field(&P::sns, &SnsParamsX::ddq_max),
+			"limits = sns: acceleration bound per joint, braking included (1 m/s^2 per prismatic, 180 deg/s^2 per "
+			"revolute joint by default)",
+			config::kJointAcceleration, config::JointSign::Positive);
 		s.number(
-			"sns_margin", field(&P::sns, &SnsParams::margin),
+			"sns_margin", field(&P::sns, &SnsParamsX::margin),
 			"limits = sns: fraction of each range kept free at both ends", Range{0.0, 0.5, false, true});
 		s.number(
 			"moveit_lower_singularity_threshold", field(&P::moveit, &MoveitServoParams::lower_singularity_threshold),
@@ -131,11 +132,10 @@ const config::Schema<ControllerParams>& controllerSchema()
 			field(&P::moveit, &MoveitServoParams::leaving_singularity_threshold_multiplier),
 			"limits = moveit_servo: the slowing band this many times wider when leaving the singularity",
 			Range::positive());
-		s.vector<6>(
-			"moveit_joint_limit_margins", field(&P::moveit_joint_limit_margins),
+		config::jointVector(
+			s, "moveit_joint_limit_margins", field(&P::moveit_joint_limit_margins),
 			"limits = moveit_servo: a joint heading into this margin of its bound is halted (MoveIt's 0.1 m or rad)",
-			{units::m, units::m, units::m, units::deg, units::deg, units::deg},
-			{Range::nonNegative(), "6 numbers >= 0 (m m m deg deg deg)"});
+			config::kJointPosition, config::JointSign::NonNegative);
 		s.flag(
 			"moveit_halt_all_joints", field(&P::moveit, &MoveitServoParams::halt_all_joints),
 			"limits = moveit_servo: halt every joint when one is halted (MoveIt's default), or only that one");

@@ -16,8 +16,7 @@ double ControllerParamsTpl<N>::gainFor(const JointVector<N>& primary) const
 	return a * std::exp(-b * primary.template lpNorm<Eigen::Infinity>()) + lambda_at_infinity;
 }
 
-template <int N>
-std::string strategyName(const ControllerParamsTpl<N>& p)
+std::string strategyName(const ControllerParamsCommon& p)
 {
 	std::string s = toString(p.secondary.joint);
 	if (p.secondary.joint == JointCost::Marey && p.marey.variant != MareyVariant::Continuous)
@@ -493,8 +492,6 @@ void TaskFunctionControllerTpl<N>::limitBySns(const Robot& robot)
 // The gantry's 6 joints and a 7-joint arm.
 template struct ControllerParamsTpl<6>;
 template struct ControllerParamsTpl<7>;
-template std::string strategyName(const ControllerParamsTpl<6>&);
-template std::string strategyName(const ControllerParamsTpl<7>&);
 template void validateController(
 	const ControllerParamsTpl<6>&, const JointLimitsTpl<6>&, const KalmanParams&, const MotionBoundsTpl<6>&);
 template void validateController(

@@ -111,7 +111,8 @@ class ControlLawOf final : public ControlLaw
    public:
 	explicit ControlLawOf(const ExperimentConfig& c)
 		: controller_(
-			  params(c), JointLimitsTpl<N>(c.robot.limits), c.kalman, {c.robot.dq_max, c.experiment.frame_period_s})
+			  c.controller.forJoints<N>(), JointLimitsTpl<N>(c.robot.limits), c.kalman,
+			  {c.robot.dq_max, c.experiment.frame_period_s})
 	{
 		controller_.reset(c.robot.q_init, 0.0);
 	}
@@ -136,15 +137,6 @@ class ControlLawOf final : public ControlLaw
 	}
 
    private:
-	static control::ControllerParamsTpl<N> params(const ExperimentConfig& c)
-	{
-		// The gantry keeps its own [controller] sns_ddq_max; an arm brakes
-		// at its units' default (ExperimentConfig refuses another value).
-		if (c.robot.model == robot::RobotModel::Afma6)
-			return control::ControllerParamsTpl<N>(c.controller, kGantryUnits);
-		return control::ControllerParamsTpl<N>(c.controller, c.robot.units);
-	}
-
 	control::TaskFunctionControllerTpl<N> controller_;
 	control::RobotStateTpl<N> state_;
 };

@@ -48,18 +48,21 @@ void checkControllerForRobot(const ExperimentConfig& c, const ConfigText& text)
 			text.name(), "controller", "singularity_measure",
 			config::rawValue(text, "controller", "singularity_measure").value_or("det (default)"),
 			"manipulability with a robot of " + std::to_string(n) + " joints (det J needs a square J: 6 joints)");
-	if (c.robot.model == robot::RobotModel::Urdf &&
-		c.controller.sns.ddq_max != control::defaultAccelerationBound<kJoints>())
+}
+
+/// The rules over several sections, once they are all read.
+void checkAcrossSections(const ExperimentConfig& c, const ConfigText& text)
+{
+	checkFeaturesForTarget(c, text);
+	checkControllerForRobot(c, text);
+	if (const auto expected = vision::desiredFeatureOutsideImage(c.features, c.target.type, c.camera.intrinsics))
+	{
+		std::string value;
+		for (const double v : c.features.desired) value += (value.empty() ? "[" : " ") + config::formatDouble(v);
 		throw ConfigError(
-			text.name(), "controller", "sns_ddq_max", config::rawValue(text, "controller", "sns_ddq_max").value_or(""),
-			"the default with model = urdf (the arms brake at 1 m/s^2 per prismatic and 180 deg/s^2 per revolute "
-			"joint; the key is the gantry's)");
-	if (c.robot.model == robot::RobotModel::Urdf &&
-		c.controller.moveit_joint_limit_margins != Vector6d::Constant(control::kMoveitJointLimitMargin))
-		throw ConfigError(
-			text.name(), "controller", "moveit_joint_limit_margins",
-			config::rawValue(text, "controller", "moveit_joint_limit_margins").value_or(""),
-			"the default with model = urdf (MoveIt's 0.1 m or rad per joint; the key is the gantry's)");
+			text.name(), "features", "desired",
+			config::rawValue(text, "features", "desired").value_or(value + "] (default)"), *expected);
+	}
 }
 
 ExperimentConfig parse(const ConfigText& text)
@@ -70,18 +73,11 @@ ExperimentConfig parse(const ConfigText& text)
 			text.name(), "experiment", "name", "", "an experiment file with at least [experiment] name = ...");
 
 	ExperimentConfig c;
-	ExperimentConfig::forEachSection(c, [&](auto& options, const auto& schema) { schema.load(options, text); });
-	checkFeaturesForTarget(c, text);
-	checkControllerForRobot(c, text);
-	// The rule over several sections, once they are all read.
-	if (const auto expected = vision::desiredFeatureOutsideImage(c.features, c.target.type, c.camera.intrinsics))
-	{
-		std::string value;
-		for (const double v : c.features.desired) value += (value.empty() ? "[" : " ") + config::formatDouble(v);
-		throw ConfigError(
-			text.name(), "features", "desired",
-			config::rawValue(text, "features", "desired").value_or(value + "] (default)"), *expected);
-	}
+	ExperimentConfig::forEachSection(c, [&](auto& options, const auto& schema) {
+		c.prepareSection(options);
+		schema.load(options, text);
+	});
+	checkAcrossSections(c, text);
 	return c;
 }
 
@@ -112,6 +108,15 @@ ExperimentConfig withOverrides(ConfigText text, const std::vector<std::string>& 
 
 /// The section an override "section.key=value" names.
 std::string overrideSection(const std::string& o) { return o.substr(0, o.find('.')); }
+
+/// Whether a variant by `more` reads `section` again: an override names it,
+/// or a section it depends on.
+bool readsAgain(const std::string& section, const std::vector<std::string>& more)
+{
+	return std::any_of(more.begin(), more.end(), [&](const std::string& o) {
+		return ExperimentConfig::dependsOn(section, overrideSection(o));
+	});
+}
 
 /// A Markdown table cell: '|' would end it, '<' start an HTML tag.
 std::string cell(const std::string& s)
@@ -209,14 +214,12 @@ ExperimentConfig ExperimentVariants::variant(const std::vector<std::string>& mor
 	{
 		// parse() as it reads these sections: defaults, then the file.
 		ExperimentConfig::forEachSection(c, [&](auto& options, const auto& schema) {
-			for (const auto& o : more)
-				if (overrideSection(o) == schema.section())
-				{
-					options = {};
-					schema.load(options, text);
-					return;
-				}
+			if (!readsAgain(schema.section(), more)) return;
+			options = {};
+			c.prepareSection(options);
+			schema.load(options, text);
 		});
+		checkAcrossSections(c, text);
 	}
 	catch (const ConfigError& e)
 	{
@@ -231,9 +234,7 @@ std::string ExperimentVariants::effectiveIni(
 	if (!readsOnlyItsSections(more)) return variant.effectiveIni();
 	// The sections variant() did not read again are parsed_'s.
 	return effectiveText(variant, [&](std::size_t index, const auto& options, const auto& schema) {
-		const bool named = std::any_of(
-			more.begin(), more.end(), [&](const std::string& o) { return overrideSection(o) == schema.section(); });
-		return named ? schema.text(options) : section_texts_[index];
+		return readsAgain(schema.section(), more) ? schema.text(options) : section_texts_[index];
 	});
 }
 

@@ -20,14 +20,15 @@ namespace
 using control::Feature;
 using control::Task;
 
-/// The parameters of `overrides` ("controller.key=value", "kalman.key=value").
+/// The parameters of `overrides` ("controller.key=value", "kalman.key=value"),
+/// the joint-space keys in the units of `joints`.
 struct Settings
 {
-	control::ControllerParams controller;
+	control::ControllerOptions controller;
 	control::KalmanParams kalman;
 };
 
-Settings loadSettings(const std::vector<std::string>& overrides)
+Settings loadSettings(const std::vector<std::string>& overrides, const JointUnits& joints)
 {
 	config::ConfigText text = config::ConfigText::fromText("[controller]\n[kalman]\n", "tfservo.Controller");
 	for (const auto& o : overrides)
@@ -38,7 +39,7 @@ Settings loadSettings(const std::vector<std::string>& overrides)
 				"tfservo.Controller", section, "", o, "a key of [controller] or [kalman] (controller.KEY=VALUE)");
 		text.applyOverride(o);
 	}
-	Settings s;
+	Settings s{control::ControllerOptions(joints), {}};
 	control::controllerSchema().load(s.controller, text, "controller");
 	control::kalmanSchema().load(s.kalman, text, "kalman");
 	return s;
@@ -166,12 +167,8 @@ class ControllerOf final : public ControllerBase
    public:
 	using Vector = JointVector<N>;
 
-	ControllerOf(
-		const Settings& s, py::handle q_min, py::handle q_max, py::handle dq_max, double period,
-		const JointUnits& units)
-		: controller_(
-			  control::ControllerParamsTpl<N>(s.controller, units), limitsOf(q_min, q_max), s.kalman,
-			  boundsOf(dq_max, period))
+	ControllerOf(const Settings& s, py::handle q_min, py::handle q_max, py::handle dq_max, double period)
+		: controller_(s.controller.forJoints<N>(), limitsOf(q_min, q_max), s.kalman, boundsOf(dq_max, period))
 	{}
 
 	int joints() const override { return N; }
@@ -222,7 +219,7 @@ std::unique_ptr<ControllerBase> makeController(
 	int joints, py::handle q_min, py::handle q_max, const std::vector<std::string>& overrides, py::handle dq_max,
 	double period, py::handle prismatic)
 {
-	const Settings s = loadSettings(overrides);
+	if (joints != 6 && joints != 7) throw py::value_error("joints: expected 6 or 7, got " + std::to_string(joints));
 	JointUnits units{joints, static_cast<std::uint8_t>(joints == 6 ? 0b000111 : 0)};
 	if (!prismatic.is_none())
 	{
@@ -234,10 +231,10 @@ std::unique_ptr<ControllerBase> makeController(
 		for (int i = 0; i < joints; ++i)
 			if (mask[static_cast<std::size_t>(i)]) units.prismatic_mask |= static_cast<std::uint8_t>(1u << i);
 	}
+	const Settings s = loadSettings(overrides, units);
 	// The controller's own checks (limits, bounds, ranges) are std::invalid_argument: ValueError.
-	if (joints == 6) return std::make_unique<ControllerOf<6>>(s, q_min, q_max, dq_max, period, units);
-	if (joints == 7) return std::make_unique<ControllerOf<7>>(s, q_min, q_max, dq_max, period, units);
-	throw py::value_error("joints: expected 6 or 7, got " + std::to_string(joints));
+	if (joints == 6) return std::make_unique<ControllerOf<6>>(s, q_min, q_max, dq_max, period);
+	return std::make_unique<ControllerOf<7>>(s, q_min, q_max, dq_max, period);
 }
 }  // namespace
 

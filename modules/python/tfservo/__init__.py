@@ -202,7 +202,9 @@ class Controller(_tfservo._Controller):
     dq_max        the rate limits (N values), or None for none
     period        the control period T (s)
     prismatic     N booleans (default: the gantry's q1-q3 for 6 joints, none
-                  for 7): the units of SNS's default acceleration bound
+                  for 7): the units of the joint-space settings
+                  (sns_ddq_max, moveit_joint_limit_margins: N values, m/s^2
+                  or deg/s^2, m or deg, per joint) and of their defaults
 
     step(features, desired, J, q, depth=1.0, desired_depth=None, kinds=None,
     planes=None, desired_planes=None, qdot=None, t=0.0, det_J=1.0,

@@ -1,5 +1,6 @@
 #include "tfservo/robot/RobotSchema.h"
 
+#include <tfservo/config/JointKeys.h>
 #include <tfservo/config/paths.h>
 
 #include <map>
@@ -14,6 +15,8 @@ namespace fs = std::filesystem;
 using config::ConfigError;
 using config::ElementRule;
 using config::field;
+using config::JointSign;
+using config::jointVector;
 using config::Range;
 namespace units = config::units;
 
@@ -25,75 +28,6 @@ std::string displayValue(const O& o, int joint, double si)
 }
 
 ElementRule positive(const char* what) { return {Range::positive(), what}; }
-
-/// How a joint-space key writes its numbers: each in the unit of its
-/// joint's kind.
-struct JointQuantity
-{
-	config::Unit prismatic, revolute;
-	const char* per_joint;	///< the unit column of the docs
-	const char* afma6;	///< the gantry's units, q1..q6
-};
-const JointQuantity kPosition{units::m, units::deg, "m or deg per joint", "m m m deg deg deg"};
-const JointQuantity kRate{units::m_per_s, units::deg_per_s, "m/s or deg/s per joint", "m/s m/s m/s deg/s deg/s deg/s"};
-const JointQuantity kBandwidth{units::hz, units::hz, "Hz per joint", "Hz Hz Hz Hz Hz Hz"};
-const JointQuantity kEffort{config::Unit{"N"}, config::Unit{"N.m"}, "N or N.m per joint", "N N N N.m N.m N.m"};
-
-config::Unit jointUnit(const O& o, int i, const JointQuantity& quantity)
-{
-	return o.units.isPrismatic(i) ? quantity.prismatic : quantity.revolute;
-}
-
-std::string unitsText(const O& o, const JointQuantity& quantity)
-{
-	std::string t;
-	for (int i = 0; i < o.joints(); ++i) t += (i ? " " : "") + std::string(jointUnit(o, i, quantity).name);
-	return t;
-}
-
-/// What a joint vector's elements may be.
-enum class JointSign
-{
-	Any,
-	Positive,
-	NonNegative
-};
-
-/// A joint-space key: one number per joint of the robot, in the robot's
-/// units (m or deg, m/s or deg/s, ...), as many as it has joints.
-template <class Get>
-void jointVector(
-	config::Schema<O>& s, const std::string& key, Get get, const std::string& doc, const JointQuantity& quantity,
-	JointSign sign)
-{
-	const char* rule = sign == JointSign::Positive ? ", > 0" : sign == JointSign::NonNegative ? ", >= 0" : "";
-	const char* kind = sign == JointSign::Positive		? " positive"
-					   : sign == JointSign::NonNegative ? " non-negative"
-														: "";
-	s.custom(
-		key, quantity.per_joint, std::string("one number per joint") + rule + " (afma6: " + quantity.afma6 + ")", doc,
-		[=](O& o, const std::string& text) {
-			const int n = o.joints();
-			const auto v = config::parseVector(text, static_cast<std::size_t>(n));
-			const std::string expected = std::to_string(n) + kind + " numbers (" + unitsText(o, quantity) + ")";
-			if (!v) throw config::Schema<O>::InvalidValue{expected};
-			JointVectorX& out = get(o);
-			for (int i = 0; i < n; ++i)
-			{
-				const double x = (*v)[i];
-				if ((sign == JointSign::Positive && !(x > 0)) || (sign == JointSign::NonNegative && !(x >= 0)))
-					throw config::Schema<O>::InvalidValue{expected};
-				out[i] = jointUnit(o, i, quantity).toSI(x);
-			}
-		},
-		[=](const O& o) {
-			const JointVectorX& v = get(o);
-			std::vector<double> file(static_cast<std::size_t>(v.size()));
-			for (int i = 0; i < v.size(); ++i)
-				file[static_cast<std::size_t>(i)] = jointUnit(o, i, quantity).fromSI(v[i]);
-			return config::formatVector(file.data(), file.size());
-		});
-}
 
 /// A key of the gantry's own, which says nothing of an arm: set with
 /// model = urdf it would be ignored, and the user misled. `differs` tells
@@ -188,10 +122,12 @@ const config::Schema<RobotOptions>& robotSchema()
 		s.derive(loadChain);
 		jointVector(
 			s, "q_min", field(&O::limits, &JointLimitsX::q_min),
-			"lower joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", kPosition, JointSign::Any);
+			"lower joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", config::kJointPosition,
+			JointSign::Any);
 		jointVector(
 			s, "q_max", field(&O::limits, &JointLimitsX::q_max),
-			"upper joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", kPosition, JointSign::Any);
+			"upper joint limits (afma6: Table 1 of the paper; urdf: its <limit>s)", config::kJointPosition,
+			JointSign::Any);
 		s.check("q_max", [](const O& o) -> std::optional<std::string> {
 			for (int i = 0; i < o.joints(); ++i)
 				if (!std::isfinite(o.limits.q_min[i]) || !std::isfinite(o.limits.q_max[i]))
@@ -207,7 +143,7 @@ const config::Schema<RobotOptions>& robotSchema()
 		});
 		jointVector(
 			s, "q_init", field(&O::q_init), "joint position at the start (urdf: the middle of the limits by default)",
-			kPosition, JointSign::Any);
+			config::kJointPosition, JointSign::Any);
 		s.check("q_init", [](const O& o) -> std::optional<std::string> {
 			const JointLimitsX& l = o.limits;
 			for (int i = 0; i < o.joints(); ++i)
@@ -219,8 +155,8 @@ const config::Schema<RobotOptions>& robotSchema()
 		});
 		jointVector(
 			s, "dq_max", field(&O::dq_max),
-			"speed limit per joint; a faster command is scaled down whole (urdf: its <limit> velocity)", kRate,
-			JointSign::Positive);
+			"speed limit per joint; a faster command is scaled down whole (urdf: its <limit> velocity)",
+			config::kJointRate, JointSign::Positive);
 		// Bounds of the robot's size: beyond them Simbody's inertia
 		// arithmetic overflows (NaN inertia: an exception in the run).
 		s.number(
@@ -247,11 +183,11 @@ const config::Schema<RobotOptions>& robotSchema()
 			units::metres3);
 		jointVector(
 			s, "joint_encoder_noise", field(&O::joint_encoder_noise),
-			"Gaussian noise (sd) on each joint position the controller reads, drawn per frame", kPosition,
+			"Gaussian noise (sd) on each joint position the controller reads, drawn per frame", config::kJointPosition,
 			JointSign::NonNegative);
 		jointVector(
 			s, "joint_encoder_bias", field(&O::joint_encoder_bias),
-			"constant error of each joint position the controller reads", kPosition, JointSign::Any);
+			"constant error of each joint position the controller reads", config::kJointPosition, JointSign::Any);
 		s.choice(
 			"on_joint_limit", field(&O::on_joint_limit), "a joint at a hard stop halts the robot, or stays clamped");
 		s.choice(
@@ -278,11 +214,12 @@ const config::Schema<RobotOptions>& robotSchema()
 		});
 		jointVector(
 			s, "dynamic_bandwidth_hz", field(&O::dynamic_bandwidth_hz),
-			"servo = dynamic: velocity-loop bandwidth per joint (urdf: 8 Hz each by default)", kBandwidth,
+			"servo = dynamic: velocity-loop bandwidth per joint (urdf: 8 Hz each by default)", config::kJointBandwidth,
 			JointSign::Positive);
 		jointVector(
 			s, "dynamic_effort_max", field(&O::dynamic_effort_max),
-			"servo = dynamic: drive limit per joint (urdf: its <limit> effort)", kEffort, JointSign::Positive);
+			"servo = dynamic: drive limit per joint (urdf: its <limit> effort)", config::kJointEffort,
+			JointSign::Positive);
 		s.number(
 			"dynamic_substep_s", field(&O::dynamic_substep_s), "servo = dynamic: drive period = integration step",
 			Range::closed(kMinDynamicSubstep_s, 0.1), units::s);

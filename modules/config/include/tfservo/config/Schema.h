@@ -53,8 +53,9 @@ struct Unit
 
 namespace units
 {
-inline constexpr Unit m{"m"}, m_per_s{"m/s"}, s{"s"}, per_s{"1/s"}, px{"px"}, hz{"Hz"}, kg{"kg"}, grey{"grey level"},
-	deg{"deg", true}, deg_per_s{"deg/s", true}, percent{"%", false, true};
+inline constexpr Unit m{"m"}, m_per_s{"m/s"}, m_per_s2{"m/s^2"}, s{"s"}, per_s{"1/s"}, px{"px"}, hz{"Hz"}, kg{"kg"},
+	grey{"grey level"}, deg{"deg", true}, deg_per_s{"deg/s", true}, deg_per_s2{"deg/s^2", true},
+	percent{"%", false, true};
 /// The paper's joint vectors: q1..q3 prismatic, q4..q6 revolute.
 inline constexpr std::array<Unit, 6> joints{m, m, m, deg, deg, deg};
 inline constexpr std::array<Unit, 6> joint_rates{m_per_s, m_per_s, m_per_s, deg_per_s, deg_per_s, deg_per_s};

@@ -168,33 +168,46 @@ struct ControllerParamsCommon
 	MoveitServoParams moveit;  ///< limits = moveit_servo
 };
 
+/// The controller's parameters for N joints. N = Eigen::Dynamic sizes the
+/// joint-space ones at run time (ControllerParamsX: what an experiment file
+/// holds, for the robot it names).
 template <int N>
 struct ControllerParamsTpl : ControllerParamsCommon
 {
 	SnsParamsTpl<N> sns;  ///< limits = sns
 	/// limits = moveit_servo: per joint (m or rad).
-	JointVector<N> moveit_joint_limit_margins = JointVector<N>::Constant(kMoveitJointLimitMargin);
+	JointVector<N> moveit_joint_limit_margins =
+		JointVector<N>::Constant(N == Eigen::Dynamic ? kJoints : N, kMoveitJointLimitMargin);
 
+	/// The defaults of the gantry (N = 6 or Eigen::Dynamic), or of N
+	/// revolute joints.
 	ControllerParamsTpl() = default;
-	/// The parameters of one joint count for another robot's: the SNS
-	/// acceleration bound is the default of `units`, the MoveIt margins
-	/// MoveIt's default.
+	/// The defaults of a robot with these joints: the SNS acceleration bound
+	/// by each joint's kind, MoveIt's margins.
+	explicit ControllerParamsTpl(const JointUnits& units)
+		: sns{defaultAccelerationBound<N>(units)},
+		  moveit_joint_limit_margins(JointVector<N>::Constant(units.joints, kMoveitJointLimitMargin))
+	{}
+	/// The same parameters at another compile-time size (the joint counts
+	/// must agree).
 	template <int M>
-	ControllerParamsTpl(const ControllerParamsTpl<M>& other, const JointUnits& units)
-		: ControllerParamsCommon(other), sns{defaultAccelerationBound<N>(units), other.sns.margin}
+	explicit ControllerParamsTpl(const ControllerParamsTpl<M>& other)
+		: ControllerParamsCommon(other),
+		  sns{other.sns.ddq_max, other.sns.margin},
+		  moveit_joint_limit_margins(other.moveit_joint_limit_margins)
 	{}
 
 	/// The gain for a primary-task correction W+ e1.
 	double gainFor(const JointVector<N>& primary) const;
 };
 using ControllerParams = ControllerParamsTpl<kJoints>;
+using ControllerParamsX = ControllerParamsTpl<Eigen::Dynamic>;
 
 /// The redundancy strategy in words: the secondary word, then "+ large",
 /// "+ sns" and "+ moveit_servo" when set, marey's variant when not the
 /// default (e.g. "thresholds", "marey + large", "marey (visp_3.5) + large",
 /// "none + sns", "none + moveit_servo").
-template <int N>
-std::string strategyName(const ControllerParamsTpl<N>& p);
+std::string strategyName(const ControllerParamsCommon& p);
 
 /// The robot's speed limits and the control period, for limits = sns.
 template <int N>

@@ -63,12 +63,13 @@ using tfservo::toString;
 
 /// The default joint acceleration bound: 1 m/s^2 on a prismatic joint, pi
 /// rad/s^2 on a revolute one; `units` say which is which (the gantry's by
-/// default for N = 6, every joint revolute for another N).
+/// default for N = 6 and Eigen::Dynamic, every joint revolute for another N).
 template <int N>
-JointVector<N> defaultAccelerationBound(const JointUnits& units = N == kJoints ? kGantryUnits : JointUnits{N, 0})
+JointVector<N> defaultAccelerationBound(
+	const JointUnits& units = N == kJoints || N == Eigen::Dynamic ? kGantryUnits : JointUnits{N, 0})
 {
-	JointVector<N> a;
-	for (int i = 0; i < N; ++i) a[i] = units.isPrismatic(i) ? 1.0 : M_PI;
+	JointVector<N> a = JointVector<N>::Zero(units.joints);
+	for (int i = 0; i < units.joints; ++i) a[i] = units.isPrismatic(i) ? 1.0 : M_PI;
 	return a;
 }
 
@@ -84,6 +85,7 @@ struct SnsParamsTpl
 	double margin = 1e-6;
 };
 using SnsParams = SnsParamsTpl<kJoints>;
+using SnsParamsX = SnsParamsTpl<Eigen::Dynamic>;
 
 /// lo <= qdot <= hi.
 template <int N>

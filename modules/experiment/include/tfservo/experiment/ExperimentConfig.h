@@ -23,7 +23,8 @@ struct ExperimentConfig
 	ExperimentOptions experiment;
 	OutputOptions output;
 	robot::RobotOptions robot;
-	control::ControllerParams controller;
+	/// For the robot's joints (read after [robot]).
+	control::ControllerOptions controller;
 	control::KalmanParams kalman;
 	vision::CameraOptions camera;
 	vision::TargetOptions target;
@@ -41,6 +42,18 @@ struct ExperimentConfig
 		visit(self.camera, vision::cameraSchema());
 		visit(self.target, vision::targetSchema());
 		visit(self.features, vision::featuresSchema());
+	}
+
+	/// Before a section is read: its defaults as the sections before it
+	/// decide them ([controller]'s joint-space keys are the robot's joints).
+	template <class Options>
+	void prepareSection(Options&) const
+	{}
+	void prepareSection(control::ControllerOptions& o) const { o = control::ControllerOptions(robot.units); }
+	/// Whether a section's defaults depend on `section` (prepareSection).
+	static bool dependsOn(const std::string& dependent, const std::string& section)
+	{
+		return dependent == section || (dependent == "controller" && section == "robot");
 	}
 
 	/// Reads `path`, applies the `--set section.key=value` overrides, and
