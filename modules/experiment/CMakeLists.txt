@@ -3,6 +3,6 @@
 # folder, the summary, the run's figures and the one stop signal.
 tfservo_add_module(experiment
   SOURCES src/ExperimentOptions.cpp src/ExperimentConfig.cpp src/Experiment.cpp src/RunSummary.cpp
-    src/OutputFolder.cpp src/Plots.cpp src/SignalStop.cpp src/FeatureExtractor.cpp
+    src/OutputFolder.cpp src/Plots.cpp src/SignalStop.cpp src/FeatureExtractor.cpp src/KeyConditions.cpp
   PUBLIC tfservo::robot_config tfservo::control_config tfservo::vision_config tfservo::render
     tfservo::record tfservo::viz tfservo::config mrpt::system nlohmann_json::nlohmann_json)

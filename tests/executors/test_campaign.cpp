@@ -14,8 +14,10 @@
 #include <nlohmann/json.hpp>
 #include <signal.h>
 
+#include <algorithm>
 #include <chrono>
 #include <set>
+#include <sstream>
 #include <thread>
 
 #include "campaign_runner.h"
@@ -155,6 +157,42 @@ TEST(Campaign, RandomStartsStayInsideTheLimits)
 	// The same seed plans the same starts.
 	EXPECT_EQ(
 		campaign::CampaignPlan::load(file.string()).runs[2].config->robot.q_init, plan.runs[2].config->robot.q_init);
+}
+
+TEST(Campaign, AKeyThatActsInNoRunIsWarnedOfOnceWithItsRuns)
+{
+	// sns_ddq_max without limits = sns in every random start: one line, 3
+	// runs; alpha, of the velocity cost, at every grid point: one line, 4
+	// runs; rho acts in the thresholds runs: its value in the position
+	// runs is no mistake of the campaign.
+	const path file = campaignFile(
+		"inert",
+		"set = [features.source=projection output.rawlog=false output.scene3d=false experiment.max_frames=3]\n"
+		"[random.starts]\nbase = " +
+			base("table1_thresholds") +
+			"\ncount = 3\ncontroller.sns_ddq_max = [2 2 2 90 90 90]\n"
+			"[sweep.grid]\nbase = " +
+			base("table1_thresholds") +
+			"\ncontroller.secondary = position thresholds\ncontroller.rho = 0.2\ncontroller.alpha = 0.5 2\n");
+	const path out = test::scratch("out_inert");
+	const auto r = runCampaignCommand(file, out, "--quiet");
+	ASSERT_EQ(r.exit_code, 0) << r.err;
+	std::vector<std::string> warnings;
+	std::istringstream err(r.err);
+	for (std::string line; std::getline(err, line);)
+		if (line.rfind("tfservo-campaign: warning: ", 0) == 0) warnings.push_back(line);
+	ASSERT_EQ(warnings.size(), 2u) << r.err;
+	EXPECT_NE(
+		warnings[0].find("[controller] sns_ddq_max = '[2 2 2 90 90 90]' has no effect with limits = soft (it acts "
+						 "with limits = sns) (3 runs)"),
+		std::string::npos)
+		<< warnings[0];
+	EXPECT_NE(
+		warnings[1].find("(--set controller.alpha=0.5): [controller] alpha = '0.5' has no effect with secondary = "
+						 "position (it acts with secondary = velocity) (4 runs)"),
+		std::string::npos)
+		<< warnings[1];
+	EXPECT_EQ(csvStatus(out / "campaign.csv").size(), 7u);
 }
 
 class CampaignKill : public ::testing::TestWithParam<int>

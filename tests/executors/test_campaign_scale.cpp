@@ -262,14 +262,17 @@ TEST(CampaignScale, ANumericGridKeyGetsASuccessFigureAgainstItsLevels)
 
 TEST(CampaignScale, EveryShippedCampaignPlansAndPairsItsMethods)
 {
-	// Two starts a section: every shipped file plans without an error; in
-	// the robustness files, whose sections differ by their grids alone,
-	// every section on a base draws the same starts.
+	// Two starts a section: every shipped file plans without an error and
+	// without a warning (a key set where it has no effect); in the
+	// robustness files, whose sections differ by their grids alone, every
+	// section on a base draws the same starts.
 	for (const auto& entry : test::fs::directory_iterator(path(TFSERVO_SOURCE_DIR) / "ini" / "campaigns"))
 	{
 		const bool random = test::readFile(entry.path()).find("\n[random.") != std::string::npos;
 		const auto plan = campaign::CampaignPlan::load(
 			entry.path().string(), random ? std::vector<std::string>{"random.*.count=2"} : std::vector<std::string>{});
+		for (const auto& [warning, runs] : plan.warnings)
+			ADD_FAILURE() << entry.path() << ": " << warning << " (" << runs << " runs)";
 		const bool paired = entry.path().filename().string().rfind("robustness", 0) == 0;
 		std::map<std::string, std::set<std::string>> starts;  // base: its q_init overrides
 		for (const auto& run : plan.runs)

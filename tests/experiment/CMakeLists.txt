@@ -14,3 +14,6 @@ tfservo_add_test(test_arms.cpp LIBS tfservo::experiment urdfdom::urdfdom_model $
 tfservo_add_test(test_perturbations.cpp LIBS tfservo::experiment)
 # The joint-space keys of [controller] on the gantry and the arms.
 tfservo_add_test(test_joint_keys.cpp LIBS tfservo::experiment)
+# Every key of the schemas against the runs: it acts where KeyConditions says,
+# nowhere else (a key set where it has no effect is warned of).
+tfservo_add_test(test_key_effects.cpp LIBS tfservo::experiment nlohmann_json::nlohmann_json LABELS keys)

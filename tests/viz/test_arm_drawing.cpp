@@ -137,6 +137,7 @@ viz::RunSetup setupWith(std::shared_ptr<const robot::UrdfChain> arm, const Eigen
 	s.limits.q_min << -1, -1, -1, -3, -3, -3;
 	s.limits.q_max << 1, 1, 1, 3, 3, 3;
 	s.max_frames = 2;
+	s.activation_rho = 0.1;	 // secondary = thresholds: the box is drawn
 	s.arm = std::move(arm);
 	s.camera_mount = mount;
 	return s;

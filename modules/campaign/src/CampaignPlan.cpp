@@ -572,6 +572,25 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 	// runs are consecutive, so only the last point's is kept: memory does
 	// not grow with the sections.
 	std::optional<std::pair<std::string, ExperimentVariants>> variants;
+	// The keys the campaign sets (its overrides; a base file's own keys are
+	// that file's, which tfservo-run warns of) where they have no effect, by
+	// section.key: the first line and the runs.
+	std::map<std::string, std::size_t> inert_index;
+	std::vector<std::pair<experiment::KeyWarning, std::size_t>> inert;
+	auto keepWarnings = [&](const PlannedRun& run, ExperimentConfig& config) {
+		for (auto& w : config.warnings)
+		{
+			const std::string key = w.section + "." + w.key;
+			if (std::none_of(run.overrides.begin(), run.overrides.end(), [&](const std::string& o) {
+					return o.rfind(key + "=", 0) == 0;
+				}))
+				continue;
+			const auto [it, added] = inert_index.emplace(key, inert.size());
+			if (added) inert.emplace_back(std::move(w), 0);
+			++inert[it->second].second;
+		}
+		config.warnings.clear();
+	};
 	for (auto& run : plan.runs)
 	{
 		run.overrides.push_back("experiment.name=" + run.name);
@@ -580,6 +599,7 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 			if (run.start < 0)
 			{
 				run.config = ExperimentConfig::load(run.ini, run.overrides);
+				keepWarnings(run, *run.config);
 				continue;
 			}
 			// The start's own: q_init, the target's pose if drawn (Start::overrides), the name.
@@ -593,6 +613,7 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 			if (!variants || variants->first != key) variants.emplace(key, ExperimentVariants(run.ini, shared));
 			const std::vector<std::string> more(own, run.overrides.end());
 			run.config = variants->second.variant(more);
+			keepWarnings(run, *run.config);
 			run.config_hash =
 				std::make_shared<const std::string>(configHash(variants->second.effectiveIni(*run.config, more)));
 		}
@@ -600,6 +621,15 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 		{
 			run.config_error = e.what();
 		}
+	}
+	// A key that acts in one run is the campaign's on purpose where another
+	// run switches it off.
+	for (auto& [w, runs] : inert)
+	{
+		const bool acts = std::any_of(plan.runs.begin(), plan.runs.end(), [&, &w = w](const PlannedRun& r) {
+			return r.config && experiment::actsAsSet(*r.config, w.section, w.key);
+		});
+		if (!acts) plan.warnings.emplace_back(std::move(w.text), runs);
 	}
 	// Each reference names a run of the plan, and its fitted keys are keys
 	// of that run's configuration; the references follow their runs' order.

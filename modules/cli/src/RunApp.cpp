@@ -108,6 +108,8 @@ void RunApp::initialize(int argc, const char** argv)
 	std::vector<std::string> overrides = set.getValue();
 	if (no_images.getValue()) overrides.push_back("output.images=none");
 	config_ = ExperimentConfig::load(config::resolveIniFile(ini.getValue()).string(), overrides);
+	// --quiet too: a key that does nothing is the user's mistake to know of.
+	for (const auto& w : config_->warnings) std::fprintf(stderr, "tfservo-run: warning: %s\n", w.text.c_str());
 	if (print_config.getValue())
 	{
 		std::cout << config_->effectiveIni();

@@ -518,7 +518,7 @@ viz::RunSetup runSetup(const ExperimentConfig& c)
 	if (c.robot.model == robot::RobotModel::Afma6) s.limits = JointLimits(c.robot.limits);
 	s.arm = c.robot.chain;
 	s.camera_mount = c.robot.cameraMount();
-	s.rho = c.controller.secondary.rho;
+	if (c.controller.secondary.joint == control::JointCost::Thresholds) s.activation_rho = c.controller.secondary.rho;
 	s.secondary = control::strategyName(c.controller);
 	s.frame_period_s = c.experiment.frame_period_s;
 	s.max_frames = c.experiment.max_frames;

@@ -2,6 +2,7 @@
 
 #include <tfservo/config/ConfigText.h>
 #include <tfservo/config/readers.h>
+#include <tfservo/experiment/KeyConditions.h>
 
 #include <algorithm>
 
@@ -98,7 +99,9 @@ ExperimentConfig withOverrides(ConfigText text, const std::vector<std::string>& 
 	for (const auto& o : overrides) text.applyOverride(o);
 	try
 	{
-		return parse(text);
+		ExperimentConfig c = parse(text);
+		c.warnings = inertKeyWarnings(c, text.name(), overrides);
+		return c;
 	}
 	catch (const ConfigError& e)
 	{
@@ -225,6 +228,7 @@ ExperimentConfig ExperimentVariants::variant(const std::vector<std::string>& mor
 	{
 		rethrowNamingOverride(e, all);
 	}
+	c.warnings = inertKeyWarnings(c, text.name(), all);
 	return c;
 }
 
@@ -242,6 +246,15 @@ std::string ExperimentConfig::effectiveIni() const
 {
 	return effectiveText(
 		*this, [](std::size_t, const auto& options, const auto& schema) { return schema.text(options); });
+}
+
+std::optional<std::string> ExperimentConfig::value(const std::string& section, const std::string& key) const
+{
+	std::optional<std::string> v;
+	forEachSection(*this, [&](const auto& options, const auto& schema) {
+		if (schema.section() == section) v = schema.value(options, key);
+	});
+	return v;
 }
 
 std::vector<std::pair<std::string, std::string>> ExperimentConfig::perturbations() const
@@ -263,8 +276,12 @@ std::vector<std::pair<std::string, std::string>> ExperimentConfig::perturbations
 	std::vector<std::pair<std::string, std::string>> list;
 	forEachSection(*this, [&](const auto& options, const auto& schema) {
 		for (const auto& [name, active] : on)
-			if (active && name.rfind(schema.section() + ".", 0) == 0)
-				list.emplace_back(name, *schema.value(options, name.substr(schema.section().size() + 1)));
+		{
+			if (!active || name.rfind(schema.section() + ".", 0) != 0) continue;
+			// One that has no effect here is no condition of the run.
+			const std::string key = name.substr(schema.section().size() + 1);
+			if (!inertReason(*this, schema.section(), key)) list.emplace_back(name, *schema.value(options, key));
+		}
 	});
 	return list;
 }

@@ -132,6 +132,16 @@ std::string jointCurves(const JointUnits& units, int joints, bool corners, bool 
 	return curves;
 }
 
+/// The joints figure's activation thresholds +-(1 - 2 rho) of eq. (15),
+/// after a comma; nothing where they do not act.
+std::string thresholdCurves(const control::ControllerParamsCommon& p)
+{
+	if (p.secondary.joint != control::JointCost::Thresholds) return "";
+	const std::string t = number(1 - 2 * p.secondary.rho);
+	return ", " + t + " with lines dt 2 lc 'black' title 'activation thresholds', -" + t +
+		   " with lines dt 2 lc 'black' notitle";
+}
+
 /// The template `name` filled in, without its final newline.
 std::string figureText(const std::string& name, const Fields& fields)
 {
@@ -212,7 +222,6 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 	const bool line = c.target.type == vision::TargetType::Line;
 	const bool corners = c.target.type == vision::TargetType::Corners;
 	const auto& K = c.camera.intrinsics;
-	const double rho = c.controller.secondary.rho;
 
 	gnuplotPath(gnuplot);  // missing: say so before reading the whole trace
 
@@ -276,7 +285,7 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		{"DATA", "$trace"},
 		{"ROWS", data},
 		{"TITLE", c.experiment.name},
-		{"THRESHOLD", number(1 - 2 * rho)},
+		{"THRESHOLD_CURVES", thresholdCurves(c.controller)},
 		{"WIDTH", std::to_string(K.width)},
 		{"HEIGHT", std::to_string(K.height)},
 		{"U0", first(K.cx, K.fx, s1)},

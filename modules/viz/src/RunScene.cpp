@@ -138,9 +138,9 @@ COpenGLScene::Ptr RunScene::build() const
 	{
 		const JointLimits& L = setup_.limits;
 		base->insert(box("workspace", L.q_min.head<3>(), L.q_max.head<3>(), {150, 150, 150}));
-		base->insert(
-			box("activation_box", L.activationMin(setup_.rho).head<3>(), L.activationMax(setup_.rho).head<3>(),
-				{255, 150, 0}));
+		if (const auto rho = setup_.activation_rho)
+			base->insert(
+				box("activation_box", L.activationMin(*rho).head<3>(), L.activationMax(*rho).head<3>(), {255, 150, 0}));
 	}
 
 	const mrpt::img::TCamera K = setup_.camera.toTCamera();

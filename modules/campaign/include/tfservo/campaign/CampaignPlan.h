@@ -123,6 +123,11 @@ struct CampaignPlan
 	RunOutputs run_outputs = RunOutputs::Full;
 	std::vector<PlannedRun> runs;
 	std::vector<PublishedResult> references;  ///< in the order of their runs
+	/// The keys the campaign's overrides set where they have no effect and
+	/// that act in no run of the campaign: a line each (the first run's),
+	/// with the number of runs it concerns; the runs' configurations keep
+	/// none.
+	std::vector<std::pair<std::string, std::size_t>> warnings;
 
 	/// Reads and checks the campaign file (config::ConfigError: exit 2,
 	/// nothing run) with `overrides` "SECTION.KEY=VALUE" applied (SECTION

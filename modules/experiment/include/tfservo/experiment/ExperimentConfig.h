@@ -8,6 +8,7 @@
 #include <tfservo/config/ConfigText.h>
 #include <tfservo/control/ControllerSchema.h>
 #include <tfservo/experiment/ExperimentOptions.h>
+#include <tfservo/experiment/KeyConditions.h>
 #include <tfservo/robot/RobotSchema.h>
 #include <tfservo/vision/VisionSchema.h>
 
@@ -29,6 +30,9 @@ struct ExperimentConfig
 	vision::CameraOptions camera;
 	vision::TargetOptions target;
 	vision::FeatureOptions features;
+	/// The keys set where they have no effect (KeyConditions.h), for the
+	/// commands to show: the run goes on without them.
+	std::vector<KeyWarning> warnings;
 
 	/// Calls visit(options, schema) for every section, in file order.
 	template <class Self, class Visit>
@@ -66,6 +70,9 @@ struct ExperimentConfig
 	/// Every section and key, defaults included, exactly reloadable:
 	/// `tfservo-run effective.ini` reproduces the run.
 	std::string effectiveIni() const;
+	/// One key's value as effective.ini writes it; nullopt for a key no
+	/// section has.
+	std::optional<std::string> value(const std::string& section, const std::string& key) const;
 	/// The conditions of a real cell this run has on ("section.key", value
 	/// as the file writes it), in the order of the sections: what the
 	/// controller believes apart from the truth, the camera's and the

@@ -14,6 +14,7 @@
 #include <opencv2/core.hpp>
 
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace tfservo::viz
@@ -25,7 +26,9 @@ struct RunSetup
 	vision::CameraOptions camera;
 	vision::TargetOptions target;
 	JointLimits limits;
-	double rho = 0.1;  ///< activation thresholds at rho of each range (eq. 15)
+	/// secondary = thresholds: the activation thresholds at rho of each range
+	/// (eq. 15), drawn; none where no threshold acts.
+	std::optional<double> activation_rho;
 	std::string secondary;	///< the strategy's words (control::strategyName), for the legend
 	double frame_period_s = 0.04;
 	int max_frames = 0;	 ///< capacity reserved for the paths

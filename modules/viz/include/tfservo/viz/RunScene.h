@@ -7,7 +7,8 @@
 /// z-up: identity). Inside it, by name (kObjectNames):
 ///   world_frame     CSetOfObjects  the base frame's axes (x red, y green, z blue)
 ///   workspace       CBox           the gantry's q1..q3 limit box (wireframe, grey; not with an arm)
-///   activation_box  CBox           the q1..q3 activation thresholds, eq. (15) (orange; not with an arm)
+///   activation_box  CBox           the q1..q3 activation thresholds, eq. (15) (orange; secondary =
+///                                  thresholds only; not with an arm)
 ///   camera_start    CSetOfObjects  at fMc of the first frame: axes, CFrustum, label
 ///   camera_end      CSetOfObjects  at fMc of the last frame (the current one live)
 ///   camera_path     CSetOfObjects  the camera centre's polyline, CSetOfLines
