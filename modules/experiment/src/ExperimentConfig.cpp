@@ -100,7 +100,7 @@ ExperimentConfig withOverrides(ConfigText text, const std::vector<std::string>& 
 	try
 	{
 		ExperimentConfig c = parse(text);
-		c.warnings = inertKeyWarnings(c, text.name(), overrides);
+		c.warnings = inertKeyWarnings(c, text, overrides);
 		return c;
 	}
 	catch (const ConfigError& e)
@@ -111,15 +111,6 @@ ExperimentConfig withOverrides(ConfigText text, const std::vector<std::string>& 
 
 /// The section an override "section.key=value" names.
 std::string overrideSection(const std::string& o) { return o.substr(0, o.find('.')); }
-
-/// Whether a variant by `more` reads `section` again: an override names it,
-/// or a section it depends on.
-bool readsAgain(const std::string& section, const std::vector<std::string>& more)
-{
-	return std::any_of(more.begin(), more.end(), [&](const std::string& o) {
-		return ExperimentConfig::dependsOn(section, overrideSection(o));
-	});
-}
 
 /// A Markdown table cell: '|' would end it, '<' start an HTML tag.
 std::string cell(const std::string& s)
@@ -202,6 +193,14 @@ bool ExperimentVariants::readsOnlyItsSections(const std::vector<std::string>& mo
 		   });
 }
 
+bool ExperimentVariants::readsAgain(
+	const std::string& section, const std::vector<std::string>& more, const ExperimentConfig& variant) const
+{
+	const bool named =
+		std::any_of(more.begin(), more.end(), [&](const std::string& o) { return overrideSection(o) == section; });
+	return named || (section == "controller" && variant.robot.units != parsed_->robot.units);
+}
+
 ExperimentConfig ExperimentVariants::variant(const std::vector<std::string>& more) const
 {
 	std::vector<std::string> all = overrides_;
@@ -217,7 +216,7 @@ ExperimentConfig ExperimentVariants::variant(const std::vector<std::string>& mor
 	{
 		// parse() as it reads these sections: defaults, then the file.
 		ExperimentConfig::forEachSection(c, [&](auto& options, const auto& schema) {
-			if (!readsAgain(schema.section(), more)) return;
+			if (!readsAgain(schema.section(), more, c)) return;
 			options = {};
 			c.prepareSection(options);
 			schema.load(options, text);
@@ -228,7 +227,7 @@ ExperimentConfig ExperimentVariants::variant(const std::vector<std::string>& mor
 	{
 		rethrowNamingOverride(e, all);
 	}
-	c.warnings = inertKeyWarnings(c, text.name(), all);
+	c.warnings = inertKeyWarnings(c, text, all);
 	return c;
 }
 
@@ -238,7 +237,7 @@ std::string ExperimentVariants::effectiveIni(
 	if (!readsOnlyItsSections(more)) return variant.effectiveIni();
 	// The sections variant() did not read again are parsed_'s.
 	return effectiveText(variant, [&](std::size_t index, const auto& options, const auto& schema) {
-		return readsAgain(schema.section(), more) ? schema.text(options) : section_texts_[index];
+		return readsAgain(schema.section(), more, variant) ? schema.text(options) : section_texts_[index];
 	});
 }
 

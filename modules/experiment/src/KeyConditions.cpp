@@ -2,6 +2,8 @@
 
 #include <tfservo/experiment/ExperimentConfig.h>
 
+#include <algorithm>
+
 namespace tfservo::experiment
 {
 namespace
@@ -243,21 +245,26 @@ bool actsAsSet(const ExperimentConfig& c, const std::string& section, const std:
 }
 
 std::vector<KeyWarning> inertKeyWarnings(
-	const ExperimentConfig& c, const std::string& file, const std::vector<std::string>& overrides)
+	const ExperimentConfig& c, const config::ConfigText& text, const std::vector<std::string>& overrides)
 {
 	std::vector<KeyWarning> lines;
 	std::optional<ExperimentConfig> defaults;
+	// A key the text leaves out is at its default: most conditions are not
+	// even asked (a campaign plans thousands of variants).
 	for (const Condition& k : conditions())
 	{
+		if (std::none_of(k.keys.begin(), k.keys.end(), [&](const char* key) { return text.keyExists(k.section, key); }))
+			continue;
 		const Reason why = k.inert(c);
 		if (!why) continue;
 		if (!defaults) defaults = defaultsOf(c);
 		for (const char* key : k.keys)
 		{
+			if (!text.keyExists(k.section, key)) continue;
 			const auto value = c.value(k.section, key);
 			if (value == defaults->value(k.section, key)) continue;
 			// The last --set of the key is the one in effect, as ConfigError says.
-			std::string where = file;
+			std::string where = text.name();
 			const std::string prefix = std::string(k.section) + "." + key + "=";
 			for (auto o = overrides.rbegin(); o != overrides.rend(); ++o)
 				if (o->rfind(prefix, 0) == 0)

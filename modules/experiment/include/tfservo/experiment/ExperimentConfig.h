@@ -54,12 +54,6 @@ struct ExperimentConfig
 	void prepareSection(Options&) const
 	{}
 	void prepareSection(control::ControllerOptions& o) const { o = control::ControllerOptions(robot.units); }
-	/// Whether a section's defaults depend on `section` (prepareSection).
-	static bool dependsOn(const std::string& dependent, const std::string& section)
-	{
-		return dependent == section || (dependent == "controller" && section == "robot");
-	}
-
 	/// Reads `path`, applies the `--set section.key=value` overrides, and
 	/// validates everything.
 	static ExperimentConfig load(const std::string& path, const std::vector<std::string>& overrides = {});
@@ -112,6 +106,11 @@ class ExperimentVariants
    private:
 	/// Whether variant(more) reads again only the sections `more` names.
 	bool readsOnlyItsSections(const std::vector<std::string>& more) const;
+	/// Whether `variant` (by `more`, read up to `section`) reads `section`
+	/// again: `more` names it, or it is [controller] and the robot's joints
+	/// changed (prepareSection).
+	bool readsAgain(
+		const std::string& section, const std::vector<std::string>& more, const ExperimentConfig& variant) const;
 
 	std::string path_;
 	std::vector<std::string> overrides_;

@@ -10,6 +10,8 @@
 /// against the runs: where it says a key acts, a changed value changes the
 /// run's outputs; where it says not, they stay the same.
 
+#include <tfservo/config/ConfigText.h>
+
 #include <optional>
 #include <string>
 #include <vector>
@@ -40,10 +42,10 @@ struct KeyWarning
 	std::string text;
 };
 
-/// Every key of `c` whose value differs from its default where it has no
-/// effect; `overrides` (section.key=value) are those applied to `file`.
+/// Every key that `text` (the file of `c`, `overrides` applied: section.key=
+/// value) sets to another value than its default where it has no effect.
 std::vector<KeyWarning> inertKeyWarnings(
-	const ExperimentConfig& c, const std::string& file, const std::vector<std::string>& overrides = {});
+	const ExperimentConfig& c, const config::ConfigText& text, const std::vector<std::string>& overrides = {});
 
 /// Whether `section.key` of `c` differs from its default and acts: a
 /// campaign's key that acts in one of its runs is no mistake where another
