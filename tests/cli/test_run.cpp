@@ -8,6 +8,7 @@
 /// limit, a full disk) is a failed run, exit code 1, status error.
 
 #include <tfservo/core/joints.h>
+#include <tfservo/experiment/OutputFolder.h>
 #include <tfservo/experiment/SignalStop.h>
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceReader.h>
@@ -598,7 +599,9 @@ TEST(RunCli, AFullDiskIsAFailedRunNeverAComplete)
 	const path sized = test::scratch("sized_run");
 	ASSERT_EQ(tfservoRun(ini + " --out " + quote(sized.string())).exit_code, 0);
 	const auto pages = [](const path& p) { return (test::fs::file_size(p) + 4095) / 4096; };
-	const std::size_t needed = pages(sized / "effective.ini") + pages(sized / "trace.csv");
+	// The lock file holds its writer's pid: a page too.
+	const std::size_t needed =
+		pages(sized / experiment::OutputLock::kFile) + pages(sized / "effective.ini") + pages(sized / "trace.csv");
 	test::SmallDisk disk(test::scratch("just_full"), needed * 4096);
 	const path out = disk.path() / "run";
 	const Result r = tfservoRun(ini + " --out " + quote(out.string()));

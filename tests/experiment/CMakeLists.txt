@@ -12,3 +12,5 @@ tfservo_add_test(test_feature_tracking.cpp LIBS tfservo::experiment)
 # The shipped arms in closed loop, one run against KDL's kinematics.
 tfservo_add_test(test_arms.cpp LIBS tfservo::experiment urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
 tfservo_add_test(test_perturbations.cpp LIBS tfservo::experiment)
+# One writer per output folder, within a process and across a fork.
+tfservo_add_test(test_output_lock.cpp LIBS tfservo::experiment)

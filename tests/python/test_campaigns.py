@@ -5,12 +5,13 @@ against their closed forms."""
 import json
 import math
 import os
+import subprocess
 
 import numpy
 import pytest
 
 import tfservo
-from conftest import DATA_DIR, command, read_runs_jsonl, run_cli
+from conftest import DATA_DIR, SOURCE_DIR, command, read_runs_jsonl, run_cli
 
 SMALL = os.path.join(DATA_DIR, "small_campaign.ini")
 
@@ -194,3 +195,31 @@ def test_a_shipped_campaign_is_found_by_its_path_under_ini(tmp_path):
     assert len([d for d in tmp_path.iterdir() if (d / "summary.json").exists()]) == 12
     assert (tmp_path / "report.md").exists()
     assert repr(tfservo.campaign_statistics("campaigns/methods.ini", out=tmp_path)) == repr(result.groups)
+
+
+def test_a_run_inside_a_progress_callback_into_the_campaigns_folder_is_refused(tmp_path):
+    """Before: accepted, and when that run's lock file closed the campaign's
+    lock went with it: an outside tfservo-run into the folder was then accepted."""
+    out = tmp_path / "campaign"
+    base = os.path.join(SOURCE_DIR, "ini", "paper", "table1_none.ini")
+    seen = []
+
+    def progress(done, total, name, status):
+        if done != 1:
+            return
+        try:
+            tfservo.run(base, set={"features.source": "projection"}, out=out)
+            seen.append("accepted")
+        except tfservo.ConfigError as e:
+            seen.append(str(e))
+        outside = subprocess.run([command("TFSERVO_RUN"), base, "--quiet", "--set", "features.source=projection",
+                                  "--out", str(out)], capture_output=True, text=True)
+        seen.append((outside.returncode, outside.stderr))
+
+    result = tfservo.run_campaign(SMALL, out=out, progress=progress,
+                                  set={"random.near_limits.count": 2, "campaign.set": "[features.source=projection "
+                                       "output.images=none experiment.max_frames=20]"})
+    holds = "process %d holds" % os.getpid()
+    assert holds in seen[0], seen
+    assert seen[1][0] == 2 and holds in seen[1][1], seen
+    assert sum(g["runs"] for g in result.groups) == 6 == len(read_runs_jsonl(out / "runs.jsonl"))

@@ -4,6 +4,7 @@ trace bit for bit, the summary field by field."""
 import glob
 import math
 import os
+import subprocess
 
 import numpy
 import pytest
@@ -177,3 +178,25 @@ def test_a_corners_target_perturbs_four_corners():
     s.step(perturb=lambda px: shapes.append(px.shape) or px)
     assert shapes == [(4, 2)]
     assert s.features.shape == (8,)
+
+
+def test_a_second_writer_into_a_sessions_folder_is_refused_and_the_first_keeps_its_lock(tmp_path):
+    """The folder's lock is the open file's: a second Session, or run(), of
+    this same process into the folder is refused, naming this process, and
+    its refusal leaves the first's lock in place against another process."""
+    out = tmp_path / "run"
+    first = projection_session(out=out)
+    first.step()
+    holds = "process %d holds" % os.getpid()
+    with pytest.raises(tfservo.ConfigError, match=holds):
+        projection_session(out=out)
+    with pytest.raises(tfservo.ConfigError, match=holds):
+        tfservo.run("paper/table1_none.ini", set={"features.source": "projection"}, out=out)
+    outside = subprocess.run([command("TFSERVO_RUN"), os.path.join(SOURCE_DIR, "ini", "paper", "table1_none.ini"),
+                              "--quiet", "--set", "features.source=projection", "--out", str(out)],
+                             capture_output=True, text=True)
+    assert outside.returncode == 2 and holds in outside.stderr, outside.stderr
+    assert first.step()
+    first.finish()
+    # Released: the folder takes a writer again.
+    assert tfservo.run("paper/table1_none.ini", set={"features.source": "projection"}, out=out).status == "joint_limit"

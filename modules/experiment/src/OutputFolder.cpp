@@ -6,13 +6,19 @@
 
 #include <fcntl.h>
 #include <linux/magic.h>
+#include <pthread.h>
 #include <sys/statfs.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cerrno>
 #include <climits>
+#include <cstdlib>
 #include <cstring>
 #include <filesystem>
+#include <mutex>
+#include <utility>
+#include <vector>
 
 namespace tfservo::experiment
 {
@@ -81,6 +87,61 @@ void prepareRunFolder(const std::string& dir, const std::string& name)
 		for (const std::string& entry : runOutputs(n)) fs::remove_all(folder / entry);	// a link itself, not its target
 }
 
+namespace
+{
+/// The lock files this process holds, closed in every process it forks
+/// (pthread_atfork): a child's copy of a descriptor would keep the open
+/// file's lock after this process ends (a campaign killed while its runs
+/// are dying), and a child holds no output folder of its parent's.
+std::mutex g_held_mutex;
+std::vector<std::pair<const OutputLock*, int>>* g_held = nullptr;  ///< never freed: a fork may come at exit
+
+void holdLock(const OutputLock* lock, int fd)
+{
+	static const bool handlers = [] {
+		g_held = new std::vector<std::pair<const OutputLock*, int>>;
+		pthread_atfork(
+			[] { g_held_mutex.lock(); }, [] { g_held_mutex.unlock(); },
+			[] {
+				for (const auto& held : *g_held) ::close(held.second);
+				g_held->clear();
+				g_held_mutex.unlock();
+			});
+		return true;
+	}();
+	(void)handlers;
+	const std::lock_guard<std::mutex> guard(g_held_mutex);
+	g_held->emplace_back(lock, fd);
+}
+
+/// Closes `lock`'s file unless a fork closed it already (this process is
+/// the child of the one that took it).
+void releaseLock(const OutputLock* lock)
+{
+	const std::lock_guard<std::mutex> guard(g_held_mutex);
+	for (auto held = g_held->begin(); held != g_held->end(); ++held)
+		if (held->first == lock)
+		{
+			::close(held->second);
+			g_held->erase(held);
+			return;
+		}
+}
+
+/// Who holds the lock on `fd`'s file: a POSIX lock's process (an earlier
+/// tfservo's), else the pid its holder wrote in it; 0 when unknown.
+long lockHolder(int fd)
+{
+	struct flock holder = {};
+	holder.l_type = F_WRLCK;
+	holder.l_whence = SEEK_SET;
+	if (fcntl(fd, F_OFD_GETLK, &holder) == 0 && holder.l_type != F_UNLCK && holder.l_pid > 0) return holder.l_pid;
+	char text[24] = {};
+	if (pread(fd, text, sizeof(text) - 1, 0) <= 0) return 0;
+	return std::max(0L, std::strtol(text, nullptr, 10));
+}
+}  // namespace
+
 OutputLock::OutputLock(const std::string& dir, const std::string& option)
 {
 	std::error_code ec;
@@ -92,27 +153,38 @@ OutputLock::OutputLock(const std::string& dir, const std::string& option)
 		throw config::ConfigError(
 			option, "", "", dir,
 			std::string("a folder whose lock file can be opened (") + path + ": " + std::strerror(errno) + ")");
-	// A POSIX record lock, not flock: it belongs to this process alone, so the
-	// runs and workers a campaign forks do not keep it after the campaign
-	// dies (their own death comes a moment later), and F_GETLK names the
-	// holder.
+	// An open file description's lock (F_OFD_SETLK), not flock and not a
+	// process's POSIX record lock: a second lock of this same process (two
+	// Python sessions, a run inside a campaign's callback) conflicts with it,
+	// and closing that second file does not drop this one's lock, as both do
+	// with a POSIX lock; and it conflicts with the POSIX locks of an earlier
+	// tfservo, which flock does not. The kernel releases it when the process
+	// ends, however it ends.
 	struct flock whole = {};
 	whole.l_type = F_WRLCK;
 	whole.l_whence = SEEK_SET;
-	if (fcntl(fd_, F_SETLK, &whole) == 0) return;
-	struct flock holder = whole;
-	const bool known = fcntl(fd_, F_GETLK, &holder) == 0 && holder.l_type != F_UNLCK;
+	if (fcntl(fd_, F_OFD_SETLK, &whole) == 0)
+	{
+		// The pid, for the message of a writer refused: F_OFD_GETLK names no
+		// process. A failure to write it (a full disk) only costs that.
+		const std::string pid = std::to_string(getpid()) + "\n";
+		if (ftruncate(fd_, 0) != 0 || pwrite(fd_, pid.data(), pid.size(), 0) < 0)
+		{}
+		holdLock(this, fd_);
+		return;
+	}
+	const long holder = lockHolder(fd_);
 	::close(fd_);
 	fd_ = -1;
 	throw config::ConfigError(
 		option, "", "", dir,
-		"a folder no other run or campaign is writing (process " + (known ? std::to_string(holder.l_pid) : "?") +
+		"a folder no other run or campaign is writing (process " + (holder > 0 ? std::to_string(holder) : "?") +
 			" holds " + path + "; wait for it to end, or choose another " + option + ")");
 }
 
 OutputLock::~OutputLock()
 {
-	if (fd_ >= 0) ::close(fd_);	 // releases the lock
+	if (fd_ >= 0) releaseLock(this);  // closing the file releases the lock
 }
 
 }  // namespace tfservo::experiment

@@ -28,13 +28,15 @@ std::vector<std::string> runOutputs(const std::string& name);
 /// it, and those of the earlier run whose effective.ini is there.
 void prepareRunFolder(const std::string& dir, const std::string& name);
 
-/// One writer per output folder: while it lives, this process holds an
-/// exclusive lock on DIR/.tfservo.lock (a POSIX record lock, which the
+/// One writer per output folder: while it lives, it holds an exclusive
+/// lock on DIR/.tfservo.lock (an open file description's lock, which the
 /// kernel releases when the process ends, however it ends, and which the
-/// processes it forks do not hold). Taken before anything else is written
-/// in `dir` (created if missing): a second tfservo-run or tfservo-campaign
-/// into the same folder is refused before it writes, config::ConfigError
-/// naming `option` and the holder's pid (bad input, exit code 2).
+/// processes it forks do not hold), and the file holds its pid. Taken
+/// before anything else is written in `dir` (created if missing): a second
+/// writer into the same folder, another tfservo-run or tfservo-campaign or
+/// a second OutputLock of the same process, is refused before it writes,
+/// config::ConfigError naming `option` and the holder's pid (bad input,
+/// exit code 2).
 class OutputLock
 {
    public:
