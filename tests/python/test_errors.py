@@ -164,3 +164,104 @@ def test_ctrl_c_in_a_campaign_raises_keyboard_interrupt_with_its_tables(tmp_path
     assert 0 < len(lines) < 120
     assert (tmp_path / "campaign" / "report.md").exists()
     assert (tmp_path / "campaign" / "campaign.csv").exists()
+
+
+def in_child(script, tmp_path, timeout=300):
+    """Runs `script` in a Python process of its own, so that a crash is this
+    test's failure and not the end of pytest, and returns what it printed
+    last (JSON)."""
+    path = tmp_path / "child.py"
+    path.write_text(textwrap.dedent(script))
+    result = subprocess.run([sys.executable, str(path)], capture_output=True, text=True, cwd=tmp_path,
+                            timeout=timeout)
+    assert result.returncode == 0, "exit code %d: %s" % (result.returncode, result.stderr[-3000:])
+    return json.loads(result.stdout.strip().splitlines()[-1])
+
+
+FAILING_SESSION = """
+    import json, resource, signal, tfservo
+    # A file-size limit, SIGXFSZ ignored: the trace's write fails with EFBIG, as on a full disk.
+    signal.signal(signal.SIGXFSZ, signal.SIG_IGN)
+    resource.setrlimit(resource.RLIMIT_FSIZE, (30000, 30000))
+    s = tfservo.Session("paper/table1_thresholds.ini", out="run",
+                        set={"features.source": "projection", "output.rawlog": False})
+    said = {"frames": 0}
+
+    def call(name, f):
+        try:
+            said[name] = f()
+        except Exception as e:
+            said[name] = {"type": type(e).__name__, "message": str(e)}
+
+    def steps():
+        while s.step():
+            said["frames"] += 1
+
+    call("error", steps)
+    """
+
+
+def write_error_session(tmp_path, calls):
+    """A Session whose trace.csv meets a file-size limit, then `calls`: what each gave."""
+    return in_child(textwrap.dedent(FAILING_SESSION) + textwrap.dedent(calls) + "print(json.dumps(said))\n", tmp_path)
+
+
+def test_a_write_error_is_one_run_error_with_the_real_reason(tmp_path):
+    said = write_error_session(tmp_path, """
+        call("status", lambda: s.status)
+        call("step", s.step)
+        call("finish", lambda: (lambda r: {"status": r.status, "error": r.summary.get("error")})(s.finish()))
+        """)
+    assert said["error"]["type"] == "RunError", said
+    message = said["error"]["message"]
+    assert "\n" not in message and "trace.csv: write error (File too large)" in message
+    assert "Success" not in message
+    # The run ended there, status error, as tfservo-run's does: summary.json says why.
+    assert said["status"] == "error" and said["step"] is False
+    assert said["finish"] == {"status": "error", "error": message}
+    summary = read_json(tmp_path / "run" / "summary.json")
+    assert summary["status"] == "error" and summary["error"] == message
+
+
+def test_a_session_finished_after_a_write_error_steps_no_more_and_lives(tmp_path):
+    # Before: finish() failed closing the files, and step() then wrote through the trace's closed FILE*: SIGSEGV.
+    said = write_error_session(tmp_path, """
+        call("finish", lambda: s.finish().status)
+        call("steps", lambda: [s.step(), s.step()])
+        call("again", lambda: s.finish().status)
+        call("trace", lambda: len(s.trace["frame"]))
+        """)
+    assert said["finish"] == said["again"] == "error" and said["steps"] == [False, False], said
+    # The trace in memory is trace.csv's complete rows (the row that failed is cut short on disk).
+    rows = (tmp_path / "run" / "trace.csv").read_text().count("\n") - 1
+    assert said["trace"] == said["frames"] == rows > 10
+
+
+def test_a_perturbation_that_calls_finish_or_step_is_refused_and_the_run_goes_on(tmp_path):
+    said = in_child("""
+        import json, tfservo
+        s = tfservo.Session("paper/table1_thresholds.ini", out="run", set={"features.source": "projection"})
+        s.step()
+        s.step()
+        said = {}
+        for name, call in (("finish", lambda: s.finish()), ("step", lambda: s.step())):
+            def perturb(px):
+                call()
+                return px
+            try:
+                s.step(perturb=perturb)
+            except tfservo.RunError as e:
+                said[name] = str(e)
+        for _ in range(3):
+            s.step()
+        r = s.finish()
+        said.update(frame=s.frame, frames=r.summary["frames"], trace=r.trace["frame"].tolist(), status=r.status)
+        print(json.dumps(said))
+        """, tmp_path)
+    assert "Session.finish() called from perturb, inside step()" in said["finish"]
+    assert "Session.step() called from perturb, inside step()" in said["step"]
+    # Neither frame was taken; the run went on from frame 2, and finish() before its end is interrupted.
+    assert said["trace"] == [0, 1, 2, 3, 4] and said["frame"] == 4 and said["frames"] == 5
+    assert said["status"] == "interrupted"
+    assert len(read_trace(tmp_path / "run" / "trace.csv")["frame"]) == 5
+

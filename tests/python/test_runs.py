@@ -180,6 +180,56 @@ def test_a_corners_target_perturbs_four_corners():
     assert s.features.shape == (8,)
 
 
+def assert_trace_is_the_file(s, out):
+    """The trace in memory is trace.csv, row for row, bit for bit."""
+    assert_trace_equal(s.trace, read_trace(out / "trace.csv"))
+
+
+def test_steps_after_the_end_add_no_row(tmp_path):
+    # Before: each step() after the end appended the last row again (500 rows against 495 on disk).
+    s = projection_session(out=tmp_path)
+    while s.step():
+        pass
+    frames = s.frame + 1
+    assert [s.step() for _ in range(5)] == [False] * 5
+    assert len(s.trace["frame"]) == frames and s.frame == frames - 1
+    result = s.finish()
+    assert result.summary["frames"] == len(result.trace["frame"]) == frames
+    assert_trace_is_the_file(s, tmp_path)
+
+
+def test_steps_after_stop_add_no_row(tmp_path):
+    s = projection_session(out=tmp_path)
+    for _ in range(10):
+        s.step()
+    s.stop()
+    assert s.step() is False and s.status == "interrupted"
+    assert [s.step() for _ in range(5)] == [False] * 5
+    s.finish()
+    assert s.trace["frame"].tolist() == list(range(11))
+    assert_trace_is_the_file(s, tmp_path)
+
+
+def test_a_session_finished_before_its_end_is_interrupted(tmp_path):
+    # Before: summary.json said "running", a status no finished run has.
+    s = projection_session(out=tmp_path / "early")
+    for _ in range(3):
+        assert s.step()
+    result = s.finish()
+    assert result.status == s.status == "interrupted" and result.summary["frames"] == 3
+    assert read_json(tmp_path / "early" / "summary.json")["status"] == "interrupted"
+    assert s.step() is False and len(s.trace["frame"]) == 3
+    # A with block left early (an exception, Ctrl-C) finishes the same way.
+    with pytest.raises(KeyboardInterrupt):
+        with projection_session(out=tmp_path / "with") as s:
+            s.step()
+            raise KeyboardInterrupt
+    assert read_json(tmp_path / "with" / "summary.json")["status"] == "interrupted"
+    # Finished before any frame: interrupted after 0 frames.
+    assert projection_session(out=tmp_path / "none").finish().summary["frames"] == 0
+    assert read_json(tmp_path / "none" / "summary.json")["status"] == "interrupted"
+
+
 def test_a_second_writer_into_a_sessions_folder_is_refused_and_the_first_keeps_its_lock(tmp_path):
     """The folder's lock is the open file's: a second Session, or run(), of
     this same process into the folder is refused, naming this process, and

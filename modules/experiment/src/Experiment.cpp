@@ -18,6 +18,7 @@
 #include <nlohmann/json.hpp>
 
 #include <chrono>
+#include <exception>
 #include <filesystem>
 #include <memory>
 #include <mutex>
@@ -157,6 +158,38 @@ std::unique_ptr<ControlLaw> makeControlLaw(const ExperimentConfig& c)
 		"the controller is built for 6 or 7 joints; the robot has " + std::to_string(c.robot.joints()));
 }
 
+/// An exception of the caller's measurement filter, carried out of the
+/// frame as it was thrown: the caller's own error, not the run's.
+struct FilterError
+{
+	std::exception_ptr thrown;
+};
+
+/// `s`, the summary of a run so far, as the run that failed with `why` (a
+/// write error, the model's own error): status error and why, written into
+/// out_dir when the folder can still take it. Returns the RunError's
+/// message, which adds a failure to write that summary.
+std::string recordFailure(const ExperimentConfig& c, const std::string& out_dir, const char* why, RunSummary& s)
+{
+	s.name = c.experiment.name;
+	s.q_init = c.robot.q_init;
+	s.status = RunStatus::Error;
+	s.error = oneLine(why);
+	s.final_err_px = s.mean_err_moving_px = std::nan("");
+	s.q_final.setConstant(c.robot.joints(), std::nan(""));
+	std::string message = s.error;
+	try
+	{
+		if (!out_dir.empty() && fs::is_directory(out_dir))
+			writeSummary(s, c, (fs::path(out_dir) / "summary.json").string());
+	}
+	catch (const std::exception& w)
+	{
+		if (oneLine(w.what()) != message) message += "; " + oneLine(w.what());
+	}
+	return message;
+}
+
 class Recorder
 {
    public:
@@ -273,6 +306,8 @@ struct ExperimentSession::Impl
 	std::mutex published_mutex;
 	RunSummary published;
 	bool summary_written = false;
+	/// finish() has closed the files; or the run failed (its summary is the error's).
+	bool finished = false, failed = false;
 
 	Impl(
 		const ExperimentConfig& config, const std::string& dir, const std::atomic<bool>* stop_request,
@@ -362,7 +397,14 @@ struct ExperimentSession::Impl
 		if (filter && m->found)
 		{
 			filtered = *m;
-			filter(filtered);
+			try
+			{
+				filter(filtered);
+			}
+			catch (...)
+			{
+				throw FilterError{std::current_exception()};
+			}
 			if (!filtered.found) filtered.setLost();
 			m = &filtered;
 		}
@@ -466,10 +508,26 @@ struct ExperimentSession::Impl
 
 	RunSummary finish()
 	{
+		if (finished || failed) return summary;
 		summary = summarized();
+		// Finished before its end (a caller's loop that stopped early): interrupted, never running.
+		if (!ended) summary.status = RunStatus::Interrupted;
+		ended = finished = true;  // no frame after the files are closed
 		recorder.close();
 		writeOnce(summary);
 		return summary;
+	}
+
+	/// The run failed (a write error, the model's own error): it has ended
+	/// with status error, and its summary.json says why (recordFailure).
+	RunError fail(const std::exception& e)
+	{
+		ended = failed = true;
+		const std::lock_guard<std::mutex> lock(published_mutex);
+		const std::string message = recordFailure(c, out_dir_ready ? out_dir : "", e.what(), summary);
+		published = summary;
+		summary_written = true;
+		return RunError(message);
 	}
 
 	void writeInterrupted()
@@ -488,21 +546,47 @@ struct ExperimentSession::Impl
 ExperimentSession::ExperimentSession(
 	const ExperimentConfig& config, const std::string& out_dir, const std::atomic<bool>* stop,
 	mrpt::system::COutputLogger& log)
-	: impl_(std::make_unique<Impl>(config, out_dir, stop, log))
+try : impl_(std::make_unique<Impl>(config, out_dir, stop, log))
 {}
+catch (const std::exception& e)
+{
+	RunSummary s;
+	throw RunError(recordFailure(config, out_dir, e.what(), s));
+}
 
 ExperimentSession::~ExperimentSession() = default;
 
 bool ExperimentSession::step()
 {
 	if (impl_->ended) return false;
-	impl_->ended = !impl_->frame();
+	try
+	{
+		impl_->ended = !impl_->frame();
+	}
+	catch (const FilterError& e)
+	{
+		std::rethrow_exception(e.thrown);  // the frame is not taken; the run goes on
+	}
+	catch (const std::exception& e)
+	{
+		throw impl_->fail(e);
+	}
 	return !impl_->ended;
 }
 
 void ExperimentSession::setMeasurementFilter(MeasurementFilter filter) { impl_->filter = std::move(filter); }
 
-RunSummary ExperimentSession::finish() { return impl_->finish(); }
+RunSummary ExperimentSession::finish()
+{
+	try
+	{
+		return impl_->finish();
+	}
+	catch (const std::exception& e)
+	{
+		throw impl_->fail(e);
+	}
+}
 
 void ExperimentSession::writeInterrupted() { impl_->writeInterrupted(); }
 
@@ -568,27 +652,15 @@ RunSummary Experiment::run(
 		if (deadline) deadline->answered();
 		return session->finish();
 	}
+	catch (const RunError&)
+	{
+		throw;	// the session has written its summary
+	}
 	catch (const std::exception& e)
 	{
-		// The run failed (a write error, the model's own error): its summary
-		// says so and why, when the folder can still take it.
+		// The frame observer failed: the run fails with it.
 		RunSummary s = session ? session->summary() : RunSummary{};
-		s.name = config_.experiment.name;
-		s.q_init = config_.robot.q_init;
-		s.status = RunStatus::Error;
-		s.error = oneLine(e.what());
-		s.final_err_px = s.mean_err_moving_px = std::nan("");
-		s.q_final.setConstant(config_.robot.joints(), std::nan(""));
-		std::string message = s.error;
-		try
-		{
-			if (fs::is_directory(out_dir)) writeSummary(s, config_, (fs::path(out_dir) / "summary.json").string());
-		}
-		catch (const std::exception& w)
-		{
-			if (oneLine(w.what()) != message) message += "; " + oneLine(w.what());
-		}
-		throw RunError(message);
+		throw RunError(recordFailure(config_, out_dir, e.what(), s));
 	}
 }
 

@@ -125,7 +125,9 @@ py::tuple runOne(const std::string& ini, const std::vector<std::string>& overrid
 	return result;
 }
 
-/// An experiment stepped from Python.
+/// An experiment stepped from Python. After its end, finish() or a failure
+/// (RunError, its summary.json written with status error) it steps no more
+/// and its trace stays the frames recorded, as trace.csv has them.
 class Session
 {
    public:
@@ -146,7 +148,8 @@ class Session
 	/// One frame, `perturb` (may be None) changing the measured pixels.
 	bool step(py::object perturb)
 	{
-		if (finished_) return false;
+		refuseInsideStep("step");
+		if (ended_) return false;
 		if (!perturb.is_none())
 		{
 			if (config_.target.type == vision::TargetType::Line)
@@ -155,19 +158,27 @@ class Session
 			session_->setMeasurementFilter([&](vision::FeatureMeasurement& m) { perturbPixels(perturb, m); });
 		}
 		bool running = false;
+		in_step_ = true;
 		try
 		{
 			running = session_->step();
 		}
-		catch (...)
+		catch (const experiment::RunError&)
 		{
-			session_->setMeasurementFilter({});
+			ended_ = failed_ = true;
+			endStep();
 			throw;
 		}
-		session_->setMeasurementFilter({});
+		catch (...)
+		{
+			endStep();
+			throw;
+		}
+		endStep();
 		// A copy: a frame that perturb raised in leaves the session's own record half written.
 		last_ = session_->lastFrame().frame;
 		trace_.add(*last_);
+		ended_ = !running;
 		return running;
 	}
 
@@ -176,12 +187,22 @@ class Session
 
 	py::tuple finish()
 	{
+		refuseInsideStep("finish");
 		if (!finished_)
 		{
-			summary_ = session_->finish();
-			finished_ = true;
+			finished_ = ended_ = true;
+			try
+			{
+				summary_ = session_->finish();
+			}
+			catch (const experiment::RunError&)
+			{
+				summary_ = session_->summary();
+				lock_.reset();
+				throw;
+			}
 			lock_.reset();
-			drawPlots(config_, out_);
+			if (summary_.status != RunStatus::Error) drawPlots(config_, out_);
 		}
 		return py::make_tuple(summaryText(summary_, config_), trace_.arrays(), config_.effectiveIni());
 	}
@@ -191,10 +212,33 @@ class Session
 		if (!last_) throw py::value_error("no frame yet: call step() first");
 		return *last_;
 	}
+	/// running, or how the run ended: error once it failed, the summary's after finish().
+	std::string status() const
+	{
+		if (finished_) return toString(summary_.status);
+		if (failed_) return toString(RunStatus::Error);
+		return toString(frame().status);
+	}
 	py::dict trace() const { return trace_.arrays(); }
 	std::string effectiveIni() const { return config_.effectiveIni(); }
 
    private:
+	/// perturb runs inside step(): a step or finish from there would record
+	/// into the frame under way, or into files already closed.
+	void refuseInsideStep(const char* method) const
+	{
+		if (in_step_)
+			throw experiment::RunError(
+				std::string("Session.") + method + "() called from perturb, inside step(): call it once step() " +
+				"has returned (stop() may be called from there)");
+	}
+
+	void endStep()
+	{
+		session_->setMeasurementFilter({});
+		in_step_ = false;
+	}
+
 	/// The pixels the task reads (a point's centre, or the corners, n x 2)
 	/// through `perturb`; the controller normalizes what it returns with the
 	/// intrinsics it believes. None: the target lost in this frame.
@@ -236,6 +280,9 @@ class Session
 	std::unique_ptr<experiment::ExperimentSession> session_;
 	RunSummary summary_;
 	std::optional<FrameRecord> last_;  ///< the last frame complete
+	bool in_step_ = false;	///< perturb is being called
+	bool ended_ = false;  ///< the run's last frame is recorded, or it failed, or finish() was called
+	bool failed_ = false;  ///< a step raised RunError
 	bool finished_ = false;
 };
 
@@ -288,8 +335,8 @@ void bindRuns(py::module_& m)
 			"fMc", [](const Session& s) { return toArray(s.frame().fMc.matrix(), false); },
 			"the base -> camera pose (4 x 4)")
 		.def_property_readonly(
-			"status", [](const Session& s) { return std::string(toString(s.frame().status)); },
-			"running, or how the run ended");
+			"status", &Session::status,
+			"running, or how the run ended (error once a step raised RunError; after finish(), the summary's)");
 }
 
 }  // namespace tfservo::python

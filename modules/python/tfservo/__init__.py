@@ -164,13 +164,17 @@ class Session(_tfservo._Session):
         result = s.finish()                       # a Run
 
     step(perturb=None) runs one frame and returns False once the run has
-    ended. perturb, when given, is called with the pixels the controller
-    is about to read (n x 2: a point's centre, or a tag's four corners) and
-    returns the pixels it reads instead, or None to lose the target in this
-    frame. After a step: frame, t, q, qdot, features, desired, error, err_px,
-    h_s, found, fMc and status describe it; trace holds the frames so far.
+    ended (then, and after finish(), it records nothing more). perturb, when
+    given, is called with the pixels the controller is about to read (n x 2:
+    a point's centre, or a tag's four corners) and returns the pixels it
+    reads instead, or None to lose the target in this frame; it may call
+    stop(), not step() or finish() (RunError). After a step: frame, t, q,
+    qdot, features, desired, error, err_px, h_s, found, fMc and status
+    describe it; trace holds the frames so far, as trace.csv does.
     stop() ends the run at the next step (status interrupted); finish()
-    writes summary.json (with out) and returns the Run.
+    writes summary.json (with out) and returns the Run, status interrupted
+    before the run's end. A failure once started (a write error) raises
+    RunError and ends the run with status error, its summary.json written.
     """
 
     def __init__(self, ini=None, set=None, out=None):

@@ -52,7 +52,10 @@ struct RunError : std::runtime_error
 /// writes summary.json and returns the summary. Experiment::run is exactly
 /// this sequence. `config` and `log` must outlive the session. An empty
 /// `out_dir` writes no file at all (a campaign's summary-only runs): the
-/// summary is only returned.
+/// summary is only returned. A failure (a write error, the model's own
+/// error) in the constructor, step() or finish() throws RunError after
+/// writing summary.json with status error, and ends the run: step() is
+/// then false and finish() returns that summary.
 class ExperimentSession
 {
    public:
@@ -63,15 +66,19 @@ class ExperimentSession
 	ExperimentSession(const ExperimentSession&) = delete;
 	ExperimentSession& operator=(const ExperimentSession&) = delete;
 
-	/// One frame; false when the run has ended (then a no-op).
+	/// One frame; false when the run has ended or finish() was called (then a no-op).
 	bool step();
 	/// Called on each found measurement before the controller reads it
 	/// (after [features] noise_px and the controller's intrinsics), to
 	/// change it: a caller's own perturbation. Setting found = false loses
-	/// the frame's target. Empty: none (the default).
+	/// the frame's target. Empty: none (the default). An exception it
+	/// throws comes out of step() as it was: that frame is not taken, the
+	/// run goes on.
 	using MeasurementFilter = std::function<void(vision::FeatureMeasurement&)>;
 	void setMeasurementFilter(MeasurementFilter filter);
-	/// Completes the summary (final state, wall time) and writes summary.json.
+	/// Completes the summary (final state, wall time), closes the files and
+	/// writes summary.json; before the run's end, with status interrupted.
+	/// Once: a second call returns the same summary.
 	RunSummary finish();
 	/// For a StopDeadline's thread, while a frame may be under way:
 	/// summary.json of the frames completed so far with status interrupted,
