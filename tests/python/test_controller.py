@@ -28,10 +28,20 @@ def visp_cases(tmp_path_factory):
 def step_case(case):
     c = tfservo.Controller(case["joints"], case["q_min"], case["q_max"], settings=case["settings"])
     c.reset(case["q0"], 0.0)
-    return c.step(case["features"], case["desired"], case["J"], case["q"], depth=case["depth"],
-                  desired_depth=case["desired_depth"], kinds=case["kinds"], planes=case["planes"],
-                  desired_planes=case["desired_planes"], t=case["t"], det_J=case["det_J"],
-                  ddet_dq=case["ddet_dq"])
+    # The scene's depths only where the controller takes them (depth_source = true): a point's Z, a line's plane.
+    depths = {}
+    if uses_true_depths(case["settings"]):
+        if "point" in case["kinds"]:
+            depths.update(depth=case["depth"], desired_depth=case["desired_depth"])
+        if "line" in case["kinds"]:
+            depths.update(planes=case["planes"], desired_planes=case["desired_planes"])
+    return c.step(case["features"], case["desired"], case["J"], case["q"], kinds=case["kinds"], t=case["t"],
+                  det_J=case["det_J"], ddet_dq=case["ddet_dq"], **depths)
+
+
+def uses_true_depths(settings):
+    words = settings.items() if isinstance(settings, dict) else (s.split("=", 1) for s in settings)
+    return any(k.split(".")[-1] == "depth_source" and str(v) == "true" for k, v in words)
 
 
 def test_every_cross_check_case_is_there(visp_cases):
@@ -67,7 +77,7 @@ def test_inputs_are_read_in_any_layout():
     result of plain C-ordered float64 arrays."""
     robot = gantry()
     k = robot.kinematics(robot.q_init)
-    c = tfservo.Controller(6, robot.q_min, robot.q_max, settings={"secondary": "thresholds"})
+    c = tfservo.Controller(6, robot.q_min, robot.q_max, settings={"secondary": "thresholds", "depth_source": "true"})
     args = dict(features=numpy.array([0.1, -0.05]), desired=numpy.zeros(2), depth=1.2)
     c.reset(robot.q_init)
     reference, _ = c.step(J=k.J, q=robot.q_init, **args)
@@ -97,7 +107,9 @@ def test_a_wrong_shape_or_dtype_is_a_value_error_naming_the_argument(argument, v
     robot = gantry()
     args = dict(features=[0.1, 0.0], desired=[0.0, 0.0], J=robot.kinematics(robot.q_init).J, q=robot.q_init)
     args[argument] = value
-    c = tfservo.Controller(6, robot.q_min, robot.q_max)
+    c = tfservo.Controller(6, robot.q_min, robot.q_max, settings={"depth_source": "true"})
+    if argument != "depth":
+        args["depth"] = 1.0
     with pytest.raises(ValueError) as e:
         c.step(**args)
     assert str(e.value) == message
@@ -146,8 +158,97 @@ def test_seven_joints_and_every_strategy():
                      {"secondary": "none", "limits": "sns"}, {"secondary": "none", "limits": "moveit_servo"}]:
         c = tfservo.Controller(7, q_min, q_max, settings=settings, dq_max=numpy.full(7, 10.0))
         c.reset(q)
-        qdot, report = c.step([0.01, 0.02], [0, 0], J, q, depth=1.0)
+        qdot, report = c.step([0.01, 0.02], [0, 0], J, q)
         assert report.status == "ok", settings
         assert numpy.isfinite(qdot).all()
         assert report.rank == 2
     assert "sns" in tfservo.Controller(7, q_min, q_max, settings={"limits": "sns"}, dq_max=numpy.ones(7)).strategy
+
+
+def gantry_step_args(robot):
+    k = robot.kinematics(robot.q_init)
+    return dict(features=numpy.array([0.1, -0.05]), desired=numpy.array([0.02, 0.01]), J=k.J, q=robot.q_init,
+                qdot=numpy.linspace(-0.01, 0.01, 6), ddet_dq=k.gradient)
+
+
+def test_big_endian_float64_is_read_as_its_numbers():
+    """'>f8' arrays (read from a file of the other byte order) give the
+    native arrays' result; before, their bytes were read as native doubles:
+    other numbers, with status ok."""
+    robot = gantry()
+    args = gantry_step_args(robot)
+    c = tfservo.Controller(6, robot.q_min, robot.q_max, settings={"secondary": "thresholds"},
+                           dq_max=robot.dq_max.astype(">f8"))
+    c.reset(robot.q_init.astype(">f8"))
+    qdot_swapped, report = c.step(**{k: v.astype(">f8") for k, v in args.items()})
+    assert report.status == "ok"
+    c = tfservo.Controller(6, robot.q_min, robot.q_max, settings={"secondary": "thresholds"}, dq_max=robot.dq_max)
+    c.reset(robot.q_init)
+    qdot, _ = c.step(**args)
+    assert qdot_swapped.tolist() == qdot.tolist()
+    swapped = tfservo.Controller(6, robot.q_min.astype(">f8"), robot.q_max.astype(">f8"),
+                                 settings={"secondary": "thresholds"}, dq_max=robot.dq_max)
+    swapped.reset(robot.q_init)
+    assert swapped.step(**args)[0].tolist() == qdot.tolist()
+
+
+def test_a_depth_the_controller_cannot_use_is_refused():
+    """With depth_source = config (the default) the controller assumes
+    depth_m for every point: a depth passed there, NaN included, was ignored
+    and gave status ok. Now refused; with depth_source = true it is required
+    and a NaN is invalid_input."""
+    robot = gantry()
+    args = gantry_step_args(robot)
+    c = tfservo.Controller(6, robot.q_min, robot.q_max, settings={"secondary": "thresholds"})
+    for name in ("depth", "desired_depth", "planes", "desired_planes"):
+        value = numpy.zeros((1, 4)) if "planes" in name else numpy.nan
+        with pytest.raises(ValueError, match="^%s: not used with depth_source = config" % name):
+            c.step(**args, **{name: value})
+    true_depths = tfservo.Controller(6, robot.q_min, robot.q_max,
+                                     settings={"secondary": "thresholds", "depth_source": "true"})
+    with pytest.raises(ValueError, match="^depth: expected the points' depths Z with depth_source = true"):
+        true_depths.step(**args)
+    with pytest.raises(ValueError, match=r"^planes: expected shape \(1, 4\) for a line with depth_source = true"):
+        true_depths.step(**dict(args, features=[0.1, 0.2], desired=[0.1, 0.3]), kinds=["line"])
+    qdot, report = true_depths.step(**args, depth=numpy.nan)
+    assert report.status == "invalid_input" and qdot.tolist() == [0.0] * 6
+    # A point's depth for a line, a line's plane for a point: no feature takes them.
+    with pytest.raises(ValueError, match="^depth: not used by these features"):
+        true_depths.step(**dict(args, features=[0.1, 0.2], desired=[0.1, 0.3]), kinds=["line"], depth=1.0,
+                         planes=[[0, 0, 1, -1.0]])
+    with pytest.raises(ValueError, match="^planes: not used by these features"):
+        true_depths.step(**args, depth=1.0, planes=[[0, 0, 1, -1.0]])
+    # depth_source = config is depth_source = true at depth_m (2 m by default), for points and lines.
+    c.reset(robot.q_init)
+    true_depths.reset(robot.q_init)
+    assert c.step(**args)[0].tolist() == true_depths.step(**args, depth=2.0)[0].tolist()
+    line = dict(args, features=[0.1, 0.2], desired=[0.1, 0.3], kinds=["line"])
+    c.reset(robot.q_init)
+    true_depths.reset(robot.q_init)
+    qdot, report = c.step(**line)
+    assert report.status == "ok"
+    assert qdot.tolist() == true_depths.step(**line, planes=[[0, 0, 1, -2.0]])[0].tolist()
+
+
+@pytest.mark.parametrize("prismatic, message", [
+    ("abcdef", "prismatic: expected a sequence of 6 booleans (True where the joint is prismatic), got str"),
+    (b"\x01" * 6, "prismatic: expected a sequence of 6 booleans (True where the joint is prismatic), got bytes"),
+    ([True] * 5, "prismatic: expected a sequence of 6 booleans (True where the joint is prismatic), got 5 items"),
+    (True, "prismatic: expected a sequence of 6 booleans (True where the joint is prismatic), got bool"),
+    (numpy.bool_(True), "prismatic: expected a sequence of 6 booleans (True where the joint is prismatic), got bool_"),
+    ([True, False, "x", True, True, True], "prismatic[2]: expected a boolean, got str"),
+    ([1, 0, 0, 0, 0, 0], "prismatic[0]: expected a boolean, got int"),
+])
+def test_prismatic_that_is_no_booleans_is_a_value_error_naming_it(prismatic, message):
+    # Before: "abcdef" raised an undocumented RuntimeError (pybind11's cast).
+    robot = gantry()
+    with pytest.raises(ValueError) as e:
+        tfservo.Controller(6, robot.q_min, robot.q_max, prismatic=prismatic)
+    assert str(e.value).startswith(message)
+
+
+def test_prismatic_takes_booleans_of_any_sequence():
+    robot = gantry()
+    for prismatic in (robot.prismatic, tuple(robot.prismatic), numpy.array(robot.prismatic)):
+        tfservo.Controller(6, robot.q_min, robot.q_max, prismatic=prismatic, settings={"limits": "sns"},
+                           dq_max=robot.dq_max)

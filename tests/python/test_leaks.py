@@ -23,7 +23,7 @@ def test_controller_steps_do_not_leak():
 
     def steps(n):
         for _ in range(n):
-            qdot, report = c.step(features, desired, k.J, robot.q_init, depth=1.0)
+            qdot, report = c.step(features, desired, k.J, robot.q_init)
             report.error, report.projector
 
     steps(10000)

@@ -84,3 +84,14 @@ def test_bad_input():
     with pytest.raises(tfservo.ConfigError) as e:
         tfservo.Robot(set={"robot.urdf_file": "missing.urdf", "robot.model": "urdf"})
     assert e.value.section == "robot"
+
+
+@pytest.mark.parametrize("ini", ROBOTS[:2], ids=["afma6", "ur5e"])
+def test_big_endian_joints_give_the_same_kinematics(ini):
+    # Before: '>f8' bytes were read as native doubles, the kinematics of other joints.
+    robot = tfservo.Robot(ini)
+    q = robot.q_min + (robot.q_max - robot.q_min) * numpy.linspace(0.2, 0.7, robot.joints)
+    native, swapped = robot.kinematics(q), robot.kinematics(q.astype(">f8"))
+    for name in ("fMc", "J", "gradient"):
+        assert getattr(swapped, name).tolist() == getattr(native, name).tolist(), name
+    assert swapped.singularity == native.singularity

@@ -1,5 +1,7 @@
 #include "arrays.h"
 
+#include <cstdint>
+
 namespace tfservo::python
 {
 namespace
@@ -8,8 +10,10 @@ constexpr auto kDouble = static_cast<py::ssize_t>(sizeof(double));
 
 std::string dtypeText(const py::array& a) { return py::str(static_cast<py::object>(a.dtype())); }
 
-/// `object` as an array of numbers: itself when it holds float64, else
-/// converted (ints, unsigned, other floats); ValueError for anything else.
+/// `object` as an array of numbers: itself when it holds native float64,
+/// else converted (ints, unsigned, other floats, float64 of the other byte
+/// order: '>f8' read as native bytes would be other numbers); ValueError for
+/// anything else.
 py::array numbers(py::handle object, const char* name, const std::string& expected)
 {
 	py::array a = py::array::ensure(object);
@@ -18,7 +22,7 @@ py::array numbers(py::handle object, const char* name, const std::string& expect
 			std::string(name) + ": expected an array of numbers of shape " + expected + ", got " +
 			std::string(py::str(py::type::handle_of(object).attr("__name__"))));
 	const char kind = a.dtype().kind();
-	if (kind == 'f' && a.itemsize() == kDouble) return a;
+	if (py::array_t<double>::check_(a)) return a;  // float64 in this machine's byte order
 	if (kind == 'f' || kind == 'i' || kind == 'u') return py::array_t<double, py::array::forcecast>::ensure(a);
 	throw py::value_error(
 		std::string(name) + ": expected numbers (float64) of shape " + expected + ", got dtype " + dtypeText(a));
@@ -36,9 +40,11 @@ std::vector<Eigen::Index> shapeOf(const py::array& a)
 	throw py::value_error(std::string(name) + ": expected shape " + expected + ", got " + shapeText(shapeOf(a)));
 }
 
-/// Strides Eigen can step by: whole doubles, not negative.
+/// Strides Eigen can step by: whole doubles, not negative, from an aligned
+/// first double (a view at an odd byte offset of a buffer is not).
 bool readable(const py::array& a)
 {
+	if (reinterpret_cast<std::uintptr_t>(a.data()) % alignof(double) != 0) return false;
 	for (py::ssize_t i = 0; i < a.ndim(); ++i)
 		if (a.strides(i) < 0 || a.strides(i) % kDouble != 0) return false;
 	return true;

@@ -95,15 +95,110 @@ struct StepInputs
 	double t = 0, det_J = 1;
 };
 
-/// depth or desired_depth: one number for every feature, or one each.
-double depthOf(const py::handle object, const char* name, Eigen::Index i, Eigen::Index count)
+std::string typeName(py::handle object) { return py::str(py::type::handle_of(object).attr("__name__")); }
+
+/// The `count` items of a sequence argument (list, tuple, array), never a
+/// str or bytes (sequences of letters); ValueError naming the argument and
+/// `expected` otherwise.
+std::vector<py::object> itemsOf(py::handle object, const char* name, Py_ssize_t count, const std::string& expected)
 {
-	if (py::isinstance<py::float_>(object) || py::isinstance<py::int_>(object)) return object.cast<double>();
-	const ArrayArg d = ArrayArg::vector(object, name, count);
-	return d(i);
+	const auto refuse = [&](const std::string& got) {
+		throw py::value_error(std::string(name) + ": expected " + expected + ", got " + got);
+	};
+	if (py::isinstance<py::str>(object) || py::isinstance<py::bytes>(object) || !PySequence_Check(object.ptr()))
+		refuse(typeName(object));
+	const Py_ssize_t n = PySequence_Size(object.ptr());
+	if (n < 0)
+	{
+		PyErr_Clear();	// a 0-d array: a sequence without a length
+		refuse(typeName(object));
+	}
+	if (n != count) refuse(std::to_string(n) + " items");
+	std::vector<py::object> items;
+	for (Py_ssize_t i = 0; i < n; ++i)
+	{
+		items.push_back(py::reinterpret_steal<py::object>(PySequence_GetItem(object.ptr(), i)));
+		if (!items.back()) throw py::error_already_set();
+	}
+	return items;
 }
 
-Task taskOf(const StepInputs& in)
+/// `prismatic` as a joint mask: `joints` booleans (True, False or numpy's).
+std::uint8_t prismaticMask(py::handle prismatic, int joints)
+{
+	const std::string expected =
+		"a sequence of " + std::to_string(joints) + " booleans (True where the joint is prismatic)";
+	const auto items = itemsOf(prismatic, "prismatic", joints, expected);
+	std::uint8_t mask = 0;
+	for (std::size_t i = 0; i < items.size(); ++i)
+	{
+		py::detail::make_caster<bool> flag;
+		if (!flag.load(items[i], false))
+			throw py::value_error(
+				"prismatic[" + std::to_string(i) + "]: expected a boolean, got " + typeName(items[i]) + " (" +
+				expected + ")");
+		if (static_cast<bool>(flag)) mask |= static_cast<std::uint8_t>(1u << i);
+	}
+	return mask;
+}
+
+/// `kinds`: a word per feature, point or line.
+std::vector<std::string> kindsOf(py::handle kinds, Eigen::Index n)
+{
+	const auto items = itemsOf(kinds, "kinds", n, std::to_string(n) + " words (point or line, one per feature)");
+	std::vector<std::string> words;
+	for (std::size_t i = 0; i < items.size(); ++i)
+	{
+		const std::string word = py::isinstance<py::str>(items[i]) ? items[i].cast<std::string>() : std::string();
+		if (word != "point" && word != "line")
+			throw py::value_error(
+				"kinds[" + std::to_string(i) + "]: expected point or line, got " +
+				(py::isinstance<py::str>(items[i]) ? word : typeName(items[i])));
+		words.push_back(word);
+	}
+	return words;
+}
+
+/// depth or desired_depth: one number for every feature (a Python or numpy
+/// scalar, a 0-d array), or one each.
+double depthOf(const py::handle object, const char* name, Eigen::Index i, Eigen::Index count)
+{
+	const py::array a = py::array::ensure(object);
+	if (a && a.ndim() == 0) return ArrayArg::vector(a.attr("reshape")(1), name, 1)(0);
+	return ArrayArg::vector(object, name, count)(i);
+}
+
+/// The depths a step is given that no feature takes: refused, never ignored
+/// in silence (a NaN depth included). With depth_source = config the
+/// controller assumes depth_m for every point and the plane Z = depth_m for
+/// every line; with true, depth and desired_depth are the points', planes
+/// and desired_planes the lines'.
+void refuseUnusedDepths(const StepInputs& in, bool true_depths, bool points, bool lines)
+{
+	const struct
+	{
+		py::handle value;
+		const char* name;
+		bool used;
+	} given[] = {
+		{in.depth, "depth", true_depths && points},
+		{in.desired_depth, "desired_depth", true_depths && points},
+		{in.planes, "planes", true_depths && lines},
+		{in.desired_planes, "desired_planes", true_depths && lines}};
+	for (const auto& g : given)
+		if (!g.used && !g.value.is_none())
+			throw py::value_error(
+				std::string(g.name) +
+				(true_depths ? ": not used by these features (depth and desired_depth are a point's, planes and "
+							   "desired_planes a line's)"
+							 : ": not used with depth_source = config (the controller assumes depth_m for every point "
+							   "and the plane Z = depth_m for every line): leave it out, or set depth_source = true "
+							   "to give the scene's depths"));
+}
+
+/// The task of one step; `true_depths`: depth_source = true, the caller
+/// gives each point's depth and each line's plane.
+Task taskOf(const StepInputs& in, bool true_depths, double depth_m)
 {
 	const ArrayArg s = ArrayArg::pairs(in.features, "features", kAny);
 	const Eigen::Index n = s.rows();
@@ -112,40 +207,44 @@ Task taskOf(const StepInputs& in)
 			"features: expected 1 to " + std::to_string(control::kMaxFeatures) + " features (rows), got " +
 			std::to_string(n));
 	const ArrayArg s_star = ArrayArg::pairs(in.desired, "desired", n);
-	std::vector<std::string> kinds(static_cast<std::size_t>(n), "point");
-	if (!in.kinds.is_none())
-	{
-		kinds = in.kinds.cast<std::vector<std::string>>();
-		if (static_cast<Eigen::Index>(kinds.size()) != n)
-			throw py::value_error(
-				"kinds: expected " + std::to_string(n) + " words (one per feature), got " +
-				std::to_string(kinds.size()));
-	}
+	const std::vector<std::string> kinds =
+		in.kinds.is_none() ? std::vector<std::string>(static_cast<std::size_t>(n), "point") : kindsOf(in.kinds, n);
+	const bool points = std::find(kinds.begin(), kinds.end(), "point") != kinds.end();
 	const bool lines = std::find(kinds.begin(), kinds.end(), "line") != kinds.end();
 	std::optional<ArrayArg> planes, planes_star;
-	if (lines)
+	refuseUnusedDepths(in, true_depths, points, lines);
+	if (true_depths)
 	{
-		if (in.planes.is_none())
-			throw py::value_error("planes: expected shape (" + std::to_string(n) + ", 4) for a line");
-		planes.emplace(ArrayArg::matrix(in.planes, "planes", n, 4));
-		planes_star.emplace(
-			ArrayArg::matrix(in.desired_planes.is_none() ? in.planes : in.desired_planes, "desired_planes", n, 4));
+		if (points && in.depth.is_none())
+			throw py::value_error(
+				"depth: expected the points' depths Z with depth_source = true (one number, or one per feature)");
+		if (lines && in.planes.is_none())
+			throw py::value_error(
+				"planes: expected shape (" + std::to_string(n) + ", 4) for a line with depth_source = true");
+		if (lines)
+		{
+			planes.emplace(ArrayArg::matrix(in.planes, "planes", n, 4));
+			planes_star.emplace(
+				ArrayArg::matrix(in.desired_planes.is_none() ? in.planes : in.desired_planes, "desired_planes", n, 4));
+		}
 	}
+	const Eigen::Vector4d assumed_plane(0, 0, 1, -depth_m);
 	Task task;
 	for (Eigen::Index i = 0; i < n; ++i)
 	{
 		const Eigen::Vector2d si(s(i, 0), s(i, 1)), si_star(s_star(i, 0), s_star(i, 1));
-		if (kinds[i] == "point")
+		if (kinds[static_cast<std::size_t>(i)] == "point")
 		{
-			const double Z = depthOf(in.depth, "depth", i, n);
-			const double Z_star = in.desired_depth.is_none() ? Z : depthOf(in.desired_depth, "desired_depth", i, n);
+			const double Z = true_depths ? depthOf(in.depth, "depth", i, n) : depth_m;
+			const double Z_star =
+				!true_depths || in.desired_depth.is_none() ? Z : depthOf(in.desired_depth, "desired_depth", i, n);
 			task.add(Feature::point(si, si_star, Z, Z_star));
 		}
-		else if (kinds[i] == "line")
+		else if (true_depths)
 			task.add(
 				Feature::line(si, si_star, planes->view().row(i).transpose(), planes_star->view().row(i).transpose()));
 		else
-			throw py::value_error("kinds[" + std::to_string(i) + "]: expected point or line, got " + kinds[i]);
+			task.add(Feature::line(si, si_star, assumed_plane, assumed_plane));
 	}
 	return task;
 }
@@ -180,7 +279,8 @@ class ControllerOf final : public ControllerBase
 
 	py::tuple step(const StepInputs& in) override
 	{
-		const Task task = taskOf(in);
+		const auto& p = controller_.params();
+		const Task task = taskOf(in, p.depth_source == control::DepthSource::True, p.depth_m);
 		const ArrayArg J = ArrayArg::matrix(in.J, "J", 6, N);
 		state_.J = J.view();
 		state_.q = vectorOf(in.q, "q");
@@ -224,16 +324,7 @@ std::unique_ptr<ControllerBase> makeController(
 {
 	const Settings s = loadSettings(overrides);
 	JointUnits units{joints, static_cast<std::uint8_t>(joints == 6 ? 0b000111 : 0)};
-	if (!prismatic.is_none())
-	{
-		const auto mask = prismatic.cast<std::vector<bool>>();
-		if (static_cast<int>(mask.size()) != joints)
-			throw py::value_error(
-				"prismatic: expected " + std::to_string(joints) + " booleans, got " + std::to_string(mask.size()));
-		units.prismatic_mask = 0;
-		for (int i = 0; i < joints; ++i)
-			if (mask[static_cast<std::size_t>(i)]) units.prismatic_mask |= static_cast<std::uint8_t>(1u << i);
-	}
+	if (!prismatic.is_none()) units.prismatic_mask = prismaticMask(prismatic, joints);
 	// The controller's own checks (limits, bounds, ranges) are std::invalid_argument: ValueError.
 	if (joints == 6) return std::make_unique<ControllerOf<6>>(s, q_min, q_max, dq_max, period, units);
 	if (joints == 7) return std::make_unique<ControllerOf<7>>(s, q_min, q_max, dq_max, period, units);
@@ -307,7 +398,7 @@ zero and failure names the offending quantity.)doc")
 							  planes,	desired_planes, qdot, ddet_dq, t,	  det_J};
 				return c.step(in);
 			},
-			py::arg("features"), py::arg("desired"), py::arg("J"), py::arg("q"), py::arg("depth") = 1.0,
+			py::arg("features"), py::arg("desired"), py::arg("J"), py::arg("q"), py::arg("depth") = py::none(),
 			py::arg("desired_depth") = py::none(), py::arg("kinds") = py::none(), py::arg("planes") = py::none(),
 			py::arg("desired_planes") = py::none(), py::arg("qdot") = py::none(), py::arg("t") = 0.0,
 			py::arg("det_J") = 1.0, py::arg("ddet_dq") = py::none(),

@@ -198,7 +198,7 @@ class Controller(_tfservo._Controller):
 
         c = tfservo.Controller(6, q_min, q_max, settings={"secondary": "thresholds"})
         c.reset(q0)
-        qdot, report = c.step(features, desired, J, q, depth=1.0)
+        qdot, report = c.step(features, desired, J, q)
 
     q_min, q_max  the joint limits (SI: m and rad), N values each
     settings      [controller] keys ({"secondary": "thresholds", "rho": 0.1,
@@ -208,19 +208,24 @@ class Controller(_tfservo._Controller):
     prismatic     N booleans (default: the gantry's q1-q3 for 6 joints, none
                   for 7): the units of SNS's default acceleration bound
 
-    step(features, desired, J, q, depth=1.0, desired_depth=None, kinds=None,
+    step(features, desired, J, q, depth=None, desired_depth=None, kinds=None,
     planes=None, desired_planes=None, qdot=None, t=0.0, det_J=1.0,
     ddet_dq=None) returns (qdot, StepReport):
       features, desired  (n, 2) or (2n,): each feature's (x, y) normalized, or
                          a line's (rho, theta); 1 to 4 features
       J                  the camera Jacobian, 6 x N
       q                  the joint position (N); qdot the rate executed last
-      depth              the point depths Z (one number, or n), desired_depth Z*
+      depth              the point depths Z (one number, or n), desired_depth Z*:
+                         with depth_source = true only (required there); the
+                         default depth_source = config assumes depth_m and
+                         refuses them
       kinds              "point" or "line" per feature (default: all points)
       planes             (n, 4): a line's plane A X + B Y + C Z + D = 0
+                         (depth_source = true, as depth)
       det_J, ddet_dq     the singularity measure at q and its gradient
-    Inputs are read without a copy when they hold float64; a wrong shape or
-    dtype raises ValueError naming the argument. A NaN or infinite input is
+    Inputs are read without a copy when they hold native float64 (other
+    numbers, big-endian included, are converted); a wrong shape or dtype
+    raises ValueError naming the argument. A NaN or infinite input is
     no error: the controller answers qdot = 0 with report.status
     "invalid_input" and report.failure naming it, as in C++.
     """
