@@ -7,6 +7,7 @@
 #include <tfservo/config/readers.h>
 
 #include <algorithm>
+#include <atomic>
 #include <cctype>
 #include <cstdio>
 #include <filesystem>
@@ -402,9 +403,15 @@ std::string startKey(const std::string& base, const std::vector<std::string>& ov
 	return key + numbers;
 }
 
+void stopIfAsked(const std::atomic<bool>* stop)
+{
+	if (stop && *stop) throw PlanStopped("the campaign's plan was stopped before it was complete");
+}
+
 void addRandom(
 	CampaignPlan& plan, const config::ConfigText& text, const std::string& section, const fs::path& dir,
-	const std::vector<std::string>& common, std::size_t& planned, int max_runs, StartCache& cache)
+	const std::vector<std::string>& common, std::size_t& planned, int max_runs, StartCache& cache,
+	const std::atomic<bool>* stop)
 {
 	VariedSection v;
 	variedSchema(true).load(v, text, section, isSweptKey);
@@ -426,8 +433,9 @@ void addRandom(
 	if (missing)
 	{
 		const ExperimentConfig base_config = ExperimentConfig::load(base, base_overrides);
-		for (const Start& start : drawStarts(v.starts, base_config, text.name(), section))
+		for (const Start& start : drawStarts(v.starts, base_config, text.name(), section, stop))
 			starts.push_back(start.overrides(base_config.robot.units));
+		stopIfAsked(stop);	// before a cut list of starts is cached or planned
 	}
 	const std::string label = sectionLabel(text, section, std::string("random.").size());
 
@@ -504,7 +512,8 @@ PublishedResult::PublishedResult()
 
 std::string CampaignPlan::defaultOutDir() const { return (fs::path("out") / name).string(); }
 
-CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::string>& overrides)
+CampaignPlan CampaignPlan::load(
+	const std::string& path, const std::vector<std::string>& overrides, const std::atomic<bool>* stop)
 {
 	config::ConfigText text = config::ConfigText::fromFile(path);
 	for (const auto& o : overrides) applyCampaignOverride(text, o);
@@ -540,7 +549,7 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 		if (section.rfind("sweep.", 0) == 0 && section.size() > 6)
 			addSweep(plan, text, section, dir, common, planned, c.max_runs);
 		else if (section.rfind("random.", 0) == 0 && section.size() > 7)
-			addRandom(plan, text, section, dir, common, planned, c.max_runs, start_cache);
+			addRandom(plan, text, section, dir, common, planned, c.max_runs, start_cache, stop);
 		else if (section.rfind("reference.", 0) == 0 && section.size() > 10)
 			plan.references.push_back(readReference(text, section));
 		else
@@ -574,6 +583,7 @@ CampaignPlan CampaignPlan::load(const std::string& path, const std::vector<std::
 	std::optional<std::pair<std::string, ExperimentVariants>> variants;
 	for (auto& run : plan.runs)
 	{
+		stopIfAsked(stop);
 		run.overrides.push_back("experiment.name=" + run.name);
 		try
 		{

@@ -315,12 +315,12 @@ std::vector<std::string> Start::overrides(const JointUnits& units) const
 
 std::vector<Start> drawStarts(
 	const StartOptions& options, const experiment::ExperimentConfig& base, const std::string& file,
-	const std::string& section)
+	const std::string& section, const std::atomic<bool>* stop)
 {
 	StartDrawer drawer(options, base, file, section);
 	std::vector<Start> starts;
 	starts.reserve(static_cast<std::size_t>(options.count));
-	for (int i = 0; i < options.count; ++i) starts.push_back(drawer.next());
+	for (int i = 0; i < options.count && !(stop && *stop); ++i) starts.push_back(drawer.next());
 	return starts;
 }
 

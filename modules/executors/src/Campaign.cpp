@@ -58,8 +58,14 @@ void startCampaignFolder(const campaign::CampaignPlan& plan, const CampaignOptio
 
 campaign::CampaignResult runCampaign(const campaign::CampaignPlan& plan, const CampaignOptions& options)
 {
-	startCampaignFolder(plan, options);
 	const experiment::SignalStop stop;
+	return runCampaign(plan, options, stop);
+}
+
+campaign::CampaignResult runCampaign(
+	const campaign::CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop)
+{
+	startCampaignFolder(plan, options);
 	campaign::CampaignResult result = plan.run_outputs == campaign::RunOutputs::Summary
 										  ? runLocalSummary(plan, options, stop)
 										  : runLocal(plan, options, stop);

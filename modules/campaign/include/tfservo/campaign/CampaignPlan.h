@@ -40,8 +40,10 @@
 
 #include <tfservo/experiment/ExperimentConfig.h>
 
+#include <atomic>
 #include <memory>
 #include <optional>
+#include <stdexcept>
 #include <string>
 #include <vector>
 
@@ -114,6 +116,12 @@ struct PublishedResult
 	PublishedResult();
 };
 
+/// CampaignPlan::load stopped by its caller (a SIGINT while the plan is drawn).
+struct PlanStopped : std::runtime_error
+{
+	using std::runtime_error::runtime_error;
+};
+
 struct CampaignPlan
 {
 	std::string file;  ///< the campaign file
@@ -127,8 +135,12 @@ struct CampaignPlan
 	/// Reads and checks the campaign file (config::ConfigError: exit 2,
 	/// nothing run) with `overrides` "SECTION.KEY=VALUE" applied (SECTION
 	/// one of its sections, e.g. random.starts.count=10000), and resolves
-	/// and validates every run.
-	static CampaignPlan load(const std::string& path, const std::vector<std::string>& overrides = {});
+	/// and validates every run. Drawing the starts and validating the runs
+	/// of a large campaign takes a minute: once `*stop` is set (may be
+	/// null), between two starts or two runs, it throws PlanStopped.
+	static CampaignPlan load(
+		const std::string& path, const std::vector<std::string>& overrides = {},
+		const std::atomic<bool>* stop = nullptr);
 
 	/// Where its outputs go when no folder is given: out/<name>, relative to
 	/// the working folder.

@@ -26,6 +26,7 @@
 #include <tfservo/core/joints.h>
 #include <tfservo/experiment/ExperimentConfig.h>
 
+#include <atomic>
 #include <limits>
 #include <optional>
 #include <string>
@@ -92,9 +93,10 @@ struct Start
 /// singularity_band for an arm or beside singularity_quantile, a band
 /// outside q5's limits, a target that is not a tag in the start's camera
 /// frame or that does not fit inside the margin) or when no start is found
-/// within kMaxStartTries draws.
+/// within kMaxStartTries draws. Once `*stop` is set (may be null) it draws
+/// no more: fewer starts than the count.
 std::vector<Start> drawStarts(
 	const StartOptions& options, const experiment::ExperimentConfig& base, const std::string& file,
-	const std::string& section);
+	const std::string& section, const std::atomic<bool>* stop = nullptr);
 
 }  // namespace tfservo::campaign

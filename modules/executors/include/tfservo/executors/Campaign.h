@@ -9,6 +9,7 @@
 #include <tfservo/campaign/CampaignPlan.h>
 #include <tfservo/campaign/CampaignResult.h>
 #include <tfservo/executors/CampaignOptions.h>
+#include <tfservo/experiment/SignalStop.h>
 
 #include <mrpt/system/COutputLogger.h>
 
@@ -28,6 +29,11 @@ void startCampaignFolder(const campaign::CampaignPlan& plan, const CampaignOptio
 /// SIGINT/SIGTERM stops the campaign (result.interrupted): running runs end
 /// as interrupted, the tables are still written.
 campaign::CampaignResult runCampaign(const campaign::CampaignPlan& plan, const CampaignOptions& options);
+/// The same, stopped by the caller's `stop`, which may have been asked
+/// already (a SIGINT while the plan was drawn): then no run starts, each
+/// run not recorded yet is not_run, and the tables are written.
+campaign::CampaignResult runCampaign(
+	const campaign::CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop);
 
 /// tfservo-campaign --report-only: writes campaign.csv, report.md and
 /// report.html again from the records in the campaign folder out_dir (local
