@@ -140,6 +140,13 @@ def test_wilson_interval_closed_form(k, n):
         tfservo.wilson_interval(2, 1)
 
 
+@pytest.mark.parametrize("z", [-1.0, 0.0, -0.0, float("nan"), float("inf"), -float("inf")])
+def test_wilson_interval_refuses_a_quantile_that_is_no_interval(z):
+    # Before: z = -1 gave lower > upper, z = inf (nan, nan).
+    with pytest.raises(ValueError, match="z: expected a finite normal quantile > 0"):
+        tfservo.wilson_interval(3, 10, z=z)
+
+
 def test_an_exception_in_progress_stops_the_campaign(tmp_path):
     def progress(done, total, name, status):
         if done == 5:
@@ -179,7 +186,8 @@ def test_load_runs_reads_any_json_line_and_skips_torn_ones(tmp_path):
     text = "\n".join(json.dumps(l, indent=None, separators=(",", ":") if i else (", ", ": "))
                      for i, l in enumerate(lines))
     (tmp_path / "runs.jsonl").write_text(text.replace('"frames":0', '"frames" : 0') + '\n{"name": "c", "stat')
-    runs = tfservo.load_runs(tmp_path)
+    with pytest.warns(RuntimeWarning, match=r"runs.jsonl: line 4 not a run's record"):
+        runs = tfservo.load_runs(tmp_path)
     assert runs["name"].tolist() == ["a", "b"]
     assert runs["status"].tolist() == ["max_frames", "error"]
     assert runs["frames"].tolist() == [20, 0]
@@ -195,6 +203,62 @@ def test_a_shipped_campaign_is_found_by_its_path_under_ini(tmp_path):
     assert len([d for d in tmp_path.iterdir() if (d / "summary.json").exists()]) == 12
     assert (tmp_path / "report.md").exists()
     assert repr(tfservo.campaign_statistics("campaigns/methods.ini", out=tmp_path)) == repr(result.groups)
+
+
+def test_load_runs_warns_of_values_out_of_range_naming_file_and_line(tmp_path):
+    """Before: frames 1e30 read as -9223372036854775808, a joint 1e30 as
+    another number, a bad line dropped in silence."""
+    lines = ['{"name": "a", "status": "converged", "frames": 12, "joints_at_limit": [2]}',
+             'not json at all',
+             '{"name": "b", "status": "converged", "frames": 1e30, "joints_at_limit": [1e30, 3]}',
+             '{"name": "c", "status": "converged", "frames": 2.5}',
+             '{"name": "d", "status": "converged", "frames": -1, "joints_at_limit": [8]}',
+             '{"name": "e", "frames": "many"}']
+    (tmp_path / "runs.jsonl").write_text("\n".join(lines) + "\n")
+    with pytest.warns(RuntimeWarning) as caught:
+        runs = tfservo.load_runs(tmp_path)
+    said = [str(w.message) for w in caught]
+    file = str(tmp_path / "runs.jsonl")
+    assert any(m.startswith("tfservo.load_runs: " + file + ": line 3: run b: frames = 1e+30 is no count") and
+               "joints_at_limit holds 1e+30" in m for m in said), said
+    assert any(file + ": line 4: run c: frames = 2.5 is no count" in m for m in said), said
+    assert any(file + ": line 5: run d: frames = -1 is no count" in m and "holds 8" in m for m in said), said
+    assert any(file + ": line 6: run e: frames is no number" in m for m in said), said
+    assert any(file + ": line 2 not a run's record" in m for m in said), said
+    assert runs["name"].tolist() == ["a", "b", "c", "d", "e"]
+    assert runs["frames"].tolist() == [12, -1, -1, -1, -1]
+    assert runs["joints_at_limit"].tolist() == ["2", "3", "", "", ""]
+
+
+def test_load_runs_of_a_file_without_a_record_is_an_error(tmp_path):
+    # Before: random bytes read as 0 runs, no word said.
+    rng = numpy.random.default_rng(5)
+    (tmp_path / "runs.jsonl").write_bytes(rng.integers(0, 256, 20000, dtype=numpy.uint8).tobytes())
+    with pytest.raises(tfservo.ConfigError, match="none of its .* lines is one") as e:
+        tfservo.load_runs(tmp_path)
+    assert e.value.file == str(tmp_path / "runs.jsonl")
+    # An empty file holds no run, and says nothing wrong.
+    (tmp_path / "runs.jsonl").write_text("")
+    assert len(tfservo.load_runs(tmp_path)) == 0
+
+
+def test_statistics_of_a_folder_that_is_not_the_campaigns_are_refused(campaigns, tmp_path):
+    """Before: every run not_run, no error."""
+    root, _, _ = campaigns
+    with pytest.raises(tfservo.ConfigError, match="no such folder") as e:
+        tfservo.campaign_statistics(SMALL, out=tmp_path / "missing")
+    assert e.value.file == str(tmp_path / "missing")
+    with pytest.raises(tfservo.ConfigError, match=r"holds the \.tfservo-plan\.json") as e:
+        tfservo.paired_comparisons(SMALL, out=tmp_path)
+    assert e.value.file == str(tmp_path)
+    # The folder of this campaign with other runs planned (another count, another method).
+    for change in ({"random.near_limits.count": 30}, {"random.near_limits.controller.secondary": "none marey"}):
+        with pytest.raises(tfservo.ConfigError, match="not this campaign's folder, or the file changed") as e:
+            tfservo.campaign_statistics(SMALL, out=root / "py", set=change)
+        assert e.value.file == str(root / "py" / ".tfservo-plan.json")
+    # Another campaign's folder.
+    with pytest.raises(tfservo.ConfigError, match="not this campaign's folder"):
+        tfservo.campaign_statistics("campaigns/methods.ini", out=root / "py")
 
 
 def test_a_run_inside_a_progress_callback_into_the_campaigns_folder_is_refused(tmp_path):

@@ -265,3 +265,26 @@ def test_a_perturbation_that_calls_finish_or_step_is_refused_and_the_run_goes_on
     assert said["status"] == "interrupted"
     assert len(read_trace(tmp_path / "run" / "trace.csv")["frame"]) == 5
 
+
+@pytest.mark.parametrize("call", ["run_campaign", "campaign_statistics"])
+def test_ctrl_c_while_a_campaign_is_planned_stops_it_at_once(call, tmp_path):
+    """Before: a SIGINT while the plan was drawn (400 near_limits starts:
+    half a minute here) was held by Python until every run had ended, then
+    raised with result None. Now the plan stops between two starts:
+    KeyboardInterrupt within a second or so, result None, nothing written."""
+    said = interrupted("""
+        import json, os, time, tfservo
+        os.mkdir("campaign")  # campaign_statistics checks the folder before it plans
+        print("started", flush=True)
+        start = time.monotonic()
+        try:
+            tfservo.%s(%r, out="campaign", set={"random.near_limits.count": 400})
+            print(json.dumps({"raised": False}))
+        except KeyboardInterrupt as e:
+            print(json.dumps({"raised": True, "result": repr(e.result), "s": time.monotonic() - start}))
+        except Exception as e:
+            print(json.dumps({"raised": type(e).__name__, "message": str(e)}))
+        """ % (call, os.path.join(DATA_DIR, "small_campaign.ini")), tmp_path, 1.0)
+    assert said["raised"] is True and said["result"] == "None", said
+    assert said["s"] < 6.0, said
+    assert os.listdir(tmp_path / "campaign") == []

@@ -4,6 +4,7 @@
 /// what they share.
 
 #include <tfservo/experiment/ExperimentConfig.h>
+#include <tfservo/experiment/SignalStop.h>
 
 #include <pybind11/pybind11.h>
 #include <pybind11/stl.h>
@@ -25,6 +26,11 @@ void bindCampaigns(py::module_& m);
 /// overrides, `name` standing for the file in errors.
 experiment::ExperimentConfig loadConfig(
 	const std::string& ini, const std::vector<std::string>& overrides, const std::string& name);
+
+/// A SIGINT that Python's own handler took, after the caller's last
+/// bytecode and before `stop`'s handler, is `stop`'s: Python would raise it
+/// only once the work had ended, without its result.
+void takePendingInterrupt(experiment::SignalStop& stop);
 
 /// Raises KeyboardInterrupt with `result`, what the work that a SIGINT
 /// stopped completed (its outputs are complete), as its `result` attribute.

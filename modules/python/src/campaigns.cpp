@@ -6,10 +6,16 @@
 #include <tfservo/campaign/RunStore.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/paths.h>
+#include <tfservo/core/units.h>
 #include <tfservo/executors/Campaign.h>
 #include <tfservo/experiment/OutputFolder.h>
+#include <tfservo/experiment/SignalStop.h>
 
+#include <nlohmann/json.hpp>
+
+#include <cmath>
 #include <csignal>
+#include <filesystem>
 
 #include "arrays.h"
 #include "bindings.h"
@@ -85,6 +91,24 @@ py::tuple statisticsLists(const CampaignPlan& plan, const std::vector<campaign::
 	return py::make_tuple(groups, pairs);
 }
 
+/// The plan of a campaign file, drawn without the GIL: a stop while it is
+/// drawn (a minute for a large campaign), Ctrl-C, raises KeyboardInterrupt
+/// at once, its result None: nothing was written.
+CampaignPlan planOf(
+	const std::string& ini, const std::vector<std::string>& overrides, const experiment::SignalStop& stop)
+{
+	const std::string file = config::resolveIniFile(ini).string();
+	try
+	{
+		const py::gil_scoped_release unlocked;
+		return CampaignPlan::load(file, overrides, &stop.flag());
+	}
+	catch (const campaign::PlanStopped&)
+	{
+		raiseInterrupted(py::none());
+	}
+}
+
 /// The callback of run_campaign, called with the GIL held; the first
 /// exception it raises stops the campaign (as a SIGINT would) and is raised
 /// again once the campaign has ended.
@@ -122,7 +146,12 @@ py::tuple runCampaign(
 	const std::string& ini, const std::vector<std::string>& overrides, const std::string& out, int jobs, bool resume,
 	bool resume_changed, bool quiet, py::object progress)
 {
-	const CampaignPlan plan = CampaignPlan::load(config::resolveIniFile(ini).string(), overrides);
+	// Ctrl-C from here on stops the campaign: while its plan is drawn
+	// (planOf), or while it starts its folder (no run starts then, and the
+	// tables are written, as for a stop during the runs).
+	experiment::SignalStop stop;
+	takePendingInterrupt(stop);
+	const CampaignPlan plan = planOf(ini, overrides, stop);
 	executors::CampaignOptions options;
 	options.out_dir = out.empty() ? plan.defaultOutDir() : out;
 	experiment::checkOutputFolder(options.out_dir, "out");
@@ -142,13 +171,39 @@ py::tuple runCampaign(
 	{
 		const py::gil_scoped_release unlocked;
 		const experiment::OutputLock lock(options.out_dir, "out");
-		result = executors::runCampaign(plan, options);
+		result = executors::runCampaign(plan, options, stop);
 	}
 	if (callback) callback->rethrow();
 	const py::tuple statistics = statisticsLists(plan, result.records);
 	py::tuple outcome = py::make_tuple(options.out_dir, statistics[0], result.wall_time_s, statistics[1]);
 	if (result.interrupted) raiseInterrupted(outcome);
 	return outcome;
+}
+
+/// A campaign's records are read from an existing folder.
+void requireFolder(const std::string& dir)
+{
+	if (!std::filesystem::is_directory(dir))
+		throw config::ConfigError(dir, "", "", "", "a campaign's output folder (no such folder)");
+}
+
+/// `store` must be a folder of `plan`: one it was started in, with the same
+/// runs; another folder's records would all read as not_run.
+void checkCampaignFolder(const campaign::RunStore& store, const CampaignPlan& plan)
+{
+	requireFolder(store.dir().string());
+	const auto recorded = store.readPlanRecord();
+	if (!recorded)
+		throw config::ConfigError(
+			store.dir().string(), "", "", "",
+			"the output folder of campaign " + plan.name + ": one that holds the " +
+				store.planRecordFile().filename().string() + " the campaign writes when it starts");
+	if (const auto changes = campaign::planChanges(*recorded, plan); !changes.empty())
+		throw config::ConfigError(
+			store.planRecordFile().string(), "", "", "",
+			"the plan of " + plan.file + " (with its set overrides), but " + changes.front() +
+				(changes.size() > 1 ? " and " + std::to_string(changes.size() - 1) + " more changes" : std::string()) +
+				": not this campaign's folder, or the file changed since it ran");
 }
 
 /// Every runs.jsonl line of a campaign folder (runs.jsonl, then the Slurm
@@ -161,11 +216,20 @@ py::dict loadRuns(const std::string& dir)
 	if (files.empty())
 		throw config::ConfigError(
 			dir, "", "", "", "a campaign folder with runs.jsonl (a run_outputs = summary campaign)");
-	std::vector<RunRecord> records;
+	RunsRead read;
 	{
 		const py::gil_scoped_release unlocked;
-		records = readRunsFiles(files);
+		read = readRunsFiles(files);
 	}
+	if (read.records.empty() && read.dropped > 0)
+		throw config::ConfigError(
+			files.size() == 1 ? files.front().string() : dir, "", "", "",
+			"runs.jsonl records (a JSON object with a name per line): none of its " + std::to_string(read.lines) +
+				" lines is one");
+	for (const auto& warning : read.warnings)
+		if (PyErr_WarnEx(PyExc_RuntimeWarning, ("tfservo.load_runs: " + warning).c_str(), 1) != 0)
+			throw py::error_already_set();
+	const std::vector<RunRecord>& records = read.records;
 	const auto n = static_cast<py::ssize_t>(records.size());
 	std::size_t joints = 0;
 	for (const auto& r : records) joints = std::max(joints, r.q_init.size());
@@ -221,18 +285,31 @@ void bindCampaigns(py::module_& m)
 				throw py::value_error(
 					"wilson_interval: expected 0 <= successes <= n and n > 0, got " + std::to_string(successes) +
 					" of " + std::to_string(n));
+			// z <= 0 swaps the bounds (lower > upper); NaN or inf makes them no interval.
+			if (!(z > 0 && std::isfinite(z)))
+				throw py::value_error(
+					"wilson_interval: z: expected a finite normal quantile > 0 (1.96 for 95 %), got " +
+					formatDouble(z));
 			const campaign::Interval i = campaign::wilsonInterval(successes, n, z);
 			return py::make_tuple(i.low, i.high);
 		},
 		py::arg("successes"), py::arg("n"), py::arg("z") = campaign::kZ95,
 		R"doc(The Wilson score interval of a binomial proportion: (low, high) for successes of n,
-at the normal quantile z (default 1.959963984540054, 95 % two-sided). The interval the
-campaign reports give every success rate.)doc");
+at the normal quantile z (default 1.959963984540054, 95 % two-sided; finite and > 0, else
+ValueError). The interval the campaign reports give every success rate.)doc");
 	m.def(
 		"_campaign_statistics",
 		[](const std::string& ini, const std::vector<std::string>& overrides, const std::string& out) {
-			const CampaignPlan plan = CampaignPlan::load(config::resolveIniFile(ini).string(), overrides);
+			if (!out.empty()) requireFolder(out);  // before the plan, which may take a minute
+			const CampaignPlan plan = [&] {
+				experiment::SignalStop stop;
+				takePendingInterrupt(stop);
+				CampaignPlan drawn = planOf(ini, overrides, stop);
+				if (stop.requested()) raiseInterrupted(py::none());	 // came as the last run was checked
+				return drawn;
+			}();
 			const campaign::RunStore store(out.empty() ? plan.defaultOutDir() : out);
+			checkCampaignFolder(store, plan);
 			return statisticsLists(plan, store.records(plan));
 		},
 		py::arg("ini"), py::arg("overrides"), py::arg("out"));

@@ -51,6 +51,14 @@ experiment::ExperimentConfig loadConfig(
 	return experiment::ExperimentConfig::load(config::resolveIniFile(ini).string(), overrides);
 }
 
+void takePendingInterrupt(experiment::SignalStop& stop)
+{
+	if (PyErr_CheckSignals() == 0) return;
+	if (!PyErr_ExceptionMatches(PyExc_KeyboardInterrupt)) throw py::error_already_set();
+	PyErr_Clear();
+	stop.request();
+}
+
 [[noreturn]] void raiseInterrupted(const py::object& result)
 {
 	py::object error = py::reinterpret_borrow<py::object>(PyExc_KeyboardInterrupt)();

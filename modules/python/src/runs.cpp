@@ -104,6 +104,11 @@ void drawPlots(const ExperimentConfig& c, const std::string& out)
 
 py::tuple runOne(const std::string& ini, const std::vector<std::string>& overrides, const std::string& out)
 {
+	// Ctrl-C from here on ends the run after its frame (its first, when it
+	// came while the run was set up), with a complete summary, as
+	// tfservo-run's SIGINT.
+	experiment::SignalStop stop;
+	takePendingInterrupt(stop);
 	const ExperimentConfig config = loadConfig(ini, overrides, "tfservo.run");
 	if (!out.empty()) experiment::checkOutputFolder(out, "out");
 	TraceCollector trace(experiment::traceLayout(config));
@@ -111,8 +116,6 @@ py::tuple runOne(const std::string& ini, const std::vector<std::string>& overrid
 	bool interrupted = false;
 	{
 		const py::gil_scoped_release unlocked;
-		// Ctrl-C ends the run after its frame, with a complete summary, as tfservo-run's SIGINT.
-		const experiment::SignalStop stop;
 		std::optional<experiment::OutputLock> lock;
 		if (!out.empty()) lock.emplace(out, "out");
 		s = experiment::Experiment(config).run(

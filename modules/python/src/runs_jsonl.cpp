@@ -1,5 +1,8 @@
 #include "runs_jsonl.h"
 
+#include <tfservo/core/joints.h>
+#include <tfservo/core/units.h>
+
 #include <nlohmann/json.hpp>
 
 #include <algorithm>
@@ -12,13 +15,46 @@ namespace tfservo::python
 {
 namespace
 {
+/// A run's frame count is at most its max_frames, an int.
+constexpr double kMaxFrames = std::numeric_limits<int>::max();
+
+void addProblem(std::string& problem, const std::string& what) { problem += (problem.empty() ? "" : "; ") + what; }
+
+/// `frames` as read (NaN for null: unknown) into the record's count.
+void setFrames(double v, RunRecord& r, std::string& problem)
+{
+	if (std::isnan(v)) return;
+	if (v >= 0 && v <= kMaxFrames && v == std::floor(v))
+	{
+		r.frames = static_cast<std::int64_t>(v);
+		return;
+	}
+	addProblem(problem, "frames = " + formatDouble(v) + " is no count in [0, 2147483647]: read as -1 (unknown)");
+}
+
+/// A joint number of joints_at_limit, 1 to kMaxJoints, onto `joints`.
+void addJoint(double v, std::string& joints, std::string& problem)
+{
+	if (!(v >= 1 && v <= kMaxJoints && v == std::floor(v)))
+	{
+		addProblem(
+			problem, "joints_at_limit holds " + formatDouble(v) + ", no joint number 1 to " +
+						 std::to_string(kMaxJoints) + ": left out");
+		return;
+	}
+	if (!joints.empty()) joints += ' ';
+	joints += std::to_string(static_cast<int>(v));
+}
+
 /// Recursive descent over one line, without building a document: false at
 /// the first thing it does not take (an escape in a string, bad syntax),
 /// and the caller falls back to nlohmann.
 class Scanner
 {
    public:
-	explicit Scanner(std::string_view text) : p_(text.data()), end_(text.data() + text.size()) {}
+	Scanner(std::string_view text, std::string& problem)
+		: p_(text.data()), end_(text.data() + text.size()), problem_(problem)
+	{}
 
 	bool record(RunRecord& r)
 	{
@@ -47,7 +83,7 @@ class Scanner
 		{
 			double v = RunRecord::kNaN;
 			if (!numberOrNull(v)) return false;
-			r.frames = std::isfinite(v) ? static_cast<std::int64_t>(v) : -1;
+			setFrames(v, r, problem_);
 			return true;
 		}
 		if (key == "final_err_px") return numberOrNull(r.final_err_px);
@@ -152,8 +188,7 @@ class Scanner
 		return array([&] {
 			double v = 0;
 			if (!number(v)) return false;
-			if (!out.empty()) out += ' ';
-			out += std::to_string(static_cast<long long>(v));
+			addJoint(v, out, problem_);
 			return true;
 		});
 	}
@@ -181,18 +216,23 @@ class Scanner
 		} while (take(','));
 		return take('}');
 	}
-	bool skipValue()
+	/// A member's value it does not keep; nested deeper than RunStore
+	/// writes, it falls back (nlohmann's parser keeps its own stack, a
+	/// recursion here would overflow this one's).
+	bool skipValue(int depth = 0)
 	{
+		constexpr int kMaxDepth = 16;
 		std::string_view s;
 		double v = 0;
 		if (peek('"')) return string(s);
-		if (peek('[')) return array([&] { return skipValue(); });
+		if ((peek('[') || peek('{')) && depth == kMaxDepth) return false;
+		if (peek('[')) return array([&] { return skipValue(depth + 1); });
 		if (peek('{'))
 		{
 			take('{');
 			if (take('}')) return true;
 			do
-				if (!string(s) || !take(':') || !skipValue()) return false;
+				if (!string(s) || !take(':') || !skipValue(depth + 1)) return false;
 			while (take(','));
 			return take('}');
 		}
@@ -201,23 +241,36 @@ class Scanner
 
 	const char* p_;
 	const char* end_;
+	std::string& problem_;
 };
 
-bool fromDocument(const nlohmann::json& j, RunRecord& r)
+bool fromDocument(const nlohmann::json& j, RunRecord& r, std::string& problem)
 {
-	if (!j.is_object() || !j.contains("name") || !j["name"].is_string()) return false;
+	if (!j.is_object() || !j.contains("name") || !j["name"].is_string() ||
+		j["name"].get_ref<const std::string&>().empty())
+		return false;
 	const auto text = [&](const char* key, std::string& out) {
-		if (j.contains(key) && j[key].is_string()) out = j[key].get<std::string>();
+		if (!j.contains(key) || j[key].is_null()) return;
+		if (j[key].is_string())
+			out = j[key].get<std::string>();
+		else
+			addProblem(problem, std::string(key) + " is no string: read as empty");
 	};
 	const auto number = [&](const char* key, double& out) {
-		if (j.contains(key) && j[key].is_number()) out = j[key].get<double>();
+		if (!j.contains(key) || j[key].is_null()) return;
+		if (j[key].is_number())
+			out = j[key].get<double>();
+		else
+			addProblem(problem, std::string(key) + " is no number: read as unknown");
 	};
 	text("name", r.name);
 	text("group", r.group);
 	text("status", r.status);
 	text("error", r.error);
 	text("config", r.config);
-	if (j.contains("frames") && j["frames"].is_number()) r.frames = j["frames"].get<std::int64_t>();
+	double frames = RunRecord::kNaN;
+	number("frames", frames);
+	setFrames(frames, r, problem);
 	number("final_err_px", r.final_err_px);
 	number("min_limit_margin", r.min_limit_margin);
 	number("task_scale_min", r.task_scale_min);
@@ -227,8 +280,7 @@ bool fromDocument(const nlohmann::json& j, RunRecord& r)
 			if (w.is_string()) r.overrides += (r.overrides.empty() ? "" : " ") + w.get<std::string>();
 	if (j.contains("joints_at_limit") && j["joints_at_limit"].is_array())
 		for (const auto& w : j["joints_at_limit"])
-			if (w.is_number_integer())
-				r.joints_at_limit += (r.joints_at_limit.empty() ? "" : " ") + std::to_string(w.get<int>());
+			addJoint(w.is_number() ? w.get<double>() : RunRecord::kNaN, r.joints_at_limit, problem);
 	if (j.contains("q_init") && j["q_init"].is_object() && j["q_init"].contains("si") && j["q_init"]["si"].is_array())
 		for (const auto& v : j["q_init"]["si"]) r.q_init.push_back(v.is_number() ? v.get<double>() : RunRecord::kNaN);
 	return true;
@@ -236,27 +288,50 @@ bool fromDocument(const nlohmann::json& j, RunRecord& r)
 
 }  // namespace
 
-bool readRunsLine(std::string_view line, RunRecord& record)
+bool readRunsLine(std::string_view line, RunRecord& record, std::string& problem)
 {
 	record = RunRecord{};
-	if (Scanner(line).record(record) && !record.name.empty()) return true;
+	problem.clear();
+	if (Scanner(line, problem).record(record) && !record.name.empty()) return true;
 	record = RunRecord{};
+	problem.clear();
 	const auto j = nlohmann::json::parse(line.begin(), line.end(), nullptr, false);
-	return !j.is_discarded() && fromDocument(j, record);
+	return !j.is_discarded() && fromDocument(j, record, problem);
 }
 
-std::vector<RunRecord> readRunsFiles(const std::vector<std::filesystem::path>& files)
+RunsRead readRunsFiles(const std::vector<std::filesystem::path>& files)
 {
-	std::vector<RunRecord> records;
+	RunsRead read;
 	std::unordered_map<std::string, std::size_t> index;
 	RunRecord r;
+	std::string problem;
+	// Per file: the lines dropped (the first's number), those with a value
+	// out of range (each named, up to kNamed).
+	constexpr std::size_t kNamed = 10;
+	std::size_t line_number = 0, dropped = 0, first_dropped = 0, named = 0, unnamed = 0;
+	std::string file_name;
 	const auto keep = [&](std::string_view line) {
-		if (line.empty() || !readRunsLine(line, r)) return;
-		const auto [it, added] = index.emplace(r.name, records.size());
+		++line_number;
+		if (line.empty()) return;
+		++read.lines;
+		if (!readRunsLine(line, r, problem))
+		{
+			if (dropped++ == 0) first_dropped = line_number;
+			return;
+		}
+		if (!problem.empty())
+		{
+			if (named++ < kNamed)
+				read.warnings.push_back(
+					file_name + ": line " + std::to_string(line_number) + ": run " + r.name + ": " + problem);
+			else
+				++unnamed;
+		}
+		const auto [it, added] = index.emplace(r.name, read.records.size());
 		if (added)
-			records.push_back(std::move(r));
+			read.records.push_back(std::move(r));
 		else
-			records[it->second] = std::move(r);
+			read.records[it->second] = std::move(r);
 	};
 	// A chunk at a time, through one buffer: a buffer of the whole file
 	// (70 MB for 80,000 runs) costs more in page faults than the parsing.
@@ -266,6 +341,8 @@ std::vector<RunRecord> readRunsFiles(const std::vector<std::filesystem::path>& f
 	for (const auto& file : files)
 	{
 		std::ifstream in(file, std::ios::binary);
+		file_name = file.string();
+		line_number = dropped = first_dropped = named = unnamed = 0;
 		carry.clear();
 		while (in)
 		{
@@ -285,9 +362,18 @@ std::vector<RunRecord> readRunsFiles(const std::vector<std::filesystem::path>& f
 			}
 			carry.append(chunk.substr(start));
 		}
-		keep(carry);  // a last line without its newline
+		if (!carry.empty()) keep(carry);  // a last line without its newline
+		if (unnamed)
+			read.warnings.push_back(
+				file_name + ": " + std::to_string(unnamed) + " more lines with values out of range, read as unknown");
+		if (dropped)
+			read.warnings.push_back(
+				file_name + ": line " + std::to_string(first_dropped) +
+				(dropped > 1 ? " and " + std::to_string(dropped - 1) + " more" : std::string()) +
+				" not a run's record (no JSON object with a name); dropped");
+		read.dropped += dropped;
 	}
-	return records;
+	return read;
 }
 
 }  // namespace tfservo::python

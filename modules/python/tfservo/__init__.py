@@ -303,7 +303,10 @@ class Runs:
 
 def load_runs(dir):
     """The records of a campaign folder's runs.jsonl (and its Slurm tasks'
-    files), the last record of each run, as Runs."""
+    files), the last record of each run, as Runs. A line that is no record
+    is dropped and a value out of range read as unknown, with a
+    RuntimeWarning naming the file and the line; files without any record
+    are a ConfigError."""
     return Runs(_tfservo._load_runs(_path(dir)))
 
 
@@ -343,7 +346,8 @@ def run_campaign(ini, out=None, jobs=1, set=None, resume=False, resume_changed=F
               an exception it raises stops the campaign and is raised again
     The GIL is released while it runs. Ctrl-C stops it (runs under way end
     interrupted, the tables are written) and raises KeyboardInterrupt, its
-    `result` the CampaignResult.
+    `result` the CampaignResult; while the plan is drawn, at once, `result`
+    None and nothing written.
     """
     try:
         return CampaignResult(*_tfservo._run_campaign(_path(ini), _overrides(set), _path(out), int(jobs),
@@ -356,7 +360,8 @@ def run_campaign(ini, out=None, jobs=1, set=None, resume=False, resume_changed=F
 
 def campaign_statistics(ini, out=None, set=None):
     """The statistics of report.md per group, from a campaign file and its
-    output folder's records (default out/<campaign name>): a list of dicts
+    output folder's records (default out/<campaign name>; ConfigError when it
+    is not that campaign's folder, with the same runs planned): a list of dicts
     (group, runs, finished, successes, success_rate, success_interval,
     frames_median, frames_p90, frames_max, margin_min, margin_p5,
     margin_median, task_scale_*, statuses)."""
