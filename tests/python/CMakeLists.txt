@@ -15,7 +15,7 @@ set(python_test_env
 if(TARGET test_control_visp_servo)
   list(APPEND python_test_env TFSERVO_VISP_SERVO_TEST=$<TARGET_FILE:test_control_visp_servo>)
 endif()
-foreach(name IN ITEMS runs controller robots campaigns errors leaks examples)
+foreach(name IN ITEMS runs controller robots campaigns errors leaks examples hostile)
   add_test(NAME python_${name}
     COMMAND ${Python3_EXECUTABLE} -m pytest -q -p no:cacheprovider ${CMAKE_CURRENT_SOURCE_DIR}/test_${name}.py
     WORKING_DIRECTORY ${CMAKE_CURRENT_BINARY_DIR})

@@ -72,8 +72,21 @@ def _overrides(settings, section=None):
     return out
 
 
-def _path(path):
-    return "" if path is None else _os.fspath(path)
+def _path(path, name):
+    """A path argument as text ("" for None); a NUL byte would end it early
+    in the C++ below, so it is refused, as Python's open() refuses it."""
+    if path is None:
+        return ""
+    text = _os.fspath(path)
+    if ("\0" if isinstance(text, str) else b"\0") in text:
+        raise ValueError(name + ": embedded null byte in " + repr(text))
+    return text
+
+
+# _unborn: an instance whose C++ part failed to be made is no object; the
+# frame of its __init__ drops it before the error goes up, since a traceback
+# keeps that frame's locals (pytest's report, a debugger) and pybind11 would
+# run a method called on it on memory never initialized (SIGSEGV).
 
 
 def _pandas():
@@ -145,9 +158,9 @@ def run(ini, set=None, out=None):
     attribute is the Run, status interrupted, whose files are complete.
     Raises ConfigError for bad input, RunError for a run that failed.
     """
-    out_text = _path(out)
+    out_text = _path(out, "out")
     try:
-        return Run(*_tfservo._run(_path(ini), _overrides(set), out_text), out)
+        return Run(*_tfservo._run(_path(ini, "ini"), _overrides(set), out_text), out)
     except KeyboardInterrupt as e:
         if isinstance(getattr(e, "result", None), tuple):
             e.result = Run(*e.result, out)
@@ -178,7 +191,11 @@ class Session(_tfservo._Session):
     """
 
     def __init__(self, ini=None, set=None, out=None):
-        super().__init__(_path(ini), _overrides(set), _path(out))
+        try:
+            super().__init__(_path(ini, "ini"), _overrides(set), _path(out, "out"))
+        except BaseException:
+            del self  # see _unborn
+            raise
         self._out = out
 
     def finish(self):
@@ -231,7 +248,11 @@ class Controller(_tfservo._Controller):
     """
 
     def __init__(self, joints, q_min, q_max, settings=None, dq_max=None, period=0.04, prismatic=None):
-        super().__init__(joints, q_min, q_max, _overrides(settings, "controller"), dq_max, period, prismatic)
+        try:
+            super().__init__(joints, q_min, q_max, _overrides(settings, "controller"), dq_max, period, prismatic)
+        except BaseException:
+            del self  # see _unborn
+            raise
 
     def __repr__(self):
         return "<tfservo.Controller %d joints, %s>" % (self.joints, self.strategy)
@@ -250,7 +271,11 @@ class Robot(_tfservo._Robot):
     """
 
     def __init__(self, ini=None, set=None):
-        super().__init__(_path(ini), _overrides(set))
+        try:
+            super().__init__(_path(ini, "ini"), _overrides(set))
+        except BaseException:
+            del self  # see _unborn
+            raise
 
     def kinematics(self, q, measure=None):
         """The Kinematics at q (N values, SI); measure "det" (6 joints) or
@@ -307,7 +332,10 @@ def load_runs(dir):
     is dropped and a value out of range read as unknown, with a
     RuntimeWarning naming the file and the line; files without any record
     are a ConfigError."""
-    return Runs(_tfservo._load_runs(_path(dir)))
+    text = _path(dir, "dir")
+    if not text:
+        raise ValueError("dir: expected a campaign folder, got %r" % (dir,))
+    return Runs(_tfservo._load_runs(text))
 
 
 class CampaignResult:
@@ -350,8 +378,9 @@ def run_campaign(ini, out=None, jobs=1, set=None, resume=False, resume_changed=F
     None and nothing written.
     """
     try:
-        return CampaignResult(*_tfservo._run_campaign(_path(ini), _overrides(set), _path(out), int(jobs),
-                                                      bool(resume), bool(resume_changed), bool(quiet), progress))
+        return CampaignResult(*_tfservo._run_campaign(_path(ini, "ini"), _overrides(set), _path(out, "out"),
+                                                      int(jobs), bool(resume), bool(resume_changed), bool(quiet),
+                                                      progress))
     except KeyboardInterrupt as e:
         if isinstance(getattr(e, "result", None), tuple):
             e.result = CampaignResult(*e.result)
@@ -365,7 +394,7 @@ def campaign_statistics(ini, out=None, set=None):
     (group, runs, finished, successes, success_rate, success_interval,
     frames_median, frames_p90, frames_max, margin_min, margin_p5,
     margin_median, task_scale_*, statuses)."""
-    return _tfservo._campaign_statistics(_path(ini), _overrides(set), _path(out))[0]
+    return _tfservo._campaign_statistics(_path(ini, "ini"), _overrides(set), _path(out, "out"))[0]
 
 
 def paired_comparisons(ini, out=None, set=None):
@@ -376,4 +405,4 @@ def paired_comparisons(ini, out=None, set=None):
     solves and the other does not), a_only_starts and b_only_starts (those
     starts, 0-based in the groups' order) and a_only_runs and b_only_runs
     (each such start's two run names, (a's, b's))."""
-    return _tfservo._campaign_statistics(_path(ini), _overrides(set), _path(out))[1]
+    return _tfservo._campaign_statistics(_path(ini, "ini"), _overrides(set), _path(out, "out"))[1]
