@@ -17,3 +17,5 @@ tfservo_add_test(test_joint_keys.cpp LIBS tfservo::experiment)
 # Every key of the schemas against the runs: it acts where KeyConditions says,
 # nowhere else (a key set where it has no effect is warned of).
 tfservo_add_test(test_key_effects.cpp LIBS tfservo::experiment nlohmann_json::nlohmann_json LABELS keys)
+# One writer per output folder, within a process and across a fork.
+tfservo_add_test(test_output_lock.cpp LIBS tfservo::experiment)

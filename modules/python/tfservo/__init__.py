@@ -72,8 +72,21 @@ def _overrides(settings, section=None):
     return out
 
 
-def _path(path):
-    return "" if path is None else _os.fspath(path)
+def _path(path, name):
+    """A path argument as text ("" for None); a NUL byte would end it early
+    in the C++ below, so it is refused, as Python's open() refuses it."""
+    if path is None:
+        return ""
+    text = _os.fspath(path)
+    if ("\0" if isinstance(text, str) else b"\0") in text:
+        raise ValueError(name + ": embedded null byte in " + repr(text))
+    return text
+
+
+# _unborn: an instance whose C++ part failed to be made is no object; the
+# frame of its __init__ drops it before the error goes up, since a traceback
+# keeps that frame's locals (pytest's report, a debugger) and pybind11 would
+# run a method called on it on memory never initialized (SIGSEGV).
 
 
 def _pandas():
@@ -145,9 +158,9 @@ def run(ini, set=None, out=None):
     attribute is the Run, status interrupted, whose files are complete.
     Raises ConfigError for bad input, RunError for a run that failed.
     """
-    out_text = _path(out)
+    out_text = _path(out, "out")
     try:
-        return Run(*_tfservo._run(_path(ini), _overrides(set), out_text), out)
+        return Run(*_tfservo._run(_path(ini, "ini"), _overrides(set), out_text), out)
     except KeyboardInterrupt as e:
         if isinstance(getattr(e, "result", None), tuple):
             e.result = Run(*e.result, out)
@@ -164,17 +177,25 @@ class Session(_tfservo._Session):
         result = s.finish()                       # a Run
 
     step(perturb=None) runs one frame and returns False once the run has
-    ended. perturb, when given, is called with the pixels the controller
-    is about to read (n x 2: a point's centre, or a tag's four corners) and
-    returns the pixels it reads instead, or None to lose the target in this
-    frame. After a step: frame, t, q, qdot, features, desired, error, err_px,
-    h_s, found, fMc and status describe it; trace holds the frames so far.
+    ended (then, and after finish(), it records nothing more). perturb, when
+    given, is called with the pixels the controller is about to read (n x 2:
+    a point's centre, or a tag's four corners) and returns the pixels it
+    reads instead, or None to lose the target in this frame; it may call
+    stop(), not step() or finish() (RunError). After a step: frame, t, q,
+    qdot, features, desired, error, err_px, h_s, found, fMc and status
+    describe it; trace holds the frames so far, as trace.csv does.
     stop() ends the run at the next step (status interrupted); finish()
-    writes summary.json (with out) and returns the Run.
+    writes summary.json (with out) and returns the Run, status interrupted
+    before the run's end. A failure once started (a write error) raises
+    RunError and ends the run with status error, its summary.json written.
     """
 
     def __init__(self, ini=None, set=None, out=None):
-        super().__init__(_path(ini), _overrides(set), _path(out))
+        try:
+            super().__init__(_path(ini, "ini"), _overrides(set), _path(out, "out"))
+        except BaseException:
+            del self  # see _unborn
+            raise
         self._out = out
 
     def finish(self):
@@ -194,7 +215,7 @@ class Controller(_tfservo._Controller):
 
         c = tfservo.Controller(6, q_min, q_max, settings={"secondary": "thresholds"})
         c.reset(q0)
-        qdot, report = c.step(features, desired, J, q, depth=1.0)
+        qdot, report = c.step(features, desired, J, q)
 
     q_min, q_max  the joint limits (SI: m and rad), N values each
     settings      [controller] keys ({"secondary": "thresholds", "rho": 0.1,
@@ -206,25 +227,34 @@ class Controller(_tfservo._Controller):
                   (sns_ddq_max, moveit_joint_limit_margins: N values, m/s^2
                   or deg/s^2, m or deg, per joint) and of their defaults
 
-    step(features, desired, J, q, depth=1.0, desired_depth=None, kinds=None,
+    step(features, desired, J, q, depth=None, desired_depth=None, kinds=None,
     planes=None, desired_planes=None, qdot=None, t=0.0, det_J=1.0,
     ddet_dq=None) returns (qdot, StepReport):
       features, desired  (n, 2) or (2n,): each feature's (x, y) normalized, or
                          a line's (rho, theta); 1 to 4 features
       J                  the camera Jacobian, 6 x N
       q                  the joint position (N); qdot the rate executed last
-      depth              the point depths Z (one number, or n), desired_depth Z*
+      depth              the point depths Z (one number, or n), desired_depth Z*:
+                         with depth_source = true only (required there); the
+                         default depth_source = config assumes depth_m and
+                         refuses them
       kinds              "point" or "line" per feature (default: all points)
       planes             (n, 4): a line's plane A X + B Y + C Z + D = 0
+                         (depth_source = true, as depth)
       det_J, ddet_dq     the singularity measure at q and its gradient
-    Inputs are read without a copy when they hold float64; a wrong shape or
-    dtype raises ValueError naming the argument. A NaN or infinite input is
+    Inputs are read without a copy when they hold native float64 (other
+    numbers, big-endian included, are converted); a wrong shape or dtype
+    raises ValueError naming the argument. A NaN or infinite input is
     no error: the controller answers qdot = 0 with report.status
     "invalid_input" and report.failure naming it, as in C++.
     """
 
     def __init__(self, joints, q_min, q_max, settings=None, dq_max=None, period=0.04, prismatic=None):
-        super().__init__(joints, q_min, q_max, _overrides(settings, "controller"), dq_max, period, prismatic)
+        try:
+            super().__init__(joints, q_min, q_max, _overrides(settings, "controller"), dq_max, period, prismatic)
+        except BaseException:
+            del self  # see _unborn
+            raise
 
     def __repr__(self):
         return "<tfservo.Controller %d joints, %s>" % (self.joints, self.strategy)
@@ -243,7 +273,11 @@ class Robot(_tfservo._Robot):
     """
 
     def __init__(self, ini=None, set=None):
-        super().__init__(_path(ini), _overrides(set))
+        try:
+            super().__init__(_path(ini, "ini"), _overrides(set))
+        except BaseException:
+            del self  # see _unborn
+            raise
 
     def kinematics(self, q, measure=None):
         """The Kinematics at q (N values, SI); measure "det" (6 joints) or
@@ -296,8 +330,14 @@ class Runs:
 
 def load_runs(dir):
     """The records of a campaign folder's runs.jsonl (and its Slurm tasks'
-    files), the last record of each run, as Runs."""
-    return Runs(_tfservo._load_runs(_path(dir)))
+    files), the last record of each run, as Runs. A line that is no record
+    is dropped and a value out of range read as unknown, with a
+    RuntimeWarning naming the file and the line; files without any record
+    are a ConfigError."""
+    text = _path(dir, "dir")
+    if not text:
+        raise ValueError("dir: expected a campaign folder, got %r" % (dir,))
+    return Runs(_tfservo._load_runs(text))
 
 
 class CampaignResult:
@@ -336,11 +376,13 @@ def run_campaign(ini, out=None, jobs=1, set=None, resume=False, resume_changed=F
               an exception it raises stops the campaign and is raised again
     The GIL is released while it runs. Ctrl-C stops it (runs under way end
     interrupted, the tables are written) and raises KeyboardInterrupt, its
-    `result` the CampaignResult.
+    `result` the CampaignResult; while the plan is drawn, at once, `result`
+    None and nothing written.
     """
     try:
-        return CampaignResult(*_tfservo._run_campaign(_path(ini), _overrides(set), _path(out), int(jobs),
-                                                      bool(resume), bool(resume_changed), bool(quiet), progress))
+        return CampaignResult(*_tfservo._run_campaign(_path(ini, "ini"), _overrides(set), _path(out, "out"),
+                                                      int(jobs), bool(resume), bool(resume_changed), bool(quiet),
+                                                      progress))
     except KeyboardInterrupt as e:
         if isinstance(getattr(e, "result", None), tuple):
             e.result = CampaignResult(*e.result)
@@ -349,11 +391,12 @@ def run_campaign(ini, out=None, jobs=1, set=None, resume=False, resume_changed=F
 
 def campaign_statistics(ini, out=None, set=None):
     """The statistics of report.md per group, from a campaign file and its
-    output folder's records (default out/<campaign name>): a list of dicts
+    output folder's records (default out/<campaign name>; ConfigError when it
+    is not that campaign's folder, with the same runs planned): a list of dicts
     (group, runs, finished, successes, success_rate, success_interval,
     frames_median, frames_p90, frames_max, margin_min, margin_p5,
     margin_median, task_scale_*, statuses)."""
-    return _tfservo._campaign_statistics(_path(ini), _overrides(set), _path(out))[0]
+    return _tfservo._campaign_statistics(_path(ini, "ini"), _overrides(set), _path(out, "out"))[0]
 
 
 def paired_comparisons(ini, out=None, set=None):
@@ -364,4 +407,4 @@ def paired_comparisons(ini, out=None, set=None):
     solves and the other does not), a_only_starts and b_only_starts (those
     starts, 0-based in the groups' order) and a_only_runs and b_only_runs
     (each such start's two run names, (a's, b's))."""
-    return _tfservo._campaign_statistics(_path(ini), _overrides(set), _path(out))[1]
+    return _tfservo._campaign_statistics(_path(ini, "ini"), _overrides(set), _path(out, "out"))[1]
