@@ -1,7 +1,7 @@
 tfservo_add_module(robot
   SOURCES src/GantryGeometry.cpp src/afma6_closed_form.cpp src/RobotOptions.cpp src/joint_stepping.cpp src/Robot.cpp
     src/GantryOptions.cpp src/Gantry.cpp src/chain_gradients.cpp
-    src/UrdfChain.cpp src/UrdfArm.cpp src/ControllerBelief.cpp
+    src/UrdfChain.cpp src/xml_nesting.cpp src/UrdfArm.cpp src/ControllerBelief.cpp
   PUBLIC tfservo::core
   PRIVATE ${Simbody_LIBRARIES} urdfdom::urdfdom_model console_bridge::console_bridge)
 target_include_directories(tfservo_robot SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})

@@ -14,6 +14,8 @@ foreach(module IN ITEMS control vision render experiment campaign executors)
 endforeach()
 target_compile_definitions(tfservo-bench PRIVATE
   TFSERVO_SOURCE_DIR="${PROJECT_SOURCE_DIR}")
+# The URDF files made to size (tests/support, header only).
+target_include_directories(tfservo-bench PRIVATE ${PROJECT_SOURCE_DIR}/tests/support/include)
 if(VISP_FOUND)
   target_link_libraries(tfservo-bench PRIVATE ${VISP_LIBRARIES})
   target_compile_definitions(tfservo-bench PRIVATE TFSERVO_HAVE_VISP=1)

@@ -2,14 +2,20 @@
 /// and dynamic servo, side by side), the
 /// camera Jacobian from Simbody and from the closed form (and ViSP's
 /// vpAfma6); a URDF arm's parse (loadUrdfChain) and Simbody build (UrdfArm),
-/// what a run pays once.
+/// what a run pays once, and the parse of chains of 12,500 to 100,000 fixed
+/// joints (linear in their count).
 
 #include <tfservo/robot/Gantry.h>
 #include <tfservo/robot/Robot.h>
 #include <tfservo/robot/UrdfArm.h>
 #include <tfservo/robot/afma6_closed_form.h>
+#include <tfservo/test/urdf_files.h>
 
 #include <benchmark/benchmark.h>
+#include <unistd.h>
+
+#include <cstdio>
+#include <fstream>
 
 #include "alloc_counter.h"
 
@@ -80,6 +86,24 @@ void BM_UrdfParse(benchmark::State& st, const char* arm)
 	for (auto _ : st) benchmark::DoNotOptimize(robot::loadUrdfChain(shippedArm(arm), "base_link", "camera_link"));
 }
 BENCHMARK_CAPTURE(BM_UrdfParse, panda, "panda.urdf")->Unit(benchmark::kMillisecond);
+
+/// A chain of st.range(0) fixed joints before 6 moving ones: the loader's
+/// cost per joint, flat in the count (the chain search was quadratic: 1 s
+/// for 12,500 joints, 4 s for 25,000, a minute for 100,000).
+void BM_UrdfLongChain(benchmark::State& st)
+{
+	const std::string file =
+		"/tmp/tfservo-bench-long-" + std::to_string(getpid()) + "-" + std::to_string(st.range(0)) + ".urdf";
+	std::ofstream(file) << test::urdf_files::longChain(static_cast<int>(st.range(0)));
+	for (auto _ : st) benchmark::DoNotOptimize(robot::loadUrdfChain(file, "base_link", "camera_link"));
+	std::remove(file.c_str());
+	st.SetComplexityN(st.range(0));
+}
+BENCHMARK(BM_UrdfLongChain)
+	->RangeMultiplier(2)
+	->Range(12500, 100000)
+	->Complexity(benchmark::oN)
+	->Unit(benchmark::kMillisecond);
 
 void BM_UrdfArmBuild(benchmark::State& st, const char* arm)
 {

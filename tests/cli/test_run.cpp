@@ -5,7 +5,9 @@
 /// reads back to the trace's values; a run killed with SIGKILL leaves every
 /// complete frame readable; a reused output folder keeps no file of an
 /// earlier run and no link is written through; a failed write (a file-size
-/// limit, a full disk) is a failed run, exit code 1, status error.
+/// limit, a full disk) is a failed run, exit code 1, status error; an arm's
+/// effective.ini reproduces its run, a mesh that cannot be read is a box and
+/// a warning.
 
 #include <tfservo/core/joints.h>
 #include <tfservo/experiment/SignalStop.h>
@@ -28,6 +30,9 @@
 
 #include <chrono>
 #include <cstdlib>
+#include <fstream>
+#include <functional>
+#include <sstream>
 #include <thread>
 
 using namespace tfservo;
@@ -608,4 +613,105 @@ TEST(RunCli, AFullDiskIsAFailedRunNeverAComplete)
 	EXPECT_EQ(record::TraceReader((out / "trace.csv").string()).rows(), 5u);
 	EXPECT_FALSE(test::fs::exists(out / "summary.json"));
 	EXPECT_FALSE(test::fs::exists(out / "summary.json.tmp"));
+}
+
+namespace
+{
+/// A folder holding arm.urdf, panda.urdf edited by `edit`, and run.ini,
+/// ini/robot/panda_point.ini on it (exact projection, 60 frames).
+path userArm(const std::string& name, const std::function<void(std::string&)>& edit)
+{
+	const path dir = test::scratch(name);
+	test::fs::create_directories(dir);
+	std::string urdf = test::readFile(path(TFSERVO_SOURCE_DIR) / "share/tfservo/robots/panda.urdf");
+	edit(urdf);
+	std::ofstream(dir / "arm.urdf") << urdf;
+	std::string ini = test::readFile(path(TFSERVO_SOURCE_DIR) / "ini/robot/panda_point.ini");
+	const std::string shipped = "urdf_file = panda.urdf", source = "source = image";
+	ini.replace(ini.find(shipped), shipped.size(), "urdf_file = arm.urdf");
+	ini.replace(ini.find(source), source.size(), "source = projection");
+	ini.replace(ini.find("max_frames = 1500"), 17, "max_frames = 60");
+	std::ofstream(dir / "run.ini") << ini;
+	return dir;
+}
+
+void replaceOnce(std::string& text, const std::string& from, const std::string& to)
+{
+	const auto at = text.find(from);
+	ASSERT_NE(at, std::string::npos) << from;
+	text.replace(at, from.size(), to);
+}
+}  // namespace
+
+TEST(RunCli, AnArmsEffectiveIniReproducesTheRunBitForBit)
+{
+	// A shipped arm (its radian limits were written in degrees that read
+	// back an ulp away: the runs differed), then a file of the user's beside
+	// its INI (effective.ini named it relative to a folder it is not in),
+	// whose joint1 gives no speed limit, as velocity 0 or -1: refused without
+	// dq_max (before: 0 ran unlimited and wrote dq_max = inf, which no file
+	// reads; -1 was refused even with dq_max), run with it.
+	const path shipped = test::scratch("arm_repro");
+	ASSERT_EQ(
+		tfservoRun(
+			quote(std::string(TFSERVO_SOURCE_DIR) + "/ini/robot/panda_point.ini") +
+			" --quiet --set features.source=projection --set experiment.max_frames=60 --out " + quote(shipped.string()))
+			.exit_code,
+		0);
+	std::vector<path> runs{shipped};
+	for (const std::string velocity : {"0", "-1"})
+	{
+		const path dir = userArm("arm_no_speed" + velocity, [&](std::string& urdf) {
+			replaceOnce(urdf, "velocity=\"2.175\"", "velocity=\"" + velocity + "\"");
+		});
+		expectBadInput(
+			quote((dir / "run.ini").string()),
+			{"[robot] dq_max = ", "<joint name=\"joint1\"> of ", "gives velocity " + velocity,
+			 "so dq_max in [robot] must give one"},
+			dir / "refused");
+		const path out = dir / "out";
+		const Result r = tfservoRun(
+			quote((dir / "run.ini").string()) + " --quiet '--set=robot.dq_max=[100 100 100 100 120 120 120]' --out " +
+			quote(out.string()));
+		ASSERT_EQ(r.exit_code, 0) << r.err;
+		runs.push_back(out);
+	}
+	for (const path& a : runs)
+	{
+		SCOPED_TRACE(a.string());
+		const path b = a.string() + "_again";
+		const Result r = tfservoRun(quote((a / "effective.ini").string()) + " --quiet --out " + quote(b.string()));
+		ASSERT_EQ(r.exit_code, 0) << r.err;
+		EXPECT_EQ(test::readFile(a / "trace.csv"), test::readFile(b / "trace.csv"));
+		EXPECT_EQ(test::readFile(a / "effective.ini"), test::readFile(b / "effective.ini"));
+	}
+}
+
+TEST(RunCli, UnreadableMeshesAreBoxesWithAWarning)
+{
+	// A mesh inside the URDF's folder that Assimp cannot read (before: the
+	// run failed when its .3Dscene was saved, exit code 1 and MRPT's call
+	// stack as the message).
+	const path dir = userArm("arm_broken_mesh", [](std::string& urdf) {
+		replaceOnce(
+			urdf, "<link name=\"link3\">",
+			"<link name=\"link3\"><visual><geometry><mesh filename=\"meshes/broken.stl\"/></geometry></visual>");
+	});
+	test::fs::create_directories(dir / "meshes");
+	std::ofstream(dir / "meshes" / "broken.stl") << "these bytes are no mesh\n";
+	const path out = dir / "out";
+	const Result r = tfservoRun(
+		quote((dir / "run.ini").string()) + " --set output.rawlog=false --verbosity WARN --out " + quote(out.string()));
+	ASSERT_EQ(r.exit_code, 0) << r.err;
+	EXPECT_NE(nlohmann::json::parse(test::readFile(out / "summary.json"))["status"], "error");
+	EXPECT_TRUE(test::fs::exists(out / "panda_point.3Dscene"));
+	// MRPT's logger prints warnings on stdout: one line for the mesh.
+	std::istringstream lines(r.out);
+	int mentions = 0;
+	for (std::string line; std::getline(lines, line);) mentions += line.find("broken.stl") != std::string::npos;
+	EXPECT_EQ(mentions, 1) << r.out;
+	const std::size_t warning = r.out.find("<link name=\"link3\"> mesh 'meshes/broken.stl' (");
+	ASSERT_NE(warning, std::string::npos) << r.out;
+	EXPECT_LT(r.out.find("; drawn as a box of 0.05 m", warning), r.out.find('\n', warning)) << r.out;
+	EXPECT_EQ(r.err, "");
 }

@@ -48,7 +48,7 @@ endfunction()
 tfservo_fuzz_target(tfservo-fuzz-config fuzz_config.cpp
   SOURCES config/src/ConfigError.cpp config/src/ConfigText.cpp config/src/readers.cpp config/src/paths.cpp
     robot/src/GantryOptions.cpp robot/src/GantryGeometry.cpp robot/src/RobotSchema.cpp
-    robot/src/RobotOptions.cpp robot/src/UrdfChain.cpp
+    robot/src/RobotOptions.cpp robot/src/UrdfChain.cpp robot/src/xml_nesting.cpp
     control/src/ControllerSchema.cpp vision/src/VisionSchema.cpp vision/src/TargetOptions.cpp
     vision/src/FeatureOptions.cpp vision/src/line_convention.cpp vision/src/projection.cpp
     experiment/src/ExperimentOptions.cpp experiment/src/ExperimentConfig.cpp
@@ -72,10 +72,15 @@ target_include_directories(tfservo-fuzz-controller PRIVATE ${CMAKE_CURRENT_SOURC
 target_link_libraries(tfservo-fuzz-controller PRIVATE Eigen3::Eigen)
 
 tfservo_fuzz_target(tfservo-fuzz-urdf fuzz_urdf.cpp
-  SOURCES robot/src/UrdfChain.cpp robot/src/UrdfArm.cpp robot/src/chain_gradients.cpp robot/src/joint_stepping.cpp
+  SOURCES robot/src/UrdfChain.cpp robot/src/xml_nesting.cpp robot/src/UrdfArm.cpp robot/src/chain_gradients.cpp
+    robot/src/joint_stepping.cpp
   MODULES core robot)
 # Simbody's headers must see Debian's build setting (modules/robot/CMakeLists.txt).
 set_source_files_properties(${modules}/robot/src/UrdfArm.cpp PROPERTIES COMPILE_OPTIONS -UNDEBUG)
 target_include_directories(tfservo-fuzz-urdf SYSTEM PRIVATE ${Simbody_INCLUDE_DIR})
 target_link_libraries(tfservo-fuzz-urdf PRIVATE
   Eigen3::Eigen ${Simbody_LIBRARIES} urdfdom::urdfdom_model console_bridge::console_bridge)
+
+# The URDF fuzzer's seeds made to size (deep, wide, long), written by run.sh.
+add_executable(tfservo-urdf-seeds urdf_seeds.cpp)
+target_include_directories(tfservo-urdf-seeds PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../support/include)

@@ -10,7 +10,8 @@
 # (random bytes decode to every strategy, so it needs no seeds).
 # tfservo-fuzz-urdf starts from BUILD_DIR/corpus-urdf/ and the seeds: the
 # shipped arms (share/tfservo/robots/), tests/data/urdf/ and
-# tests/data/bad-urdf/, with a dictionary of URDF's elements and attributes.
+# tests/data/bad-urdf/, and deep, wide and long files made to size
+# (tfservo-urdf-seeds), with a dictionary of URDF's elements and attributes.
 #
 #   run.sh BUILD_DIR SECONDS [libFuzzer options, e.g. -jobs=2 -workers=2]
 set -euo pipefail
@@ -40,6 +41,7 @@ urdf_seeds=$build/seeds-urdf
 mkdir -p "$build/corpus-urdf" "$urdf_seeds"
 cp "$src"/share/tfservo/robots/*.urdf "$src"/tests/data/urdf/*.urdf "$urdf_seeds/"
 for f in "$src"/tests/data/bad-urdf/*.urdf; do cp "$f" "$urdf_seeds/bad-$(basename "$f")"; done
+"$build/tfservo-urdf-seeds" "$urdf_seeds"
 {
   printf '%s\n' '<robot name="r">' '</robot>' '<link name="' '<joint name="' '</joint>' '</link>' \
     '<parent link="' '<child link="' '<origin xyz="' ' rpy="' '<axis xyz="' '<limit lower="' ' upper="' \

@@ -10,7 +10,8 @@ tfservo_add_test(test_allocations.cpp LIBS tfservo::robot)
 # The URDF arms: the loader against urdfdom's own model, the bad inputs of
 # tests/data/bad-urdf/; the Simbody model against KDL (built here from
 # urdfdom's model, independently of the loader).
-tfservo_add_test(test_urdf_chain.cpp LIBS tfservo::robot urdfdom::urdfdom_model)
+# TinyXML, urdfdom's own parser, is the reference of the nesting check.
+tfservo_add_test(test_urdf_chain.cpp LIBS tfservo::robot urdfdom::urdfdom_model tinyxml)
 tfservo_add_test(test_urdf_kdl.cpp LIBS tfservo::robot urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
 # servo = dynamic for the arms, against KDL's rigid-body dynamics.
 tfservo_add_test(test_arm_dynamics.cpp LIBS tfservo::robot urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})

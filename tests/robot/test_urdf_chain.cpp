@@ -2,18 +2,26 @@
 /// every joint kind, against urdfdom's own model of the file and the
 /// numbers written in it; and every bad input of tests/data/bad-urdf/ as one
 /// line naming file, element, value and expectation, nothing printed,
-/// nothing returned.
+/// nothing returned; the text's checks before the parser (nesting against
+/// TinyXML's own reading, size, encoding), a chain of 10^5 fixed joints in
+/// linear work, and the meshes' paths.
 
 #include <tfservo/robot/UrdfChain.h>
+#include <tfservo/test/scratch.h>
+#include <tfservo/test/urdf_files.h>
 
 #include <Eigen/Eigenvalues>
 #include <gtest/gtest.h>
+#include <sys/resource.h>
+#include <sys/wait.h>
+#include <tinyxml.h>
 #include <unistd.h>
 #include <urdf_parser/urdf_parser.h>
 
 #include <cmath>
 #include <filesystem>
 #include <fstream>
+#include <set>
 #include <sstream>
 
 using namespace tfservo;
@@ -254,4 +262,232 @@ TEST(UrdfChain, LongValuesAreClippedInTheMessage)
 	EXPECT_LT(std::string(e.what()).size(), 300u);
 	EXPECT_NE(std::string(e.what()).find("(5000 bytes)"), std::string::npos);
 	EXPECT_EQ(e.found().size(), 5000u);
+}
+
+namespace
+{
+namespace files = test::urdf_files;
+
+/// `text` in a scratch file of its own.
+std::string urdfFile(const std::string& name, const std::string& text)
+{
+	const std::filesystem::path p = test::scratch(name + ".urdf");
+	std::ofstream(p, std::ios::binary) << text;
+	return p.string();
+}
+
+/// The deepest element of `text` as TinyXML 2.6, urdfdom's parser, reads it
+/// (the reference of the loader's nesting check), -1 if it reports an error.
+int tinyXmlDepth(const std::string& text)
+{
+	TiXmlDocument doc;
+	doc.Parse(text.c_str());
+	if (doc.Error()) return -1;
+	int deepest = 0;
+	std::vector<std::pair<const TiXmlElement*, int>> open;
+	for (const TiXmlElement* e = doc.FirstChildElement(); e; e = e->NextSiblingElement()) open.emplace_back(e, 1);
+	while (!open.empty())
+	{
+		const auto [e, depth] = open.back();
+		open.pop_back();
+		deepest = std::max(deepest, depth);
+		for (const TiXmlElement* c = e->FirstChildElement(); c; c = c->NextSiblingElement())
+			open.emplace_back(c, depth + 1);
+	}
+	return deepest;
+}
+
+/// Whether loading `file` is refused for its nesting (other errors, and a
+/// chain loaded, are not).
+bool refusedForNesting(const std::string& file)
+{
+	try
+	{
+		robot::loadUrdfChain(file, "base_link", "camera_link");
+	}
+	catch (const robot::UrdfError& e)
+	{
+		return std::string(e.what()).find(" nested elements (") != std::string::npos;
+	}
+	return false;
+}
+}  // namespace
+
+TEST(UrdfChainText, NestingDeeperThanTheLimitIsRefusedBeforeTheParser)
+{
+	ASSERT_EQ(robot::kMaxUrdfXmlDepth, 1000u);
+	// The arm with 999 nested elements in <robot> (1000 levels) loads.
+	const std::string at_limit = files::deepArm(999);
+	ASSERT_EQ(tinyXmlDepth(at_limit), 1000);
+	EXPECT_EQ(robot::loadUrdfChain(urdfFile("deep999", at_limit), "base_link", "camera_link").jointCount(), 6);
+	// One more level is refused, naming the file, the line and element, the
+	// depth and the limit.
+	const std::string over = files::deepArm(1000);
+	ASSERT_EQ(tinyXmlDepth(over), 1001);
+	const std::string file = urdfFile("deep1000", over);
+	const int line = 1 + static_cast<int>(std::count(over.begin(), over.begin() + over.find("<a>"), '\n'));
+	EXPECT_EQ(
+		loadError(file, "base_link", "camera_link"),
+		file + ": document line " + std::to_string(line) +
+			" <a> = 'nested 1001 elements deep': expected at most 1000 nested elements (a URDF nests about 5; a "
+			"deeper document overflows the XML parser's stack)");
+	// The depth that overflowed the 8 MB stack of every command (SIGSEGV).
+	EXPECT_TRUE(refusedForNesting(urdfFile("deep40000", files::deepArm(40000))));
+}
+
+TEST(UrdfChainText, EndTagsHiddenInMarkupDoNotCount)
+{
+	// Each piece of markup holds a "</a>" that is none to TinyXML: a count
+	// of the text's end tags would put these documents 1000 levels higher
+	// than they are. TinyXML itself says how deep each goes.
+	for (const auto& [name, markup] : files::hiddenEndTags())
+	{
+		SCOPED_TRACE(name);
+		std::set<bool> outcomes;
+		for (const int n : {998, 999, 1000})
+		{
+			const std::string text = files::deepArm(n, markup);
+			const int depth = tinyXmlDepth(text);
+			ASSERT_GE(depth, 999);
+			EXPECT_EQ(refusedForNesting(urdfFile("hidden_" + name, text)), depth > 1000) << depth;
+			outcomes.insert(depth > 1000);
+		}
+		EXPECT_EQ(outcomes.size(), 2u);	 // both sides of the limit tried
+	}
+	// Start tags in a comment, in CDATA or in an attribute open nothing.
+	for (const std::string& skipped : {"<!-- <a> -->", "<![CDATA[<a>]]>", "<b x=\"<a>\"/>"})
+	{
+		SCOPED_TRACE(skipped);
+		std::string opens;
+		for (int i = 0; i < 3000; ++i) opens += skipped;
+		std::string text = files::longChain(0);
+		text.insert(text.rfind("</robot>"), opens);
+		ASSERT_EQ(tinyXmlDepth(text), 3);  // robot, joint, parent
+		EXPECT_EQ(robot::loadUrdfChain(urdfFile("skipped_opens", text), "base_link", "camera_link").jointCount(), 6);
+	}
+}
+
+TEST(UrdfChainText, LargeFilesAndOtherEncodingsAreRefusedUnparsed)
+{
+	// The limit itself loads (the arm, then spaces), a byte more does not,
+	// and is not read: a sparse file of 1 GiB is refused by its size.
+	std::string text = files::longChain(0);
+	text.resize(robot::kMaxUrdfBytes, ' ');
+	EXPECT_EQ(robot::loadUrdfChain(urdfFile("at_limit", text), "base_link", "camera_link").jointCount(), 6);
+	const std::string over = urdfFile("over_limit", text + " ");
+	EXPECT_EQ(
+		loadError(over, "base_link", "camera_link"),
+		over + ": file = '16777217 bytes': expected a URDF file of at most 16777216 bytes (16 MiB)");
+	const std::string huge = urdfFile("sparse_gib", "");
+	std::filesystem::resize_file(huge, 1u << 30);
+	EXPECT_NE(loadError(huge, "base_link", "camera_link").find("'1073741824 bytes'"), std::string::npos);
+	// UTF-8 only (a byte-order mark at the start is skipped).
+	EXPECT_EQ(
+		robot::loadUrdfChain(urdfFile("bom", "\xEF\xBB\xBF" + files::longChain(0)), "base_link", "camera_link")
+			.jointCount(),
+		6);
+	const std::string latin1 = urdfFile("latin1", "<!-- r\xE9sum\xE9 -->\n" + files::longChain(0));
+	EXPECT_EQ(
+		loadError(latin1, "base_link", "camera_link"),
+		latin1 +
+			": document line 1, byte 6 = '\\xE9sum': expected UTF-8 text without U+FEFF (but at the start), U+FFFE "
+			"or U+FFFF");
+}
+
+TEST(UrdfChainText, AHundredThousandFixedJointsLoadInLinearWork)
+{
+	// The chain search walked a string of every link above the camera for
+	// each link: 10^5 fixed joints took a minute of CPU. Loaded in a child
+	// with 10 s of CPU time at most (it takes under one; the search is linear,
+	// tests/bench's BM_UrdfLongChain measures it at four sizes).
+	constexpr int fixed = 100000;
+	const std::string file = urdfFile("long_chain", files::longChain(fixed));
+	const pid_t child = fork();
+	ASSERT_GE(child, 0);
+	if (child == 0)
+	{
+		const rlimit budget{10, 10};
+		setrlimit(RLIMIT_CPU, &budget);
+		const robot::UrdfChain chain = robot::loadUrdfChain(file, "base_link", "camera_link");
+		// The fixed joints compose into the first moving joint's origin: 1 m
+		// along x in 10^5 steps of 10 um; camera_link sits on the last link.
+		bool right = chain.jointCount() == 6 && chain.joints[0].name == "m1" && chain.joints[5].child_link == "l6";
+		right = right && (chain.joints[0].origin.translation() - Eigen::Vector3d(1, 0, 0)).norm() < 1e-9 &&
+				chain.joints[0].origin.linear().isIdentity(0) &&
+				chain.joints[1].origin.isApprox(Eigen::Isometry3d::Identity()) &&
+				chain.tip_to_camera.isApprox(Eigen::Isometry3d::Identity());
+		std::_Exit(right ? 0 : 1);
+	}
+	int status = 0;
+	ASSERT_EQ(waitpid(child, &status, 0), child);
+	EXPECT_FALSE(WIFSIGNALED(status)) << "signal " << WTERMSIG(status) << " (SIGXCPU: over 10 s of CPU)";
+	EXPECT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0) << "the chain of 10^5 fixed joints is not the file's";
+}
+
+TEST(UrdfChainText, SpeedsAndEffortsOfZeroOrLessAreNoneGiven)
+{
+	// A published file writes velocity -1 (Halodi's Eve): no limit given, not
+	// a bad file; the loader keeps what is written, [robot] dq_max decides.
+	const robot::UrdfChain chain = robot::loadUrdfChain(kData + "urdf/no_speed_limit.urdf", "base_link", "camera_link");
+	EXPECT_EQ(chain.joints[0].velocity, -1);
+	EXPECT_EQ(chain.joints[0].effort, 0);
+	EXPECT_EQ(chain.joints[1].velocity, 2);
+	EXPECT_EQ(chain.joints[1].effort, 10);
+}
+
+TEST(UrdfChainMeshes, PathsResolveInsideTheUrdfsFolderOrPackage)
+{
+	// A ROS package: my_arm/package.xml, my_arm/urdf/arm.urdf, my_arm/meshes/.
+	namespace fs = std::filesystem;
+	const fs::path pkg = test::scratch("packages") / "my_arm";
+	fs::create_directories(pkg / "urdf" / "meshes");
+	fs::create_directories(pkg / "meshes");
+	std::ofstream(pkg / "package.xml") << "<package><name>my_arm</name></package>\n";
+	const auto meshOf = [&](const fs::path& urdf, const std::string& filename) {
+		std::string text = files::longChain(0);
+		const std::string link = "<link name=\"l2\"/>";
+		text.replace(
+			text.find(link), link.size(),
+			"<link name=\"l2\"><visual><geometry><mesh filename=\"" + filename + "\"/></geometry></visual></link>");
+		std::ofstream(urdf) << text;
+		return robot::loadUrdfChain(urdf.string(), "base_link", "camera_link").visuals.at(0).geometry.mesh_path;
+	};
+	const fs::path urdf = pkg / "urdf" / "arm.urdf";
+	const std::string root = fs::weakly_canonical(pkg).string();
+	EXPECT_EQ(meshOf(urdf, "package://my_arm/meshes/l2.stl"), root + "/meshes/l2.stl");
+	EXPECT_EQ(meshOf(urdf, "meshes/l2.stl"), root + "/urdf/meshes/l2.stl");
+	EXPECT_EQ(meshOf(urdf, "file://" + (pkg / "urdf" / "l2.dae").string()), root + "/urdf/l2.dae");
+	EXPECT_EQ(meshOf(urdf, "model://my_arm/l2.dae"), "");
+	// Without a package.xml above it, package:// is the URDF's folder.
+	const fs::path loose = test::scratch("loose_arm");
+	fs::create_directories(loose);
+	EXPECT_EQ(
+		meshOf(loose / "arm.urdf", "package://loose_arm/meshes/l2.stl"),
+		fs::weakly_canonical(loose).string() + "/meshes/l2.stl");
+
+	// Out of what the URDF names: refused, naming the mesh and where it leads.
+	fs::create_symlink("/etc/passwd", pkg / "urdf" / "meshes" / "link.stl");
+	for (const std::string& outside :
+		 {std::string("../../elsewhere.stl"), std::string("/etc/shadow"), std::string("file:///etc/shadow"),
+		  std::string("package://my_arm/../../x.stl"), std::string("package://other/x.stl/../../../../../etc/passwd"),
+		  std::string("meshes/link.stl")})
+	{
+		SCOPED_TRACE(outside);
+		std::string message;
+		try
+		{
+			meshOf(urdf, outside);
+		}
+		catch (const robot::UrdfError& e)
+		{
+			message = e.what();
+		}
+		EXPECT_NE(
+			message.find(
+				"arm.urdf: <link name=\"l2\"> <visual> <mesh> filename = '" + outside +
+				"': expected a mesh file inside "),
+			std::string::npos)
+			<< message;
+		EXPECT_EQ(message.find('\n'), std::string::npos);
+	}
 }

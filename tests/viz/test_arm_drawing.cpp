@@ -3,8 +3,9 @@
 ///   urdfdom reads in the file (an independent parse), at the body's frame
 ///   (UrdfArm::bodyPoses, checked against KDL in tests/robot) times the
 ///   visual's origin, a cylinder centred there;
-/// - a mesh whose file exists (package:// or relative to the URDF) is a
-///   CAssimpModel of its triangles, a missing one is skipped and counted;
+/// - a mesh that Assimp reads is a CAssimpModel of its triangles; one that
+///   is missing, not a mesh or not resolved is a box of
+///   kPlaceholderSize_m at its origin, with a one-line warning naming it;
 /// - a RunScene with an arm, saved and read back with mrpt::opengl, holds
 ///   the arm at the last frame's q and its ghost at the first frame's;
 ///   without an arm its objects are those of kObjectNames only, and an
@@ -117,7 +118,9 @@ void writeTriangleStl(const fs::path& p)
 						"endloop\nendfacet\nendsolid t\n";
 }
 
-robot::UrdfVisual meshVisual(const std::string& link, int body, const std::string& filename)
+/// A mesh visual as the loader gives it: the filename as written, the file
+/// it resolved to (empty: none).
+robot::UrdfVisual meshVisual(const std::string& link, int body, const std::string& filename, const fs::path& path)
 {
 	robot::UrdfVisual v;
 	v.link = link;
@@ -125,6 +128,7 @@ robot::UrdfVisual meshVisual(const std::string& link, int body, const std::strin
 	v.pose.translation() << 0.1, 0.2, 0.3;
 	v.geometry.type = robot::UrdfGeometryType::Mesh;
 	v.geometry.mesh_filename = filename;
+	v.geometry.mesh_path = path.string();
 	v.geometry.mesh_scale << 2, 2, 2;
 	return v;
 }
@@ -166,7 +170,7 @@ TEST(ArmDrawing, PandaHasOneObjectPerVisualOfTheFilesShapeAndSize)
 {
 	const robot::UrdfChain chain = loadArm("panda.urdf");
 	const viz::ArmDrawing drawing(chain);
-	EXPECT_EQ(drawing.skippedVisuals(), 0);
+	EXPECT_TRUE(drawing.warnings().empty());
 	const auto arm = drawing.build("arm", 1.0f);
 	EXPECT_EQ(arm->getName(), "arm");
 	ASSERT_EQ(arm->size(), chain.visuals.size());
@@ -214,38 +218,68 @@ TEST(ArmDrawing, EveryVisualAtItsBodysPoseTimesItsOrigin)
 	}
 }
 
-TEST(ArmDrawing, MeshFilesAreLoadedMissingOnesSkippedAndCounted)
+TEST(ArmDrawing, MeshFilesAreLoadedOthersDrawnAsBoxesWithAWarning)
 {
 	const fs::path folder = test::scratch("arm_meshes");
 	writeTriangleStl(folder / "meshes" / "link1.stl");
+	std::ofstream(folder / "meshes" / "garbage.stl") << "these bytes are no mesh\n";
 	robot::UrdfChain chain;
 	chain.file = (folder / "arm.urdf").string();
 	chain.visuals = {
-		meshVisual("link1", 1, "package://my_arm/meshes/link1.stl"), meshVisual("link2", 2, "meshes/link1.stl"),
-		meshVisual("link3", 3, "package://my_arm/meshes/missing.stl"), meshVisual("link4", 4, "missing.dae")};
+		meshVisual("link1", 1, "package://my_arm/meshes/link1.stl", folder / "meshes" / "link1.stl"),
+		meshVisual("link2", 2, "meshes/link1.stl", folder / "meshes" / "link1.stl"),
+		meshVisual("link3", 3, "package://my_arm/meshes/missing.stl", folder / "meshes" / "missing.stl"),
+		meshVisual("link4", 4, "meshes/garbage.stl", folder / "meshes" / "garbage.stl"),
+		meshVisual("link5", 5, "model://elsewhere/x.dae", "")};
 	const viz::ArmDrawing drawing(chain);
-	EXPECT_EQ(drawing.skippedVisuals(), 2);
-	ASSERT_EQ(drawing.drawnVisuals().size(), 2u);
-	EXPECT_EQ(drawing.drawnVisuals()[1].link, "link2");
+	ASSERT_EQ(drawing.drawnVisuals().size(), 5u);
 	const auto objects = drawing.build("arm", 1.0f);
-	ASSERT_EQ(objects->size(), 2u);
-	for (const auto& o : *objects)
+	ASSERT_EQ(objects->size(), 5u);
+	auto o = objects->begin();
+	for (int k = 0; k < 2; ++k, ++o)
 	{
-		const auto mesh = std::dynamic_pointer_cast<mrpt::opengl::CAssimpModel>(o);
-		ASSERT_TRUE(mesh) << o->getName();
+		const auto mesh = std::dynamic_pointer_cast<mrpt::opengl::CAssimpModel>(*o);
+		ASSERT_TRUE(mesh) << (*o)->getName();
 		// The triangle's extent, before the URDF's scale (applied when drawn).
 		const auto box = mesh->internalBoundingBoxLocal();
 		EXPECT_NEAR(box.max.x - box.min.x, 0.1, 1e-6);
 		EXPECT_NEAR(box.max.y - box.min.y, 0.1, 1e-6);
 		EXPECT_EQ(mesh->getScaleX(), 2.0f);
 	}
+	// The three others: a box of the placeholder's size each, and one line
+	// each naming the URDF, the link, the mesh as written and why.
+	for (; o != objects->end(); ++o)
+	{
+		const auto box = std::dynamic_pointer_cast<mrpt::opengl::CBox>(*o);
+		ASSERT_TRUE(box) << (*o)->getName();
+		mrpt::math::TPoint3D lo, hi;
+		box->getBoxCorners(lo, hi);
+		EXPECT_NEAR(hi.x - lo.x, viz::ArmDrawing::kPlaceholderSize_m, 1e-6);
+		EXPECT_NEAR(hi.z - lo.z, viz::ArmDrawing::kPlaceholderSize_m, 1e-6);
+	}
+	const std::vector<std::string>& w = drawing.warnings();
+	ASSERT_EQ(w.size(), 3u);
+	const std::string urdf = chain.file + ": ";
+	EXPECT_EQ(w[0].rfind(urdf + "<link name=\"link3\"> mesh 'package://my_arm/meshes/missing.stl' (", 0), 0u) << w[0];
+	EXPECT_NE(w[0].find("): no such file; drawn as a box of 0.05 m"), std::string::npos) << w[0];
+	EXPECT_EQ(w[1].rfind(urdf + "<link name=\"link4\"> mesh 'meshes/garbage.stl' (", 0), 0u) << w[1];
+	EXPECT_NE(w[1].find("; drawn as a box of 0.05 m"), std::string::npos) << w[1];
+	EXPECT_EQ(
+		w[2], urdf +
+				  "<link name=\"link5\"> mesh 'model://elsewhere/x.dae': a URI tfservo does not resolve; drawn as a "
+				  "box of 0.05 m");
+	for (const std::string& line : w) EXPECT_EQ(line.find('\n'), std::string::npos);
+
 	// Placed as the other shapes, at body * origin.
-	std::vector<Eigen::Isometry3d> poses(5, Eigen::Isometry3d::Identity());
+	std::vector<Eigen::Isometry3d> poses(6, Eigen::Isometry3d::Identity());
 	poses[2].translation() << 1, 0, 0;
+	poses[4].translation() << 0, 1, 0;
 	drawing.place(*objects, poses);
 	const auto p = (*std::next(objects->begin()))->getPose();
 	EXPECT_NEAR(p.x, 1.1, 1e-6);
 	EXPECT_NEAR(p.z, 0.3, 1e-6);
+	const auto q = (*std::next(objects->begin(), 3))->getPose();
+	EXPECT_NEAR(q.y, 1.2, 1e-6);
 
 	// A mesh survives the .3Dscene's serialization.
 	mrpt::opengl::COpenGLScene scene, back;
@@ -256,14 +290,6 @@ TEST(ArmDrawing, MeshFilesAreLoadedMissingOnesSkippedAndCounted)
 	buffer.Seek(0);
 	archive >> back;
 	EXPECT_TRUE(std::dynamic_pointer_cast<mrpt::opengl::CAssimpModel>(back.getByName("link2")));
-}
-
-TEST(ArmDrawing, MeshPathsFollowTheUrdfsFolder)
-{
-	EXPECT_EQ(viz::ArmDrawing::meshPath("/a/b/arm.urdf", "package://pkg/meshes/x.stl"), "/a/b/meshes/x.stl");
-	EXPECT_EQ(viz::ArmDrawing::meshPath("/a/b/arm.urdf", "meshes/x.stl"), "/a/b/meshes/x.stl");
-	EXPECT_EQ(viz::ArmDrawing::meshPath("/a/b/arm.urdf", "/c/x.stl"), "/c/x.stl");
-	EXPECT_EQ(viz::ArmDrawing::meshPath("/a/b/arm.urdf", "file:///c/x.stl"), "/c/x.stl");
 }
 
 TEST(RunSceneArm, ScenesSavedByTwoProcessesAtOnceAllReadBack)

@@ -186,6 +186,9 @@ class Recorder
 		}
 	}
 
+	/// What the outputs could not draw as the run asked (a URDF's mesh).
+	std::vector<std::string> warnings() const { return scene_ ? scene_->warnings() : std::vector<std::string>(); }
+
 	void write(const viz::FrameView& view)
 	{
 		const FrameRecord& f = view.frame;
@@ -287,6 +290,7 @@ struct ExperimentSession::Impl
 		f.q = c.robot.q_init;
 		f.err_px = std::nan("");
 		published = summarized();
+		for (const std::string& w : recorder.warnings()) log.logStr(mrpt::system::LVL_WARN, w);
 	}
 
 	/// s*: the one feature, or the 4 desired corners stacked.

@@ -91,9 +91,9 @@ class ArmRobot final : public Robot
 		{
 			if (const std::string gap = missingInertial(*o.chain); !gap.empty())
 				throw std::invalid_argument("servo = dynamic with " + o.chain->file + ": " + gap);
-			if (!o.dynamic_effort_max.allFinite())
+			if (!o.dynamic_effort_max.allFinite() || !(o.dynamic_effort_max.array() > 0).all())
 				throw std::invalid_argument(
-					"servo = dynamic with " + o.chain->file + ": a finite drive limit per joint");
+					"servo = dynamic with " + o.chain->file + ": a finite drive limit > 0 per joint");
 		}
 		reset();
 	}

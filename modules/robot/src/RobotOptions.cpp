@@ -1,7 +1,9 @@
 #include "tfservo/robot/RobotOptions.h"
 
+#include <tfservo/core/units.h>
 #include <tfservo/robot/UrdfArm.h>
 
+#include <algorithm>
 #include <cmath>
 
 namespace tfservo::robot
@@ -83,14 +85,22 @@ void RobotOptions::adoptChain(std::shared_ptr<const UrdfChain> c)
 	for (int i = 0; i < n; ++i)
 	{
 		const UrdfJoint& j = chain->joints[static_cast<std::size_t>(i)];
-		if (j.type == UrdfJointType::Prismatic) units.prismatic_mask |= static_cast<std::uint8_t>(1u << i);
-		limits.q_min[i] = j.lower;
-		limits.q_max[i] = j.upper;
-		q_init[i] = std::isfinite(j.lower) && std::isfinite(j.upper) ? 0.5 * (j.lower + j.upper) : 0.0;
-		// URDF's velocity 0 means "not given": no speed limit then.
-		dq_max[i] = j.velocity > 0 ? j.velocity : std::numeric_limits<double>::infinity();
-		// Its effort 0 likewise: servo = dynamic then wants dynamic_effort_max.
-		dynamic_effort_max[i] = j.effort > 0 ? j.effort : std::numeric_limits<double>::infinity();
+		const bool prismatic = j.type == UrdfJointType::Prismatic;
+		if (prismatic) units.prismatic_mask |= static_cast<std::uint8_t>(1u << i);
+		// A revolute joint's radians as the file's degrees give them back: a
+		// URDF's -1.7628 rad is no double's degrees times pi / 180, and
+		// effective.ini, written in degrees, would reload it an ulp away.
+		const auto inFileUnits = [&](double si) { return prismatic ? si : radiansFromDegrees(degreesFromRadians(si)); };
+		limits.q_min[i] = inFileUnits(j.lower);
+		limits.q_max[i] = inFileUnits(j.upper);
+		q_init[i] = std::isfinite(j.lower) && std::isfinite(j.upper)
+						? inFileUnits(0.5 * (limits.q_min[i] + limits.q_max[i]))
+						: 0.0;
+		// A URDF's velocity of 0 or less gives none: [robot] dq_max must
+		// (robotSchema's check), NaN until it does.
+		dq_max[i] = j.velocity > 0 ? inFileUnits(j.velocity) : std::numeric_limits<double>::quiet_NaN();
+		// Its effort likewise: 0 is none, which servo = dynamic refuses.
+		dynamic_effort_max[i] = std::max(j.effort, 0.0);
 	}
 	camera_mount_rxyz_rad.setZero();
 	camera_mount_t_m.setZero();

@@ -95,6 +95,17 @@ void jointVector(
 		});
 }
 
+/// What a URDF arm's file says of joint i's `attribute` (velocity, effort)
+/// when it gives none.
+std::string urdfLimitSays(const O& o, int i, const char* attribute)
+{
+	if (!o.chain) return o.jointName(i) + " has none";
+	const UrdfJoint& j = o.chain->joints[static_cast<std::size_t>(i)];
+	const double value = std::string(attribute) == "velocity" ? j.velocity : j.effort;
+	return "<joint name=\"" + j.name + "\"> of " + o.chain->file + " gives " + attribute + " " + formatDouble(value) +
+		   " (0 or less, or no <limit>: none)";
+}
+
 /// A key of the gantry's own, which says nothing of an arm: set with
 /// model = urdf it would be ignored, and the user misled. `differs` tells
 /// whether the file changed it from the gantry's default.
@@ -127,6 +138,15 @@ std::shared_ptr<const UrdfChain> cachedChain(const fs::path& path, const std::st
 	auto chain = std::make_shared<const UrdfChain>(loadUrdfChain(path.string(), base, tip));
 	const std::lock_guard<std::mutex> lock(mutex);
 	return chains.emplace(key, std::move(chain)).first->second;
+}
+
+/// urdf_file as effective.ini writes it, to find the same file from the run's
+/// folder: a shipped arm by its name, any other file by its absolute path.
+std::string writtenUrdfFile(const O& o)
+{
+	if (o.urdf_path.empty() || o.urdf_path == (config::sharedDataDir() / "robots" / o.urdf_file).string())
+		return o.urdf_file;
+	return fs::absolute(o.urdf_path).lexically_normal().string();
 }
 
 /// model = urdf: the chain of urdf_file between base_link and camera_link,
@@ -174,11 +194,11 @@ const config::Schema<RobotOptions>& robotSchema()
 	static const config::Schema<O> schema = [] {
 		config::Schema<O> s("robot");
 		s.choice("model", field(&O::model), "the Afma6 gantry of the paper, or a serial arm from urdf_file");
-		s.text(
-			"urdf_file", field(&O::urdf_file),
+		s.custom(
+			"urdf_file", "", "a file name (empty with model = afma6)",
 			"model = urdf: the arm's file, relative to this file, then share/tfservo/robots/ (viper850.urdf, "
 			"ur5e.urdf, panda.urdf, iiwa14.urdf)",
-			{}, "a file name (empty with model = afma6)");
+			[](O& o, const std::string& text) { o.urdf_file = text; }, writtenUrdfFile);
 		s.text(
 			"base_link", field(&O::base_link), "model = urdf: the link the arm stands on (the base frame)", {},
 			"a link of urdf_file");
@@ -221,6 +241,14 @@ const config::Schema<RobotOptions>& robotSchema()
 			s, "dq_max", field(&O::dq_max),
 			"speed limit per joint; a faster command is scaled down whole (urdf: its <limit> velocity)", kRate,
 			JointSign::Positive);
+		s.check("dq_max", [](const O& o) -> std::optional<std::string> {
+			for (int i = 0; i < o.joints(); ++i)
+				if (!std::isfinite(o.dq_max[i]))
+					return "a speed limit for every joint: " + urdfLimitSays(o, i, "velocity") +
+						   ", so dq_max in [robot] must give one (" + std::to_string(o.joints()) + " numbers, " +
+						   unitsText(o, kRate) + ")";
+			return std::nullopt;
+		});
 		// Bounds of the robot's size: beyond them Simbody's inertia
 		// arithmetic overflows (NaN inertia: an exception in the run).
 		s.number(
@@ -282,7 +310,8 @@ const config::Schema<RobotOptions>& robotSchema()
 			JointSign::Positive);
 		jointVector(
 			s, "dynamic_effort_max", field(&O::dynamic_effort_max),
-			"servo = dynamic: drive limit per joint (urdf: its <limit> effort)", kEffort, JointSign::Positive);
+			"servo = dynamic: drive limit per joint (urdf: its <limit> effort; 0: none, refused by servo = dynamic)",
+			kEffort, JointSign::NonNegative);
 		s.number(
 			"dynamic_substep_s", field(&O::dynamic_substep_s), "servo = dynamic: drive period = integration step",
 			Range::closed(kMinDynamicSubstep_s, 0.1), units::s);
@@ -294,9 +323,9 @@ const config::Schema<RobotOptions>& robotSchema()
 		s.check("dynamic_effort_max", [](const O& o) -> std::optional<std::string> {
 			if (o.servo != ServoModel::Dynamic) return std::nullopt;
 			for (int i = 0; i < o.joints(); ++i)
-				if (!std::isfinite(o.dynamic_effort_max[i]))
-					return "a drive limit for every joint with servo = dynamic (" + o.jointName(i) +
-						   " has no effort in its <limit>)";
+				if (!(o.dynamic_effort_max[i] > 0))
+					return "a drive limit > 0 for every joint with servo = dynamic (" + urdfLimitSays(o, i, "effort") +
+						   "; dynamic_effort_max in [robot] gives them)";
 			return std::nullopt;
 		});
 		s.check("servo", [](const O& o) -> std::optional<std::string> {

@@ -9,12 +9,15 @@
 #include <urdf_parser/urdf_parser.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <filesystem>
 #include <fstream>
-#include <iterator>
 #include <limits>
 #include <mutex>
+#include <unordered_set>
+
+#include "xml_nesting.h"
 
 namespace tfservo::robot
 {
@@ -96,10 +99,25 @@ urdf::ModelInterfaceSharedPtr parseFile(const std::string& file)
 	if (!std::filesystem::exists(status))
 		throw UrdfError(file, "file", "", "an existing URDF file (" + (ec ? ec.message() : "no such file") + ")");
 	if (!std::filesystem::is_regular_file(status)) throw UrdfError(file, "file", "not a regular file", "a URDF file");
+	const auto tooLarge = [&](std::uintmax_t bytes) {
+		return UrdfError(
+			file, "file", std::to_string(bytes) + " bytes",
+			"a URDF file of at most " + std::to_string(kMaxUrdfBytes) + " bytes (16 MiB)");
+	};
+	if (const std::uintmax_t size = std::filesystem::file_size(file, ec); !ec && size > kMaxUrdfBytes)
+		throw tooLarge(size);
 	std::ifstream in(file, std::ios::binary);
 	if (!in.is_open()) throw UrdfError(file, "file", "unreadable", "a URDF file this process can read");
-	const std::string text{std::istreambuf_iterator<char>(in), std::istreambuf_iterator<char>()};
+	// Read up to the limit whatever the size said (the file may grow).
+	std::string text;
+	std::vector<char> chunk(1 << 16);
+	while (in.read(chunk.data(), static_cast<std::streamsize>(chunk.size())) || in.gcount() > 0)
+	{
+		text.append(chunk.data(), static_cast<std::size_t>(in.gcount()));
+		if (text.size() > kMaxUrdfBytes) throw tooLarge(text.size());
+	}
 	if (in.bad()) throw UrdfError(file, "file", "unreadable", "a URDF file this process can read");
+	checkXmlNesting(text, file);
 
 	CapturedConsole console;
 	urdf::ModelInterfaceSharedPtr model;
@@ -149,28 +167,35 @@ urdf::LinkConstSharedPtr requireLink(
 		"the name of a <link> of the file (did you mean '" + closestMatch(name, linkNames(model)) + "'?)");
 }
 
-/// The joints from `base` down to `tip`, in that order.
+/// The joints from `base` down to `tip`, in that order: one step per link
+/// above `tip` (each link knows the joint it hangs from), so that a chain of
+/// 100,000 fixed joints is walked in linear time.
 std::vector<urdf::JointConstSharedPtr> pathFromBase(
 	const urdf::ModelInterface& model, const std::string& file, const std::string& base, const std::string& tip)
 {
 	std::vector<urdf::JointConstSharedPtr> path;
-	std::string ancestors;
+	std::unordered_set<const urdf::Link*> seen;
+	const auto ancestors = [&] {
+		std::string names;
+		for (const auto& joint : path) names += (names.empty() ? "'" : ", '") + joint->parent_link_name + "'";
+		return names.empty() ? std::string("none") : names;
+	};
 	for (urdf::LinkConstSharedPtr link = model.getLink(tip); link->name != base;)
 	{
+		seen.insert(link.get());
 		const urdf::JointConstSharedPtr joint = link->parent_joint;
 		if (!joint)
 			throw UrdfError(
 				file, "chain", base + " -> " + tip,
 				"base link '" + base + "' to be an ancestor of camera link '" + tip + "' (the links above '" + tip +
-					"': " + (ancestors.empty() ? "none" : ancestors) + ")");
+					"': " + ancestors() + ")");
 		path.push_back(joint);
 		link = model.getLink(joint->parent_link_name);
 		// urdfdom accepts a loop of links that does not reach the root.
-		if (ancestors.find("'" + link->name + "'") != std::string::npos || link->name == tip)
+		if (seen.count(link.get()))
 			throw UrdfError(
 				file, jointElement(joint->name) + " <parent> link", link->name,
 				"a tree of links: the links above '" + tip + "' come back to '" + link->name + "'");
-		ancestors += (ancestors.empty() ? "'" : ", '") + link->name + "'";
 	}
 	std::reverse(path.begin(), path.end());
 	return path;
@@ -178,12 +203,11 @@ std::vector<urdf::JointConstSharedPtr> pathFromBase(
 
 void checkOrigin(const urdf::Joint& joint, const std::string& file)
 {
-	constexpr double kMaxOffset_m = 1e3;
 	const urdf::Vector3& p = joint.parent_to_joint_origin_transform.position;
 	const urdf::Rotation& r = joint.parent_to_joint_origin_transform.rotation;
 	const bool finite = std::isfinite(p.x) && std::isfinite(p.y) && std::isfinite(p.z) && std::isfinite(r.x) &&
 						std::isfinite(r.y) && std::isfinite(r.z) && std::isfinite(r.w);
-	if (!finite || std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z) > kMaxOffset_m)
+	if (!finite || std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z) > kMaxUrdfPosition)
 		throw UrdfError(
 			file, jointElement(joint.name) + " <origin> xyz", numbers({p.x, p.y, p.z}),
 			"finite coordinates within 1000 m of the parent link's frame (m)");
@@ -212,8 +236,6 @@ UrdfJoint movingJoint(const urdf::Joint& joint, const std::string& file)
 	constexpr double inf = std::numeric_limits<double>::infinity();
 	out.lower = -inf;
 	out.upper = inf;
-	out.velocity = inf;
-	out.effort = inf;
 	if (!joint.limits)
 	{
 		if (out.type != UrdfJointType::Continuous)
@@ -222,18 +244,27 @@ UrdfJoint movingJoint(const urdf::Joint& joint, const std::string& file)
 	}
 	const urdf::JointLimits& lim = *joint.limits;
 	const std::string limit = jointElement(joint.name) + " <limit>";
-	if (!std::isfinite(lim.velocity) || lim.velocity < 0)
-		throw UrdfError(file, limit + " velocity", formatDouble(lim.velocity), "a finite speed >= 0");
-	if (!std::isfinite(lim.effort) || lim.effort < 0)
-		throw UrdfError(file, limit + " effort", formatDouble(lim.effort), "a finite effort >= 0");
+	const bool prismatic = out.type == UrdfJointType::Prismatic;
+	// Far beyond any robot's, and where the arithmetic of the limits (their
+	// range, its square, degrees) stays finite. A speed or an effort of 0 or
+	// less is a file's way of giving none.
+	if (!(std::isfinite(lim.velocity) && lim.velocity <= kMaxUrdfRate))
+		throw UrdfError(
+			file, limit + " velocity", formatDouble(lim.velocity),
+			std::string("a speed of at most 1e6 ") + (prismatic ? "m/s" : "rad/s") +
+				" (0 or less: none, [robot] dq_max gives it)");
+	if (!(std::isfinite(lim.effort) && lim.effort <= kMaxUrdfEffort))
+		throw UrdfError(
+			file, limit + " effort", formatDouble(lim.effort),
+			std::string("an effort of at most 1e6 ") + (prismatic ? "N" : "N m") +
+				" (0 or less: none, [robot] dynamic_effort_max gives it)");
 	out.velocity = lim.velocity;
 	out.effort = lim.effort;
 	if (out.type == UrdfJointType::Continuous) return out;	// a continuous joint's lower and upper mean nothing
-	if (!std::isfinite(lim.lower) || !std::isfinite(lim.upper) || lim.lower > lim.upper)
+	if (!(std::abs(lim.lower) <= kMaxUrdfPosition && std::abs(lim.upper) <= kMaxUrdfPosition && lim.lower <= lim.upper))
 		throw UrdfError(
 			file, limit + " lower upper", numbers({lim.lower, lim.upper}),
-			std::string("finite limits with lower <= upper (") + (out.type == UrdfJointType::Prismatic ? "m" : "rad") +
-				")");
+			std::string("limits within +-1000 ") + (prismatic ? "m" : "rad") + " with lower <= upper");
 	out.lower = lim.lower;
 	out.upper = lim.upper;
 	return out;
@@ -251,7 +282,7 @@ Eigen::Matrix3d checkedInertia(const urdf::Link& link, const std::string& file)
 	if (!(in.mass >= 0 && in.mass <= kMaxMass_kg))
 		throw UrdfError(file, element + " <mass> value", numbers({in.mass}), "a finite mass in [0, 1e6] kg");
 	const urdf::Vector3& c = in.origin.position;
-	if (!(std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z) <= 1e3))
+	if (!(std::sqrt(c.x * c.x + c.y * c.y + c.z * c.z) <= kMaxUrdfPosition))
 		throw UrdfError(
 			file, element + " <origin> xyz", numbers({c.x, c.y, c.z}),
 			"finite coordinates within 1000 m of the link's frame (m)");
@@ -295,11 +326,111 @@ void addInertial(
 	body.com = com;
 }
 
-void addVisuals(std::vector<UrdfVisual>& out, const urdf::Link& link, int body, const Eigen::Isometry3d& body_link)
+namespace fs = std::filesystem;
+
+/// Whether `path` is `root` or inside it (both canonical).
+bool within(const fs::path& path, const fs::path& root)
+{
+	auto p = path.begin();
+	for (auto r = root.begin(); r != root.end(); ++r, ++p)
+		if (p == path.end() || *p != *r) return false;
+	return true;
+}
+
+/// Where a mesh of `urdf_file` is read: `package://NAME/rest` in the ROS
+/// package the URDF is in (the folder NAME above it that holds a package.xml:
+/// NAME/urdf/arm.urdf, NAME/meshes/...) or, outside one, in the URDF's
+/// folder; a relative path or `file://` in the URDF's folder. Empty for
+/// another scheme (nothing to read). A path that leaves its folder (`..`, an
+/// absolute path elsewhere, a link to elsewhere) is refused: a URDF names
+/// files of its own only.
+std::string meshPath(const std::string& urdf_file, const std::string& filename, const std::string& element)
+{
+	std::error_code ec;
+	const fs::path folder = fs::absolute(urdf_file).lexically_normal().parent_path();
+	fs::path root = folder, path;
+	const std::string package = "package://", file_scheme = "file://";
+	if (filename.rfind(package, 0) == 0)
+	{
+		const std::string rest = filename.substr(package.size());
+		const std::string name = rest.substr(0, rest.find('/'));
+		for (fs::path up = folder; !name.empty() && up != up.parent_path(); up = up.parent_path())
+			if (up.filename() == name && fs::is_regular_file(up / "package.xml", ec))
+			{
+				root = up;
+				break;
+			}
+		path = root / (rest.size() > name.size() ? rest.substr(name.size() + 1) : "");
+	}
+	else if (filename.rfind(file_scheme, 0) == 0)
+		path = folder / filename.substr(file_scheme.size());
+	else if (const std::size_t scheme = filename.find("://");
+			 scheme != std::string::npos && scheme > 0 &&
+			 std::all_of(filename.begin(), filename.begin() + static_cast<std::ptrdiff_t>(scheme), [](char c) {
+				 return std::isalnum(static_cast<unsigned char>(c)) || c == '+' || c == '-' || c == '.';
+			 }))
+		return {};
+	else
+		path = folder / filename;  // an absolute filename replaces the folder
+	std::error_code root_ec, path_ec;
+	const fs::path real_root = fs::weakly_canonical(root, root_ec), real = fs::weakly_canonical(path, path_ec);
+	if (root_ec || path_ec || !within(real, real_root))
+		throw UrdfError(
+			urdf_file, element, filename,
+			"a mesh file inside " + (root_ec ? root : real_root).string() +
+				" (relative to the URDF; package://NAME/ in the ROS package NAME the URDF is in, else in its "
+				"folder), not " +
+				(path_ec ? path : real).string());
+	return real.string();
+}
+
+/// A visual's numbers, refused beyond the loader's bounds: MRPT draws them
+/// in floats, and a size of 1e308 is infinite there.
+void checkVisual(const urdf::Visual& visual, const std::string& element, const std::string& file)
+{
+	const urdf::Vector3& p = visual.origin.position;
+	if (!(std::sqrt(p.x * p.x + p.y * p.y + p.z * p.z) <= kMaxUrdfPosition))
+		throw UrdfError(
+			file, element + " <origin> xyz", numbers({p.x, p.y, p.z}),
+			"finite coordinates within 1000 m of the link's frame (m)");
+	const auto sizes = [&](const char* what, std::initializer_list<double> values, double lowest) {
+		for (const double v : values)
+			if (!(v >= lowest && v <= kMaxUrdfPosition))
+				throw UrdfError(
+					file, element + " <geometry> " + what, numbers(values),
+					lowest < 0 ? "factors within +-1000" : "sizes in [0, 1000] m");
+	};
+	const urdf::Geometry& g = *visual.geometry;
+	switch (g.type)
+	{
+		case urdf::Geometry::BOX: {
+			const urdf::Vector3& d = static_cast<const urdf::Box&>(g).dim;
+			sizes("<box> size", {d.x, d.y, d.z}, 0);
+			break;
+		}
+		case urdf::Geometry::CYLINDER: {
+			const auto& c = static_cast<const urdf::Cylinder&>(g);
+			sizes("<cylinder> radius length", {c.radius, c.length}, 0);
+			break;
+		}
+		case urdf::Geometry::SPHERE: sizes("<sphere> radius", {static_cast<const urdf::Sphere&>(g).radius}, 0); break;
+		case urdf::Geometry::MESH: {
+			const urdf::Vector3& k = static_cast<const urdf::Mesh&>(g).scale;
+			sizes("<mesh> scale", {k.x, k.y, k.z}, -kMaxUrdfPosition);
+			break;
+		}
+	}
+}
+
+void addVisuals(
+	std::vector<UrdfVisual>& out, const urdf::Link& link, int body, const Eigen::Isometry3d& body_link,
+	const std::string& file)
 {
 	for (const auto& visual : link.visual_array)
 	{
 		if (!visual || !visual->geometry) continue;
+		const std::string element = "<link name=\"" + link.name + "\"> <visual>";
+		checkVisual(*visual, element, file);
 		UrdfVisual v;
 		v.link = link.name;
 		v.body = body;
@@ -328,6 +459,7 @@ void addVisuals(std::vector<UrdfVisual>& out, const urdf::Link& link, int body, 
 				const auto& mesh = static_cast<const urdf::Mesh&>(g);
 				v.geometry.type = UrdfGeometryType::Mesh;
 				v.geometry.mesh_filename = mesh.filename;
+				v.geometry.mesh_path = meshPath(file, mesh.filename, element + " <mesh> filename");
 				v.geometry.mesh_scale << mesh.scale.x, mesh.scale.y, mesh.scale.z;
 				break;
 			}
@@ -392,7 +524,7 @@ UrdfChain loadUrdfChain(const std::string& file, const std::string& base_link, c
 	// The current link's frame in the frame of the body carrying it (base_link
 	// or the last moving joint's child): the fixed joints since compose in.
 	Eigen::Isometry3d body_link = Eigen::Isometry3d::Identity();
-	addVisuals(chain.visuals, *base, 0, body_link);
+	addVisuals(chain.visuals, *base, 0, body_link, file);
 	std::string moving_names;
 	for (const urdf::JointConstSharedPtr& joint : pathFromBase(*model, file, base_link, camera_link))
 	{
@@ -426,7 +558,7 @@ UrdfChain loadUrdfChain(const std::string& file, const std::string& base_link, c
 		const urdf::Link& child = *model->getLink(joint->child_link_name);
 		const int body = chain.jointCount();
 		if (body > 0) addInertial(chain.joints.back().inertial, child, body_link, file);
-		addVisuals(chain.visuals, child, body, body_link);
+		addVisuals(chain.visuals, child, body, body_link, file);
 	}
 	const int n = chain.jointCount();
 	if (n < kMinUrdfJoints || n > kMaxUrdfJoints)

@@ -1,5 +1,7 @@
 #include "tfservo/viz/ArmDrawing.h"
 
+#include <tfservo/core/text.h>
+#include <tfservo/core/units.h>
 #include <tfservo/record/RawlogWriter.h>
 
 #include <mrpt/opengl/CAssimpModel.h>
@@ -26,7 +28,7 @@ Eigen::Isometry3d centringOffset(const robot::UrdfGeometry& g)
 	return T;
 }
 
-CRenderizable::Ptr shape(const robot::UrdfGeometry& g, const std::string& mesh_path, const mrpt::img::TColor& colour)
+CRenderizable::Ptr shape(const robot::UrdfGeometry& g, const mrpt::img::TColor& colour)
 {
 	switch (g.type)
 	{
@@ -45,7 +47,7 @@ CRenderizable::Ptr shape(const robot::UrdfGeometry& g, const std::string& mesh_p
 			// IgnoreMaterialColor takes the colour set before loading.
 			mesh->setColor_u8(colour);
 			mesh->loadScene(
-				mesh_path, CAssimpModel::LoadFlags::RealTimeFast | CAssimpModel::LoadFlags::IgnoreMaterialColor);
+				g.mesh_path, CAssimpModel::LoadFlags::RealTimeFast | CAssimpModel::LoadFlags::IgnoreMaterialColor);
 			mesh->setScale(
 				static_cast<float>(g.mesh_scale.x()), static_cast<float>(g.mesh_scale.y()),
 				static_cast<float>(g.mesh_scale.z()));
@@ -54,40 +56,63 @@ CRenderizable::Ptr shape(const robot::UrdfGeometry& g, const std::string& mesh_p
 	}
 	throw std::logic_error("ArmDrawing: unknown geometry type");
 }
-}  // namespace
 
-std::string ArmDrawing::meshPath(const std::string& urdf_file, const std::string& mesh_filename)
+/// What Assimp said of `path`, out of MRPT's exception text ("==== MRPT
+/// exception ==== Message: Error importing 'PATH': WHY Location: ...").
+std::string assimpReason(const std::string& what, const std::string& path)
 {
-	const std::string package = "package://", file = "file://";
-	const fs::path folder = fs::path(urdf_file).parent_path();
-	if (mesh_filename.rfind(package, 0) == 0)
-	{
-		const std::string rest = mesh_filename.substr(package.size());
-		const std::size_t slash = rest.find('/');
-		return (folder / (slash == std::string::npos ? "" : rest.substr(slash + 1))).string();
-	}
-	if (mesh_filename.rfind(file, 0) == 0) return mesh_filename.substr(file.size());
-	const fs::path p(mesh_filename);
-	return p.is_absolute() ? p.string() : (folder / p).string();
+	std::string reason = what;
+	if (const auto m = reason.find("Message: "); m != std::string::npos) reason = reason.substr(m + 9);
+	if (const auto l = reason.find(" Location: "); l != std::string::npos) reason.resize(l);
+	const std::string importing = "Error importing '" + path + "': ";
+	if (reason.rfind(importing, 0) == 0) reason = reason.substr(importing.size());
+	return reason;
 }
+}  // namespace
 
 ArmDrawing::ArmDrawing(const robot::UrdfChain& chain)
 {
 	for (const robot::UrdfVisual& v : chain.visuals)
 	{
-		std::string mesh_path;
-		if (v.geometry.type == robot::UrdfGeometryType::Mesh)
+		if (v.geometry.type != robot::UrdfGeometryType::Mesh)
 		{
-			mesh_path = meshPath(chain.file, v.geometry.mesh_filename);
-			std::error_code ec;
-			if (!fs::is_regular_file(mesh_path, ec))
-			{
-				++skipped_;
-				continue;
-			}
+			drawn_.push_back(v);
+			continue;
 		}
-		drawn_.push_back(v);
-		mesh_paths_.push_back(mesh_path);
+		// The loader resolved the path and kept it inside the URDF's folder
+		// or package; what is there may still be no mesh Assimp reads.
+		const std::string& path = v.geometry.mesh_path;
+		std::string problem;
+		std::error_code ec;
+		if (path.empty())
+			problem = "a URI tfservo does not resolve";
+		else if (!fs::exists(path, ec))
+			problem = "no such file";
+		else if (!fs::is_regular_file(path, ec))
+			problem = "not a regular file";
+		else
+			try
+			{
+				CAssimpModel::Create()->loadScene(path, CAssimpModel::LoadFlags::RealTimeFast);
+			}
+			catch (const std::exception& e)
+			{
+				problem = assimpReason(oneLine(e.what()), path);
+			}
+		if (problem.empty())
+		{
+			drawn_.push_back(v);
+			continue;
+		}
+		robot::UrdfVisual box = v;
+		box.geometry = robot::UrdfGeometry();
+		box.geometry.box_size.setConstant(kPlaceholderSize_m);
+		drawn_.push_back(box);
+		warnings_.push_back(
+			printable(
+				chain.file + ": <link name=\"" + v.link + "\"> mesh '" + v.geometry.mesh_filename + "'" +
+				(path.empty() ? "" : " (" + path + ")") + ": " + problem.substr(0, 200)) +
+			"; drawn as a box of " + formatDouble(kPlaceholderSize_m) + " m");
 	}
 }
 
@@ -98,7 +123,7 @@ CSetOfObjects::Ptr ArmDrawing::build(const std::string& name, float alpha) const
 	drawing->setName(name);
 	for (std::size_t i = 0; i < drawn_.size(); ++i)
 	{
-		auto o = shape(drawn_[i].geometry, mesh_paths_[i], grey);
+		auto o = shape(drawn_[i].geometry, grey);
 		o->setName(drawn_[i].link);
 		o->setColor_u8(grey);
 		drawing->insert(o);

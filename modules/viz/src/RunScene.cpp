@@ -202,6 +202,11 @@ void RunScene::update(COpenGLScene& scene) const
 	}
 }
 
+std::vector<std::string> RunScene::warnings() const
+{
+	return arm_drawing_ ? arm_drawing_->warnings() : std::vector<std::string>();
+}
+
 void RunScene::save(const std::string& path) const
 {
 	const auto scene = build();

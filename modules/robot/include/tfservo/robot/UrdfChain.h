@@ -7,6 +7,7 @@
 
 #include <Eigen/Geometry>
 
+#include <cstddef>
 #include <stdexcept>
 #include <string>
 #include <vector>
@@ -60,8 +61,10 @@ struct UrdfJoint
 	/// Unit axis in the joint frame: child = previous * origin * motion(axis, q).
 	Eigen::Vector3d axis = Eigen::Vector3d::UnitZ();
 	double lower = 0, upper = 0;  ///< position limits (rad or m); -inf, +inf for continuous
-	double velocity = 0;  ///< rad/s or m/s
-	double effort = 0;	///< N m or N
+	/// The <limit>'s velocity (rad/s or m/s) and effort (N m or N) as written,
+	/// 0 without a <limit>: 0 or less is none given (files write 0 or -1 so).
+	double velocity = 0;
+	double effort = 0;
 	std::string child_link;
 	UrdfInertial inertial;
 };
@@ -81,6 +84,9 @@ struct UrdfGeometry
 	double radius = 0;	///< cylinder, sphere (m)
 	double length = 0;	///< cylinder (m)
 	std::string mesh_filename;	///< as written (may be a package:// URI)
+	/// The mesh file it names, absolute, inside the URDF's folder or package
+	/// (docs/robots.md); empty for a URI of another scheme (http://, model://).
+	std::string mesh_path;
 	Eigen::Vector3d mesh_scale = Eigen::Vector3d::Ones();
 };
 
@@ -110,6 +116,20 @@ struct UrdfChain
 /// The joint counts the controller supports.
 constexpr int kMinUrdfJoints = 6, kMaxUrdfJoints = 7;
 
+/// The largest numbers the loader takes (UrdfError beyond): far above any
+/// robot's, and where the loop's arithmetic (ranges, squares, degrees,
+/// Simbody's inertias) stays finite.
+constexpr double kMaxUrdfPosition = 1e3;  ///< |lower|, |upper| (rad or m); origins and visual sizes (m)
+constexpr double kMaxUrdfRate = 1e6;  ///< <limit> velocity (rad/s or m/s)
+constexpr double kMaxUrdfEffort = 1e6;	///< <limit> effort (N m or N)
+/// The text's bounds, checked before the XML parser reads it: a URDF nests 4
+/// to 6 elements deep (robot, link, visual, geometry, mesh) and the largest
+/// files of real robots are a few megabytes. The parser (TinyXML 2.6 under
+/// urdfdom) recurses once per level, about 225 bytes of stack each: 1,000
+/// levels take 0.2 MB, 37,000 overflowed an 8 MB stack.
+constexpr std::size_t kMaxUrdfXmlDepth = 1000;
+constexpr std::size_t kMaxUrdfBytes = std::size_t{16} << 20;
+
 /// What servo = dynamic needs of the chain and it lacks: the first moving
 /// body (a joint's child link and the links fixed to it) without a mass > 0
 /// and a positive-definite inertia, for which the arm's mass matrix would be
@@ -122,8 +142,10 @@ std::string missingInertial(const UrdfChain& chain);
 /// console output is captured, never printed), an unknown link (with the
 /// closest link name), no path between the links, a floating, planar or
 /// mimic joint on the chain, limits with lower > upper, non-finite or
-/// absurd numbers (|origin| > 1 km, zero axis), and a moving-joint count
-/// other than 6 or 7.
+/// absurd numbers (beyond the bounds above, a zero axis, an inertia no body
+/// has), and a moving-joint count other than 6 or 7. The text is checked
+/// before it is parsed: at most 16 MiB, UTF-8, elements nested at most
+/// 1,000 deep (deeper ones overflow the XML parser's stack).
 UrdfChain loadUrdfChain(const std::string& file, const std::string& base_link, const std::string& camera_link);
 
 }  // namespace tfservo::robot

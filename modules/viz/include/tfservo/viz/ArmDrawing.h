@@ -17,13 +17,16 @@ namespace tfservo::viz
 class ArmDrawing
 {
    public:
-	/// The visuals of `chain` that can be drawn: a mesh is looked for with
-	/// meshPath(chain.file, ...) and skipped if no such file exists.
+	/// The visuals of `chain`, a mesh Assimp cannot read (missing, not a
+	/// mesh, a URI of another scheme) replaced by a box of
+	/// kPlaceholderSize_m at its origin, with a warning.
 	explicit ArmDrawing(const robot::UrdfChain& chain);
+
+	/// A mesh's stand-in: its own bounds are unknown when it cannot be read.
+	static constexpr double kPlaceholderSize_m = 0.05;
 
 	/// A new drawing named `name`: one object per drawn visual, named after
 	/// its link, in the order of drawnVisuals(); opacity `alpha` in [0, 1].
-	/// Throws std::runtime_error for a mesh file Assimp cannot read.
 	mrpt::opengl::CSetOfObjects::Ptr build(const std::string& name, float alpha) const;
 
 	/// Places the objects of a drawing from build(): each visual at
@@ -31,19 +34,14 @@ class ArmDrawing
 	/// robot::UrdfArm::bodyPoses gives them.
 	void place(mrpt::opengl::CSetOfObjects& drawing, const std::vector<Eigen::Isometry3d>& body_poses) const;
 
+	/// The visuals as drawn, one per visual of the chain.
 	const std::vector<robot::UrdfVisual>& drawnVisuals() const { return drawn_; }
-	/// The visuals left out: meshes whose file does not exist.
-	int skippedVisuals() const { return skipped_; }
-
-	/// Where a URDF's mesh is looked for: `package://<package>/<rest>` and a
-	/// relative path in the URDF file's folder (no ROS package index to ask),
-	/// `file://<path>` and an absolute path as they are.
-	static std::string meshPath(const std::string& urdf_file, const std::string& mesh_filename);
+	/// One line per mesh drawn as a box: the URDF, the link, the mesh and why.
+	const std::vector<std::string>& warnings() const { return warnings_; }
 
    private:
 	std::vector<robot::UrdfVisual> drawn_;
-	std::vector<std::string> mesh_paths_;  ///< per drawn visual; empty but for meshes
-	int skipped_ = 0;
+	std::vector<std::string> warnings_;
 };
 
 }  // namespace tfservo::viz

@@ -68,6 +68,9 @@ class RunScene
 	/// camera and the target; at least one frame added.
 	mrpt::math::TPoint3D lookAt() const;
 
+	/// The arm's meshes drawn as boxes, one line each (ArmDrawing::warnings).
+	std::vector<std::string> warnings() const;
+
    private:
 	RunSetup setup_;
 	bool target_moves_ = false;
