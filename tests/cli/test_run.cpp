@@ -6,8 +6,8 @@
 /// complete frame readable; a reused output folder keeps no file of an
 /// earlier run and no link is written through; a failed write (a file-size
 /// limit, a full disk) is a failed run, exit code 1, status error; an arm's
-/// effective.ini reproduces its run, a mesh that cannot be read is a box and
-/// a warning.
+/// effective.ini reproduces its run, a long run's scene does not grow with
+/// it, a mesh that cannot be read is a box and a warning.
 
 #include <tfservo/core/joints.h>
 #include <tfservo/experiment/SignalStop.h>
@@ -613,6 +613,22 @@ TEST(RunCli, AFullDiskIsAFailedRunNeverAComplete)
 	EXPECT_EQ(record::TraceReader((out / "trace.csv").string()).rows(), 5u);
 	EXPECT_FALSE(test::fs::exists(out / "summary.json"));
 	EXPECT_FALSE(test::fs::exists(out / "summary.json.tmp"));
+}
+
+TEST(RunCli, ALongRunsSceneDoesNotGrowWithItsFrames)
+{
+	// The 3D scene reserved its path for max_frames: 2^31 - 1 of them was a
+	// bad_alloc (exit code 1) before the first frame. It keeps at most
+	// RunScene::kMaxPathPoints now; the run converges as it does with 1500.
+	const path out = test::scratch("long_scene");
+	const Result r = tfservoRun(
+		quote(test::paperIni("table1_thresholds")) +
+		" --quiet --set features.source=projection --set output.rawlog=false --set experiment.max_frames=2147483647 "
+		"--out " +
+		quote(out.string()));
+	ASSERT_EQ(r.exit_code, 0) << r.err;
+	EXPECT_EQ(nlohmann::json::parse(test::readFile(out / "summary.json"))["status"], "converged");
+	EXPECT_GT(test::fs::file_size(out / "table1_thresholds.3Dscene"), 1000u);
 }
 
 namespace

@@ -29,6 +29,7 @@
 
 #include <filesystem>
 #include <fstream>
+#include <limits>
 #include <sstream>
 
 #include "mrpt_pose.h"
@@ -293,4 +294,34 @@ TEST(RunScene3D, OffWritesNoFile)
 	run(c, out);
 	EXPECT_TRUE(fs::exists(out / "summary.json"));
 	EXPECT_FALSE(fs::exists(out / "table1_thresholds.3Dscene"));
+}
+
+TEST(RunScene3D, APathPastItsBoundKeepsEveryFrameOfAStrideAndTheNewest)
+{
+	// Frame k at (k, 0, 0): whatever the count, the path holds at most
+	// kMaxPathPoints + 1 points, frame 0 first, every stride-th frame in
+	// order, the newest frame last; up to the bound, every frame.
+	constexpr int kMax = viz::RunScene::kMaxPathPoints;
+	viz::RunScene::Path path;
+	path.reserve(std::numeric_limits<int>::max());	// before: a reserve of 2^31 points, bad_alloc
+	std::size_t capacity = 0;
+	for (int k = 0; k < 5 * kMax + 7; ++k)
+	{
+		path.add(Eigen::Vector3d(k, 0, 0));
+		if (k == 0) capacity = path.points().capacity();
+		const std::vector<Eigen::Vector3d>& p = path.points();
+		const int stride = path.stride();
+		if (k + 1 == kMax - 1 || k + 1 == kMax || k + 1 == 2 * kMax + 1 || k % 99991 == 0 || k == 5 * kMax + 6)
+		{
+			SCOPED_TRACE(k);
+			ASSERT_LE(p.size(), static_cast<std::size_t>(kMax) + 1);
+			if (k < kMax - 1) ASSERT_EQ(stride, 1);
+			EXPECT_EQ(p.back().x(), k);
+			for (std::size_t i = 0; i + 1 < p.size(); ++i) ASSERT_EQ(p[i].x(), static_cast<double>(i) * stride);
+			// The last kept frame of the stride is within one stride of the newest.
+			if (p.size() > 1) EXPECT_LE(k - p[p.size() - 2].x(), stride);
+		}
+	}
+	EXPECT_EQ(path.points().capacity(), capacity);	// no allocation after the first frame
+	EXPECT_EQ(capacity, static_cast<std::size_t>(kMax) + 1);
 }

@@ -50,7 +50,9 @@ const config::Schema<ExperimentOptions>& experimentSchema()
 		s.integer("seed", field(&E::seed), "image noise, background texture, frame drops", Range::nonNegative());
 		s.integer(
 			"latency_frames", field(&E::latency_frames),
-			"the command computed at frame k acts from frame k + latency_frames (0: at once)", Range::nonNegative());
+			"the command computed at frame k acts from frame k + latency_frames (0: at once; the commands in flight "
+			"are held in memory)",
+			Range::closed(0, kMaxLatencyFrames));
 		s.check("latency_frames", [](const E& o) -> std::optional<std::string> {
 			if (o.latency_frames < o.max_frames) return std::nullopt;
 			return "fewer frames than max_frames = " + std::to_string(o.max_frames) + " (no command would ever act)";

@@ -93,13 +93,29 @@ RunScene::RunScene(const RunSetup& setup) : setup_(setup), sheet_(render::Target
 		arm_.emplace(*setup_.arm, setup_.camera_mount);
 		arm_drawing_.emplace(*setup_.arm);
 	}
-	camera_path_.reserve(std::max(setup_.max_frames, 1));
-	if (target_moves_) target_path_.reserve(std::max(setup_.max_frames, 1));
+	camera_path_.reserve(setup_.max_frames);
+	if (target_moves_) target_path_.reserve(setup_.max_frames);
+}
+
+void RunScene::Path::reserve(int frames) { points_.reserve(std::clamp(frames, 1, kMaxPathPoints) + 1); }
+
+void RunScene::Path::add(const Eigen::Vector3d& p)
+{
+	if (newest_off_stride_) points_.pop_back();
+	newest_off_stride_ = frames_++ % stride_ != 0;
+	points_.push_back(p);
+	if (newest_off_stride_ || static_cast<int>(points_.size()) < kMaxPathPoints) return;
+	// Full: the even points stay (every 2 stride frames), the newest after them.
+	for (std::size_t k = 0; 2 * k < points_.size(); ++k) points_[k] = points_[2 * k];
+	points_.resize((points_.size() + 1) / 2);
+	stride_ *= 2;
+	points_.push_back(p);
+	newest_off_stride_ = true;
 }
 
 void RunScene::addFrame(const FrameRecord& f)
 {
-	if (camera_path_.empty())
+	if (frames_++ == 0)
 	{
 		fMc_first_ = f.fMc;
 		q_first_ = f.q;
@@ -107,8 +123,8 @@ void RunScene::addFrame(const FrameRecord& f)
 	fMc_last_ = f.fMc;
 	q_last_ = f.q;
 	fMt_last_ = f.fMt;
-	camera_path_.push_back(f.fMc.translation());
-	if (target_moves_) target_path_.push_back(f.fMt.translation());
+	camera_path_.add(f.fMc.translation());
+	if (target_moves_) target_path_.add(f.fMt.translation());
 }
 
 mrpt::math::TPoint3D RunScene::lookAt() const
@@ -122,7 +138,7 @@ mrpt::math::TPoint3D RunScene::lookAt() const
 
 COpenGLScene::Ptr RunScene::build() const
 {
-	if (camera_path_.empty()) throw std::logic_error("RunScene::build: no frame");
+	if (frames_ == 0) throw std::logic_error("RunScene::build: no frame");
 	auto scene = COpenGLScene::Create();
 	auto base = CSetOfObjects::Create();
 	base->setName("base");
@@ -186,14 +202,14 @@ void RunScene::update(COpenGLScene& scene) const
 {
 	setPose(named<CSetOfObjects>(scene, "camera_start"), fMc_first_);
 	setPose(named<CSetOfObjects>(scene, "camera_end"), fMc_last_);
-	fillPath(named<CSetOfObjects>(scene, "camera_path"), camera_path_);
+	fillPath(named<CSetOfObjects>(scene, "camera_path"), camera_path_.points());
 	setPose(named<CTexturedPlane>(scene, "target"), fMt_last_);
 	if (target_moves_)
 	{
 		auto& tpath = named<CSetOfLines>(scene, "target_path");
 		tpath.clear();
-		for (std::size_t k = 1; k < target_path_.size(); ++k)
-			tpath.appendLine(point(target_path_[k - 1]), point(target_path_[k]));
+		const std::vector<Eigen::Vector3d>& p = target_path_.points();
+		for (std::size_t k = 1; k < p.size(); ++k) tpath.appendLine(point(p[k - 1]), point(p[k]));
 	}
 	if (arm_drawing_)
 	{

@@ -26,6 +26,11 @@ std::string validNameExpected();
 /// the substeps of a dynamic servo's frame (robot::kMinDynamicSubstep_s).
 inline constexpr double kMaxFramePeriod_s = 10;
 
+/// The longest latency the schema takes, 11 hours at 25 Hz: the commands in
+/// flight are held in memory, 64 bytes each (64 MB at this bound; 1e9 of
+/// them would not fit).
+inline constexpr int kMaxLatencyFrames = 1000000;
+
 struct ExperimentOptions
 {
 	/// Names the output folder and the rawlog: letters, digits, '_', '-', '.'.

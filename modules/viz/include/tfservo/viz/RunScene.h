@@ -50,10 +50,34 @@ class RunScene
 
 	explicit RunScene(const RunSetup& setup);
 
+	/// A path keeps at most this many points, one per frame up to there:
+	/// beyond, every other one is dropped and it keeps one frame in 2, then
+	/// 4, ..., so that a run of 2^31 frames costs no more than one of 10^5
+	/// (the polyline looks the same; its newest point is always the frame's).
+	static constexpr int kMaxPathPoints = 100000;
+
+	/// A path of one point per frame, decimated past kMaxPathPoints.
+	class Path
+	{
+	   public:
+		/// Room for `frames` frames (at most kMaxPathPoints + 1 points).
+		void reserve(int frames);
+		void add(const Eigen::Vector3d& p);
+		/// First to newest, each stride() frames after the one before (the
+		/// newest: after the last of those, fewer frames later).
+		const std::vector<Eigen::Vector3d>& points() const { return points_; }
+		int stride() const { return stride_; }
+
+	   private:
+		std::vector<Eigen::Vector3d> points_;
+		int frames_ = 0, stride_ = 1;
+		bool newest_off_stride_ = false;  ///< points_.back() is the newest frame, between two kept ones
+	};
+
 	/// Keeps what the scene needs of frame f (poses and positions): no
-	/// allocation up to setup.max_frames frames.
+	/// allocation after the first frame.
 	void addFrame(const FrameRecord& f);
-	int frames() const { return static_cast<int>(camera_path_.size()); }
+	int frames() const { return frames_; }
 
 	/// The scene of the frames added so far (at least one).
 	mrpt::opengl::COpenGLScene::Ptr build() const;
@@ -76,7 +100,8 @@ class RunScene
 	bool target_moves_ = false;
 	render::TargetSheet sheet_;
 	Eigen::Isometry3d fMc_first_, fMc_last_, fMt_last_;
-	std::vector<Eigen::Vector3d> camera_path_, target_path_;
+	int frames_ = 0;
+	Path camera_path_, target_path_;
 	/// With RunSetup::arm: its model, whose state bodyPoses() sets (hence
 	/// mutable: drawing changes no result of the scene), and its drawing.
 	mutable std::optional<robot::UrdfArm> arm_;
