@@ -5,9 +5,10 @@
 /// reads back to the trace's values; a run killed with SIGKILL leaves every
 /// complete frame readable; a reused output folder keeps no file of an
 /// earlier run and no link is written through; a failed write (a file-size
-/// limit, a full disk) is a failed run, exit code 1, status error; an arm's
-/// effective.ini reproduces its run, a long run's scene does not grow with
-/// it, a mesh that cannot be read is a box and a warning.
+/// limit, a full disk) is a failed run, exit code 1, status error, and so is
+/// a run that ends in error; an arm's effective.ini reproduces its run, a
+/// long run's scene does not grow with it, a mesh that cannot be read is a
+/// box and a warning.
 
 #include <tfservo/core/joints.h>
 #include <tfservo/experiment/SignalStop.h>
@@ -613,6 +614,21 @@ TEST(RunCli, AFullDiskIsAFailedRunNeverAComplete)
 	EXPECT_EQ(record::TraceReader((out / "trace.csv").string()).rows(), 5u);
 	EXPECT_FALSE(test::fs::exists(out / "summary.json"));
 	EXPECT_FALSE(test::fs::exists(out / "summary.json.tmp"));
+}
+
+TEST(RunCli, ARunThatEndsInErrorExitsWith1)
+{
+	// The encoders' noise overflows the controller's input: the run ends
+	// with status error and its reason (before: exit code 0).
+	const path out = test::scratch("encoder_overflow");
+	const Result r = tfservoRun(
+		quote(test::paperIni("table1_thresholds")) +
+		" --quiet --set features.source=projection '--set=robot.joint_encoder_noise=[1e308 0 0 0 0 0]' --out " +
+		quote(out.string()));
+	const auto j = nlohmann::json::parse(test::readFile(out / "summary.json"));
+	ASSERT_EQ(j["status"], "error") << r.err;
+	expectFailedRun(r, out, j["error"].get<std::string>());
+	EXPECT_EQ(record::TraceReader((out / "trace.csv").string()).rows(), j["frames"].get<std::size_t>());
 }
 
 TEST(RunCli, ALongRunsSceneDoesNotGrowWithItsFrames)

@@ -2,6 +2,7 @@
 
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/paths.h>
+#include <tfservo/core/text.h>
 #include <tfservo/core/units.h>
 #include <tfservo/core/version.h>
 #include <tfservo/experiment/OutputFolder.h>
@@ -168,6 +169,11 @@ int RunApp::run()
 			logFmt(mrpt::system::LVL_WARN, "no figures: %s", e.what());
 		}
 	}
+	// A run that ended in error failed once started (docs/reliability.md):
+	// its outputs are complete, its summary says why, and so does the exit
+	// code.
+	const int code = s.status == RunStatus::Error ? 1 : 0;
+	if (code) std::cerr << "tfservo-run: error: " << oneLine(s.error) << "\n";
 	if (view && !view->closed())
 	{
 		logFmt(mrpt::system::LVL_INFO, "close the window or press ESC in it to quit");
@@ -183,9 +189,9 @@ int RunApp::run()
 		view.reset();
 		std::cout.flush();
 		std::fflush(nullptr);
-		std::_Exit(0);
+		std::_Exit(code);
 	}
-	return 0;
+	return code;
 }
 
 RunSummary RunApp::runWatched(viz::LiveView& view, experiment::SignalStop& stop)
