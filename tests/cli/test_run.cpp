@@ -157,7 +157,7 @@ TEST(RunCli, MissingUnreadableAndBadOverridesAreRejected)
 		EXPECT_EQ(unreachable.exit_code, 2) << unreachable.err;
 		EXPECT_EQ(
 			unreachable.err,
-			"tfservo-run: --gui: expected a display (DISPLAY=:4711 does not open: no X server "
+			"tfservo-run: --gui: expected a display (DISPLAY=:4711 does not open within 2 s: no X server "
 			"answers there or it refuses this user; headless use xvfb-run)\n");
 		EXPECT_FALSE(test::fs::exists(no_display));
 	}

@@ -21,3 +21,12 @@ set_tests_properties(viewer_sceneviewer viewer_liveview PROPERTIES
   LABELS viewer
   RUN_SERIAL TRUE
   TIMEOUT 300)
+# tfservo-run --gui and an X server that answers late (one a script has
+# just started) or never: taken within about 2 s, or refused after them.
+add_test(NAME viewer_display_retry
+  COMMAND bash ${CMAKE_CURRENT_SOURCE_DIR}/display_retry_test.sh
+          $<TARGET_FILE:tfservo-run> ${PROJECT_SOURCE_DIR} ${CMAKE_CURRENT_BINARY_DIR})
+set_tests_properties(viewer_display_retry PROPERTIES
+  LABELS viewer
+  RUN_SERIAL TRUE
+  TIMEOUT 120)

@@ -1,5 +1,6 @@
 #include "tfservo/viz/LiveView.h"
 
+#include <tfservo/core/units.h>
 #include <tfservo/viz/LiveWindow.h>
 #include <tfservo/viz/Overlay.h>
 #include <tfservo/viz/RunScene.h>
@@ -7,6 +8,7 @@
 #include <dlfcn.h>
 #include <mrpt/opengl/COpenGLViewport.h>
 
+#include <chrono>
 #include <cstdlib>
 #include <filesystem>
 #include <stdexcept>
@@ -50,9 +52,15 @@ std::string LiveView::displayProblem()
 {
 	const char* display = std::getenv("DISPLAY");
 	if (!display || !*display) return "DISPLAY is not set: under ssh use -X, headless use xvfb-run";
-	if (!guiEntry<DisplayOpens>("tfservo_display_opens")())
-		return std::string("DISPLAY=") + display +
-			   " does not open: no X server answers there or it refuses this user; headless use xvfb-run";
+	const auto opens = guiEntry<DisplayOpens>("tfservo_display_opens");
+	const auto deadline = std::chrono::steady_clock::now() + std::chrono::duration<double>(kDisplayWait_s);
+	while (!opens())
+	{
+		if (std::chrono::steady_clock::now() >= deadline)
+			return std::string("DISPLAY=") + display + " does not open within " + formatDouble(kDisplayWait_s) +
+				   " s: no X server answers there or it refuses this user; headless use xvfb-run";
+		std::this_thread::sleep_for(std::chrono::milliseconds(100));
+	}
 	return "";
 }
 

@@ -18,8 +18,13 @@ class LiveView
 {
    public:
 	/// Why no window can be opened (DISPLAY unset, or its X server does not
-	/// let this process in); empty when one can. Loads the module.
+	/// let this process in within kDisplayWait_s); empty when one can. Loads
+	/// the module.
 	static std::string displayProblem();
+
+	/// How long an X server that does not answer yet is asked again: one
+	/// started by a script (xvfb-run) may not be listening yet.
+	static constexpr double kDisplayWait_s = 2.0;
 
 	/// Opens the window; throws std::runtime_error without a display or
 	/// without the module.
