@@ -481,13 +481,13 @@ TEST(Plots, TemplatesComeFromTheSharedFolder)
 			"TFSERVO_SHARE_DIR=" + quote(share.string()) + " " + TFSERVO_PLOT_EXE + " " + quote(out.string()));
 	};
 	auto cost = test::readFile(share / "gnuplot" / "cost.gp");
-	const std::string title = "@TITLE@: secondary cost function h_s";
+	const std::string title = "@TITLE@.': secondary cost function h_s'";
 	ASSERT_NE(cost.find(title), std::string::npos);
 	std::ofstream(share / "gnuplot" / "cost.gp")
-		<< cost.replace(cost.find(title), title.size(), "@TITLE@: edited title");
+		<< cost.replace(cost.find(title), title.size(), "@TITLE@.': edited title'");
 	ASSERT_EQ(plot().exit_code, 0);
 	const std::string script = test::readFile(out / "plots" / "figures.gp");
-	EXPECT_NE(script.find("set title 'table1_none: edited title' noenhanced"), std::string::npos);
+	EXPECT_NE(script.find("set title 'table1_none'.': edited title' noenhanced"), std::string::npos);
 	// The "##" comments of the templates stay out of the script.
 	EXPECT_EQ(script.find("##"), std::string::npos);
 

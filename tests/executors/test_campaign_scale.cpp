@@ -22,6 +22,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -200,16 +201,15 @@ TEST(CampaignScale, ANumericGridKeyGetsASuccessFigureAgainstItsLevels)
 	const std::string script = test::readFile(out / "plots" / "figures.gp");
 	EXPECT_GT(test::fs::file_size(out / "plots" / "success_vs_experiment_latency_frames.png"), 1000u);
 	EXPECT_TRUE(test::fs::exists(out / "plots" / "frames_ecdf_experiment_latency_frames.png"));
-	for (const char* title : {"\"secondary=none\"", "\"secondary=thresholds\"", "\"sns limits=sns\""})
+	for (const char* title : {"'secondary=none'", "'secondary=thresholds'", "'sns limits=sns'"})
 		EXPECT_NE(script.find("title " + std::string(title)), std::string::npos) << title << "\n" << script;
 	// The groups' figure: each group by its short name (the sections' shared
-	// "lag" dropped, and lag_sns's one limits value), the axis zoomed to the
-	// intervals it shows.
+	// "lag" dropped, and lag_sns's one limits value) as the label of its
+	// tic, the axis zoomed to the intervals it shows.
 	const auto rate_at = script.find("$rate << EOD\n");
 	ASSERT_NE(rate_at, std::string::npos);
 	std::istringstream rate_rows(script.substr(rate_at + 13, script.find("EOD", rate_at + 13) - rate_at - 13));
 	double lowest = 1, highest = 0;
-	std::vector<std::string> names;
 	for (std::string row; std::getline(rate_rows, row);)
 	{
 		std::istringstream cells(row);
@@ -218,13 +218,22 @@ TEST(CampaignScale, ANumericGridKeyGetsASuccessFigureAgainstItsLevels)
 		cells >> k >> rate >> low >> high;
 		lowest = std::min(lowest, low);
 		highest = std::max(highest, high);
-		names.push_back(row.substr(row.find('"')));
 	}
-	ASSERT_EQ(names.size(), 9u);
-	EXPECT_EQ(names[0], "\"secondary=none experiment.latency_frames=0\"");
-	EXPECT_EQ(names[8], "\"sns experiment.latency_frames=4\"");
 	const auto title_at = script.find("set title 'Success rate per group");
 	ASSERT_NE(title_at, std::string::npos);
+	const auto tics_at = script.find("set ytics scale 0 (", title_at);
+	ASSERT_NE(tics_at, std::string::npos);
+	const std::string tics = script.substr(tics_at, script.find('\n', tics_at) - tics_at);
+	std::vector<std::string> names;
+	static const std::regex tic("('[^']*') ([0-9]+)");
+	for (std::sregex_iterator m(tics.begin(), tics.end(), tic), end; m != end; ++m)
+	{
+		EXPECT_EQ((*m)[2].str(), std::to_string(names.size()));
+		names.push_back((*m)[1].str());
+	}
+	ASSERT_EQ(names.size(), 9u);
+	EXPECT_EQ(names[0], "'secondary=none experiment.latency_frames=0'");
+	EXPECT_EQ(names[8], "'sns experiment.latency_frames=4'");
 	double x_low, x_high;
 	ASSERT_EQ(
 		std::sscanf(script.c_str() + script.find("set xrange [", title_at), "set xrange [%lf:%lf]", &x_low, &x_high),

@@ -1,8 +1,10 @@
 # One run (modules/experiment): the paper's experiments end to end through
 # the library, the strategies after the paper in closed loop, summary.json,
-# the stop rule, the key tables of docs/experiments.md, and the loop's
-# feature extraction (rendered images + detectors against exact projection).
+# the stop rule, the key tables of docs/experiments.md, the loop's
+# feature extraction (rendered images + detectors against exact projection),
+# and the programs it starts (argument vectors) with the figures' text.
 tfservo_add_test(test_paper_experiments.cpp LIBS tfservo::experiment)
+tfservo_add_test(test_program.cpp LIBS tfservo::experiment)
 tfservo_add_test(test_strategies.cpp LIBS tfservo::experiment)
 tfservo_add_test(test_summary.cpp LIBS tfservo::experiment nlohmann_json::nlohmann_json)
 tfservo_add_test(test_docs.cpp LIBS tfservo::experiment)

@@ -11,6 +11,9 @@
   <sys/wait.h>, <csignal>, <signal.h>, <spawn.h>, <sys/prctl.h>);
   no installed header is test-only; docs/architecture.md's module table
   lists the modules of TFSERVO_MODULES, in order;
+- no shell: nothing in modules/ or apps/ calls std::system or popen or
+  starts `sh -c` (`"sh", "-c"`, `/bin/sh -c`): every child process is
+  started with an argument vector (experiment::runProgram);
 - the format: a module's X.cpp includes its own header first, in quotes
   (clang-format's main include), and `clang-format --dry-run --Werror`
   passes over every .h and .cpp of modules/, apps/, tests/ and examples/
@@ -25,6 +28,10 @@ import re
 import subprocess
 import sys
 
+# A shell line, in code (comments left out): std::system or a bare system(),
+# popen, or a shell started with -c.
+SHELL_CALL = re.compile(
+    r'\bstd::system\s*\(|(?<![\w.:>])system\s*\(|\bpopen\s*\(|"(/bin/)?(ba)?sh"\s*,\s*"-c"|\b(ba)?sh -c\b')
 FORBIDDEN_IN_CAMPAIGN = {"unistd.h", "sys/wait.h", "csignal", "signal.h", "spawn.h", "sys/prctl.h"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
 
@@ -178,6 +185,18 @@ def check_architecture_doc(root, problems):
                         f"modules/CMakeLists.txt has {' '.join(order)}")
 
 
+def check_no_shell(root, problems):
+    """No child process of the libraries and commands is a shell line."""
+    for top in ("modules", "apps"):
+        for rel in source_files(root, top):
+            for n, line in enumerate(open(os.path.join(root, rel), errors="replace"), 1):
+                code = re.sub(r"^\s*///?.*|\s//\s.*$", "", line)
+                m = SHELL_CALL.search(code)
+                if m:
+                    problems.append(f"{rel}:{n}: {m.group(0).strip()}: no shell line, run the program with an argument "
+                                    "vector (experiment::runProgram)")
+
+
 def check_format(root, clang_format, problems):
     files = []
     for top in ("modules", "apps", "tests", "examples"):
@@ -201,6 +220,7 @@ def main():
     check_arrows(root, problems)
     check_own_header(root, problems)
     check_architecture_doc(root, problems)
+    check_no_shell(root, problems)
     check_format(root, clang_format, problems)
     for p in problems:
         print(p)
@@ -208,7 +228,7 @@ def main():
         print(f"lint: {len(problems)} problems")
         return 1
     _, targets = load_modules(root)
-    print(f"lint: {len(targets)} module targets, their includes along the arrows; the format holds")
+    print(f"lint: {len(targets)} module targets, their includes along the arrows; no shell line; the format holds")
     return 0
 
 

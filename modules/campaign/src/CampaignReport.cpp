@@ -9,6 +9,7 @@
 #include <tfservo/record/atomic_file.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,6 +21,7 @@ namespace tfservo::campaign
 {
 using experiment::ExperimentConfig;
 using experiment::Figure;
+using experiment::gnuplotString;
 using experiment::PlotError;
 namespace fs = std::filesystem;
 
@@ -207,14 +209,6 @@ std::string referencesSection(const CampaignPlan& plan, const std::vector<RunSum
 
 std::string percent(double fraction) { return fmt(100 * fraction, "%.1f") + (std::isfinite(fraction) ? " %" : ""); }
 
-/// A text cell of a gnuplot data block: double quotes, none inside.
-std::string gnuplotString(std::string s)
-{
-	for (char& c : s)
-		if (c == '"') c = '\'';
-	return "\"" + s + "\"";
-}
-
 /// A group's name in a figure: without the section kind and the
 /// controller section ("classic secondary=none" for "random.classic
 /// controller.secondary=none").
@@ -372,8 +366,11 @@ std::vector<Figure> sweepFigures(
 	const std::string common = "set termoption noenhanced\n";
 	for (const Sweep& sweep : numericSweeps(stats))
 	{
+		// A part of the figures' file names: a key read back from a group's
+		// label may hold any character but a space.
 		std::string id = sweep.key;
-		std::replace(id.begin(), id.end(), '.', '_');
+		for (char& c : id)
+			if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
 		const auto names = legendNames(sweep);
 		const std::vector<double> levels = sweep.levels();
 		const double middle = levels[levels.size() / 2];
@@ -406,10 +403,11 @@ std::vector<Figure> sweepFigures(
 		}
 		const std::string x_label = sweep.key + (sweep.vector ? " (its first number)" : "");
 		figures.push_back(
-			{"success_vs_" + id, common + "set title 'Success rate against " + sweep.key +
-									 ", 95 % Wilson interval'\nset xlabel " + gnuplotString(x_label) +
-									 "\nset ylabel 'success rate'\n" + rateRange("y", low, high) +
-									 "set offsets graph 0.03, graph 0.03, 0, 0\n" + "set key below\n" + rate_plot});
+			{"success_vs_" + id, common + "set title " +
+									 gnuplotString("Success rate against " + sweep.key + ", 95 % Wilson interval") +
+									 "\nset xlabel " + gnuplotString(x_label) + "\nset ylabel 'success rate'\n" +
+									 rateRange("y", low, high) + "set offsets graph 0.03, graph 0.03, 0, 0\n" +
+									 "set key below\n" + rate_plot});
 		if (ecdf_plot.size() > 5)
 			figures.push_back(
 				{"frames_ecdf_" + id,
@@ -499,7 +497,9 @@ std::string campaignFigures(
 	std::vector<std::string> labels;
 	for (std::size_t k = 0; k < n; ++k) labels.push_back(stats.groups[k].label);
 	const std::vector<std::string> names = groupNames(labels);
-	std::string rate;
+	// The groups' names as the tics' labels, not as strings of the data
+	// block: a command's string is the one gnuplot reads literally.
+	std::string rate, tics;
 	double low = 1, high = 0, margin_max = 0;
 	for (std::size_t k = 0; k < n; ++k)
 	{
@@ -507,7 +507,11 @@ std::string campaignFigures(
 		if (!g.finished) continue;
 		rate += std::to_string(k) + " " + config::formatDouble(g.success_rate) + " " +
 				config::formatDouble(g.success_interval.low) + " " + config::formatDouble(g.success_interval.high) +
-				" " + gnuplotString(names[k]) + "\n";
+				"\n";
+		// A tic's label is a format (gnuplot's gprintf): its '%' doubled.
+		std::string tic;
+		for (const char c : names[k]) tic += c == '%' ? std::string("%%") : std::string(1, c);
+		tics += (tics.empty() ? "" : ", ") + gnuplotString(tic) + " " + std::to_string(k);
 		low = std::min(low, g.success_interval.low);
 		high = std::max(high, g.success_interval.high);
 	}
@@ -558,10 +562,10 @@ std::string campaignFigures(
 		 common +
 			 "set title 'Success rate per group, 95 % Wilson interval'\n"
 			 "set xlabel 'success rate (converged, no joint at a hard stop)'\n" +
-			 rateRange("x", low, high) + "set yrange [" + std::to_string(n) +
-			 " - 0.5:-0.5]\nset ytics scale 0\nset lmargin " + std::to_string(labelMargin(names)) +
+			 rateRange("x", low, high) + "set yrange [" + std::to_string(n) + " - 0.5:-0.5]\nset ytics scale 0 (" +
+			 tics + ")\nset lmargin " + std::to_string(labelMargin(names)) +
 			 "\nset grid xtics noytics\nunset key\n"
-			 "plot $rate using 2:1:3:4:yticlabels(5) with xerrorbars pt 7 ps 1.2 lw 2",
+			 "plot $rate using 2:1:3:4 with xerrorbars pt 7 ps 1.2 lw 2",
 		 std::max(600, 120 + 22 * static_cast<int>(n))},
 		{"frames_ecdf",
 		 common +

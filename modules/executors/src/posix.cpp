@@ -45,48 +45,6 @@ pid_t forkChecked()
 
 void dieWithParent() { prctl(PR_SET_PDEATHSIG, SIGKILL); }
 
-ProgramResult runProgram(const std::vector<std::string>& argv, const std::string& cwd)
-{
-	int out[2];
-	if (pipe(out) != 0) throw std::runtime_error(std::string("pipe failed: ") + std::strerror(errno));
-	const pid_t pid = forkChecked();
-	if (pid == 0)
-	{
-		dup2(out[1], STDOUT_FILENO);
-		dup2(out[1], STDERR_FILENO);
-		::close(out[0]);
-		::close(out[1]);
-		if (!cwd.empty() && chdir(cwd.c_str()) != 0) _exit(126);
-		std::vector<char*> args;
-		for (const auto& a : argv) args.push_back(const_cast<char*>(a.c_str()));
-		args.push_back(nullptr);
-		execvp(args[0], args.data());
-		std::fprintf(stderr, "%s: %s\n", args[0], std::strerror(errno));
-		_exit(127);
-	}
-	::close(out[1]);
-	ProgramResult r;
-	char buf[4096];
-	for (ssize_t n; (n = ::read(out[0], buf, sizeof(buf))) != 0;)
-	{
-		if (n < 0 && errno == EINTR) continue;
-		if (n < 0) break;
-		r.output.append(buf, static_cast<std::size_t>(n));
-	}
-	::close(out[0]);
-	const int status = waitForEnd(pid);
-	r.exit_code = WIFEXITED(status) ? WEXITSTATUS(status) : 128 + WTERMSIG(status);
-	return r;
-}
-
-int waitForEnd(pid_t pid)
-{
-	int status = 0;
-	while (waitpid(pid, &status, 0) < 0 && errno == EINTR)
-	{}
-	return status;
-}
-
 std::string endReason(int status, const std::string& failure)
 {
 	if (WIFSIGNALED(status)) return std::string("crashed: ") + strsignal(WTERMSIG(status));

@@ -1,13 +1,15 @@
 #pragma once
 /// The POSIX pieces every executor shares, private to this module: whole
-/// reads and writes on pipes, a program run with its output captured, how a
-/// child process ended, and the set-up of a run's child process.
+/// reads and writes on pipes, how a child process ended, and the set-up of a
+/// run's child process. Programs (Slurm's commands) are run through
+/// experiment::runProgram, with an argument vector.
+
+#include <tfservo/experiment/Program.h>
 
 #include <sys/types.h>
 
 #include <cstddef>
 #include <string>
-#include <vector>
 
 namespace tfservo::executors
 {
@@ -16,18 +18,9 @@ namespace tfservo::executors
 bool writeAll(int fd, const char* data, std::size_t size);
 bool readAll(int fd, char* data, std::size_t size);
 
-/// A program's exit code and its console output (stdout and stderr).
-struct ProgramResult
-{
-	int exit_code = -1;
-	std::string output;
-};
-
-/// Runs argv[0] (looked up on PATH) in `cwd` (empty: here), no shell.
-ProgramResult runProgram(const std::vector<std::string>& argv, const std::string& cwd = "");
-
-/// Waits for the child `pid` to end, retrying after signals; its waitpid status.
-int waitForEnd(pid_t pid);
+using experiment::ProgramResult;
+using experiment::runProgram;
+using experiment::waitForEnd;
 
 /// Why a child ended, from its waitpid status, as a run's error says it:
 /// "crashed: <signal name>", or "failed: <what>" with `failure` saying what

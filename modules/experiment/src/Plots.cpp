@@ -4,13 +4,14 @@
 #include <tfservo/config/paths.h>
 #include <tfservo/core/text.h>
 #include <tfservo/experiment/ExperimentConfig.h>
+#include <tfservo/experiment/Program.h>
 #include <tfservo/record/TraceReader.h>
 #include <tfservo/record/atomic_file.h>
 #include <tfservo/robot/Robot.h>
 
-#include <sys/wait.h>
 #include <unistd.h>
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <cstdlib>
@@ -127,7 +128,8 @@ std::string jointCurves(const JointUnits& units, int joints, bool corners, bool 
 		const int column = i < kJoints ? (rates ? 12 : 5) + i : extra + (rates ? 1 : 0);
 		const std::string unit = units.isPrismatic(i) ? " (m/s)" : " (rad/s)";
 		curves += (i ? ", " : "") + std::string("$trace using 1:") + std::to_string(column) +
-				  " with lines lw 2 title '" + (rates ? "dq" : "q") + std::to_string(i + 1) + (rates ? unit : "") + "'";
+				  " with lines lw 2 title " +
+				  gnuplotString((rates ? "dq" : "q") + std::to_string(i + 1) + (rates ? unit : ""));
 	}
 	return curves;
 }
@@ -140,6 +142,26 @@ std::string figureText(const std::string& name, const Fields& fields)
 	return text;
 }
 }  // namespace
+
+std::string gnuplotString(const std::string& text)
+{
+	const std::string shown = printable(text);
+	// Quotes doubled inside '...' do not hold in gnuplot 5.4 (a string that
+	// begins with two quotes, or holds four in a row, does not parse): each
+	// run of quotes is a string of its own in double quotes, where a quote is
+	// no substitution, and the parts are concatenated ('it'."'".'s').
+	std::string expression;
+	for (std::size_t i = 0; i < shown.size();)
+	{
+		const bool quotes = shown[i] == '\'';
+		const std::size_t end = quotes ? shown.find_first_not_of('\'', i) : shown.find('\'', i);
+		const std::size_t n = std::min(end, shown.size()) - i;
+		const std::string mark = quotes ? "\"" : "'";
+		expression += (expression.empty() ? "" : ".") + mark + shown.substr(i, n) + mark;
+		i += n;
+	}
+	return expression.empty() ? "''" : expression;
+}
 
 std::string inlineData(const std::vector<std::pair<std::string, std::string>>& data)
 {
@@ -160,7 +182,7 @@ std::vector<std::string> drawFigures(
 				page,
 				{{"FIGURE", f.commands},
 				 {"TERMINAL", terminal},
-				 {"OUTPUT", f.name + "." + ext},
+				 {"OUTPUT", gnuplotString(f.name + "." + ext)},
 				 {"HEIGHT", std::to_string(f.height_px)}},
 				"page.gp");
 
@@ -178,11 +200,19 @@ std::vector<std::string> drawFigures(
 	}
 	const std::string log = (plots / "gnuplot.log").string();
 	// In the figures' folder, which a relative `dir` no longer names.
-	const std::string command =
-		"cd " + shellWord(plots.string()) + " && " + shellWord(gnuplot_path) + " figures.gp > gnuplot.log 2>&1";
-	const int status = std::system(command.c_str());
-	if (status == -1 || !WIFEXITED(status) || WEXITSTATUS(status) != 0)
-		throw PlotError("gnuplot failed on " + (plots / "figures.gp").string() + ", see " + log);
+	ProgramResult gnuplot_run;
+	try
+	{
+		gnuplot_run = runProgram({gnuplot_path, "figures.gp"}, plots.string(), log);
+	}
+	catch (const std::runtime_error& e)
+	{
+		throw PlotError(e.what());
+	}
+	if (gnuplot_run.exit_code != 0)
+		throw PlotError(
+			"gnuplot failed on " + (plots / "figures.gp").string() +
+			(gnuplot_run.output.empty() ? ", see " + log : ": " + gnuplot_run.output));
 
 	std::vector<std::string> files;
 	for (const auto& f : figures)
@@ -275,7 +305,7 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 	Fields fields = {
 		{"DATA", "$trace"},
 		{"ROWS", data},
-		{"TITLE", c.experiment.name},
+		{"TITLE", gnuplotString(c.experiment.name)},
 		{"THRESHOLD", number(1 - 2 * rho)},
 		{"WIDTH", std::to_string(K.width)},
 		{"HEIGHT", std::to_string(K.height)},

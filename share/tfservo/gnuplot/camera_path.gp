@@ -1,8 +1,8 @@
 ## (g) the camera centre's path in the robot base frame (mm, columns
 ## 20-22), coloured by frame, with its start and its end (row @LAST@).
 ## The base's z axis points down: the height -z goes up the plot.
-## @TITLE@ the experiment's name, @DATA@ the trace's data block.
-set title '@TITLE@: camera path in the robot base frame' noenhanced
+## @TITLE@ the experiment's name (a quoted gnuplot string), @DATA@ the trace's data block.
+set title @TITLE@.': camera path in the robot base frame' noenhanced
 set xlabel 'x (mm)'
 set ylabel 'y (mm)'
 set zlabel 'height -z (mm)' rotate

@@ -1,7 +1,7 @@
 ## (a) line target: rho - rho* in pixels and theta - theta* in degrees.
-## @TITLE@ the experiment's name, @DATA@ the trace's data block.
+## @TITLE@ the experiment's name (a quoted gnuplot string), @DATA@ the trace's data block.
 set xlabel 'frame'
-set title '@TITLE@: errors rho - rho* and theta - theta*' noenhanced
+set title @TITLE@.': errors rho - rho* and theta - theta*' noenhanced
 set ylabel 'rho - rho* (pixels)'
 set y2label 'theta - theta* (deg)'
 set ytics nomirror

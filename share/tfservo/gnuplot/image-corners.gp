@@ -1,8 +1,8 @@
 ## (f) corners target: the 4 corners' paths in the image, their initial and
 ## desired positions (@U0_i@, @V0_i@) and (@UD_i@, @VD_i@) in pixels, in an
 ## image of @WIDTH@ x @HEIGHT@ pixels (v down, as in the image).
-## @TITLE@ the experiment's name, @DATA@ the trace's data block.
-set title '@TITLE@: the corners in the image' noenhanced
+## @TITLE@ the experiment's name (a quoted gnuplot string), @DATA@ the trace's data block.
+set title @TITLE@.': the corners in the image' noenhanced
 set xlabel 'u (pixels)'
 set ylabel 'v (pixels)'
 set xrange [0:@WIDTH@]

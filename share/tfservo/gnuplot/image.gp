@@ -1,8 +1,8 @@
 ## (f) point target: the point's path in the image, its initial and desired
 ## positions (@U0@, @V0@) and (@UD@, @VD@) in pixels, in an image of
 ## @WIDTH@ x @HEIGHT@ pixels (v down, as in the image).
-## @TITLE@ the experiment's name, @DATA@ the trace's data block.
-set title '@TITLE@: the point in the image' noenhanced
+## @TITLE@ the experiment's name (a quoted gnuplot string), @DATA@ the trace's data block.
+set title @TITLE@.': the point in the image' noenhanced
 set xlabel 'u (pixels)'
 set ylabel 'v (pixels)'
 set xrange [0:@WIDTH@]

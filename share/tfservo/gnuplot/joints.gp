@@ -1,9 +1,9 @@
 ## (c) the normalized joint positions (q - q_end) / (q_max - q_end), with the
 ## activation thresholds +-@THRESHOLD@ = +-(1 - 2 rho) of eq. (15).
-## @TITLE@ the experiment's name, @DATA@ the trace's data block, @JOINT_CURVES@ one curve
+## @TITLE@ the experiment's name (a quoted gnuplot string), @DATA@ the trace's data block, @JOINT_CURVES@ one curve
 ## per joint of the robot (Plots.cpp: jointCurves).
 set xlabel 'frame'
-set title '@TITLE@: distance from the joint limits' noenhanced
+set title @TITLE@.': distance from the joint limits' noenhanced
 set ylabel '(q - q_{end}) / (q_{max} - q_{end})'
 set yrange [-1.05:1.05]
 plot @JOINT_CURVES@, @THRESHOLD@ with lines dt 2 lc 'black' title 'activation thresholds', -@THRESHOLD@ with lines dt 2 lc 'black' notitle

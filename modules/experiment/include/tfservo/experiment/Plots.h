@@ -36,13 +36,26 @@ struct Figure
 	int height_px = 600;  ///< 900 px wide; taller for a figure of many rows
 };
 
+/// `text` as a gnuplot string expression that gnuplot takes literally,
+/// whatever it holds: in single quotes, where gnuplot substitutes nothing
+/// (no `command` in backquotes, no @macro, no backslash escape; gnuplot 5.4,
+/// by experiment), each run of quotes it holds a string of its own in double
+/// quotes, concatenated ('it'."'".'s': gnuplot's doubled quotes inside '...'
+/// fail at a string's start and twice in a row); control characters and
+/// bytes that are not UTF-8 written as text.h's printable writes them (\n,
+/// \xHH), so that the string stays on its line and the SVG it reaches is
+/// valid XML. Every text of tfservo's figures (titles, labels, legends,
+/// tics, file names) goes through it.
+std::string gnuplotString(const std::string& text);
+
 /// The head of a figures.gp that holds named data blocks inline
 /// ($name << EOD ... EOD), so that the file redraws its figures on its own.
 std::string inlineData(const std::vector<std::pair<std::string, std::string>>& data);
 
 /// Writes DIR/figures.gp, `head` (the data) then every figure as NAME.png
 /// (900x600) and NAME.svg through share/tfservo/gnuplot/page.gp, and runs
-/// gnuplot on it in DIR (created); returns the files written. Throws
+/// gnuplot on it in DIR (created), with an argument vector (no shell);
+/// returns the files written. Throws
 /// PlotError when gnuplot or a template cannot be found or gnuplot fails
 /// (its output is in DIR/gnuplot.log). tfservo-plot's figures and a
 /// campaign's are drawn through it.
