@@ -11,6 +11,7 @@
 #include <tfservo/campaign/CampaignPlan.h>
 #include <tfservo/campaign/RunStore.h>
 #include <tfservo/config/ConfigError.h>
+#include <tfservo/core/text.h>
 #include <tfservo/executors/Campaign.h>
 #include <tfservo/executors/SlurmExecutor.h>
 
@@ -461,5 +462,58 @@ TEST(CampaignScale, SlurmSlicesAndCollectGiveTheLocalTables)
 		const auto edited = task(0);
 		EXPECT_EQ(edited.exit_code, 2);
 		EXPECT_NE(edited.err.find("expected the campaign as it was submitted"), std::string::npos) << edited.err;
+	}
+}
+
+TEST(CampaignScale, SlurmScriptsRunNoTextOfTheUsers)
+{
+	const path file = campaignFile("scripted", pairedBody("summary"));
+	const auto plan = campaign::CampaignPlan::load(file.string());
+	const path root = test::scratch("scripted");
+	// A folder whose name holds what sh would read: its words reach the
+	// program as they are (bash reads the script's command line).
+	const path out = root / "out 'q' $(touch canary) `touch canary`\n\xff";
+	executors::CampaignOptions options;
+	options.out_dir = out.string();
+	executors::SlurmOptions slurm;
+	const executors::SlurmSubmission s = executors::prepareSlurm(plan, options, slurm);
+	for (const char* script : {"campaign.sbatch", "collect.sbatch"})
+	{
+		SCOPED_TRACE(script);
+		const std::string text = test::readFile(out / "slurm" / script);
+		EXPECT_EQ(firstInvalidUtf8(text), std::string::npos);
+		EXPECT_EQ(text.find('\xff'), std::string::npos) << "every line printable";
+		// Its exec as a function that prints the words, in the folder
+		// where the substitutions would touch (a copy: quote() takes no ').
+		test::fs::copy_file(out / "slurm" / script, root / "job.sh", test::fs::copy_options::overwrite_existing);
+		const auto words =
+			test::shell("cd " + quote(root.string()) + " && bash -c 'exec() { printf \"%s|\" \"$@\"; }; . ./job.sh'");
+		ASSERT_EQ(words.exit_code, 0) << words.err;
+		const std::string mode = std::string(script) == "campaign.sbatch" ? "--slurm-task" : "--collect";
+		const std::string tail = mode == "--collect" ? "|" : "|-j|1|";
+		EXPECT_NE(words.out.find("|" + mode + "|" + out.string() + tail), std::string::npos) << words.out;
+	}
+	EXPECT_FALSE(test::fs::exists(root / "canary"));
+
+	// A line break in a #SBATCH option would end the comment and start a
+	// command: refused before anything is written.
+	const path refused = test::scratch("scripted_refused");
+	options.out_dir = refused.string();
+	for (const auto& [partition, argument] :
+		 {std::pair<std::string, std::string>{"batch\ntouch canary", ""}, {"", "--time=1:00:00\rtouch canary"}})
+	{
+		slurm.partition = partition;
+		slurm.sbatch_args = {argument};
+		try
+		{
+			executors::prepareSlurm(plan, options, slurm);
+			ADD_FAILURE() << "accepted";
+		}
+		catch (const config::ConfigError& e)
+		{
+			EXPECT_NE(std::string(e.what()).find("expected one line without control characters"), std::string::npos)
+				<< e.what();
+		}
+		EXPECT_FALSE(test::fs::exists(refused));
 	}
 }

@@ -4,6 +4,7 @@
 #include <tfservo/campaign/HtmlReport.h>
 #include <tfservo/config/ConfigText.h>
 #include <tfservo/config/readers.h>
+#include <tfservo/core/text.h>
 #include <tfservo/experiment/Plots.h>
 #include <tfservo/record/TraceReader.h>
 #include <tfservo/record/atomic_file.h>
@@ -27,9 +28,16 @@ namespace fs = std::filesystem;
 
 namespace
 {
-std::string csvField(const std::string& s)
+/// A text cell of campaign.csv (its numbers are never text cells): one
+/// line of valid UTF-8 (text.h's printable), a ' first when it begins with
+/// = + - or @, which a spreadsheet would evaluate as a formula (OWASP's
+/// rule), and in double quotes (RFC 4180, a quote doubled) when it holds a
+/// comma or a quote.
+std::string csvField(const std::string& text)
 {
-	if (s.find_first_of(",\"\n") == std::string::npos) return s;
+	std::string s = printable(text);
+	if (!s.empty() && std::string("=+-@").find(s.front()) != std::string::npos) s.insert(0, "'");
+	if (s.find_first_of(",\"") == std::string::npos) return s;
 	std::string q = "\"";
 	for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
 	return q + "\"";
@@ -147,7 +155,7 @@ void comparison(
 		diff_row += " " + (in ? cell : "(" + cell + ")") + " |";
 	}
 	for (const auto& [label, v] :
-		 {std::pair<std::string, JointVectorX>{"**" + ref.source + "**", ref.final_q}, {run_label, q}})
+		 {std::pair<std::string, JointVectorX>{"**" + markdownText(ref.source) + "**", ref.final_q}, {run_label, q}})
 	{
 		table += displayRow(label, v);
 		table.insert(table.size() - 1, " |");
@@ -172,12 +180,13 @@ std::string referencesSection(const CampaignPlan& plan, const std::vector<RunSum
 		const RunSummary& record = records[static_cast<std::size_t>(it - plan.runs.begin())];
 		const std::string outcome =
 			std::string(toString(record.status)) + ", " + std::to_string(record.frames) + " frames";
-		details += "\n- **" + ref.source + "**, run [" + ref.run + "](" + ref.run + "/summary.json)";
+		details += "\n- **" + markdownText(ref.source) + "**, run [" + markdownText(ref.run) + "](" + ref.run +
+				   "/summary.json)";
 		const std::optional<JointVectorX> q = finalPosition(out, ref.run, kJoints);
 		if (!ref.hasFinal())
 			details += " (" + outcome + ").";
 		else if (q)
-			comparison(ref, *q, ref.run + " (" + outcome + ")", table, details);
+			comparison(ref, *q, markdownText(ref.run) + " (" + outcome + ")", table, details);
 		else
 			details += ": no trace (" + outcome + ").";
 		if (!ref.fitted.empty() && it->config)
@@ -188,17 +197,19 @@ std::string referencesSection(const CampaignPlan& plan, const std::vector<RunSum
 			for (const auto& key : ref.fitted)
 			{
 				const auto dot = key.find('.');
-				details += sep + "`" + key + " = " +
-						   config::rawValue(effective, key.substr(0, dot), key.substr(dot + 1)).value_or("") + "`";
+				details += sep + markdownCode(
+									 key + " = " +
+									 config::rawValue(effective, key.substr(0, dot), key.substr(dot + 1)).value_or(""));
 				sep = ", ";
 			}
 			details += ".";
 		}
 		const std::string links = figureLinks(out, *it);
 		if (!ref.figures.empty() || !links.empty())
-			details += " Figures" + (ref.figures.empty() ? std::string() : " (paper: " + ref.figures + ")") + ": " +
+			details += " Figures" +
+					   (ref.figures.empty() ? std::string() : " (paper: " + markdownText(ref.figures) + ")") + ": " +
 					   (links.empty() ? std::string("not drawn (output.plots = false).") : links);
-		if (!ref.note.empty()) details += "\n  " + ref.note;
+		if (!ref.note.empty()) details += "\n  " + markdownText(ref.note);
 	}
 	return "\n## Against the published results\n\n"
 		   "Per published result: its row, the run's final position, their difference (tfservo - published; "
@@ -594,7 +605,7 @@ std::string campaignFigures(
 	}
 	catch (const PlotError& e)
 	{
-		md += std::string("No figures: ") + e.what() + "\n";
+		md += "No figures: " + markdownText(e.what()) + "\n";
 	}
 	return md;
 }
@@ -657,8 +668,8 @@ void statisticsSection(
 			sep = ", ";
 		}
 		md +=
-			"| " + g.label + " | " + std::to_string(g.runs.size()) + " | " + std::to_string(g.finished) + " | " +
-			std::to_string(g.successes) + " | " + percent(g.success_rate) + " | " +
+			"| " + markdownText(g.label) + " | " + std::to_string(g.runs.size()) + " | " + std::to_string(g.finished) +
+			" | " + std::to_string(g.successes) + " | " + percent(g.success_rate) + " | " +
 			(g.finished ? "[" + percent(g.success_interval.low) + ", " + percent(g.success_interval.high) + "]" : "") +
 			" | " + fmt(g.frames_median, "%.1f") + " | " + fmt(g.frames_p90, "%.1f") + " | " +
 			fmt(g.frames_max, "%.0f") + " | " + fmt(g.margin_min, "%.3g") + " | " + fmt(g.margin_p5, "%.4f") + " | " +
@@ -676,8 +687,9 @@ void statisticsSection(
 			"Groups with the same random starts, compared start by start over the starts finished in both.\n\n"
 			"| A | B | starts | A solves, B does not | B solves, A does not |\n| --- | --- | --- | --- | --- |\n";
 		for (const auto& p : stats.pairs)
-			md += "| " + stats.groups[p.a].label + " | " + stats.groups[p.b].label + " | " + std::to_string(p.starts) +
-				  " | " + std::to_string(p.a_not_b) + " | " + std::to_string(p.b_not_a) + " |\n";
+			md += "| " + markdownText(stats.groups[p.a].label) + " | " + markdownText(stats.groups[p.b].label) + " | " +
+				  std::to_string(p.starts) + " | " + std::to_string(p.a_not_b) + " | " + std::to_string(p.b_not_a) +
+				  " |\n";
 		if (stats.pairs_left_out > 0) md += "\n" + std::to_string(stats.pairs_left_out) + " more pairs are left out.\n";
 	}
 
@@ -689,13 +701,13 @@ void statisticsSection(
 		for (const auto& g : stats.groups)
 		{
 			if (g.first_failures.empty()) continue;
-			md += "\n### " + g.label + "\n\n";
+			md += "\n### " + markdownText(g.label) + "\n\n";
 			for (const std::size_t i : g.first_failures)
 			{
 				const RunSummary& r = records[i];
-				md += "- " + plan.runs[i].name + ": " + toString(r.status) + " after " + std::to_string(r.frames) +
-					  " frames, min limit margin " + fmt(r.min_limit_margin, "%.4f") + "\n  `" +
-					  rerunCommand(plan.runs[i]) + "`\n";
+				md += "- " + markdownText(plan.runs[i].name) + ": " + toString(r.status) + " after " +
+					  std::to_string(r.frames) + " frames, min limit margin " + fmt(r.min_limit_margin, "%.4f") +
+					  "\n  " + markdownCode(rerunCommand(plan.runs[i])) + "\n";
 			}
 		}
 	}
@@ -709,8 +721,8 @@ std::string writeReport(
 {
 	ReportText md(out / "report.md");
 	md += "# Campaign " + plan.name + "\n\n";
-	if (!plan.description.empty()) md += plan.description + "\n\n";
-	md += "From `" + plan.file + "`: " + std::to_string(records.size()) + " runs (";
+	if (!plan.description.empty()) md += markdownText(plan.description) + "\n\n";
+	md += "From " + markdownCode(plan.file) + ": " + std::to_string(records.size()) + " runs (";
 	std::string sep;
 	for (const auto& [status, n] : byName(countStatuses(records)))
 	{
@@ -740,8 +752,9 @@ std::string writeReport(
 		const auto& run = plan.runs[i];
 		const auto& r = records[i];
 		const std::string figures = figureLinks(out, run);
-		md += "| [" + run.name + "](" + run.name + "/summary.json) | " + joined(visibleOverrides(run), ", ") + " | " +
-			  toString(r.status) + (r.error.empty() ? "" : ": " + r.error) + " | " + std::to_string(r.frames) + " | " +
+		md += "| [" + markdownText(run.name) + "](" + run.name + "/summary.json) | " +
+			  markdownText(joined(visibleOverrides(run), ", ")) + " | " + toString(r.status) +
+			  (r.error.empty() ? "" : ": " + markdownText(r.error)) + " | " + std::to_string(r.frames) + " | " +
 			  fmt(r.final_err_px) + " | " + fmt(r.min_limit_margin) + " | " + fmt(r.wall_time_s, "%.2f") + " | " +
 			  figures + "|\n";
 	}
@@ -772,7 +785,8 @@ std::string writeReport(
 		const JointLimitsX& lim = c.robot.limits;
 		const JointUnits& units = c.robot.units;
 		const double rho = c.controller.secondary.rho;
-		md += "\n" + (c.robot.model == robot::RobotModel::Urdf ? c.robot.urdf_file + ":\n\n" : "") + jointHeader(units);
+		md += "\n" + (c.robot.model == robot::RobotModel::Urdf ? markdownText(c.robot.urdf_file) + ":\n\n" : "") +
+			  jointHeader(units);
 		md += displayRow("Joint limit max", lim.q_max, units);
 		md += displayRow("Joint limit min", lim.q_min, units);
 		md += displayRow("Initial joint position", c.robot.q_init, units);
@@ -784,8 +798,8 @@ std::string writeReport(
 			const std::optional<JointVectorX> q = finalPosition(out, run.name, c.robot.joints());
 			if (!q) continue;
 			md += displayRow(
-				"Final position: " + run.name + " (" + control::strategyName(run.config->controller) + ", " +
-					toString(records[i].status) + ", " + std::to_string(records[i].frames) + " frames)",
+				"Final position: " + markdownText(run.name) + " (" + control::strategyName(run.config->controller) +
+					", " + toString(records[i].status) + ", " + std::to_string(records[i].frames) + " frames)",
 				*q, units);
 		}
 	}

@@ -10,6 +10,7 @@
 #include <tfservo/experiment/Plots.h>
 #include <tfservo/record/atomic_file.h>
 
+#include <algorithm>
 #include <cctype>
 #include <cmath>
 #include <cstdio>
@@ -28,7 +29,7 @@ std::string htmlEscaped(const std::string& text)
 {
 	std::string out;
 	out.reserve(text.size());
-	for (const char c : text) switch (c)
+	for (const char c : printable(text)) switch (c)
 		{
 			case '&': out += "&amp;"; break;
 			case '<': out += "&lt;"; break;
@@ -56,22 +57,90 @@ std::string headingId(const std::string& heading)
 
 namespace
 {
-/// A markdown line's inline parts as HTML: `code`, **bold**, [text](target).
+bool isAsciiPunctuation(char c) { return c > 0x20 && c < 0x7F && !std::isalnum(static_cast<unsigned char>(c)); }
+
+bool isAlnum(const std::string& s, std::size_t i)
+{
+	return i < s.size() && std::isalnum(static_cast<unsigned char>(s[i]));
+}
+
+/// The length of the run of backquotes at text[i].
+std::size_t backquotes(const std::string& text, std::size_t i)
+{
+	const std::size_t end = text.find_first_not_of('`', i);
+	return (end == std::string::npos ? text.size() : end) - i;
+}
+}  // namespace
+
+std::string markdownText(const std::string& text)
+{
+	const std::string shown = printable(text);
+	std::string out;
+	for (std::size_t i = 0; i < shown.size(); ++i)
+	{
+		const char c = shown[i];
+		const bool intraword = c == '_' && i > 0 && isAlnum(shown, i - 1) && isAlnum(shown, i + 1);
+		const bool read = std::string("\\`*[]<|&~").find(c) != std::string::npos || (c == '_' && !intraword) ||
+						  (i == 0 && std::string("#>-+=").find(c) != std::string::npos);
+		if (read) out += '\\';
+		out += c;
+	}
+	return out;
+}
+
+std::string markdownCode(const std::string& text)
+{
+	const std::string shown = printable(text);
+	std::size_t longest = 0;
+	for (std::size_t i = 0; i < shown.size(); ++i)
+		if (shown[i] == '`')
+		{
+			const std::size_t n = backquotes(shown, i);
+			longest = std::max(longest, n);
+			i += n - 1;
+		}
+	const std::string fence(longest + 1, '`');
+	const bool pad = !shown.empty() && (shown.front() == '`' || shown.back() == '`');
+	return fence + (pad ? " " + shown + " " : shown) + fence;
+}
+
+namespace
+{
+/// A markdown line's inline parts as HTML: `code`, **bold**, [text](target),
+/// a backslash escape.
 std::string inlineHtml(const std::string& text)
 {
 	std::string out;
 	bool bold = false;
 	for (std::size_t i = 0; i < text.size();)
 	{
+		if (text[i] == '\\' && i + 1 < text.size() && isAsciiPunctuation(text[i + 1]))
+		{
+			out += htmlEscaped(std::string(1, text[i + 1]));
+			i += 2;
+			continue;
+		}
 		if (text[i] == '`')
 		{
-			const std::size_t end = text.find('`', i + 1);
+			// Up to the next run of as many backquotes; one space each side
+			// dropped when both are there.
+			const std::size_t n = backquotes(text, i);
+			std::size_t end = i + n;
+			while ((end = text.find(std::string(n, '`'), end)) != std::string::npos && backquotes(text, end) != n)
+				end += backquotes(text, end);
 			if (end != std::string::npos)
 			{
-				out += "<code>" + htmlEscaped(text.substr(i + 1, end - i - 1)) + "</code>";
-				i = end + 1;
+				std::string code = text.substr(i + n, end - i - n);
+				if (code.size() >= 2 && code.front() == ' ' && code.back() == ' ' &&
+					code.find_first_not_of(' ') != std::string::npos)
+					code = code.substr(1, code.size() - 2);
+				out += "<code>" + htmlEscaped(code) + "</code>";
+				i = end + n;
 				continue;
 			}
+			out += htmlEscaped(std::string(n, '`'));
+			i += n;
+			continue;
 		}
 		if (text.compare(i, 2, "**") == 0)
 		{
@@ -92,21 +161,25 @@ std::string inlineHtml(const std::string& text)
 				continue;
 			}
 		}
-		out += htmlEscaped(std::string(1, text[i]));
-		++i;
+		// A character whole (a byte that is not UTF-8 alone).
+		const std::size_t n = std::max<std::size_t>(1, utf8SequenceLength(text, i));
+		out += htmlEscaped(text.substr(i, n));
+		i += n;
 	}
 	if (bold) out += "</strong>";
 	return out;
 }
 
-/// A pipe table's row, its cells trimmed.
+/// A pipe table's row, its cells trimmed; `\|` is a cell's own.
 std::vector<std::string> tableCells(const std::string& line)
 {
 	std::vector<std::string> cells;
 	std::string cell;
 	for (std::size_t i = 1; i < line.size(); ++i)
 	{
-		if (line[i] == '|')
+		if (line[i] == '\\' && i + 1 < line.size())
+			cell += line.substr(i++, 2);
+		else if (line[i] == '|')
 		{
 			const auto first = cell.find_first_not_of(' '), last = cell.find_last_not_of(' ');
 			cells.push_back(first == std::string::npos ? "" : cell.substr(first, last - first + 1));
@@ -269,12 +342,14 @@ std::string inlineFigure(const fs::path& plots, const std::string& name)
 		   ".png\">PNG</a>)</figcaption></figure>\n";
 }
 
-/// A JSON string literal that is safe inside a <script> element.
+/// A JSON string literal that is safe inside a <script> element; a byte
+/// that is not UTF-8 as text.h's printable writes it (\xHH).
 std::string jsonString(const std::string& s)
 {
 	std::string out = "\"";
-	for (const char c : s)
+	for (std::size_t i = 0; i < s.size(); ++i)
 	{
+		const char c = s[i];
 		switch (c)
 		{
 			case '"': out += "\\\""; break;
@@ -285,15 +360,22 @@ std::string jsonString(const std::string& s)
 			case '<': out += "\\u003c"; break;
 			case '>': out += "\\u003e"; break;
 			case '&': out += "\\u0026"; break;
-			default:
-				if (static_cast<unsigned char>(c) < 0x20)
-				{
-					char buf[8];
-					std::snprintf(buf, sizeof(buf), "\\u%04x", c);
-					out += buf;
-				}
+			default: {
+				const auto byte = static_cast<unsigned char>(c);
+				const std::size_t n = utf8SequenceLength(s, i);
+				char buf[8];
+				if (byte < 0x20)
+					std::snprintf(buf, sizeof(buf), "\\u%04x", byte);
+				else if (!n)
+					std::snprintf(buf, sizeof(buf), "\\\\x%02X", byte);
 				else
-					out += c;
+				{
+					out += s.substr(i, n);
+					i += n - 1;
+					break;
+				}
+				out += buf;
+			}
 		}
 	}
 	return out + "\"";
@@ -413,12 +495,20 @@ std::string runsData(
 	for (std::size_t k = 0; k < figure_names.size(); ++k)
 		json += std::string(k ? "," : "") + jsonString(figure_names[k]);
 	json += "],\"strings\":[";
+	std::string words;
 	for (std::size_t k = 0; k < strings.strings().size(); ++k)
-		json += std::string(k ? "," : "") + jsonString(strings.strings()[k]);
-	json += "],\"name\":" + name + "],\"group\":" + group + "],\"status\":" + status + "],\"start\":" + start +
-			"],\"frames\":" + frames + "],\"err\":" + err + "],\"margin\":" + margin + "],\"limits\":" + limits +
-			"],\"scale\":" + scale + "],\"wall\":" + wall + "],\"hash\":" + hash + "],\"command\":" + command +
-			"],\"files\":" + files + "],\"error\":" + error + "]}";
+	{
+		const std::string& text = strings.strings()[k];
+		json += std::string(k ? "," : "") + jsonString(text);
+		// A string the page holds only in printable's form: its shell word
+		// from here, for the rerun command (report.js quotes the others).
+		if (printable(text) != text)
+			words += (words.empty() ? "\"" : ",\"") + std::to_string(k) + "\":" + jsonString(shellWord(text));
+	}
+	json += "],\"words\":{" + words + "},\"name\":" + name + "],\"group\":" + group + "],\"status\":" + status +
+			"],\"start\":" + start + "],\"frames\":" + frames + "],\"err\":" + err + "],\"margin\":" + margin +
+			"],\"limits\":" + limits + "],\"scale\":" + scale + "],\"wall\":" + wall + "],\"hash\":" + hash +
+			"],\"command\":" + command + "],\"files\":" + files + "],\"error\":" + error + "]}";
 	return json;
 }
 

@@ -166,6 +166,21 @@ bool ended(const std::string& state)
 		   state != "COMPLETING" && state != "SUSPENDED" && state != "REQUEUED" && state != "RESIZING";
 }
 
+/// The partition and the sbatch arguments go into the job scripts as they
+/// are, each on a #SBATCH line, which bash reads as a comment: a line break
+/// in one would end the comment and start a command of the script.
+void checkScriptLines(const SlurmOptions& slurm)
+{
+	auto check = [](const char* option, const std::string& value) {
+		for (const unsigned char c : value)
+			if (isControl(c, false))
+				throw config::ConfigError(
+					option, "", "", value, "one line without control characters (a #SBATCH line of the job scripts)");
+	};
+	check("--slurm-partition", slurm.partition);
+	for (const auto& a : slurm.sbatch_args) check("--slurm-sbatch-arg", a);
+}
+
 std::string sbatchScript(
 	const std::string& comment, const std::vector<std::string>& sbatch, const SlurmOptions& slurm,
 	const std::string& command)
@@ -286,6 +301,7 @@ int follow(
 
 SlurmSubmission prepareSlurm(const CampaignPlan& plan, const CampaignOptions& options, const SlurmOptions& slurm)
 {
+	checkScriptLines(slurm);
 	const fs::path out = fs::absolute(options.out_dir).lexically_normal();
 	SlurmSubmission s;
 	s.dir = slurmDir(options.out_dir).string();
@@ -371,7 +387,9 @@ int runSlurm(
 	const CampaignPlan& plan, const CampaignOptions& options, const SlurmOptions& slurm,
 	mrpt::system::COutputLogger& log)
 {
-	// Before anything is written: without its controller Slurm takes no job.
+	// Before anything is written: bad options, and without its controller
+	// Slurm takes no job.
+	checkScriptLines(slurm);
 	const ProgramResult ping = runProgram({"sinfo", "-h", "-o", "%P"});
 	if (ping.exit_code != 0)
 	{

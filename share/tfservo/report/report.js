@@ -63,14 +63,18 @@
     return Array.from(shared[g], (k) => data.strings[k]).join(" ");
   }
   // As tfservo's shellWord: plain when no shell treats a character of it
-  // specially, else in single quotes.
+  // specially, else in single quotes; a string with a control character or
+  // a byte that is not UTF-8 comes with its word (data.words: $'...').
   function shellWord(s) {
     if (/^[A-Za-z0-9_\-./=:,+@%]+$/.test(s)) return s;
     return "'" + s.replace(/'/g, "'\\''") + "'";
   }
   function rerunCommand(i) {
-    let command = "tfservo-run " + shellWord(data.strings[data.command[i][0]]);
-    for (const o of overrides(i)) command += " --set " + shellWord(o);
+    const words = data.command[i];
+    const quoted = (k, text) => data.words[k] ?? shellWord(text);
+    let command = "tfservo-run " + quoted(words[0], data.strings[words[0]]);
+    const texts = overrides(i);
+    for (let k = 1; k < words.length; k++) command += " --set " + quoted(words[k], texts[k - 1]);
     return command;
   }
 

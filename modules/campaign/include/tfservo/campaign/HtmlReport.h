@@ -15,13 +15,30 @@
 
 namespace tfservo::campaign
 {
-/// `text` with &, <, >, " and ' as character references.
+/// `text` with &, <, >, " and ' as character references, its control
+/// characters and bytes that are not UTF-8 as text.h's printable writes
+/// them (\n, \xHH): one line of valid UTF-8.
 std::string htmlEscaped(const std::string& text);
 
+/// `text` (a user's: a label, a value, a path, a message) as report.md's
+/// markdown shows it, literally: control characters and bytes that are not
+/// UTF-8 as text.h's printable writes them (\n, \xHH), then a backslash
+/// before each character that markdown would read: \ ` * [ ] < | & ~, an
+/// `_` unless it stands between two letters or digits (where it starts no
+/// emphasis: "q_init" stays as it is), and a # > - + = that begins the text.
+std::string markdownText(const std::string& text);
+
+/// `text` as a markdown code span, shown as it is (a command to copy):
+/// printable's form of it between runs of backquotes longer than any run it
+/// holds, padded by a space when it begins or ends with a backquote.
+std::string markdownCode(const std::string& text);
+
 /// The markdown that report.md is written in (headings, pipe tables, "- "
-/// lists with indented continuation lines, paragraphs, `code`, **bold**,
-/// [links](target), ![figures](plots/NAME.png)) as HTML. A line of figures
-/// becomes figure(NAME) for each; headings get ids (headingId).
+/// lists with indented continuation lines, paragraphs, `code` (between runs
+/// of backquotes of any length), **bold**, [links](target),
+/// ![figures](plots/NAME.png), backslash escapes of ASCII punctuation, a
+/// table's `\|` inside a cell) as HTML. A line of figures becomes
+/// figure(NAME) for each; headings get ids (headingId).
 std::string markdownToHtml(const std::string& markdown, const std::function<std::string(const std::string&)>& figure);
 
 /// A heading's id: its words in lower case joined by '-'.

@@ -115,17 +115,29 @@ inline std::string oneLine(std::string_view s)
 	return printable(out);
 }
 
-/// `s` as one word of a POSIX shell command line: as it is when it is made
-/// of characters no shell treats specially, else in single quotes.
+/// `s` as one word of a shell command line: as it is when it is made of
+/// characters no shell treats specially, else in single quotes (POSIX sh);
+/// a word with a control character or a byte that is not UTF-8 in the
+/// $'...' form with C escapes (\n, \xHH), so that the command stays one
+/// line of printable text (bash, zsh, ksh and POSIX.1-2024 sh read it back
+/// byte for byte; the commands tfservo writes are for bash).
 inline std::string shellWord(const std::string& s)
 {
 	const bool plain =
 		!s.empty() && s.find_first_not_of("abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_-./=:,+@%") ==
 						  std::string::npos;
 	if (plain) return s;
-	std::string q = "'";
-	for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
-	return q + "'";
+	if (printable(s) == s)
+	{
+		std::string q = "'";
+		for (const char c : s) q += c == '\'' ? std::string("'\\''") : std::string(1, c);
+		return q + "'";
+	}
+	// A backslash and a quote are ASCII, never part of a UTF-8 sequence:
+	// escaped first, printable leaves them as they are.
+	std::string escaped;
+	for (const char c : s) escaped += c == '\\' || c == '\'' ? std::string{'\\', c} : std::string(1, c);
+	return "$'" + printable(escaped) + "'";
 }
 
 /// A part of a one-line message as quoted: its first bytes, cut at a

@@ -56,8 +56,10 @@ struct SlurmSubmission
 /// Writes DIR/slurm/ (plan.json, the two scripts, runs/, logs/) for the
 /// runs without a final record (all of them without resume; with resume
 /// those that DIR's records lack), and clears what they replace. Throws
-/// config::ConfigError when an earlier submission is still in the queue.
-/// An empty todo writes nothing.
+/// config::ConfigError, before it writes, when an earlier submission is still
+/// in the queue or the partition or an sbatch argument holds a control
+/// character (a line break would start a command of the job scripts); every
+/// path of the scripts is quoted for sh. An empty todo writes nothing.
 SlurmSubmission prepareSlurm(
 	const campaign::CampaignPlan& plan, const CampaignOptions& options, const SlurmOptions& slurm);
 
