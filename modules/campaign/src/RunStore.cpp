@@ -1,6 +1,7 @@
 #include "tfservo/campaign/RunStore.h"
 
 #include <tfservo/campaign/CampaignResult.h>
+#include <tfservo/core/text.h>
 #include <tfservo/record/JsonLines.h>
 #include <tfservo/record/JsonWriter.h>
 #include <tfservo/record/atomic_file.h>
@@ -63,6 +64,31 @@ std::string configHash(const std::string& effective_ini)
 	char buf[20];
 	std::snprintf(buf, sizeof(buf), "%016llx", static_cast<unsigned long long>(h));
 	return buf;
+}
+
+std::string pathToJson(const std::string& absolute_path)
+{
+	if (firstInvalidUtf8(absolute_path) == std::string::npos) return absolute_path;
+	std::string text = "bytes:";
+	char hex[3];
+	for (const unsigned char c : absolute_path)
+	{
+		std::snprintf(hex, sizeof(hex), "%02x", c);
+		text += hex;
+	}
+	return text;
+}
+
+std::string pathFromJson(const std::string& text)
+{
+	static const std::string prefix = "bytes:";
+	const std::string hex = text.substr(std::min(text.size(), prefix.size()));
+	// Anything else (a hand-edited record) is taken as it is: a path not found.
+	if (text.rfind(prefix, 0) != 0 || hex.size() % 2 || hex.find_first_not_of("0123456789abcdef") != std::string::npos)
+		return text;
+	std::string path;
+	for (std::size_t i = 0; i < hex.size(); i += 2) path += static_cast<char>(std::stoi(hex.substr(i, 2), nullptr, 16));
+	return path;
 }
 
 std::string planHash(const CampaignPlan& plan)
@@ -340,7 +366,7 @@ void RunStore::writePlanRecord(const CampaignPlan& plan) const
 	}
 	nlohmann::json o;
 	// Absolute: --report-only plans the campaign again from any folder.
-	o["file"] = fs::absolute(plan.file).lexically_normal().string();
+	o["file"] = pathToJson(fs::absolute(plan.file).lexically_normal().string());
 	o["overrides"] = plan.overrides;
 	o["groups"] = groups;
 	o["runs"] = runs;

@@ -84,7 +84,7 @@ int writeFolderReports(const std::string& out_dir, mrpt::system::COutputLogger& 
 	const auto overrides = recorded->find("overrides");
 	if (file == recorded->end() || !file->is_string() || overrides == recorded->end() || !overrides->is_array())
 		throw config::ConfigError(record_file, "", "file", "", "the plan record tfservo-campaign writes");
-	const std::string campaign_file = file->get<std::string>();
+	const std::string campaign_file = campaign::pathFromJson(file->get<std::string>());
 	if (!fs::is_regular_file(campaign_file))
 		throw config::ConfigError(
 			record_file, "", "file", campaign_file, "the campaign file this folder was started with (not found)");

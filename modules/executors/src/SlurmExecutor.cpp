@@ -87,11 +87,12 @@ LoadedSubmission loadSubmission(const std::string& out_dir)
 	if (!json.is_object() || !json.contains("campaign") || !json.contains("todo"))
 		throw config::ConfigError(file.string(), "", "", "", "a plan.json written by tfservo-campaign");
 	LoadedSubmission s;
-	s.plan = CampaignPlan::load(json["campaign"].get<std::string>(), json["set"].get<std::vector<std::string>>());
+	s.plan = CampaignPlan::load(
+		campaign::pathFromJson(json["campaign"].get<std::string>()), json["set"].get<std::vector<std::string>>());
 	if (json.value("plan", std::string()) != campaign::planHash(s.plan) ||
 		json.value("runs", std::size_t{0}) != s.plan.runs.size())
 		throw config::ConfigError(
-			file.string(), "", "", json["campaign"].get<std::string>(),
+			file.string(), "", "", campaign::pathFromJson(json["campaign"].get<std::string>()),
 			"the campaign as it was submitted (its file or an experiment file changed since: submit it again)");
 	s.submission.dir = slurmDir(out_dir).string();
 	s.submission.number = json.value("submission", 1);
@@ -107,7 +108,7 @@ void writeSubmission(const CampaignPlan& plan, const SlurmSubmission& s)
 {
 	ordered_json o;
 	o["tfservo"] = kVersion;
-	o["campaign"] = fs::absolute(plan.file).lexically_normal().string();
+	o["campaign"] = campaign::pathToJson(fs::absolute(plan.file).lexically_normal().string());
 	o["set"] = plan.overrides;
 	o["runs"] = plan.runs.size();
 	o["plan"] = campaign::planHash(plan);

@@ -52,6 +52,13 @@ RunSummary recordFromRunsLine(const std::string& line);
 /// error or margin or time out of its range; "" for a sane record.
 std::string recordProblem(const nlohmann::json& json);
 
+/// An absolute path as a JSON string (the plan record, Slurm's plan.json):
+/// JSON text is UTF-8 and a Linux path any bytes, so a path that is not
+/// UTF-8 is written "bytes:" and its bytes in hex (an absolute path starts
+/// with '/'); pathFromJson reads either back, byte for byte.
+std::string pathToJson(const std::string& absolute_path);
+std::string pathFromJson(const std::string& text);
+
 /// What --resume finds changed between the plan recorded in the output
 /// folder (RunStore::writePlanRecord) and `plan`: one phrase per change
 /// (sections added or removed, runs per section added, removed or with
