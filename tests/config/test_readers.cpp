@@ -1,13 +1,19 @@
-/// INI readers: exact number round trips, inline comments, vector lengths,
-/// ranges and choices, and the closest-name suggestion for typos.
+/// INI readers: exact number round trips, inline comments, every value
+/// read written so that it reads back the same, vector lengths, ranges and
+/// choices, and the closest-name suggestion for typos.
 
+#include <tfservo/config/ConfigText.h>
 #include <tfservo/config/readers.h>
+#include <tfservo/core/text.h>
 
 #include <gtest/gtest.h>
 #include <mrpt/config/CConfigFileMemory.h>
 
 #include <cstring>
+#include <optional>
 #include <random>
+#include <string>
+#include <vector>
 
 using namespace tfservo::config;
 
@@ -129,4 +135,58 @@ TEST(Readers, WrittenValuesReadBack)
 		const mrpt::config::CConfigFileMemory back(c.getContent());
 		EXPECT_EQ(readString(back, "s", "text", "<none>"), text) << c.getContent();
 	}
+}
+
+TEST(Readers, EveryValueReadIsWrittenSoThatItReadsBackTheSame)
+{
+	// Values made of every printable ASCII character and some UTF-8 ones, at
+	// the start, in the middle and at the end, beside what the readers act
+	// on ("//", a backslash, brackets, comments after the value): each line
+	// the syntax check accepts gives a value (rawValue, as the schemas read
+	// it), which writeValue writes with a comment and without; that text
+	// passes the same check and reads back to the same value (effective.ini:
+	// `tfservo-run effective.ini` reproduces the run).
+	std::vector<std::string> characters;
+	for (char c = 0x20; c < 0x7f; ++c) characters.emplace_back(1, c);
+	for (const char* u : {"\xC3\xA9", "\xE2\x82\xAC", "\xF0\x9F\x98\x80", "\xC2\xA0"}) characters.emplace_back(u);
+	const std::vector<std::string> sides = {"", "a", "a b", "//", "\\", "[", "]", "http://x", " //", "\\ "};
+	const std::vector<std::string> ends = {"", " ; a comment", " # a comment", " // a comment"};
+	std::size_t accepted = 0, refused = 0;
+	for (const auto& c : characters)
+		for (const auto& before : sides)
+			for (const auto& after : sides)
+				for (const auto& end : ends)
+				{
+					const std::string line = before + c + after + end;
+					std::optional<std::string> value;
+					try
+					{
+						value = rawValue(ConfigText::fromText("[s]\ntext = " + line + "\n", "in.ini"), "s", "text");
+					}
+					catch (const ConfigError&)
+					{
+						++refused;
+						continue;
+					}
+					++accepted;
+					ASSERT_TRUE(value) << line;
+					for (const std::string comment : {"its doc", ""})
+					{
+						mrpt::config::CConfigFileMemory out;
+						writeValue(out, "s", "text", *value, comment);
+						try
+						{
+							const auto back = ConfigText::fromText(out.getContent(), "effective.ini");
+							ASSERT_EQ(rawValue(back, "s", "text"), value) << tfservo::printable(out.getContent());
+						}
+						catch (const ConfigError& e)
+						{
+							FAIL() << "read '" << line << "' as '" << *value << "', wrote "
+								   << tfservo::printable(out.getContent()) << ": " << e.what();
+						}
+					}
+				}
+	// Both kinds happen: the refused lines are the syntax's (a continuation).
+	EXPECT_GT(accepted, 30000u);
+	EXPECT_GT(refused, 100u);
 }

@@ -233,7 +233,15 @@ void writeValue(
 	// MRPT cuts a "// comment" only after a value, and only at the first
 	// "//": after an empty value or one holding "//" (a URL) the comment
 	// would be read as part of the value, so such a value goes without it.
-	const bool comment_reads_back = !value.empty() && value.find("//") == std::string::npos;
+	const bool comment_reads_back = !value.empty() && value.find("//") == std::string::npos && !comment.empty();
+	// A line that ends in '\' is a line continuation, refused on reading:
+	// such a value goes before a '#' comment, which rawValue cuts whatever
+	// precedes it (a value read never holds a '#').
+	if (!comment_reads_back && !value.empty() && value.back() == '\\')
+	{
+		target.write(section, key, value + " #" + (comment.empty() ? "" : " " + comment), -1, 36, "");
+		return;
+	}
 	target.write(section, key, value, -1, 36, comment_reads_back ? comment : "");
 }
 

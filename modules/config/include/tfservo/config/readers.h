@@ -114,9 +114,11 @@ std::string formatVector(const Eigen::Matrix<double, N, 1>& v)
 	return formatVector(v.data(), N);
 }
 
-/// Writes `key = value // comment` with the alignment MRPT uses; the
-/// comment is left out where MRPT would read it as part of the value (an
-/// empty value, a value holding "//").
+/// Writes `key = value // comment` with the alignment MRPT uses, so that
+/// every value rawValue can return reads back as it is: the comment is left
+/// out where MRPT would read it as part of the value (an empty value, a value
+/// holding "//"), and such a value that ends in a backslash, which would make
+/// the line a continuation, is followed by the comment after a '#'.
 void writeValue(
 	mrpt::config::CConfigFileBase& target, const std::string& section, const std::string& key, const std::string& value,
 	const std::string& comment = {});
