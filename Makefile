@@ -18,10 +18,18 @@
 #                 unit tests in build-sanitize/, then the unit tests and every
 #                 ini/paper experiment once (tests/sanitize/run.sh)
 #   make fuzz     the libFuzzer targets (INI text, controller inputs, URDF text), built
-#                 with clang in build-fuzz/, each run FUZZ_SECONDS (60) seconds
-#                 (tests/fuzz/run.sh; docs/reliability.md: longer runs)
+#                 with clang in build-fuzz/, run deterministically: each replays
+#                 every file of its corpus (tests/fuzz/corpus/<target>/, every past
+#                 finding, and the shipped files), then runs FUZZ_RUNS (100000)
+#                 inputs from the random seed FUZZ_SEED (1): the same inputs on
+#                 every run of a build, 1.5 min in all here (tests/fuzz/run.sh check)
+#   make fuzz-explore  open-ended fuzzing, FUZZ_SECONDS (300) seconds per target
+#                 from a random seed, what reaches new code kept in
+#                 build-fuzz/corpus-<target>/; a finding is fixed and its input
+#                 added to tests/fuzz/corpus/<target>/ (tests/fuzz/run.sh explore;
+#                 docs/reliability.md)
 #   make check    everything CI runs: test (the Python package's pytest
-#                 suite included), test-sanitize and fuzz
+#                 suite included), test-sanitize and fuzz (the deterministic run)
 BUILD_DIR ?= build
 JOBS ?= 2
 CMAKE_FLAGS ?=
@@ -38,7 +46,8 @@ COMMANDS := tfservo-run tfservo-campaign tfservo-plot tfservo-target tfservo-gan
 
 PREFIX ?= /usr/local
 
-.PHONY: all configure build run install test test-slow bench bench-report bench-ci test-sanitize fuzz check clean
+.PHONY: all configure build run install test test-slow bench bench-report bench-ci test-sanitize fuzz-build fuzz \
+	fuzz-explore check clean
 
 all: build
 
@@ -104,13 +113,20 @@ test-sanitize:
 	bash tests/sanitize/run.sh $(SANITIZE_DIR) $(JOBS)
 
 FUZZ_DIR ?= build-fuzz
-FUZZ_SECONDS ?= 60
+FUZZ_RUNS ?= 100000
+FUZZ_SEED ?= 1
+FUZZ_SECONDS ?= 300
 FUZZ_CXX ?= clang++-14
 
-fuzz:
+fuzz-build:
 	cmake -S tests/fuzz -B $(FUZZ_DIR) -DCMAKE_CXX_COMPILER=$(FUZZ_CXX)
 	cmake --build $(FUZZ_DIR) -j$(JOBS)
-	bash tests/fuzz/run.sh $(FUZZ_DIR) $(FUZZ_SECONDS)
+
+fuzz: fuzz-build
+	bash tests/fuzz/run.sh $(FUZZ_DIR) check $(FUZZ_RUNS) $(FUZZ_SEED)
+
+fuzz-explore: fuzz-build
+	bash tests/fuzz/run.sh $(FUZZ_DIR) explore $(FUZZ_SECONDS)
 
 check: test test-sanitize fuzz
 

@@ -3,7 +3,7 @@
 # built with clang (Debian's clang-14 and libclang-rt-14-dev), not part of
 # the main build: `make fuzz`, or
 #   cmake -S tests/fuzz -B build-fuzz -DCMAKE_CXX_COMPILER=clang++-14
-#   cmake --build build-fuzz && tests/fuzz/run.sh build-fuzz 60
+#   cmake --build build-fuzz && tests/fuzz/run.sh build-fuzz check
 # Only the sources of the INI -> configuration path (tfservo-fuzz-config),
 # of the controller (tfservo-fuzz-controller) and of the URDF loader and arm
 # model (tfservo-fuzz-urdf) are compiled in, instrumented, with
