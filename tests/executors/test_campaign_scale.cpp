@@ -11,6 +11,7 @@
 #include <tfservo/campaign/CampaignPlan.h>
 #include <tfservo/campaign/RunStore.h>
 #include <tfservo/config/ConfigError.h>
+#include <tfservo/core/text.h>
 #include <tfservo/executors/Campaign.h>
 #include <tfservo/executors/SlurmExecutor.h>
 
@@ -22,6 +23,7 @@
 #include <chrono>
 #include <cstdio>
 #include <map>
+#include <regex>
 #include <set>
 #include <sstream>
 #include <thread>
@@ -200,16 +202,15 @@ TEST(CampaignScale, ANumericGridKeyGetsASuccessFigureAgainstItsLevels)
 	const std::string script = test::readFile(out / "plots" / "figures.gp");
 	EXPECT_GT(test::fs::file_size(out / "plots" / "success_vs_experiment_latency_frames.png"), 1000u);
 	EXPECT_TRUE(test::fs::exists(out / "plots" / "frames_ecdf_experiment_latency_frames.png"));
-	for (const char* title : {"\"secondary=none\"", "\"secondary=thresholds\"", "\"sns limits=sns\""})
+	for (const char* title : {"'secondary=none'", "'secondary=thresholds'", "'sns limits=sns'"})
 		EXPECT_NE(script.find("title " + std::string(title)), std::string::npos) << title << "\n" << script;
 	// The groups' figure: each group by its short name (the sections' shared
-	// "lag" dropped, and lag_sns's one limits value), the axis zoomed to the
-	// intervals it shows.
+	// "lag" dropped, and lag_sns's one limits value) as the label of its
+	// tic, the axis zoomed to the intervals it shows.
 	const auto rate_at = script.find("$rate << EOD\n");
 	ASSERT_NE(rate_at, std::string::npos);
 	std::istringstream rate_rows(script.substr(rate_at + 13, script.find("EOD", rate_at + 13) - rate_at - 13));
 	double lowest = 1, highest = 0;
-	std::vector<std::string> names;
 	for (std::string row; std::getline(rate_rows, row);)
 	{
 		std::istringstream cells(row);
@@ -218,13 +219,22 @@ TEST(CampaignScale, ANumericGridKeyGetsASuccessFigureAgainstItsLevels)
 		cells >> k >> rate >> low >> high;
 		lowest = std::min(lowest, low);
 		highest = std::max(highest, high);
-		names.push_back(row.substr(row.find('"')));
 	}
-	ASSERT_EQ(names.size(), 9u);
-	EXPECT_EQ(names[0], "\"secondary=none experiment.latency_frames=0\"");
-	EXPECT_EQ(names[8], "\"sns experiment.latency_frames=4\"");
 	const auto title_at = script.find("set title 'Success rate per group");
 	ASSERT_NE(title_at, std::string::npos);
+	const auto tics_at = script.find("set ytics scale 0 (", title_at);
+	ASSERT_NE(tics_at, std::string::npos);
+	const std::string tics = script.substr(tics_at, script.find('\n', tics_at) - tics_at);
+	std::vector<std::string> names;
+	static const std::regex tic("('[^']*') ([0-9]+)");
+	for (std::sregex_iterator m(tics.begin(), tics.end(), tic), end; m != end; ++m)
+	{
+		EXPECT_EQ((*m)[2].str(), std::to_string(names.size()));
+		names.push_back((*m)[1].str());
+	}
+	ASSERT_EQ(names.size(), 9u);
+	EXPECT_EQ(names[0], "'secondary=none experiment.latency_frames=0'");
+	EXPECT_EQ(names[8], "'sns experiment.latency_frames=4'");
 	double x_low, x_high;
 	ASSERT_EQ(
 		std::sscanf(script.c_str() + script.find("set xrange [", title_at), "set xrange [%lf:%lf]", &x_low, &x_high),
@@ -455,5 +465,58 @@ TEST(CampaignScale, SlurmSlicesAndCollectGiveTheLocalTables)
 		const auto edited = task(0);
 		EXPECT_EQ(edited.exit_code, 2);
 		EXPECT_NE(edited.err.find("expected the campaign as it was submitted"), std::string::npos) << edited.err;
+	}
+}
+
+TEST(CampaignScale, SlurmScriptsRunNoTextOfTheUsers)
+{
+	const path file = campaignFile("scripted", pairedBody("summary"));
+	const auto plan = campaign::CampaignPlan::load(file.string());
+	const path root = test::scratch("scripted");
+	// A folder whose name holds what sh would read: its words reach the
+	// program as they are (bash reads the script's command line).
+	const path out = root / "out 'q' $(touch canary) `touch canary`\n\xff";
+	executors::CampaignOptions options;
+	options.out_dir = out.string();
+	executors::SlurmOptions slurm;
+	const executors::SlurmSubmission s = executors::prepareSlurm(plan, options, slurm);
+	for (const char* script : {"campaign.sbatch", "collect.sbatch"})
+	{
+		SCOPED_TRACE(script);
+		const std::string text = test::readFile(out / "slurm" / script);
+		EXPECT_EQ(firstInvalidUtf8(text), std::string::npos);
+		EXPECT_EQ(text.find('\xff'), std::string::npos) << "every line printable";
+		// Its exec as a function that prints the words, in the folder
+		// where the substitutions would touch (a copy: quote() takes no ').
+		test::fs::copy_file(out / "slurm" / script, root / "job.sh", test::fs::copy_options::overwrite_existing);
+		const auto words =
+			test::shell("cd " + quote(root.string()) + " && bash -c 'exec() { printf \"%s|\" \"$@\"; }; . ./job.sh'");
+		ASSERT_EQ(words.exit_code, 0) << words.err;
+		const std::string mode = std::string(script) == "campaign.sbatch" ? "--slurm-task" : "--collect";
+		const std::string tail = mode == "--collect" ? "|" : "|-j|1|";
+		EXPECT_NE(words.out.find("|" + mode + "|" + out.string() + tail), std::string::npos) << words.out;
+	}
+	EXPECT_FALSE(test::fs::exists(root / "canary"));
+
+	// A line break in a #SBATCH option would end the comment and start a
+	// command: refused before anything is written.
+	const path refused = test::scratch("scripted_refused");
+	options.out_dir = refused.string();
+	for (const auto& [partition, argument] :
+		 {std::pair<std::string, std::string>{"batch\ntouch canary", ""}, {"", "--time=1:00:00\rtouch canary"}})
+	{
+		slurm.partition = partition;
+		slurm.sbatch_args = {argument};
+		try
+		{
+			executors::prepareSlurm(plan, options, slurm);
+			ADD_FAILURE() << "accepted";
+		}
+		catch (const config::ConfigError& e)
+		{
+			EXPECT_NE(std::string(e.what()).find("expected one line without control characters"), std::string::npos)
+				<< e.what();
+		}
+		EXPECT_FALSE(test::fs::exists(refused));
 	}
 }

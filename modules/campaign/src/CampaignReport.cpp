@@ -4,11 +4,13 @@
 #include <tfservo/campaign/HtmlReport.h>
 #include <tfservo/config/ConfigText.h>
 #include <tfservo/config/readers.h>
+#include <tfservo/core/text.h>
 #include <tfservo/experiment/Plots.h>
 #include <tfservo/record/TraceReader.h>
 #include <tfservo/record/atomic_file.h>
 
 #include <algorithm>
+#include <cctype>
 #include <cmath>
 #include <cstdio>
 #include <filesystem>
@@ -20,14 +22,22 @@ namespace tfservo::campaign
 {
 using experiment::ExperimentConfig;
 using experiment::Figure;
+using experiment::gnuplotString;
 using experiment::PlotError;
 namespace fs = std::filesystem;
 
 namespace
 {
-std::string csvField(const std::string& s)
+/// A text cell of campaign.csv (its numbers are never text cells): one
+/// line of valid UTF-8 (text.h's printable), a ' first when it begins with
+/// = + - or @, which a spreadsheet would evaluate as a formula (OWASP's
+/// rule), and in double quotes (RFC 4180, a quote doubled) when it holds a
+/// comma or a quote.
+std::string csvField(const std::string& text)
 {
-	if (s.find_first_of(",\"\n") == std::string::npos) return s;
+	std::string s = printable(text);
+	if (!s.empty() && std::string("=+-@").find(s.front()) != std::string::npos) s.insert(0, "'");
+	if (s.find_first_of(",\"") == std::string::npos) return s;
 	std::string q = "\"";
 	for (const char c : s) q += c == '"' ? std::string("\"\"") : std::string(1, c);
 	return q + "\"";
@@ -145,7 +155,7 @@ void comparison(
 		diff_row += " " + (in ? cell : "(" + cell + ")") + " |";
 	}
 	for (const auto& [label, v] :
-		 {std::pair<std::string, JointVectorX>{"**" + ref.source + "**", ref.final_q}, {run_label, q}})
+		 {std::pair<std::string, JointVectorX>{"**" + markdownText(ref.source) + "**", ref.final_q}, {run_label, q}})
 	{
 		table += displayRow(label, v);
 		table.insert(table.size() - 1, " |");
@@ -170,12 +180,13 @@ std::string referencesSection(const CampaignPlan& plan, const std::vector<RunSum
 		const RunSummary& record = records[static_cast<std::size_t>(it - plan.runs.begin())];
 		const std::string outcome =
 			std::string(toString(record.status)) + ", " + std::to_string(record.frames) + " frames";
-		details += "\n- **" + ref.source + "**, run [" + ref.run + "](" + ref.run + "/summary.json)";
+		details += "\n- **" + markdownText(ref.source) + "**, run [" + markdownText(ref.run) + "](" + ref.run +
+				   "/summary.json)";
 		const std::optional<JointVectorX> q = finalPosition(out, ref.run, kJoints);
 		if (!ref.hasFinal())
 			details += " (" + outcome + ").";
 		else if (q)
-			comparison(ref, *q, ref.run + " (" + outcome + ")", table, details);
+			comparison(ref, *q, markdownText(ref.run) + " (" + outcome + ")", table, details);
 		else
 			details += ": no trace (" + outcome + ").";
 		if (!ref.fitted.empty() && it->config)
@@ -186,17 +197,19 @@ std::string referencesSection(const CampaignPlan& plan, const std::vector<RunSum
 			for (const auto& key : ref.fitted)
 			{
 				const auto dot = key.find('.');
-				details += sep + "`" + key + " = " +
-						   config::rawValue(effective, key.substr(0, dot), key.substr(dot + 1)).value_or("") + "`";
+				details += sep + markdownCode(
+									 key + " = " +
+									 config::rawValue(effective, key.substr(0, dot), key.substr(dot + 1)).value_or(""));
 				sep = ", ";
 			}
 			details += ".";
 		}
 		const std::string links = figureLinks(out, *it);
 		if (!ref.figures.empty() || !links.empty())
-			details += " Figures" + (ref.figures.empty() ? std::string() : " (paper: " + ref.figures + ")") + ": " +
+			details += " Figures" +
+					   (ref.figures.empty() ? std::string() : " (paper: " + markdownText(ref.figures) + ")") + ": " +
 					   (links.empty() ? std::string("not drawn (output.plots = false).") : links);
-		if (!ref.note.empty()) details += "\n  " + ref.note;
+		if (!ref.note.empty()) details += "\n  " + markdownText(ref.note);
 	}
 	return "\n## Against the published results\n\n"
 		   "Per published result: its row, the run's final position, their difference (tfservo - published; "
@@ -206,14 +219,6 @@ std::string referencesSection(const CampaignPlan& plan, const std::vector<RunSum
 }
 
 std::string percent(double fraction) { return fmt(100 * fraction, "%.1f") + (std::isfinite(fraction) ? " %" : ""); }
-
-/// A text cell of a gnuplot data block: double quotes, none inside.
-std::string gnuplotString(std::string s)
-{
-	for (char& c : s)
-		if (c == '"') c = '\'';
-	return "\"" + s + "\"";
-}
 
 /// A group's name in a figure: without the section kind and the
 /// controller section ("classic secondary=none" for "random.classic
@@ -372,8 +377,11 @@ std::vector<Figure> sweepFigures(
 	const std::string common = "set termoption noenhanced\n";
 	for (const Sweep& sweep : numericSweeps(stats))
 	{
+		// A part of the figures' file names: a key read back from a group's
+		// label may hold any character but a space.
 		std::string id = sweep.key;
-		std::replace(id.begin(), id.end(), '.', '_');
+		for (char& c : id)
+			if (!std::isalnum(static_cast<unsigned char>(c)) && c != '-') c = '_';
 		const auto names = legendNames(sweep);
 		const std::vector<double> levels = sweep.levels();
 		const double middle = levels[levels.size() / 2];
@@ -406,10 +414,11 @@ std::vector<Figure> sweepFigures(
 		}
 		const std::string x_label = sweep.key + (sweep.vector ? " (its first number)" : "");
 		figures.push_back(
-			{"success_vs_" + id, common + "set title 'Success rate against " + sweep.key +
-									 ", 95 % Wilson interval'\nset xlabel " + gnuplotString(x_label) +
-									 "\nset ylabel 'success rate'\n" + rateRange("y", low, high) +
-									 "set offsets graph 0.03, graph 0.03, 0, 0\n" + "set key below\n" + rate_plot});
+			{"success_vs_" + id, common + "set title " +
+									 gnuplotString("Success rate against " + sweep.key + ", 95 % Wilson interval") +
+									 "\nset xlabel " + gnuplotString(x_label) + "\nset ylabel 'success rate'\n" +
+									 rateRange("y", low, high) + "set offsets graph 0.03, graph 0.03, 0, 0\n" +
+									 "set key below\n" + rate_plot});
 		if (ecdf_plot.size() > 5)
 			figures.push_back(
 				{"frames_ecdf_" + id,
@@ -499,7 +508,9 @@ std::string campaignFigures(
 	std::vector<std::string> labels;
 	for (std::size_t k = 0; k < n; ++k) labels.push_back(stats.groups[k].label);
 	const std::vector<std::string> names = groupNames(labels);
-	std::string rate;
+	// The groups' names as the tics' labels, not as strings of the data
+	// block: a command's string is the one gnuplot reads literally.
+	std::string rate, tics;
 	double low = 1, high = 0, margin_max = 0;
 	for (std::size_t k = 0; k < n; ++k)
 	{
@@ -507,7 +518,11 @@ std::string campaignFigures(
 		if (!g.finished) continue;
 		rate += std::to_string(k) + " " + config::formatDouble(g.success_rate) + " " +
 				config::formatDouble(g.success_interval.low) + " " + config::formatDouble(g.success_interval.high) +
-				" " + gnuplotString(names[k]) + "\n";
+				"\n";
+		// A tic's label is a format (gnuplot's gprintf): its '%' doubled.
+		std::string tic;
+		for (const char c : names[k]) tic += c == '%' ? std::string("%%") : std::string(1, c);
+		tics += (tics.empty() ? "" : ", ") + gnuplotString(tic) + " " + std::to_string(k);
 		low = std::min(low, g.success_interval.low);
 		high = std::max(high, g.success_interval.high);
 	}
@@ -558,10 +573,10 @@ std::string campaignFigures(
 		 common +
 			 "set title 'Success rate per group, 95 % Wilson interval'\n"
 			 "set xlabel 'success rate (converged, no joint at a hard stop)'\n" +
-			 rateRange("x", low, high) + "set yrange [" + std::to_string(n) +
-			 " - 0.5:-0.5]\nset ytics scale 0\nset lmargin " + std::to_string(labelMargin(names)) +
+			 rateRange("x", low, high) + "set yrange [" + std::to_string(n) + " - 0.5:-0.5]\nset ytics scale 0 (" +
+			 tics + ")\nset lmargin " + std::to_string(labelMargin(names)) +
 			 "\nset grid xtics noytics\nunset key\n"
-			 "plot $rate using 2:1:3:4:yticlabels(5) with xerrorbars pt 7 ps 1.2 lw 2",
+			 "plot $rate using 2:1:3:4 with xerrorbars pt 7 ps 1.2 lw 2",
 		 std::max(600, 120 + 22 * static_cast<int>(n))},
 		{"frames_ecdf",
 		 common +
@@ -590,7 +605,7 @@ std::string campaignFigures(
 	}
 	catch (const PlotError& e)
 	{
-		md += std::string("No figures: ") + e.what() + "\n";
+		md += "No figures: " + markdownText(e.what()) + "\n";
 	}
 	return md;
 }
@@ -653,8 +668,8 @@ void statisticsSection(
 			sep = ", ";
 		}
 		md +=
-			"| " + g.label + " | " + std::to_string(g.runs.size()) + " | " + std::to_string(g.finished) + " | " +
-			std::to_string(g.successes) + " | " + percent(g.success_rate) + " | " +
+			"| " + markdownText(g.label) + " | " + std::to_string(g.runs.size()) + " | " + std::to_string(g.finished) +
+			" | " + std::to_string(g.successes) + " | " + percent(g.success_rate) + " | " +
 			(g.finished ? "[" + percent(g.success_interval.low) + ", " + percent(g.success_interval.high) + "]" : "") +
 			" | " + fmt(g.frames_median, "%.1f") + " | " + fmt(g.frames_p90, "%.1f") + " | " +
 			fmt(g.frames_max, "%.0f") + " | " + fmt(g.margin_min, "%.3g") + " | " + fmt(g.margin_p5, "%.4f") + " | " +
@@ -672,8 +687,9 @@ void statisticsSection(
 			"Groups with the same random starts, compared start by start over the starts finished in both.\n\n"
 			"| A | B | starts | A solves, B does not | B solves, A does not |\n| --- | --- | --- | --- | --- |\n";
 		for (const auto& p : stats.pairs)
-			md += "| " + stats.groups[p.a].label + " | " + stats.groups[p.b].label + " | " + std::to_string(p.starts) +
-				  " | " + std::to_string(p.a_not_b) + " | " + std::to_string(p.b_not_a) + " |\n";
+			md += "| " + markdownText(stats.groups[p.a].label) + " | " + markdownText(stats.groups[p.b].label) + " | " +
+				  std::to_string(p.starts) + " | " + std::to_string(p.a_not_b) + " | " + std::to_string(p.b_not_a) +
+				  " |\n";
 		if (stats.pairs_left_out > 0) md += "\n" + std::to_string(stats.pairs_left_out) + " more pairs are left out.\n";
 	}
 
@@ -685,13 +701,13 @@ void statisticsSection(
 		for (const auto& g : stats.groups)
 		{
 			if (g.first_failures.empty()) continue;
-			md += "\n### " + g.label + "\n\n";
+			md += "\n### " + markdownText(g.label) + "\n\n";
 			for (const std::size_t i : g.first_failures)
 			{
 				const RunSummary& r = records[i];
-				md += "- " + plan.runs[i].name + ": " + toString(r.status) + " after " + std::to_string(r.frames) +
-					  " frames, min limit margin " + fmt(r.min_limit_margin, "%.4f") + "\n  `" +
-					  rerunCommand(plan.runs[i]) + "`\n";
+				md += "- " + markdownText(plan.runs[i].name) + ": " + toString(r.status) + " after " +
+					  std::to_string(r.frames) + " frames, min limit margin " + fmt(r.min_limit_margin, "%.4f") +
+					  "\n  " + markdownCode(rerunCommand(plan.runs[i])) + "\n";
 			}
 		}
 	}
@@ -705,8 +721,8 @@ std::string writeReport(
 {
 	ReportText md(out / "report.md");
 	md += "# Campaign " + plan.name + "\n\n";
-	if (!plan.description.empty()) md += plan.description + "\n\n";
-	md += "From `" + plan.file + "`: " + std::to_string(records.size()) + " runs (";
+	if (!plan.description.empty()) md += markdownText(plan.description) + "\n\n";
+	md += "From " + markdownCode(plan.file) + ": " + std::to_string(records.size()) + " runs (";
 	std::string sep;
 	for (const auto& [status, n] : byName(countStatuses(records)))
 	{
@@ -736,8 +752,9 @@ std::string writeReport(
 		const auto& run = plan.runs[i];
 		const auto& r = records[i];
 		const std::string figures = figureLinks(out, run);
-		md += "| [" + run.name + "](" + run.name + "/summary.json) | " + joined(visibleOverrides(run), ", ") + " | " +
-			  toString(r.status) + (r.error.empty() ? "" : ": " + r.error) + " | " + std::to_string(r.frames) + " | " +
+		md += "| [" + markdownText(run.name) + "](" + run.name + "/summary.json) | " +
+			  markdownText(joined(visibleOverrides(run), ", ")) + " | " + toString(r.status) +
+			  (r.error.empty() ? "" : ": " + markdownText(r.error)) + " | " + std::to_string(r.frames) + " | " +
 			  fmt(r.final_err_px) + " | " + fmt(r.min_limit_margin) + " | " + fmt(r.wall_time_s, "%.2f") + " | " +
 			  figures + "|\n";
 	}
@@ -768,7 +785,8 @@ std::string writeReport(
 		const JointLimitsX& lim = c.robot.limits;
 		const JointUnits& units = c.robot.units;
 		const double rho = c.controller.secondary.rho;
-		md += "\n" + (c.robot.model == robot::RobotModel::Urdf ? c.robot.urdf_file + ":\n\n" : "") + jointHeader(units);
+		md += "\n" + (c.robot.model == robot::RobotModel::Urdf ? markdownText(c.robot.urdf_file) + ":\n\n" : "") +
+			  jointHeader(units);
 		md += displayRow("Joint limit max", lim.q_max, units);
 		md += displayRow("Joint limit min", lim.q_min, units);
 		md += displayRow("Initial joint position", c.robot.q_init, units);
@@ -780,8 +798,8 @@ std::string writeReport(
 			const std::optional<JointVectorX> q = finalPosition(out, run.name, c.robot.joints());
 			if (!q) continue;
 			md += displayRow(
-				"Final position: " + run.name + " (" + control::strategyName(run.config->controller) + ", " +
-					toString(records[i].status) + ", " + std::to_string(records[i].frames) + " frames)",
+				"Final position: " + markdownText(run.name) + " (" + control::strategyName(run.config->controller) +
+					", " + toString(records[i].status) + ", " + std::to_string(records[i].frames) + " frames)",
 				*q, units);
 		}
 	}

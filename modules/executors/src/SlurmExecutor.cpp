@@ -87,11 +87,12 @@ LoadedSubmission loadSubmission(const std::string& out_dir)
 	if (!json.is_object() || !json.contains("campaign") || !json.contains("todo"))
 		throw config::ConfigError(file.string(), "", "", "", "a plan.json written by tfservo-campaign");
 	LoadedSubmission s;
-	s.plan = CampaignPlan::load(json["campaign"].get<std::string>(), json["set"].get<std::vector<std::string>>());
+	s.plan = CampaignPlan::load(
+		campaign::pathFromJson(json["campaign"].get<std::string>()), json["set"].get<std::vector<std::string>>());
 	if (json.value("plan", std::string()) != campaign::planHash(s.plan) ||
 		json.value("runs", std::size_t{0}) != s.plan.runs.size())
 		throw config::ConfigError(
-			file.string(), "", "", json["campaign"].get<std::string>(),
+			file.string(), "", "", campaign::pathFromJson(json["campaign"].get<std::string>()),
 			"the campaign as it was submitted (its file or an experiment file changed since: submit it again)");
 	s.submission.dir = slurmDir(out_dir).string();
 	s.submission.number = json.value("submission", 1);
@@ -107,7 +108,7 @@ void writeSubmission(const CampaignPlan& plan, const SlurmSubmission& s)
 {
 	ordered_json o;
 	o["tfservo"] = kVersion;
-	o["campaign"] = fs::absolute(plan.file).lexically_normal().string();
+	o["campaign"] = campaign::pathToJson(fs::absolute(plan.file).lexically_normal().string());
 	o["set"] = plan.overrides;
 	o["runs"] = plan.runs.size();
 	o["plan"] = campaign::planHash(plan);
@@ -164,6 +165,21 @@ bool ended(const std::string& state)
 {
 	return !state.empty() && state != "PENDING" && state != "RUNNING" && state != "CONFIGURING" &&
 		   state != "COMPLETING" && state != "SUSPENDED" && state != "REQUEUED" && state != "RESIZING";
+}
+
+/// The partition and the sbatch arguments go into the job scripts as they
+/// are, each on a #SBATCH line, which bash reads as a comment: a line break
+/// in one would end the comment and start a command of the script.
+void checkScriptLines(const SlurmOptions& slurm)
+{
+	auto check = [](const char* option, const std::string& value) {
+		for (const unsigned char c : value)
+			if (isControl(c, false))
+				throw config::ConfigError(
+					option, "", "", value, "one line without control characters (a #SBATCH line of the job scripts)");
+	};
+	check("--slurm-partition", slurm.partition);
+	for (const auto& a : slurm.sbatch_args) check("--slurm-sbatch-arg", a);
 }
 
 std::string sbatchScript(
@@ -286,6 +302,7 @@ int follow(
 
 SlurmSubmission prepareSlurm(const CampaignPlan& plan, const CampaignOptions& options, const SlurmOptions& slurm)
 {
+	checkScriptLines(slurm);
 	const fs::path out = fs::absolute(options.out_dir).lexically_normal();
 	SlurmSubmission s;
 	s.dir = slurmDir(options.out_dir).string();
@@ -371,7 +388,9 @@ int runSlurm(
 	const CampaignPlan& plan, const CampaignOptions& options, const SlurmOptions& slurm,
 	mrpt::system::COutputLogger& log)
 {
-	// Before anything is written: without its controller Slurm takes no job.
+	// Before anything is written: bad options, and without its controller
+	// Slurm takes no job.
+	checkScriptLines(slurm);
 	const ProgramResult ping = runProgram({"sinfo", "-h", "-o", "%P"});
 	if (ping.exit_code != 0)
 	{
