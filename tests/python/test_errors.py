@@ -10,6 +10,7 @@ import subprocess
 import sys
 import textwrap
 import time
+import warnings
 
 import numpy
 import pytest
@@ -288,3 +289,34 @@ def test_ctrl_c_while_a_campaign_is_planned_stops_it_at_once(call, tmp_path):
     assert said["raised"] is True and said["result"] == "None", said
     assert said["s"] < 6.0, said
     assert os.listdir(tmp_path / "campaign") == []
+
+
+def test_a_key_set_where_it_has_no_effect_is_a_config_warning(tmp_path):
+    """Each entry point that reads settings warns, as the commands print,
+    of a key whose value cannot act (sns_ddq_max without limits = sns), and
+    of none where it acts or stands at its default."""
+    quick = {"features.source": "projection", "experiment.max_frames": 3, "output.rawlog": "false"}
+    with pytest.warns(tfservo.ConfigWarning, match=r"\[controller\] sns_ddq_max = '\[2 2 2 90 90 90\]' has no effect "
+                                                    r"with limits = soft \(it acts with limits = sns\)"):
+        tfservo.run("paper/table1_thresholds.ini", set=dict(quick, **{"controller.sns_ddq_max": "[2 2 2 90 90 90]"}))
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tfservo.ConfigWarning)
+        tfservo.run("paper/table1_thresholds.ini",
+                    set=dict(quick, **{"controller.limits": "sns", "controller.sns_ddq_max": "[2 2 2 90 90 90]"}))
+        tfservo.run("paper/table1_thresholds.ini", set=dict(quick, **{"controller.sns_ddq_max": "[1 1 1 180 180 180]"}))
+        tfservo.Controller(7, -numpy.ones(7), numpy.ones(7), settings={"limits": "sns", "sns_ddq_max": "[9 9 9 9 9 9 9]"},
+                           dq_max=numpy.ones(7))
+    with pytest.warns(tfservo.ConfigWarning, match=r"\[kalman\] process_noise = '0\.2' has no effect with "
+                                                    r"\[controller\] target_motion = none"):
+        tfservo.Controller(6, -numpy.ones(6), numpy.ones(6), settings={"kalman.process_noise": 0.2})
+    with warnings.catch_warnings():
+        warnings.simplefilter("error", tfservo.ConfigWarning)
+        with pytest.raises(tfservo.ConfigWarning):
+            tfservo.Session("paper/table1_thresholds.ini", set=dict(quick, **{"controller.alpha": 2}))
+    campaign = tmp_path / "inert.ini"
+    campaign.write_text("[campaign]\nname = inert\n[random.starts]\nbase = %s\ncount = 3\ncontroller.sns_margin = 0.2\n"
+                        "set = [features.source=projection output.rawlog=false output.scene3d=false "
+                        "experiment.max_frames=3]\n" % os.path.join(tfservo.share_dir, "ini", "paper",
+                                                                    "table1_thresholds.ini"))
+    with pytest.warns(tfservo.ConfigWarning, match=r"sns_margin = '0\.2' has no effect with limits = soft .* \(3 runs\)"):
+        tfservo.run_campaign(str(campaign), out=str(tmp_path / "out"))

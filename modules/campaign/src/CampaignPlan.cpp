@@ -510,6 +510,14 @@ PublishedResult::PublishedResult()
 	final_q.setConstant(std::numeric_limits<double>::quiet_NaN());
 }
 
+std::vector<std::string> CampaignPlan::warningLines() const
+{
+	std::vector<std::string> lines;
+	for (const auto& [warning, runs] : warnings)
+		lines.push_back(warning + " (" + std::to_string(runs) + (runs == 1 ? " run)" : " runs)"));
+	return lines;
+}
+
 std::string CampaignPlan::defaultOutDir() const { return (fs::path("out") / name).string(); }
 
 CampaignPlan CampaignPlan::load(

@@ -126,9 +126,8 @@ void CampaignApp::initialize(int argc, const char** argv)
 	slurm_.wait = wait.getValue();
 
 	plan_ = campaign::CampaignPlan::load(config::resolveIniFile(ini.getValue()).string(), set.getValue());
-	for (const auto& [warning, runs] : plan_->warnings)
-		std::fprintf(
-			stderr, "tfservo-campaign: warning: %s (%zu run%s)\n", warning.c_str(), runs, runs == 1 ? "" : "s");
+	for (const std::string& w : plan_->warningLines())
+		std::fprintf(stderr, "tfservo-campaign: warning: %s\n", w.c_str());
 	options_.out_dir = out.isSet() ? out.getValue() : plan_->defaultOutDir();
 	experiment::checkOutputFolder(options_.out_dir, "--out");
 	checkRunPaths();

@@ -218,6 +218,8 @@ ExperimentConfig defaultsOf(const ExperimentConfig& c)
 		d.robot.model = c.robot.model;
 		d.robot.adoptChain(c.robot.chain);
 	}
+	// tfservo.Controller's joints are no robot's (no chain).
+	d.robot.units = c.robot.units;
 	d.prepareSection(d.controller);
 	return d;
 }

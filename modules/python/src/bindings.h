@@ -27,6 +27,11 @@ void bindCampaigns(py::module_& m);
 experiment::ExperimentConfig loadConfig(
 	const std::string& ini, const std::vector<std::string>& overrides, const std::string& name);
 
+/// Each line a tfservo.ConfigWarning (a key set where it has no effect: the
+/// work goes on without it); raises when the warnings filter makes it an
+/// error.
+void warnOfKeys(const std::vector<std::string>& lines);
+
 /// A SIGINT that Python's own handler took, after the caller's last
 /// bytecode and before `stop`'s handler, is `stop`'s: Python would raise it
 /// only once the work had ended, without its result.

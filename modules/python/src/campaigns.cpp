@@ -152,6 +152,7 @@ py::tuple runCampaign(
 	experiment::SignalStop stop;
 	takePendingInterrupt(stop);
 	const CampaignPlan plan = planOf(ini, overrides, stop);
+	warnOfKeys(plan.warningLines());
 	executors::CampaignOptions options;
 	options.out_dir = out.empty() ? plan.defaultOutDir() : out;
 	experiment::checkOutputFolder(options.out_dir, "out");

@@ -5,6 +5,7 @@
 #include <tfservo/config/ConfigText.h>
 #include <tfservo/control/ControllerSchema.h>
 #include <tfservo/control/TaskFunctionController.h>
+#include <tfservo/experiment/KeyConditions.h>
 
 #include <algorithm>
 #include <memory>
@@ -42,6 +43,14 @@ Settings loadSettings(const std::vector<std::string>& overrides, const JointUnit
 	Settings s{control::ControllerOptions(joints), {}};
 	control::controllerSchema().load(s.controller, text, "controller");
 	control::kalmanSchema().load(s.kalman, text, "kalman");
+	// A setting where it has no effect, as in a file.
+	experiment::ExperimentConfig c;
+	c.robot.units = joints;
+	c.controller = s.controller;
+	c.kalman = s.kalman;
+	std::vector<std::string> lines;
+	for (const auto& w : experiment::inertKeyWarnings(c, text, overrides)) lines.push_back(w.text);
+	warnOfKeys(lines);
 	return s;
 }
 

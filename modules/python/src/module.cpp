@@ -21,6 +21,7 @@ namespace
 /// interpreter keeps the module).
 PyObject* config_error = nullptr;
 PyObject* run_error = nullptr;
+PyObject* config_warning = nullptr;
 
 /// The folder of this extension's own file.
 std::filesystem::path extensionFile()
@@ -47,8 +48,19 @@ void raiseConfigError(const config::ConfigError& e)
 experiment::ExperimentConfig loadConfig(
 	const std::string& ini, const std::vector<std::string>& overrides, const std::string& name)
 {
-	if (ini.empty()) return experiment::ExperimentConfig::fromText("[experiment]\nname = python\n", name, overrides);
-	return experiment::ExperimentConfig::load(config::resolveIniFile(ini).string(), overrides);
+	experiment::ExperimentConfig c =
+		ini.empty() ? experiment::ExperimentConfig::fromText("[experiment]\nname = python\n", name, overrides)
+					: experiment::ExperimentConfig::load(config::resolveIniFile(ini).string(), overrides);
+	std::vector<std::string> lines;
+	for (const auto& w : c.warnings) lines.push_back(w.text);
+	warnOfKeys(lines);
+	return c;
+}
+
+void warnOfKeys(const std::vector<std::string>& lines)
+{
+	for (const std::string& line : lines)
+		if (PyErr_WarnEx(config_warning, line.c_str(), 2) != 0) throw py::error_already_set();
 }
 
 void takePendingInterrupt(experiment::SignalStop& stop)
@@ -95,7 +107,13 @@ PYBIND11_MODULE(_tfservo, m)
 		"tfservo.RunError",
 		"A run that failed once started (a write error, the model's own error); its summary.json says so.",
 		PyExc_RuntimeError, nullptr);
+	python::config_warning = PyErr_NewExceptionWithDoc(
+		"tfservo.ConfigWarning",
+		"A key set where it has no effect (sns_ddq_max without limits = sns, ...): the run goes on without it, "
+		"as the commands' warning says on stderr.",
+		PyExc_UserWarning, nullptr);
 	m.attr("ConfigError") = py::handle(python::config_error);
+	m.attr("ConfigWarning") = py::handle(python::config_warning);
 	m.attr("RunError") = py::handle(python::run_error);
 	py::register_exception_translator([](std::exception_ptr p) {
 		try

@@ -27,11 +27,11 @@ import json as _json
 import os as _os
 
 from . import _tfservo
-from ._tfservo import ConfigError, Kinematics, RunError, StepReport, wilson_interval
+from ._tfservo import ConfigError, ConfigWarning, Kinematics, RunError, StepReport, wilson_interval
 
 __version__ = _tfservo.__version__
 __all__ = [
-    "ConfigError", "RunError", "StepReport", "Kinematics", "Run", "Session", "Controller", "Robot",
+    "ConfigError", "ConfigWarning", "RunError", "StepReport", "Kinematics", "Run", "Session", "Controller", "Robot",
     "CampaignResult", "Runs", "run", "run_campaign", "load_runs", "wilson_interval", "campaign_statistics",
     "paired_comparisons", "share_dir",
 ]

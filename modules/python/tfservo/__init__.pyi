@@ -21,6 +21,8 @@ class ConfigError(ValueError):
     expected: str
     message: str
 
+class ConfigWarning(UserWarning): ...
+
 class RunError(RuntimeError): ...
 
 class StepReport:

@@ -136,6 +136,8 @@ struct CampaignPlan
 	/// with the number of runs it concerns; the runs' configurations keep
 	/// none.
 	std::vector<std::pair<std::string, std::size_t>> warnings;
+	/// Each warning as a line to show: "... (N runs)".
+	std::vector<std::string> warningLines() const;
 
 	/// Reads and checks the campaign file (config::ConfigError: exit 2,
 	/// nothing run) with `overrides` "SECTION.KEY=VALUE" applied (SECTION
