@@ -51,7 +51,7 @@ tfservo_fuzz_target(tfservo-fuzz-config fuzz_config.cpp
     robot/src/RobotOptions.cpp robot/src/UrdfChain.cpp robot/src/xml_nesting.cpp
     control/src/ControllerSchema.cpp vision/src/VisionSchema.cpp vision/src/TargetOptions.cpp
     vision/src/FeatureOptions.cpp vision/src/line_convention.cpp vision/src/projection.cpp
-    experiment/src/ExperimentOptions.cpp experiment/src/ExperimentConfig.cpp
+    experiment/src/ExperimentOptions.cpp experiment/src/ExperimentConfig.cpp experiment/src/KeyConditions.cpp
     record/src/JsonWriter.cpp record/src/atomic_file.cpp
   MODULES core config robot control vision record experiment)
 target_link_libraries(tfservo-fuzz-config PRIVATE
