@@ -21,3 +21,6 @@ tfservo_add_test(test_joint_keys.cpp LIBS tfservo::experiment)
 tfservo_add_test(test_key_effects.cpp LIBS tfservo::experiment nlohmann_json::nlohmann_json LABELS keys)
 # One writer per output folder, within a process and across a fork.
 tfservo_add_test(test_output_lock.cpp LIBS tfservo::experiment)
+# The closed loop's parts alone (plant, feature source, task, accumulator,
+# clock), and its seams each with a part of CONTRIBUTING.md's recipes.
+tfservo_add_test(test_loop_parts.cpp LIBS tfservo::experiment)

@@ -3,13 +3,13 @@
 #include <tfservo/control/TaskFunctionController.h>
 #include <tfservo/core/random.h>
 #include <tfservo/core/text.h>
-#include <tfservo/experiment/FeatureExtractor.h>
 #include <tfservo/experiment/OutputFolder.h>
+#include <tfservo/experiment/RunAccumulator.h>
+#include <tfservo/experiment/VisualTask.h>
 #include <tfservo/record/JsonWriter.h>
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceWriter.h>
 #include <tfservo/record/atomic_file.h>
-#include <tfservo/robot/ControllerBelief.h>
 #include <tfservo/robot/Robot.h>
 #include <tfservo/viz/Overlay.h>
 #include <tfservo/viz/RunScene.h>
@@ -40,24 +40,6 @@ bool manipulability(const ExperimentConfig& c)
 	return c.controller.secondary.singularity_measure == SingularityMeasure::Manipulability;
 }
 
-/// The stop test's image error of a found target into f.err_px and
-/// f.err_theta_rad: point |P - Pd| in pixels, line |rho - rho*| fx and the
-/// theta error, corners the largest |P - Pd| of the four; in the pixels of
-/// the controller's intrinsics K, where its goal is.
-void setImageError(const ExperimentConfig& c, const vision::Intrinsics& K, FrameRecord& f)
-{
-	const auto& error = f.error;
-	if (isLine(c))
-	{
-		f.err_px = std::abs(error[0]) * K.fx;
-		f.err_theta_rad = std::abs(error[1]);
-		return;
-	}
-	f.err_px = std::hypot(K.fx * error[0], K.fy * error[1]);
-	for (int i = 2; i + 1 < error.size(); i += 2)
-		f.err_px = std::max(f.err_px, std::hypot(K.fx * error[i], K.fy * error[i + 1]));
-}
-
 /// The time from which the target stays still (0 for a static target,
 /// infinity if its last segment moves): a run cannot converge before it.
 double restTime(const vision::TargetOptions& target)
@@ -65,14 +47,6 @@ double restTime(const vision::TargetOptions& target)
 	if (target.motion_schedule.empty()) return 0;
 	const auto& last = target.motion_schedule.back();
 	return last.v_mps.norm() > 0 ? std::numeric_limits<double>::infinity() : last.t_s;
-}
-
-bool targetMovesAt(const vision::TargetOptions& target, double t)
-{
-	const vision::MotionSegment* active = nullptr;
-	for (const auto& seg : target.motion_schedule)
-		if (seg.t_s <= t) active = &seg;
-	return active && active->v_mps.norm() > 0;
 }
 
 StopRule stopRule(const ExperimentConfig& c)
@@ -252,8 +226,8 @@ class Recorder
 
 }  // namespace
 
-/// The closed loop's state between frames: what run() used to keep on its
-/// stack, in the same order of construction.
+/// The closed loop's state between frames: its parts, built once in this
+/// order, and the frame under way.
 struct ExperimentSession::Impl
 {
 	const ExperimentConfig& c;
@@ -262,38 +236,24 @@ struct ExperimentSession::Impl
 	std::string out_dir;
 	std::chrono::steady_clock::time_point wall_start = std::chrono::steady_clock::now();
 	bool out_dir_ready = prepareOutDir();
-	std::unique_ptr<robot::Robot> robot = robot::makeRobot(c.robot);
-	Eigen::Isometry3d fMc_init = robot->kinematics(c.controller.secondary.singularity_measure, false).fMc;
-	FeatureExtractor extractor{c.camera, c.target, c.features, c.experiment.seed};
+	std::unique_ptr<Clock> clock;
+	std::unique_ptr<Plant> plant;
+	std::unique_ptr<FeatureSource> source;
+	std::unique_ptr<VisualTask> visual_task = makeVisualTask(c);
 	std::unique_ptr<ControlLaw> controller = makeControlLaw(c);
 	Recorder recorder;
-
-	double dt = c.experiment.frame_period_s;
-	vision::FeatureOptions::Corners corners_star =
-		isCorners(c) ? c.features.desiredCorners(c.target.size_m) : vision::FeatureOptions::Corners{};
-	control::TaskVector s_star = desired();
 	StopRule stop_rule = stopRule(c);
+	RunAccumulator accumulator{c};
 	RunSummary summary;
-	double moving_err_sum = 0;
-	int moving_frames = 0;
-	FrameRecord f;
-	/// The last frame's measurement (the extractor's, valid until the next).
-	const vision::FeatureMeasurement* m = nullptr;
-	control::Task task;
-	/// The rates the robot applied in the last step (the controller's q dot).
-	JointVectorX qdot_applied = JointVectorX::Zero(c.robot.joints());
-	/// latency_frames: the commands on their way, frame k's in slot
-	/// k % (latency + 1); zero until the first arrives.
-	std::vector<JointVectorX> commands_in_flight{
-		static_cast<std::size_t>(c.experiment.latency_frames + 1), JointVectorX::Zero(c.robot.joints())};
-	/// frame_drop_rate: its own stream, so that the image noise is the same.
-	std::mt19937_64 drops = seededStream(c.experiment.seed, 0xd5u);
-	robot::ControllerBelief belief{c.robot, c.experiment.seed};
-	const vision::Intrinsics controller_K = c.camera.controllerIntrinsics();
-	const vision::FeatureMeasurement dropped{};
 	ExperimentSession::MeasurementFilter filter;
-	vision::FeatureMeasurement filtered;
+
+	// The frame under way.
 	int k = 0;	///< the next frame
+	FrameRecord f;
+	/// The frame's measurement (the source's, or `filtered`), valid until the next.
+	const vision::FeatureMeasurement* m = nullptr;
+	vision::FeatureMeasurement filtered;
+	control::Task task;
 	bool ended = false;
 	/// What a StopDeadline writes from its thread while a frame is under
 	/// way: the summary as of the last complete frame, and whether
@@ -306,60 +266,37 @@ struct ExperimentSession::Impl
 
 	Impl(
 		const ExperimentConfig& config, const std::string& dir, const std::atomic<bool>* stop_request,
-		mrpt::system::COutputLogger& logger)
-		: c(config), stop(stop_request), log(logger), out_dir(dir), recorder(c, out_dir, mrpt::Clock::now())
+		mrpt::system::COutputLogger& logger, LoopParts& parts)
+		: c(config),
+		  stop(stop_request),
+		  log(logger),
+		  out_dir(dir),
+		  clock(parts.clock ? std::move(parts.clock) : std::make_unique<SimulatedClock>(c.experiment.frame_period_s)),
+		  plant(givenPlant(c, parts)),
+		  // The target is placed from the camera's first pose (pose_frame = camera_init).
+		  source(parts.source ? std::move(parts.source) : std::make_unique<SimulatedSource>(c, plant->sense().fMc)),
+		  recorder(c, out_dir, mrpt::Clock::now())
 	{
 		summary.name = c.experiment.name;
 		summary.status = RunStatus::Running;
 		summary.q_init = c.robot.q_init;
-		summary.min_limit_margin = 0.5;	 // the largest margin there is: the middle of every range
-		f.s_star = s_star;
+		accumulator.gatheredInto(summary);
+		f.s_star = visual_task->desired();
 		f.q = c.robot.q_init;
 		f.err_px = std::nan("");
 		published = summarized();
 		for (const std::string& w : recorder.warnings()) log.logStr(mrpt::system::LVL_WARN, w);
 	}
 
-	/// s*: the one feature, or the 4 desired corners stacked.
-	control::TaskVector desired() const
+	static std::unique_ptr<Plant> givenPlant(const ExperimentConfig& c, LoopParts& parts)
 	{
-		control::TaskVector d(isCorners(c) ? 8 : 2);
-		if (!isCorners(c)) return d = c.features.desiredFeature(c.target.type);
-		for (int i = 0; i < 4; ++i) d.segment<2>(2 * i) = corners_star.s[i];
-		return d;
-	}
-
-	/// The task of a found measurement. With depth_source = true the
-	/// controller takes the scene's truth; a goal's depth that the file does
-	/// not give (all but corners with desired_pose) is the current one.
-	void buildTask(const vision::FeatureMeasurement& m)
-	{
-		task.clear();
-		// depth_scale: every depth the controller is given, off by that factor.
-		const double scale = c.controller.depth_scale;
-		if (isLine(c))
-		{
-			const Eigen::Vector4d plane(m.plane[0], m.plane[1], m.plane[2], scale * m.plane[3]);
-			task.add(control::Feature::line(m.s, s_star, plane, plane));
-		}
-		else if (!isCorners(c))
-			task.add(control::Feature::point(m.s, s_star, scale * m.depth_m, scale * m.depth_m));
-		else
-			for (int i = 0; i < 4; ++i)
-			{
-				const double Z = m.corner_depth_m[i], Z_star = corners_star.depth_m[i];
-				task.add(control::Feature::point(
-					m.corners[i], corners_star.s[i], scale * Z, scale * (std::isnan(Z_star) ? Z : Z_star)));
-			}
-	}
-
-	/// The measured features as trace.csv and the rawlog write them.
-	control::TaskVector measured(const vision::FeatureMeasurement& m) const
-	{
-		if (!isCorners(c)) return m.s;
-		control::TaskVector s(8);
-		for (int i = 0; i < 4; ++i) s.segment<2>(2 * i) = m.corners[i];
-		return s;
+		if (!parts.plant) return std::make_unique<SimulatedPlant>(c);
+		const int expected = static_cast<int>(c.robot.q_init.size());
+		if (parts.plant->joints() != expected)
+			throw std::invalid_argument(
+				"the plant given has " + std::to_string(parts.plant->joints()) + " joints; [robot] has " +
+				std::to_string(expected));
+		return std::move(parts.plant);
 	}
 
 	bool prepareOutDir()
@@ -370,26 +307,55 @@ struct ExperimentSession::Impl
 		return true;
 	}
 
-	/// Frame k, one way: the gantry's kinematics, the features, the
-	/// controller, the status, the record; false when the run ends with it.
-	/// A gantry halted by the previous step gives the frame where it stopped
-	/// (status joint_limit): the controller's command is not applied, so the
-	/// frame records qdot 0 and h_s NaN.
+	/// Frame k, the paper's loop: sense, features, control, the stop rule,
+	/// the record, act; false when the run ends with it. A robot halted by
+	/// the previous step gives the frame where it stopped (status
+	/// joint_limit): its command is not applied, so the frame records qdot 0
+	/// and h_s NaN.
 	bool frame()
 	{
+		clock->awaitFrame(k);
+		begin();
+		sense();
+		perturb();
+		if (f.found)
+			control();
+		else
+			++f.lost_frames;
+		decide();
+		record();
+		if (f.status != RunStatus::Running) return false;
+		plant->command(f.qdot, c.experiment.frame_period_s);
+		logProgress();
+		++k;
+		return true;
+	}
+
+	/// The frame's time; what the controller gives it is unknown until it runs.
+	void begin()
+	{
 		f.k = k;
-		f.t = k * dt;
-		f.q = robot->jointPositions();
-		const robot::RobotKinematics kin =
-			robot->kinematics(c.controller.secondary.singularity_measure, c.controller.secondary.singularity_K != 0.0);
+		f.t = clock->frameTime(k);
+		f.qdot.setZero(plant->joints());
+		f.h_s = f.task_scale = f.err_px = f.err_theta_rad = std::nan("");
+		f.error.setConstant(visual_task->desired().size(), std::nan(""));
+	}
+
+	/// The plant's state, and the source's measurement from there.
+	void sense()
+	{
+		const robot::RobotKinematics& kin = plant->sense();
+		f.q = plant->jointPositions();
 		f.fMc = kin.fMc;
 		f.det_j = kin.det_J;
 		f.singularity = kin.singularity;
-		f.fMt = c.target.poseInBase(fMc_init, f.t);
-		m = &extractor.measure(f.fMc.inverse() * f.fMt);
-		if (c.experiment.frame_drop_rate > 0 &&
-			std::uniform_real_distribution<double>(0.0, 1.0)(drops) < c.experiment.frame_drop_rate)
-			m = &dropped;
+		m = &source->measure({f.t, f.fMc});
+		if (const auto fMt = source->targetPose()) f.fMt = *fMt;
+	}
+
+	/// The caller's own perturbation of a found measurement (setMeasurementFilter).
+	void perturb()
+	{
 		if (filter && m->found)
 		{
 			filtered = *m;
@@ -405,67 +371,52 @@ struct ExperimentSession::Impl
 			m = &filtered;
 		}
 		f.found = m->found;
-		f.s = measured(*m);
-		f.qdot.setZero(f.q.size());
-		f.h_s = std::nan("");
-		f.task_scale = std::nan("");
-		f.error.setConstant(s_star.size(), std::nan(""));
-		f.err_px = f.err_theta_rad = std::nan("");
-		if (f.found)
-		{
-			f.lost_frames = 0;
-			buildTask(*m);
-			const JointVectorX& q_read = belief.readJoints(f.q);
-			const robot::RobotKinematics& believed = belief.kinematics(
-				*robot, q_read, kin, c.controller.secondary.singularity_measure,
-				c.controller.secondary.singularity_K != 0.0);
-			const ControlLaw::Result rep = controller->step(task, believed, q_read, qdot_applied, f.t);
-			f.error = rep.error;
-			f.qdot = rep.qdot;
-			f.h_s = rep.h_s;
-			f.task_scale = rep.task_scale;
-			setImageError(c, controller_K, f);
-			if (rep.status != control::StepStatus::Ok)
-				summary.error = "frame " + std::to_string(k) + ": the controller's step failed (" +
-								toString(rep.status) + ": " + rep.failure + "), the robot stopped";
-		}
-		else
-			++f.lost_frames;
-		f.halted = robot->halted();
+		f.s = visual_task->recorded(*m);
+	}
+
+	/// The task of the measurement, and the controller's step on what it
+	/// reads of the plant; a failed step ends the run with status error.
+	void control()
+	{
+		f.lost_frames = 0;
+		visual_task->build(*m, task);
+		const Plant::Reading reading = plant->read();
+		const ControlLaw::Result r = controller->step(task, reading.kinematics, reading.q, plant->appliedRates(), f.t);
+		f.error = r.error;
+		f.qdot = r.qdot;
+		f.h_s = r.h_s;
+		f.task_scale = r.task_scale;
+		visual_task->imageError(f);
+		if (r.status != control::StepStatus::Ok)
+			summary.error = "frame " + std::to_string(k) + ": the controller's step failed (" + toString(r.status) +
+							": " + r.failure + "), the robot stopped";
+	}
+
+	/// The frame's status (StopRule); a halted robot commands nothing.
+	void decide()
+	{
+		f.halted = plant->halted();
 		f.status = summary.error.empty() ? stop_rule.status(f, stop && stop->load()) : RunStatus::Error;
-		if (f.halted)
-		{
-			f.qdot.setZero();
-			f.h_s = std::nan("");
-			f.task_scale = std::nan("");
-		}
+		if (!f.halted) return;
+		f.qdot.setZero();
+		f.h_s = f.task_scale = std::nan("");
+	}
 
-		recorder.write({f, *m, extractor.image()});
-		summary.frames = k + 1;
-		// 0 on the halted frame: the axes that hit sit exactly on their stop.
-		summary.min_limit_margin = std::min(summary.min_limit_margin, c.robot.limits.margin(f.q).minCoeff());
-		if (c.controller.limits != control::LimitMode::Soft && std::isfinite(f.task_scale))
-			summary.task_scale_min = std::fmin(summary.task_scale_min, f.task_scale);
-		if (targetMovesAt(c.target, f.t) && f.found)
-		{
-			moving_err_sum += f.err_px;
-			++moving_frames;
-		}
-		{
-			const std::lock_guard<std::mutex> lock(published_mutex);
-			summarizeInto(published);
-		}
-		if (f.status != RunStatus::Running) return false;
+	/// The frame into the files and the summary.
+	void record()
+	{
+		recorder.write({f, *m, source->image()});
+		accumulator.add(f);
+		accumulator.gatheredInto(summary);
+		const std::lock_guard<std::mutex> lock(published_mutex);
+		summarizeInto(published);
+	}
 
-		const std::size_t slots = commands_in_flight.size();
-		commands_in_flight[static_cast<std::size_t>(k) % slots] = f.qdot;
-		// The slot after frame k's holds frame k - latency's command.
-		qdot_applied = robot->step(commands_in_flight[static_cast<std::size_t>(k + 1) % slots], dt).qdot_applied;
+	void logProgress()
+	{
 		// logFmt formats (and allocates) before it looks at the level.
 		if (k % 100 == 0 && log.getMinLoggingLevel() <= mrpt::system::LVL_DEBUG)
 			log.logFmt(mrpt::system::LVL_DEBUG, "frame %d: err %.3f px", k, f.err_px);
-		++k;
-		return true;
 	}
 
 	/// The summary as the run would end with the last frame.
@@ -481,14 +432,7 @@ struct ExperimentSession::Impl
 	void summarizeInto(RunSummary& s) const
 	{
 		s = summary;
-		s.status = f.status;
-		s.final_err_px = f.err_px;
-		s.q_final = f.q;
-		s.joints_at_limit.clear();
-		for (int i = 0; i < f.q.size(); ++i)
-			if (f.q[i] <= c.robot.limits.q_min[i] || f.q[i] >= c.robot.limits.q_max[i])
-				s.joints_at_limit.push_back(i + 1);
-		s.mean_err_moving_px = moving_frames ? moving_err_sum / moving_frames : std::nan("");
+		accumulator.summarizeInto(s, f);
 		s.wall_time_s = std::chrono::duration<double>(std::chrono::steady_clock::now() - wall_start).count();
 	}
 
@@ -541,8 +485,8 @@ struct ExperimentSession::Impl
 
 ExperimentSession::ExperimentSession(
 	const ExperimentConfig& config, const std::string& out_dir, const std::atomic<bool>* stop,
-	mrpt::system::COutputLogger& log)
-try : impl_(std::make_unique<Impl>(config, out_dir, stop, log))
+	mrpt::system::COutputLogger& log, LoopParts parts)
+try : impl_(std::make_unique<Impl>(config, out_dir, stop, log, parts))
 {}
 catch (const std::exception& e)
 {
@@ -588,7 +532,7 @@ void ExperimentSession::writeInterrupted() { impl_->writeInterrupted(); }
 
 const RunSummary& ExperimentSession::summary() const { return impl_->summary; }
 
-viz::FrameView ExperimentSession::lastFrame() const { return {impl_->f, *impl_->m, impl_->extractor.image()}; }
+viz::FrameView ExperimentSession::lastFrame() const { return {impl_->f, *impl_->m, impl_->source->image()}; }
 
 record::TraceLayout traceLayout(const ExperimentConfig& c)
 {

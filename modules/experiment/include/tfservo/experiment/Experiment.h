@@ -1,23 +1,28 @@
 #pragma once
-/// One closed-loop experiment, frame by frame (docs/architecture.md):
-///   1. read the gantry's kinematics at q(k) once (fMc, J, det J and its
-///      gradient) and measure the features there (rendered image +
-///      detector, or exact projection);
-///   2. target found: compute qdot(k) and the feature error with the
-///      task-function controller;
-///   3. decide the frame's status (StopRule.h);
-///   4. record frame k (trace.csv, rawlog);
-///   5. running: apply qdot(k) for one frame period (saturation, hard
-///      stops), next frame.
-/// An axis that reached its stop with on_joint_limit = stop halts the
-/// gantry: the next frame, measured where it stopped, is recorded with
+/// One closed-loop experiment, frame by frame (docs/architecture.md). Each
+/// frame, at the clock's time for it:
+///   1. sense: the plant's state (joints, the camera's pose, the
+///      singularity measure), and the feature source's measurement from
+///      there (rendered image + detector, or exact projection);
+///   2. perturb: the caller's own filter of a found measurement;
+///   3. control: target found, qdot(k) and the feature error from the
+///      controller, on what the plant lets it read (encoders, belief);
+///   4. decide the frame's status (StopRule.h);
+///   5. record frame k (trace.csv, rawlog, images, 3D scene);
+///   6. running: command the plant with qdot(k) for one frame period
+///      (latency, saturation, hard stops), next frame.
+/// A joint that reached its stop with on_joint_limit = stop halts the
+/// robot: the next frame, measured where it stopped, is recorded with
 /// status joint_limit (qdot 0, h_s NaN) and ends the run. Other ends: error
 /// below the stop thresholds with the target at rest for good (converged),
 /// target lost for more than lost_frames_max frames (target_lost, the robot
 /// stopped), a stop request such as SIGINT (interrupted), max_frames
 /// reached (max_frames).
 
+#include <tfservo/experiment/Clock.h>
 #include <tfservo/experiment/ExperimentConfig.h>
+#include <tfservo/experiment/FeatureSource.h>
+#include <tfservo/experiment/Plant.h>
 #include <tfservo/experiment/RunSummary.h>
 #include <tfservo/experiment/SignalStop.h>
 #include <tfservo/experiment/StopRule.h>
@@ -44,6 +49,18 @@ struct RunError : std::runtime_error
 	using std::runtime_error::runtime_error;
 };
 
+/// The parts of the loop a caller gives in place of the simulated ones of
+/// the configuration (each null: the simulated part): a plant (a robot
+/// driver), a feature source (a camera), a clock (wall-clock pacing). The
+/// simulated source, when none is given, places the target from the
+/// plant's first pose. A plant must have the configuration's joints.
+struct LoopParts
+{
+	std::unique_ptr<Plant> plant;
+	std::unique_ptr<FeatureSource> source;
+	std::unique_ptr<Clock> clock;
+};
+
 /// One experiment as a steppable session, for callers that drive the loop
 /// themselves (benchmarks, a GUI): the constructor does everything run()
 /// does before the first frame (out_dir, effective.ini, the gantry, the
@@ -61,7 +78,7 @@ class ExperimentSession
    public:
 	ExperimentSession(
 		const ExperimentConfig& config, const std::string& out_dir, const std::atomic<bool>* stop,
-		mrpt::system::COutputLogger& log);
+		mrpt::system::COutputLogger& log, LoopParts parts = {});
 	~ExperimentSession();
 	ExperimentSession(const ExperimentSession&) = delete;
 	ExperimentSession& operator=(const ExperimentSession&) = delete;
