@@ -33,13 +33,15 @@ struct Inputs
 	JointLimitsTpl<N> limits;
 };
 
-/// The strategies after the paper: projection, secondary cost, limits.
+/// The strategies after the paper: projection, joint-limit avoidance (a
+/// cost or a velocity term), limits.
 struct Strategy
 {
 	Projection projection = Projection::Classic;
-	JointCost joint = JointCost::Thresholds;
+	JointLimitAvoidance avoidance = {JointCost::Thresholds};
 	LimitMode limits = LimitMode::Soft;
 };
+using control::test::kMarey;
 
 /// The gantry at its start, or the 7-joint robot there with its 7th joint
 /// at 0.3 rad.
@@ -61,11 +63,10 @@ Inputs<N> makeInputs(bool with_line, bool kalman, Strategy s = {})
 	if (with_line) in.task.add(Feature::line({0.1, 0.3}, {0, M_PI / 2}, {0, 0.2, 1, -1}, {0, 0, 1, -1}));
 	in.params.interaction = InteractionMode::Current;
 	in.params.depth_source = DepthSource::True;
-	in.params.secondary.joint = JointCost::Thresholds;
 	in.params.secondary.singularity_K = 0.0005;
 	in.params.target_motion = kalman ? TargetMotion::Kalman : TargetMotion::None;
 	in.params.projection = s.projection;
-	in.params.secondary.joint = s.joint;
+	in.params.setJointLimitAvoidance(s.avoidance);
 	in.params.limits = s.limits;
 	return in;
 }
@@ -135,26 +136,26 @@ void BM_StrategyStep(benchmark::State& st, bool with_line, Strategy s, double dq
 	// SNS stops early only when a saturation set makes the task exact: a
 	// scale below 1 means it saturated joints until A W lost rank.
 	if (s.limits == LimitMode::Sns && !(r.task_scale < 1)) st.SkipWithError("SNS did not scale the task");
-	if (s.joint == JointCost::Marey && r.q2.isZero()) st.SkipWithError("Marey's q2 is zero");
+	if (s.avoidance == kMarey && r.q2.isZero()) st.SkipWithError("Marey's q2 is zero");
 }
 constexpr double kFree = std::numeric_limits<double>::infinity();
 BENCHMARK_CAPTURE(BM_StrategyStep, point_large, false, Strategy{Projection::Large}, kFree);
 BENCHMARK_CAPTURE(BM_StrategyStep, point_line_large, true, Strategy{Projection::Large}, kFree);
-BENCHMARK_CAPTURE(BM_StrategyStep, point_marey, false, Strategy{Projection::Large, JointCost::Marey}, kFree);
-BENCHMARK_CAPTURE(BM_StrategyStep, point_line_marey, true, Strategy{Projection::Large, JointCost::Marey}, kFree);
+BENCHMARK_CAPTURE(BM_StrategyStep, point_marey, false, Strategy{Projection::Large, kMarey}, kFree);
+BENCHMARK_CAPTURE(BM_StrategyStep, point_line_marey, true, Strategy{Projection::Large, kMarey}, kFree);
 // MoveIt Servo's rules beside the paper's step (BM_ControllerStep).
 BENCHMARK_CAPTURE(
-	BM_StrategyStep, point_moveit_servo, false, Strategy{Projection::Classic, JointCost::None, LimitMode::MoveitServo},
-	kFree);
+	BM_StrategyStep, point_moveit_servo, false,
+	Strategy{Projection::Classic, {JointCost::None}, LimitMode::MoveitServo}, kFree);
 BENCHMARK_CAPTURE(
 	BM_StrategyStep, point_line_moveit_servo, true,
-	Strategy{Projection::Classic, JointCost::None, LimitMode::MoveitServo}, kFree);
+	Strategy{Projection::Classic, {JointCost::None}, LimitMode::MoveitServo}, kFree);
 BENCHMARK_CAPTURE(
 	BM_StrategyStep, point_sns_saturate_all, false,
-	Strategy{Projection::Classic, JointCost::Thresholds, LimitMode::Sns}, 1e-4);
+	Strategy{Projection::Classic, {JointCost::Thresholds}, LimitMode::Sns}, 1e-4);
 BENCHMARK_CAPTURE(
 	BM_StrategyStep, point_line_sns_saturate_all, true,
-	Strategy{Projection::Classic, JointCost::Thresholds, LimitMode::Sns}, 1e-4);
+	Strategy{Projection::Classic, {JointCost::Thresholds}, LimitMode::Sns}, 1e-4);
 // 7 joints: the paper's law, then the strategies.
 void BM_SevenJointStep(benchmark::State& st, bool with_line, Strategy s, double dq_max)
 {
@@ -162,10 +163,10 @@ void BM_SevenJointStep(benchmark::State& st, bool with_line, Strategy s, double 
 }
 BENCHMARK_CAPTURE(BM_SevenJointStep, point, false, Strategy{}, kFree);
 BENCHMARK_CAPTURE(BM_SevenJointStep, point_line, true, Strategy{}, kFree);
-BENCHMARK_CAPTURE(BM_SevenJointStep, point_line_marey, true, Strategy{Projection::Large, JointCost::Marey}, kFree);
+BENCHMARK_CAPTURE(BM_SevenJointStep, point_line_marey, true, Strategy{Projection::Large, kMarey}, kFree);
 BENCHMARK_CAPTURE(
 	BM_SevenJointStep, point_line_sns_saturate_all, true,
-	Strategy{Projection::Classic, JointCost::Thresholds, LimitMode::Sns}, 1e-4);
+	Strategy{Projection::Classic, {JointCost::Thresholds}, LimitMode::Sns}, 1e-4);
 
 #ifdef TFSERVO_HAVE_VISP
 /// vpServo with the same H (cVe = I, eJe = J), the same L (current, true
@@ -205,9 +206,9 @@ BENCHMARK_CAPTURE(BM_ViSPServoStep, point_line, true);
 /// de2dt), and Marey's avoidance (computeControlLaw(), then
 /// secondaryTaskJointLimitAvoidance(q, dq, qmin, qmax, rho, rho1,
 /// lambda_tune) with dq the primary velocity, as ViSP's examples).
-void BM_ViSPStrategyStep(benchmark::State& st, bool with_line, JointCost joint)
+void BM_ViSPStrategyStep(benchmark::State& st, bool with_line, JointLimitAvoidance avoidance)
 {
-	Inputs<> in = makeInputs(with_line, false, {Projection::Large, joint});
+	Inputs<> in = makeInputs(with_line, false, {Projection::Large, avoidance});
 	const SecondaryTask sec(in.params.secondary, in.limits);
 	const vpMatrix eJe = control::test::toVisp(in.robot.J);
 	control::test::ViSPServo peer(in.task, in.params, in.robot.J);
@@ -222,7 +223,7 @@ void BM_ViSPStrategyStep(benchmark::State& st, bool with_line, JointCost joint)
 	{
 		servo.set_eJe(eJe);
 		vpColVector v = servo.computeControlLaw();
-		if (joint == JointCost::Marey)
+		if (avoidance == kMarey)
 			v += servo.secondaryTaskJointLimitAvoidance(q, v, qmin, qmax, m.rho, m.rho1, m.lambda_tune);
 		else
 		{
@@ -238,10 +239,10 @@ void BM_ViSPStrategyStep(benchmark::State& st, bool with_line, JointCost joint)
 	}
 	allocs.stop();
 }
-BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_large, false, JointCost::Thresholds);
-BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_line_large, true, JointCost::Thresholds);
-BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_marey, false, JointCost::Marey);
-BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_line_marey, true, JointCost::Marey);
+BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_large, false, JointLimitAvoidance{JointCost::Thresholds});
+BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_line_large, true, JointLimitAvoidance{JointCost::Thresholds});
+BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_marey, false, kMarey);
+BENCHMARK_CAPTURE(BM_ViSPStrategyStep, point_line_marey, true, kMarey);
 #endif
 
 }  // namespace

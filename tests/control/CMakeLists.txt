@@ -11,6 +11,7 @@ tfservo_add_test(test_sns.cpp LIBS tfservo::control)
 tfservo_add_test(test_marey.cpp LIBS tfservo::control)
 tfservo_add_test(test_moveit_servo.cpp LIBS tfservo::control)
 tfservo_add_test(test_contract.cpp LIBS tfservo::control tfservo::robot)
+tfservo_add_test(test_stages.cpp LIBS tfservo::control)
 
 if(VISP_FOUND)
   foreach(file IN ITEMS test_visp_features.cpp test_visp_servo.cpp test_visp_strategies.cpp)

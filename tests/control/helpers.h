@@ -10,6 +10,9 @@
 
 namespace tfservo::control::test
 {
+/// secondary = marey: Marey & Chaumette's velocity term, no cost.
+inline constexpr JointLimitAvoidance kMarey{JointCost::None, VelocityTerm::Marey};
+
 /// Table 1 of the paper, SI.
 inline JointLimits paperLimits()
 {

@@ -85,7 +85,7 @@ HostileCase<N> hostileCase(ByteSource& in)
 {
 	HostileCase<N> c;
 	auto& p = c.params;
-	p.secondary.joint = static_cast<JointCost>(in.byte() % 5);
+	p.setJointLimitAvoidance(enumNames(JointLimitAvoidance{})[in.byte() % 5].value);
 	p.projection = in.byte() % 2 ? Projection::Large : Projection::Classic;
 	p.limits = static_cast<LimitMode>(in.byte() % 3);
 	p.marey.variant = static_cast<MareyVariant>(in.byte() % 3);

@@ -95,6 +95,17 @@ TEST(ControllerContract, ParametersOutOfRangeAreRefusedByName)
 			b.dq_max.setConstant(1.0);
 		},
 		"limits = sns");
+	// SNS takes the secondary motion of a cost, not a velocity term.
+	expectRefused(
+		[](auto& p, auto&, auto& b) {
+			p.limits = LimitMode::Sns;
+			p.setJointLimitAvoidance(test::kMarey);
+			b.dq_max.setConstant(1.0);
+		},
+		"limits = sns");
+	// A cost (thresholds by default) and a velocity term at once: no
+	// [controller] secondary word names the pair.
+	expectRefused([](auto& p, auto&, auto&) { p.velocity_term = VelocityTerm::Marey; }, "velocity_term = marey");
 }
 
 TEST(ControllerContract, ABadInputGivesZeroRatesNotAPreviousStepsOnes)

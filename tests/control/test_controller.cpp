@@ -57,12 +57,12 @@ Task cornersTask(test::Random& rnd, double gain)
 	return t;
 }
 
-ControllerParams trueDepthParams(JointCost joint = JointCost::Thresholds)
+ControllerParams trueDepthParams(const JointLimitAvoidance& avoidance = {JointCost::Thresholds})
 {
 	ControllerParams p;
 	p.depth_source = DepthSource::True;
 	p.interaction = InteractionMode::Current;
-	p.secondary.joint = joint;
+	p.setJointLimitAvoidance(avoidance);
 	p.secondary.beta = 2.0;	 // large, so that a leak would show
 	return p;
 }
@@ -136,8 +136,8 @@ TEST(Controller, FullRankTaskHasNoSecondaryMotion)
 {
 	const JointLimits lim = test::paperLimits();
 	test::Random rnd(22);
-	TaskFunctionController with(trueDepthParams(JointCost::Position), lim);
-	TaskFunctionController without(trueDepthParams(JointCost::None), lim);
+	TaskFunctionController with(trueDepthParams({JointCost::Position}), lim);
+	TaskFunctionController without(trueDepthParams({JointCost::None}), lim);
 	for (int k = 0; k < 20; ++k)
 	{
 		const Task t = threePointTask(rnd);
@@ -155,11 +155,11 @@ TEST(Controller, CornersTaskWithClassicProjectionLeavesNoDofAndLargeStillActs)
 {
 	const JointLimits lim = test::paperLimits();
 	test::Random rnd(23);
-	ControllerParams classic = trueDepthParams(JointCost::Thresholds);
-	ControllerParams none = trueDepthParams(JointCost::None);
+	ControllerParams classic = trueDepthParams({JointCost::Thresholds});
+	ControllerParams none = trueDepthParams({JointCost::None});
 	ControllerParams large = classic;
 	large.projection = Projection::Large;
-	ControllerParams marey = trueDepthParams(JointCost::Marey);
+	ControllerParams marey = trueDepthParams(test::kMarey);
 	TaskFunctionController a(classic, lim), b(none, lim), c(large, lim), d(marey, lim);
 	int acting = 0;
 	for (int k = 0; k < 50; ++k)
@@ -196,7 +196,7 @@ TEST(Controller, MareyWithClassicProjectionStaysInTheKernelOfH)
 {
 	const JointLimits lim = test::paperLimits();
 	test::Random rnd(24);
-	TaskFunctionController c(trueDepthParams(JointCost::Marey), lim);
+	TaskFunctionController c(trueDepthParams(test::kMarey), lim);
 	int active = 0;
 	for (int k = 0; k < 100; ++k)
 	{
@@ -222,7 +222,7 @@ TEST(Controller, SnsKeepsTheLawInsideTheBoundsAndTheTaskDirection)
 {
 	const JointLimits lim = test::paperLimits();
 	test::Random rnd(25);
-	ControllerParams soft = trueDepthParams(JointCost::Thresholds);
+	ControllerParams soft = trueDepthParams({JointCost::Thresholds});
 	ControllerParams sns = soft;
 	sns.limits = LimitMode::Sns;
 	MotionBounds bounds;

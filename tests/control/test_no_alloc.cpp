@@ -48,7 +48,7 @@ namespace
 /// A step with these strategies (the paper's by default), Kalman on.
 struct Strategy
 {
-	JointCost joint = JointCost::Thresholds;
+	JointLimitAvoidance avoidance = {JointCost::Thresholds};
 	Projection projection = Projection::Classic;
 	LimitMode limits = LimitMode::Soft;
 };
@@ -60,7 +60,7 @@ int expectNoAllocation(const Task& task, InteractionMode mode, Strategy s = {})
 	const robot::GantryOptions ro;
 	ControllerParamsTpl<N> p;
 	p.interaction = mode;
-	p.secondary.joint = s.joint;
+	p.setJointLimitAvoidance(s.avoidance);
 	p.secondary.singularity_K = 0.0005;
 	p.target_motion = TargetMotion::Kalman;
 	p.projection = s.projection;
@@ -133,8 +133,8 @@ TEST(NoAllocation, CornersTaskStep)
 	const Eigen::Vector2d corners[4] = {{-h, h}, {h, h}, {h, -h}, {-h, -h}};
 	for (const auto& k : corners) t.add(Feature::point(k + Eigen::Vector2d(0.2, -0.1), k, 1.0, 0.8));
 	expectNoAllocation(t, InteractionMode::Desired);
-	expectNoAllocation(t, InteractionMode::Desired, {JointCost::Marey, Projection::Large});
-	expectNoAllocation(t, InteractionMode::Current, {JointCost::Thresholds, Projection::Classic, LimitMode::Sns});
+	expectNoAllocation(t, InteractionMode::Desired, {test::kMarey, Projection::Large});
+	expectNoAllocation(t, InteractionMode::Current, {{JointCost::Thresholds}, Projection::Classic, LimitMode::Sns});
 }
 
 TEST(NoAllocation, EveryStrategyStep)
@@ -145,12 +145,12 @@ TEST(NoAllocation, EveryStrategyStep)
 	point_line.add(Feature::line({0.1, 0.3}, {0, M_PI / 2}, {0, 0.2, 1, -1}, {0, 0, 1, -1}));
 	for (const Task* t : {&point, &point_line})
 	{
-		for (JointCost joint : {JointCost::Thresholds, JointCost::Marey})
-			expectNoAllocation(*t, InteractionMode::Current, {joint, Projection::Large});
-		expectNoAllocation(*t, InteractionMode::Current, {JointCost::Marey, Projection::Classic});
+		for (const JointLimitAvoidance& a : {JointLimitAvoidance{JointCost::Thresholds}, test::kMarey})
+			expectNoAllocation(*t, InteractionMode::Current, {a, Projection::Large});
+		expectNoAllocation(*t, InteractionMode::Current, {test::kMarey, Projection::Classic});
 		for (JointCost joint : {JointCost::None, JointCost::Thresholds, JointCost::Velocity})
 			EXPECT_GT(
-				expectNoAllocation(*t, InteractionMode::Current, {joint, Projection::Classic, LimitMode::Sns}), 5);
+				expectNoAllocation(*t, InteractionMode::Current, {{joint}, Projection::Classic, LimitMode::Sns}), 5);
 	}
 }
 
@@ -166,11 +166,11 @@ TEST(NoAllocation, SevenJointStepsOfEveryStrategy)
 	for (const Task* t : {&point, &point_line, &corners})
 	{
 		expectNoAllocation<7>(*t, InteractionMode::Desired);
-		expectNoAllocation<7>(*t, InteractionMode::Current, {JointCost::Marey, Projection::Large});
-		expectNoAllocation<7>(*t, InteractionMode::Mean, {JointCost::Velocity, Projection::Classic});
+		expectNoAllocation<7>(*t, InteractionMode::Current, {test::kMarey, Projection::Large});
+		expectNoAllocation<7>(*t, InteractionMode::Mean, {{JointCost::Velocity}, Projection::Classic});
 		EXPECT_GT(
 			expectNoAllocation<7>(
-				*t, InteractionMode::Current, {JointCost::Thresholds, Projection::Classic, LimitMode::Sns}),
+				*t, InteractionMode::Current, {{JointCost::Thresholds}, Projection::Classic, LimitMode::Sns}),
 			5);
 	}
 }

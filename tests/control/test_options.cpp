@@ -10,6 +10,8 @@
 
 #include <cstring>
 #include <sstream>
+#include <string>
+#include <utility>
 
 using namespace tfservo;
 using namespace tfservo::control;
@@ -144,7 +146,8 @@ TEST(ControllerOptions, StrategiesAreSelectedByKeysAlone)
 	EXPECT_EQ(p.projection, Projection::Large);
 	EXPECT_EQ(p.large.e0, 0.0);
 	EXPECT_EQ(p.large.e1, 0.3);
-	EXPECT_EQ(p.secondary.joint, JointCost::Marey);
+	EXPECT_EQ(p.secondary.joint, JointCost::None);
+	EXPECT_EQ(p.velocity_term, VelocityTerm::Marey);
 	EXPECT_EQ(p.marey.rho, 0.2);
 	EXPECT_EQ(p.marey.rho1, 1.0);
 	EXPECT_EQ(p.marey.lambda_tune, 0.0);
@@ -153,6 +156,35 @@ TEST(ControllerOptions, StrategiesAreSelectedByKeysAlone)
 	EXPECT_EQ(s.limits, LimitMode::Sns);
 	EXPECT_EQ(s.sns.ddq_max, (Vector6d() << 2, 2, 2, M_PI / 2, M_PI / 2, M_PI / 2).finished());
 	EXPECT_EQ(s.sns.margin, 0.01);
+}
+
+TEST(ControllerOptions, SecondaryNamesACostOrAVelocityTermWithItsWords)
+{
+	const std::pair<std::string, JointLimitAvoidance> words[] = {
+		{"none", {JointCost::None, VelocityTerm::None}},
+		{"position", {JointCost::Position, VelocityTerm::None}},
+		{"velocity", {JointCost::Velocity, VelocityTerm::None}},
+		{"thresholds", {JointCost::Thresholds, VelocityTerm::None}},
+		{"marey", {JointCost::None, VelocityTerm::Marey}}};
+	for (const auto& [word, avoidance] : words)
+	{
+		const ControllerOptions p = load("[controller]\nsecondary = " + word + "\n");
+		EXPECT_EQ(p.secondary.joint, avoidance.cost) << word;
+		EXPECT_EQ(p.velocity_term, avoidance.term) << word;
+		// Written back, and named in logs and reports, by the same word.
+		EXPECT_EQ(controllerSchema().value(p, "secondary"), word);
+		EXPECT_EQ(strategyName(p), word);
+	}
+	try
+	{
+		load("[controller]\nsecondary = cost\n");
+		ADD_FAILURE() << "secondary = cost accepted";
+	}
+	catch (const config::ConfigError& e)
+	{
+		EXPECT_EQ(e.key(), "secondary");
+		EXPECT_EQ(e.expected(), "one of none | position | velocity | thresholds | marey");
+	}
 }
 
 TEST(ControllerOptions, SaveLoadRoundTripIsBitExact)

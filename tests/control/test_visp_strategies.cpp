@@ -225,7 +225,7 @@ MareyOutcome compareMarey(unsigned seed, int cases)
 	{
 		Case<N> c =
 			randomCase(rnd, k % 2 == 1, k % 4 < 2 ? InteractionMode::Desired : InteractionMode::Current, k % 3, lim);
-		c.p.secondary.joint = JointCost::Marey;
+		c.p.setJointLimitAvoidance(test::kMarey);
 		c.p.secondary.singularity_K = 0;
 		c.p.marey.rho = rnd.uniform(0.05, 0.3);
 		c.p.marey.rho1 = rnd.uniform(0.1, 1.0);

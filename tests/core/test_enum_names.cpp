@@ -39,7 +39,8 @@ TEST(EnumNames, EveryTableIsABijection)
 	expectBijective<control::DepthSource>(2);
 	expectBijective<control::GainMode>(2);
 	expectBijective<control::TargetMotion>(2);
-	expectBijective<control::JointCost>(5);
+	expectBijective<control::JointCost>(4);
+	expectBijective<control::VelocityTerm>(2);
 	expectBijective<control::Projection>(2);
 	expectBijective<control::LimitMode>(3);
 	expectBijective<control::MareyVariant>(3);
@@ -52,10 +53,32 @@ TEST(EnumNames, EveryTableIsABijection)
 	expectBijective<RunStatus>(8);
 }
 
+TEST(EnumNames, TheSecondaryWordsNameEachCostOrVelocityTermOnce)
+{
+	using control::JointCost;
+	using control::JointLimitAvoidance;
+	using control::VelocityTerm;
+	std::set<std::string> names;
+	std::set<std::pair<int, int>> values;
+	for (const auto& entry : enumNames(JointLimitAvoidance{}))
+	{
+		EXPECT_TRUE(names.insert(entry.name).second) << "duplicate name " << entry.name;
+		EXPECT_TRUE(values.insert({static_cast<int>(entry.value.cost), static_cast<int>(entry.value.term)}).second)
+			<< entry.name;
+		EXPECT_TRUE(fromString<JointLimitAvoidance>(toString(entry.value)) == entry.value) << entry.name;
+	}
+	// Every cost alone, the cost's own word; the velocity term with no cost,
+	// its own; no word for both at once.
+	for (const auto& cost : enumNames(JointCost{})) EXPECT_STREQ(toString(JointLimitAvoidance{cost.value}), cost.name);
+	EXPECT_STREQ(toString(JointLimitAvoidance{JointCost::None, VelocityTerm::Marey}), "marey");
+	EXPECT_STREQ(toString(JointLimitAvoidance{JointCost::Thresholds, VelocityTerm::Marey}), "?");
+	EXPECT_EQ(values.size(), 5u);
+}
+
 TEST(EnumNames, ChoicesListTheWordsInTableOrder)
 {
 	EXPECT_EQ(enumChoices<record::ImageStorage>(), "inline | external | none");
-	EXPECT_EQ(enumChoices<control::JointCost>(), "none | position | velocity | thresholds | marey");
+	EXPECT_EQ(enumChoices<control::JointLimitAvoidance>(), "none | position | velocity | thresholds | marey");
 	EXPECT_STREQ(toString(RunStatus::JointLimit), "joint_limit");
 	// The campaign's own two, as campaign.csv has always written them.
 	EXPECT_STREQ(toString(RunStatus::Error), "error");

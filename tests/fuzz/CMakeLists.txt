@@ -64,8 +64,8 @@ set_source_files_properties(${modules}/config/src/paths.cpp PROPERTIES COMPILE_D
 
 tfservo_fuzz_target(tfservo-fuzz-controller fuzz_controller.cpp
   SOURCES control/src/features.cpp control/src/secondary.cpp control/src/TargetMotionKalman.cpp
-    control/src/TaskFunctionController.cpp control/src/projection.cpp control/src/marey.cpp
-    control/src/sns.cpp control/src/moveit_servo.cpp
+    control/src/TaskFunctionController.cpp control/src/TaskFactorization.cpp control/src/projection.cpp
+    control/src/marey.cpp control/src/sns.cpp control/src/moveit_servo.cpp control/src/limit_policies.cpp
   MODULES core control)
 # hostile.h, shared with the property test.
 target_include_directories(tfservo-fuzz-controller PRIVATE ${CMAKE_CURRENT_SOURCE_DIR}/../control)

@@ -151,7 +151,7 @@ class StartDrawer
 	void prepareFirstCommand()
 	{
 		first_command_ = base_;
-		first_command_.controller.secondary.joint = control::JointCost::None;
+		first_command_.controller.setJointLimitAvoidance({});
 		first_command_.controller.secondary.singularity_K = 0;
 		first_command_.controller.limits = control::LimitMode::Soft;
 		first_command_.features.source = vision::FeatureSource::Projection;

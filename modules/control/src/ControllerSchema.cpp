@@ -43,8 +43,9 @@ const config::Schema<ControllerOptions>& controllerSchema()
 			if (p.depth_scale == 1 || p.depth_source == DepthSource::True) return std::nullopt;
 			return std::string("1 with depth_source = config (the assumed depth is depth_m itself)");
 		});
-		s.choice(
-			"secondary", field(&P::secondary, &SecondaryParams::joint),
+		s.choice<JointLimitAvoidance>(
+			"secondary", [](const P& p) { return p.jointLimitAvoidance(); },
+			[](P& p, const JointLimitAvoidance& a) { p.setJointLimitAvoidance(a); },
 			"joint-limit avoidance: a cost of section 3.1, or Marey & Chaumette's term (marey)");
 		s.number(
 			"beta", field(&P::secondary, &SecondaryParams::beta),
@@ -102,7 +103,7 @@ const config::Schema<ControllerOptions>& controllerSchema()
 			if (p.limits != LimitMode::Sns) return std::nullopt;
 			if (p.projection != Projection::Classic)
 				return std::string("soft when projection = large (sns keeps the task exact, P_|e| only its norm)");
-			if (p.secondary.joint == JointCost::Marey)
+			if (p.velocity_term != VelocityTerm::None)
 				return std::string("soft when secondary = marey (sns takes the secondary motion of a cost)");
 			return std::nullopt;
 		});

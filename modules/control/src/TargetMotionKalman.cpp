@@ -57,4 +57,36 @@ const TaskVector& TargetMotionKalman::update(const TaskVector& measurement, doub
 	return estimate_;
 }
 
+void TargetMotionKalman::track(const Task& task, const TaskVector& error, double t, TaskVector& motion)
+{
+	const int m = task.rows();
+	motion.setZero(m);
+	if (has_previous_ && error_previous_.size() == m && t > t_previous_)
+	{
+		const double dt = t - t_previous_;
+		measurement_ = error - error_previous_;
+		for (int i = 0; i < task.size(); ++i)
+			if (task[i].kind == FeatureKind::Line) measurement_[2 * i + 1] = wrapAngle(measurement_[2 * i + 1]);
+		measurement_ /= dt;
+		measurement_ -= robot_motion_;
+		motion = update(measurement_, dt);
+	}
+	else if (estimate_.size() == m)
+		motion = estimate_;
+}
+
+template <int N>
+void TargetMotionKalman::remember(
+	const TaskVector& error, const TaskJacobian<N>& H, const JointVector<N>& qdot, double t)
+{
+	has_previous_ = true;
+	t_previous_ = t;
+	error_previous_ = error;
+	robot_motion_.noalias() = H * qdot;
+}
+
+// The gantry's 6 joints and a 7-joint arm (TaskFunctionControllerTpl).
+template void TargetMotionKalman::remember(const TaskVector&, const TaskJacobian<6>&, const JointVector<6>&, double);
+template void TargetMotionKalman::remember(const TaskVector&, const TaskJacobian<7>&, const JointVector<7>&, double);
+
 }  // namespace tfservo::control

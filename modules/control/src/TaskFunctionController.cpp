@@ -1,5 +1,6 @@
 #include "tfservo/control/TaskFunctionController.h"
 
+#include <algorithm>
 #include <cmath>
 #include <cstdio>
 #include <stdexcept>
@@ -18,8 +19,8 @@ double ControllerParamsTpl<N>::gainFor(const JointVector<N>& primary) const
 
 std::string strategyName(const ControllerParamsCommon& p)
 {
-	std::string s = toString(p.secondary.joint);
-	if (p.secondary.joint == JointCost::Marey && p.marey.variant != MareyVariant::Continuous)
+	std::string s = toString(p.jointLimitAvoidance());
+	if (p.velocity_term == VelocityTerm::Marey && p.marey.variant != MareyVariant::Continuous)
 		s += std::string(" (") + toString(p.marey.variant) + ")";
 	if (p.projection == Projection::Large) s += " + large";
 	if (p.limits == LimitMode::Sns) s += " + sns";
@@ -98,9 +99,17 @@ void validateController(
 		"moveit_leaving_singularity_threshold_multiplier", p.moveit.leaving_singularity_threshold_multiplier,
 		Interval::positive());
 	requireEach<N>("moveit_joint_limit_margins", p.moveit_joint_limit_margins, Interval::nonNegative());
-	if (p.limits == LimitMode::Sns && (p.projection != Projection::Classic || p.secondary.joint == JointCost::Marey))
+	const auto& avoidances = enumNames(JointLimitAvoidance{});
+	if (std::none_of(
+			avoidances.begin(), avoidances.end(), [&](const auto& a) { return a.value == p.jointLimitAvoidance(); }))
 		throw std::invalid_argument(
-			"controller parameter limits = sns needs projection = classic and a secondary cost other than marey");
+			std::string("controller parameters secondary.joint = ") + toString(p.secondary.joint) +
+			" and velocity_term = " + toString(p.velocity_term) + ", expected one of the secondary words " +
+			enumChoices<JointLimitAvoidance>() + " (a cost or a velocity term, not both)");
+	if (p.limits == LimitMode::Sns && (p.projection != Projection::Classic || p.velocity_term != VelocityTerm::None))
+		throw std::invalid_argument(
+			"controller parameter limits = sns needs projection = classic and a secondary cost, no velocity term "
+			"(marey)");
 	require("markov_time_s", kalman.markov_time_s, Interval::positive());
 	require("process_noise", kalman.process_noise, Interval::nonNegative());
 	require("measurement_noise", kalman.measurement_noise, Interval::positive());
@@ -118,18 +127,49 @@ void validateController(
 	require("period_s", bounds.period_s, Interval::positive());
 }
 
+namespace
+{
+/// The velocity term of the options.
+template <int N>
+AnyVelocityTermTpl<N> velocityTermOf(const ControllerParamsTpl<N>& p, const JointLimitsTpl<N>& limits)
+{
+	switch (p.velocity_term)
+	{
+		case VelocityTerm::Marey: return MareyTermTpl<N>(limits, p.marey);
+		case VelocityTerm::None: break;
+	}
+	return NoVelocityTermTpl<N>{};
+}
+
+/// The limit policy of the options.
+template <int N>
+AnyLimitPolicyTpl<N> limitPolicyOf(
+	const ControllerParamsTpl<N>& p, const JointLimitsTpl<N>& limits, const MotionBoundsTpl<N>& bounds)
+{
+	switch (p.limits)
+	{
+		case LimitMode::Sns: return SnsLimitsTpl<N>(limits, p.sns, bounds, p.rank_threshold);
+		case LimitMode::MoveitServo:
+			return MoveitServoLimitsTpl<N>(limits, p.moveit, p.moveit_joint_limit_margins, bounds.period_s);
+		case LimitMode::Soft: break;
+	}
+	return SoftLimitsTpl<N>{};
+}
+}  // namespace
+
 template <int N>
 TaskFunctionControllerTpl<N>::TaskFunctionControllerTpl(
 	const Params& params, const Limits& limits, const KalmanParams& kalman, const Bounds& bounds)
 	: p_(params),
-	  limits_(limits),
 	  bounds_(bounds),
-	  secondary_(params.secondary, limits),
+	  factorization_(params.rank_threshold),
 	  projector_(params.projection, params.large),
-	  sns_(params.rank_threshold),
-	  kalman_(kalman)
+	  secondary_(params.secondary, limits),
+	  velocity_term_(velocityTermOf(params, limits)),
+	  limit_policy_(limitPolicyOf(params, limits, bounds))
 {
 	validateController(params, limits, kalman, bounds);
+	if (params.target_motion == TargetMotion::Kalman) kalman_.emplace(kalman);
 	reset(limits.middle(), 0.0);
 }
 
@@ -137,10 +177,8 @@ template <int N>
 void TaskFunctionControllerTpl<N>::reset(const Vector& q0, double t0)
 {
 	secondary_.reset(q0, t0);
-	kalman_.reset();
-	has_previous_ = false;
-	qdot_prev_.setZero();
-	condition_prev_ = std::numeric_limits<double>::quiet_NaN();
+	if (kalman_) kalman_->reset();
+	std::visit([](auto& policy) { policy.reset(); }, limit_policy_);
 	r_ = Report{};
 }
 
@@ -167,75 +205,6 @@ void TaskFunctionControllerTpl<N>::interaction(const Task& task, TaskMatrix& L) 
 		}
 	}
 }
-
-namespace
-{
-/// The usual case without an SVD. Householder QR of the N x M matrix
-/// H^T = Q [R; 0] (M <= N) (R upper triangular, M x M), so that H = R^T Q_M^T. When
-/// |R|_F |R^-1|_F, an upper bound on the condition number s_max / s_min of
-/// H (= that of R), stays below 1 / (2 rank_threshold), every singular
-/// value exceeds rank_threshold s_max with a margin: the rank is M, Q's
-/// columns are an orthogonal basis whose first M span the row space of H,
-/// and H+ = Q_M R^-T. Returns false (nothing decided) otherwise, including
-/// for non-finite input.
-template <int M, int N>
-bool fullRowRank(
-	const TaskJacobian<N>& H, double rank_threshold, JointMatrix<N>& Q,
-	Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, kMaxRows>& Hpinv)
-{
-	static_assert(M <= N);
-	Eigen::Matrix<double, N, M> A = H.transpose();
-	Eigen::Matrix<double, N, M> v;	// Householder vectors, v(j, j) = 1
-	Eigen::Matrix<double, M, 1> tau;
-	for (int j = 0; j < M; ++j)
-	{
-		// LAPACK's dlarfg: (I - tau v v^T) A(j:N, j) = (beta, 0, ...).
-		const double x0 = A(j, j);
-		double tail2 = 0;
-		for (int i = j + 1; i < N; ++i) tail2 += A(i, j) * A(i, j);
-		v.col(j).setZero();
-		v(j, j) = 1;
-		if (tail2 == 0)
-		{
-			tau[j] = 0;
-			continue;
-		}
-		const double beta = -std::copysign(std::sqrt(x0 * x0 + tail2), x0);
-		tau[j] = (beta - x0) / beta;
-		const double scale = 1.0 / (x0 - beta);
-		for (int i = j + 1; i < N; ++i) v(i, j) = A(i, j) * scale;
-		A(j, j) = beta;
-		for (int k = j + 1; k < M; ++k)
-		{
-			double d = 0;
-			for (int i = j; i < N; ++i) d += v(i, j) * A(i, k);
-			d *= tau[j];
-			for (int i = j; i < N; ++i) A(i, k) -= d * v(i, j);
-		}
-	}
-	const Eigen::Matrix<double, M, M> R = A.template topRows<M>().template triangularView<Eigen::Upper>();
-	for (int j = 0; j < M; ++j)
-		if (R(j, j) == 0.0) return false;
-	const Eigen::Matrix<double, M, M> Rinv =
-		R.template triangularView<Eigen::Upper>().solve(Eigen::Matrix<double, M, M>::Identity());
-	const double cond_bound = R.norm() * Rinv.norm();
-	if (!(cond_bound * rank_threshold < 0.5)) return false;	 // NaN too
-
-	// Q = (I - tau_0 v_0 v_0^T) ... (I - tau_{M-1} v_{M-1} v_{M-1}^T).
-	Q.setIdentity();
-	for (int j = M - 1; j >= 0; --j)
-		for (int k = j; k < N; ++k)
-		{
-			double d = 0;
-			for (int i = j; i < N; ++i) d += v(i, j) * Q(i, k);
-			d *= tau[j];
-			for (int i = j; i < N; ++i) Q(i, k) -= d * v(i, j);
-		}
-	Hpinv.resize(N, M);
-	Hpinv.noalias() = Q.template leftCols<M>() * Rinv.transpose();
-	return true;
-}
-}  // namespace
 
 template <int N>
 const char* TaskFunctionControllerTpl<N>::invalidInput(const Task& task, const Robot& robot, double t) const
@@ -285,36 +254,27 @@ const StepReportTpl<N>& TaskFunctionControllerTpl<N>::fail(StepStatus status, co
 	r_.failure = what;
 	r_.qdot.setZero();
 	r_.rate_scale = 1.0;
-	has_previous_ = false;
-	qdot_prev_.setZero();
+	if (kalman_) kalman_->forgetStep();
 	return r_;
 }
 
 template <int N>
-const char* TaskFunctionControllerTpl<N>::boundRates()
+void TaskFunctionControllerTpl<N>::trackTargetMotion(const Task& task, double t)
 {
-	r_.rate_scale = 1.0;
-	// The usual case: every rate finite and within its limit. Compared, not
-	// divided: 1 / a subnormal bound is inf, 0 * inf a NaN, and a NaN lane
-	// of a vectorized maxCoeff can hide the inf of a rate beyond its bound.
-	if ((0.0 * r_.qdot.array()).sum() == 0.0 && (r_.qdot.array().abs() <= bounds_.dq_max.array()).all() &&
-		r_.qdot.template lpNorm<Eigen::Infinity>() <= kMaxJointRate)
-		return nullptr;
-	if (!r_.qdot.allFinite()) return "qdot (not finite)";
-	for (int i = 0; i < N; ++i)
-	{
-		const double rate = std::abs(r_.qdot[i]);
-		if (std::isinf(bounds_.dq_max[i]) && rate > kMaxJointRate) return "qdot (beyond kMaxJointRate)";
-		if (rate > bounds_.dq_max[i]) r_.rate_scale = std::min(r_.rate_scale, bounds_.dq_max[i] / rate);
-	}
-	if (r_.rate_scale < 1.0)
-	{
-		r_.qdot *= r_.rate_scale;
-		// The limiting joint lands on its bound but for rounding, which
-		// tiny (subnormal) bounds make large.
-		r_.qdot = r_.qdot.cwiseMax(-bounds_.dq_max).cwiseMin(bounds_.dq_max);
-	}
-	return nullptr;
+	if (kalman_)
+		kalman_->track(task, r_.error, t, r_.target_motion);
+	else
+		r_.target_motion.setZero(task.rows());
+}
+
+template <int N>
+void taskFunctionLaw(const TaskFactorizationTpl<N>& f, StepReportTpl<N>& r)
+{
+	r.e = r.primary;
+	r.e.noalias() += r.P * r.cost.g;
+	r.qdot = -r.lambda * r.e;
+	r.qdot.noalias() -= f.pinv() * r.target_motion;
+	r.qdot.noalias() -= r.P * r.cost.dg_dt;
 }
 
 template <int N>
@@ -322,171 +282,53 @@ const StepReportTpl<N>& TaskFunctionControllerTpl<N>::step(const Task& task, con
 {
 	r_.status = StepStatus::Ok;
 	r_.failure = "";
+	// 1. The inputs: nothing is computed from a bad one.
 	if (const char* what = invalidInput(task, robot, t)) return fail(StepStatus::InvalidInput, what);
-	const int m = task.rows();
-	r_.rows = m;
-	r_.error.resize(m);
-	for (int i = 0; i < task.size(); ++i) r_.error.template segment<2>(2 * i) = task[i].error();
 
-	// Eq. (3).
+	// 2. The error P - Pd and eq. (3), H = L J. Finite inputs can still
+	// overflow L; the factorization would leave its outputs as they were on
+	// a non-finite H.
+	r_.rows = task.rows();
+	taskError(task, r_.error);
 	interaction(task, r_.L);
 	r_.H.noalias() = r_.L * robot.J;
-	// Finite inputs can still overflow L; the factorizations below would
-	// leave their outputs as they were on a non-finite H.
 	if (!((0.0 * r_.H.array()).sum() == 0.0))
 		return fail(StepStatus::NumericalFailure, "H (interaction matrix times J)");
 
-	// Rank, H+ and an orthogonal basis_ whose first rank columns span the
-	// row space of H (W = their transpose) and the others Ker H.
-	bool full_rank = false;
-	switch (m)
-	{
-		case 2: full_rank = fullRowRank<2, N>(r_.H, p_.rank_threshold, basis_, Hpinv_); break;
-		case 4: full_rank = fullRowRank<4, N>(r_.H, p_.rank_threshold, basis_, Hpinv_); break;
-		case 6: full_rank = fullRowRank<6, N>(r_.H, p_.rank_threshold, basis_, Hpinv_); break;
-		default: break;
-	}
-	int rank = m;
-	if (!full_rank)
-	{
-		// Possibly rank deficient: the SVD decides, with vpServo's rule. The
-		// full V also spans Ker H.
-		svd_.compute(r_.H, Eigen::ComputeFullU | Eigen::ComputeFullV);
-		const auto& sv = svd_.singularValues();
-		// min(m, N) of them: 8 rows (4 corners) on 6 or 7 joints have fewer
-		// singular values than rows.
-		const int values = static_cast<int>(sv.size());
-		rank = 0;
-		if (values > 0 && sv[0] > 0.0)
-			while (rank < values && sv[rank] > p_.rank_threshold * sv[0]) ++rank;
-		// H+ = V_r S_r^-1 U_r^T.
-		const auto& U = svd_.matrixU();
-		basis_ = svd_.matrixV();
-		Hpinv_.setZero(N, m);
-		for (int k = 0; k < rank; ++k) Hpinv_.noalias() += (basis_.col(k) / sv[k]) * U.col(k).transpose();
-	}
-	r_.rank = rank;
+	// 3. The rank of H, H+ and the bases of its row space and Ker H; eq. (4),
+	// e1 and W+ e1 = H+ (P - Pd); the projectors W+W and I - W+W.
+	factorization_.compute(r_.H);
+	r_.rank = factorization_.rank();
+	factorization_.primaryTask(r_.error, r_.primary, r_.e1);
+	factorization_.projectors(r_.WpW, r_.I_WpW);
 
-	// W+ = basis_.leftCols(rank), W+W = W+ W+^T; eq. (4): e1 = W H+ (P - Pd).
-	const auto& V = basis_;
-	r_.primary.noalias() = Hpinv_ * r_.error;
-	r_.e1.resize(rank);
-	r_.e1.noalias() = V.leftCols(rank).transpose() * r_.primary;
-	if (rank == N)
-	{
-		// Eq. (5) note: W = I, no secondary task at all.
-		r_.WpW.setIdentity();
-		r_.I_WpW.setZero();
-	}
-	else
-	{
-		r_.WpW.noalias() = V.leftCols(rank) * V.leftCols(rank).transpose();
-		r_.I_WpW.noalias() = V.rightCols(N - rank) * V.rightCols(N - rank).transpose();
-	}
-
+	// 4. The secondary terms: their projector P (I - W+W or the large
+	// operator) and the cost h_s, g_s, d(g_s)/dt of eq. (22).
 	r_.sigma = projector_.compute(r_.H, r_.error, r_.I_WpW, r_.P);
 	r_.cost = secondary_.evaluate(robot.q, t, robot.det_J, robot.ddet_dq);
 
-	// Eq. (5), with P for I - W+W.
-	r_.e = r_.primary;
-	r_.e.noalias() += r_.P * r_.cost.g;
+	// 5. Section 4.2: the feature motion the robot did not cause, beyond the
+	// H qdot of eq. (2).
+	trackTargetMotion(task, t);
 
-	// Section 4.2: the feature motion the robot did not cause, i.e. beyond
-	// the H qdot of eq. (2).
-	r_.target_motion.setZero(m);
-	if (p_.target_motion == TargetMotion::Kalman)
-	{
-		if (has_previous_ && error_prev_.size() == m && t > t_prev_)
-		{
-			const double dt = t - t_prev_;
-			measurement_ = r_.error - error_prev_;
-			// A theta crossing +-pi between frames is a small motion.
-			for (int i = 0; i < task.size(); ++i)
-				if (task[i].kind == FeatureKind::Line) measurement_[2 * i + 1] = wrapAngle(measurement_[2 * i + 1]);
-			measurement_ /= dt;
-			measurement_.noalias() -= H_prev_ * qdot_prev_;
-			r_.target_motion = kalman_.update(measurement_, dt);
-		}
-		else if (kalman_.estimate().size() == m)
-			// No new measurement (time did not advance): keep the estimate.
-			r_.target_motion = kalman_.estimate();
-	}
-
-	// Eq. (6); W+ d(e1)/dt_hat = W+ W H+ d(P - Pd)/dt_hat = H+ d(P - Pd)/dt_hat.
+	// 6. The gain and the law, eq. (5)-(6).
 	r_.lambda = p_.gainFor(r_.primary);
-	r_.qdot = -r_.lambda * r_.e;
-	r_.qdot.noalias() -= Hpinv_ * r_.target_motion;
-	r_.qdot.noalias() -= r_.P * r_.cost.dg_dt;
+	taskFunctionLaw(factorization_, r_);
 
-	if (p_.secondary.joint == JointCost::Marey)
-	{
-		// dq1: the primary task's joint velocity of this step.
-		Vector dq1 = -r_.lambda * r_.primary;
-		dq1.noalias() -= Hpinv_ * r_.target_motion;
-		r_.q2 = mareyJointLimitAvoidance<N>(limits_, p_.marey, r_.P, robot.q, dq1);
-		r_.qdot += r_.q2;
-	}
-	if (p_.limits == LimitMode::Sns) limitBySns(robot);
-	if (p_.limits == LimitMode::MoveitServo) scaleForSingularity(robot);
-	if (const char* what = boundRates()) return fail(StepStatus::NumericalFailure, what);
-	// As MoveIt: the halting sees the command after its rate scaling.
-	if (p_.limits == LimitMode::MoveitServo) haltAtJointLimits(robot);
+	// 7. The velocity term (Marey & Chaumette's joint-limit avoidance).
+	std::visit([&](const auto& term) { term.add(robot.q, factorization_, r_); }, velocity_term_);
 
-	has_previous_ = true;
-	t_prev_ = t;
-	error_prev_ = r_.error;
-	H_prev_ = r_.H;
-	qdot_prev_ = r_.qdot;
+	// 8. The limit policy (SNS's box, MoveIt's singularity scaling), the rate
+	// bound, then what the policy does to the bounded command (MoveIt
+	// halts joints after its rate scaling).
+	std::visit([&](auto& policy) { policy.limit(robot, factorization_, r_); }, limit_policy_);
+	if (const char* what = boundRates<N>(bounds_.dq_max, r_.qdot, r_.rate_scale))
+		return fail(StepStatus::NumericalFailure, what);
+	std::visit([&](const auto& policy) { policy.afterRateBound(robot, r_); }, limit_policy_);
+
+	// 9. The next step's target-motion measurement starts from this one.
+	if (kalman_) kalman_->remember<N>(r_.error, r_.H, r_.qdot, t);
 	return r_;
-}
-
-template <int N>
-void TaskFunctionControllerTpl<N>::scaleForSingularity(const Robot& robot)
-{
-	r_.condition_number = conditionNumber<N>(robot.J);
-	// MoveIt probes the least responsive direction; the condition number
-	// falling since the last step is what "leaving" means here.
-	const bool leaving = std::isfinite(condition_prev_) && r_.condition_number < condition_prev_;
-	r_.singularity_scale = singularityVelocityScale(p_.moveit, r_.condition_number, leaving);
-	r_.qdot *= r_.singularity_scale;
-	condition_prev_ = r_.condition_number;
-}
-
-template <int N>
-void TaskFunctionControllerTpl<N>::haltAtJointLimits(const Robot& robot)
-{
-	r_.halted = jointsToHalt<N>(limits_, p_.moveit_joint_limit_margins, robot.q, r_.qdot, bounds_.period_s);
-	if (r_.halted == 0) return;
-	if (p_.moveit.halt_all_joints)
-	{
-		r_.qdot.setZero();
-		return;
-	}
-	for (int i = 0; i < N; ++i)
-		if ((r_.halted >> i) & 1u) r_.qdot[i] = 0.0;
-}
-
-template <int N>
-void TaskFunctionControllerTpl<N>::limitBySns(const Robot& robot)
-{
-	r_.task_scale = r_.secondary_scale = 1.0;
-	r_.saturated = 0;
-	r_.bounds = velocityBox<N>(limits_, robot.q, robot.qdot, bounds_.dq_max, p_.sns, bounds_.period_s);
-	if (r_.bounds.contains(r_.qdot)) return;  // the law as it is
-	// The task in the row space of H: W qdot = W qdot1, W = V_r^T with
-	// orthonormal rows (full row rank even when H is not), qdot1 the primary
-	// joint velocity; the secondary motion unprojected, SNS projects it.
-	const int rank = r_.rank;
-	sns_A_ = basis_.leftCols(rank).transpose();
-	Vector qdot1 = -r_.lambda * r_.primary;
-	qdot1.noalias() -= Hpinv_ * r_.target_motion;
-	sns_y_.noalias() = sns_A_ * qdot1;
-	Vector qdot2 = -r_.lambda * r_.cost.g - r_.cost.dg_dt;
-	const SnsResultTpl<N>& s = sns_.solve(sns_A_, sns_y_, qdot2, r_.bounds);
-	r_.qdot = s.qdot;
-	r_.task_scale = s.task_scale;
-	r_.secondary_scale = s.secondary_scale;
-	r_.saturated = s.saturated;
 }
 
 // The gantry's 6 joints and a 7-joint arm.
@@ -496,6 +338,8 @@ template void validateController(
 	const ControllerParamsTpl<6>&, const JointLimitsTpl<6>&, const KalmanParams&, const MotionBoundsTpl<6>&);
 template void validateController(
 	const ControllerParamsTpl<7>&, const JointLimitsTpl<7>&, const KalmanParams&, const MotionBoundsTpl<7>&);
+template void taskFunctionLaw(const TaskFactorizationTpl<6>&, StepReportTpl<6>&);
+template void taskFunctionLaw(const TaskFactorizationTpl<7>&, StepReportTpl<7>&);
 template class TaskFunctionControllerTpl<6>;
 template class TaskFunctionControllerTpl<7>;
 

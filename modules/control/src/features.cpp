@@ -78,4 +78,10 @@ Task& Task::add(const Feature& f)
 	return *this;
 }
 
+void taskError(const Task& task, TaskVector& error)
+{
+	error.resize(task.rows());
+	for (int i = 0; i < task.size(); ++i) error.segment<2>(2 * i) = task[i].error();
+}
+
 }  // namespace tfservo::control

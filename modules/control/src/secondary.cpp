@@ -101,9 +101,7 @@ CostValueTpl<N> SecondaryTaskTpl<N>::evaluate(const Vector& q, double t, double 
 	CostValueTpl<N> c;
 	switch (p_.joint)
 	{
-		case JointCost::None:
-		case JointCost::Marey:	// a velocity term of the controller
-			break;
+		case JointCost::None: break;
 		case JointCost::Position: c = positionCost(lim_, p_.beta, q); break;
 		case JointCost::Velocity: c = velocityCost(lim_, p_.alpha, p_.beta, q0_, t0_, q, t); break;
 		case JointCost::Thresholds: c = thresholdCost(lim_, p_.beta, p_.rho, q); break;

@@ -74,11 +74,10 @@ Reason adaptiveOnly(const ExperimentConfig& c)
 	return unless(c.controller.gain == control::GainMode::Adaptive, "gain = constant", "gain = adaptive");
 }
 
-Reason secondaryOnly(const ExperimentConfig& c, control::JointCost cost)
+Reason secondaryOnly(const ExperimentConfig& c, const control::JointLimitAvoidance& avoidance)
 {
-	return unless(
-		c.controller.secondary.joint == cost, setting("secondary", c.controller.secondary.joint),
-		setting("secondary", cost));
+	const control::JointLimitAvoidance now = c.controller.jointLimitAvoidance();
+	return unless(now == avoidance, setting("secondary", now), setting("secondary", avoidance));
 }
 
 Reason largeOnly(const ExperimentConfig& c)
@@ -171,10 +170,11 @@ const std::vector<Condition>& conditions()
 			 const JointCost j = c.controller.secondary.joint;
 			 return unless(
 				 j == JointCost::Position || j == JointCost::Velocity || j == JointCost::Thresholds,
-				 setting("secondary", j), "secondary = position, velocity or thresholds");
+				 setting("secondary", c.controller.jointLimitAvoidance()),
+				 "secondary = position, velocity or thresholds");
 		 }},
-		{"controller", {"alpha"}, [](C c) { return secondaryOnly(c, JointCost::Velocity); }},
-		{"controller", {"rho"}, [](C c) { return secondaryOnly(c, JointCost::Thresholds); }},
+		{"controller", {"alpha"}, [](C c) { return secondaryOnly(c, {JointCost::Velocity}); }},
+		{"controller", {"rho"}, [](C c) { return secondaryOnly(c, {JointCost::Thresholds}); }},
 		{"controller",
 		 {"singularity_epsilon"},
 		 [](C c) {
@@ -183,7 +183,9 @@ const std::vector<Condition>& conditions()
 		{"controller", {"large_e0", "large_e1"}, [](C c) { return largeOnly(c); }},
 		{"controller",
 		 {"marey_variant", "marey_rho", "marey_rho1", "marey_lambda_tune"},
-		 [](C c) { return secondaryOnly(c, JointCost::Marey); }},
+		 [](C c) {
+			 return secondaryOnly(c, {JointCost::None, control::VelocityTerm::Marey});
+		 }},
 		{"controller", {"sns_ddq_max", "sns_margin"}, [](C c) { return limitsOnly(c, LimitMode::Sns); }},
 		{"controller",
 		 {"moveit_lower_singularity_threshold", "moveit_hard_stop_singularity_threshold",

@@ -33,7 +33,7 @@ nlohmann::ordered_json summaryJson(const RunSummary& s, const ExperimentConfig& 
 	o["min_limit_margin"] = s.min_limit_margin;
 	o["mean_err_moving_px"] = s.mean_err_moving_px;
 	o["feature_source"] = vision::toString(c.features.source);
-	o["secondary"] = control::toString(c.controller.secondary.joint);
+	o["secondary"] = control::toString(c.controller.jointLimitAvoidance());
 	// Only for an arm: the gantry's summaries keep their bytes.
 	if (c.robot.model == robot::RobotModel::Urdf)
 	{

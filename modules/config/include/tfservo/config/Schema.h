@@ -153,6 +153,17 @@ class Schema
 	Schema& choice(std::string key, Get get, std::string doc)
 	{
 		using E = std::decay_t<std::invoke_result_t<Get, T&>>;
+		return choice<E>(
+			std::move(key), [get](const T& o) { return get(o); }, [get](T& o, const E& v) { get(o) = v; },
+			std::move(doc));
+	}
+
+	/// A choice that is no one member (a word that sets several): `get`
+	/// gives the options' value, `set` applies one; the words are those of
+	/// E's enumNames table.
+	template <class E, class Get, class Set>
+	Schema& choice(std::string key, Get get, Set set, std::string doc)
+	{
 		const std::string k = key;
 		return add(
 			{std::move(key), "", enumChoices<E>(), std::move(doc),
@@ -161,7 +172,7 @@ class Schema
 				 if (!text) return;
 				 const auto v = fromString<E>(*text);
 				 if (!v) throw ConfigError(sourceName(src), section, k, *text, "one of " + enumChoices<E>());
-				 get(o) = *v;
+				 set(o, *v);
 			 },
 			 [=](const T& o) { return std::string(toString(get(o))); }, true});
 	}

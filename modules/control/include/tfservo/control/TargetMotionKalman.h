@@ -16,8 +16,13 @@
 /// the velocity expected over the coming frame: the d(e1)/dt estimate of
 /// eq. (6). The first measurement initialises v (variance: the measurement
 /// noise), a starts at zero with initial_acceleration_std.
+///
+/// In the controller's step: track() forms m(k) from the step remember()
+/// kept (its error, t and the feature velocity H qdot its command causes,
+/// eq. (2)) and updates the filter; a failed step is forgotten.
 
 #include <tfservo/control/features.h>
+#include <tfservo/core/joints.h>
 
 #include <Eigen/Core>
 
@@ -38,12 +43,31 @@ class TargetMotionKalman
    public:
 	explicit TargetMotionKalman(const KalmanParams& p = {}) : p_(p) {}
 
-	/// Forgets every row; the next update starts from the prior.
+	/// Forgets every row and the last step; the next update starts from the
+	/// prior.
 	void reset()
 	{
 		rows_ = 0;
 		estimate_.resize(0);
+		forgetStep();
 	}
+
+	/// This step's d(P - Pd)/dt_hat for its error P - Pd (theta wrapped) at
+	/// time t: the filter updated with m(k), the feature velocity since the
+	/// remembered step not caused by the robot (a line's theta change
+	/// wrapped, so that crossing +-pi is a small motion); without a new
+	/// measurement (no remembered step of the same rows, or t not after
+	/// its), the current estimate if it has these rows, else zero.
+	void track(const Task& task, const TaskVector& error, double t, TaskVector& motion);
+
+	/// A step's outcome, which the next step's measurement starts from: its
+	/// error, H and command qdot, at time t.
+	template <int N>
+	void remember(const TaskVector& error, const TaskJacobian<N>& H, const JointVector<N>& qdot, double t);
+
+	/// No remembered step (a failed step, a new run): the next step
+	/// measures nothing.
+	void forgetStep() { has_previous_ = false; }
 
 	/// One measurement of `rows` feature rows over a frame of dt seconds;
 	/// returns the predicted target-induced feature velocity. A change in
@@ -64,6 +88,13 @@ class TargetMotionKalman
 	std::array<Eigen::Vector2d, kMaxRows> x_;
 	std::array<Eigen::Matrix2d, kMaxRows> P_;
 	TaskVector estimate_;
+
+	// The remembered step: error, time and H qdot.
+	bool has_previous_ = false;
+	double t_previous_ = 0.0;
+	TaskVector error_previous_;
+	TaskVector robot_motion_;
+	TaskVector measurement_;
 };
 
 }  // namespace tfservo::control

@@ -22,28 +22,36 @@
 /// independent rows whatever N, so a 7-joint arm always keeps at least one
 /// DOF for the secondary task.
 ///
-/// Redundancy strategies after the paper, composed from the options once
-/// (docs/control.md):
+/// Redundancy strategies after the paper, composed from the options once,
+/// in the constructor (docs/control.md):
 /// - projection: the P that replaces I - W+W in the secondary terms of eq.
 ///   (5)-(6), classic (I - W+W) or Marey & Chaumette's large operator
 ///   (projection.h):
 ///     e = H+ (P - Pd) + P g_s,
 ///     qdot = -lambda e - H+ d(P - Pd)/dt_hat - P d(g_s)/dt;
-/// - secondary = marey: Marey & Chaumette's q2 (marey.h) added to qdot, with
-///   dq1 = -lambda H+ (P - Pd) - H+ d(P - Pd)/dt_hat the primary joint
-///   velocity of this step;
-/// - limits = sns: qdot within the frame's position, velocity and
-///   acceleration bounds by SNS (sns.h): the task W qdot = W qdot1 (the
-///   row space of H) at the largest scale s <= 1, the secondary motion
+/// - a velocity term added to qdot (velocity_terms.h): none, or with
+///   secondary = marey Marey & Chaumette's q2 (marey.h), from the primary
+///   joint velocity of this step dq1 = -lambda H+ (P - Pd) - H+ d(P - Pd)/dt_hat;
+/// - a limit policy (limit_policies.h): limits = soft, the law as it is;
+///   limits = sns, qdot within the frame's position, velocity and
+///   acceleration bounds by SNS (sns.h): the task W qdot = W dq1 (the row
+///   space of H) at the largest scale s <= 1, the secondary motion
 ///   -(lambda g_s + d(g_s)/dt) at lower priority; the law above, when it is
-///   within the bounds, unchanged;
-/// - limits = moveit_servo: the industrial baseline, MoveIt Servo's rules
-///   (moveit_servo.h): qdot scaled down near a singularity of J by its
-///   condition number, then the joints that would end the period within a
-///   margin of a bound, moving toward it, halted.
+///   within the bounds, unchanged; limits = moveit_servo, the industrial
+///   baseline, MoveIt Servo's rules (moveit_servo.h): qdot scaled down near
+///   a singularity of J by its condition number, then the joints that would
+///   end the period within a margin of a bound, moving toward it, halted.
+///
+/// step() is a sequence of stages, each a component or function of its own
+/// (TaskFactorization.h, projection.h, secondary.h, TargetMotionKalman.h,
+/// velocity_terms.h, limit_policies.h): the inputs checked, the error and
+/// H = L J, H's rank, pseudo-inverse and bases with eq. (4), the projector P
+/// and the cost, the target motion, the gain and eq. (5)-(6), the velocity
+/// term, the limit policy and the rate bound.
 ///
 /// A step allocates nothing: every matrix is fixed-size (at most 8 rows, N
-/// columns) and lives in the controller's workspace (the StepReport).
+/// columns) and lives in the controller's workspace (its components and
+/// the StepReport).
 ///
 /// The contract (docs/control.md, "What step() guarantees"): the
 /// constructor throws std::invalid_argument for a parameter out of its
@@ -53,20 +61,23 @@
 /// (MotionBounds::dq_max, when finite) is scaled down whole, as the robot
 /// would; with no rate limit given, a rate beyond kMaxJointRate is a failure.
 
+#include <tfservo/control/StepReport.h>
 #include <tfservo/control/TargetMotionKalman.h>
+#include <tfservo/control/TaskFactorization.h>
 #include <tfservo/control/features.h>
+#include <tfservo/control/limit_policies.h>
 #include <tfservo/control/marey.h>
 #include <tfservo/control/moveit_servo.h>
 #include <tfservo/control/projection.h>
 #include <tfservo/control/secondary.h>
 #include <tfservo/control/sns.h>
+#include <tfservo/control/velocity_terms.h>
 #include <tfservo/core/enum_names.h>
 #include <tfservo/core/joints.h>
 
-#include <Eigen/SVD>
-
-#include <limits>
+#include <optional>
 #include <string>
+#include <variant>
 
 namespace tfservo::control
 {
@@ -123,24 +134,26 @@ constexpr EnumTable<TargetMotion, 2> enumNames(TargetMotion)
 }
 using tfservo::toString;
 
-/// How a step ended: only with ok is qdot the control law's.
-enum class StepStatus
+/// What `[controller] secondary` names, the joint-limit avoidance: a cost
+/// of section 3.1, or Marey & Chaumette's velocity term with no cost. Its
+/// words are one table over the two choices, so that the file's one key
+/// keeps its words.
+struct JointLimitAvoidance
 {
-	Ok,
-	InvalidInput,  ///< an input of step() is not finite or makes no sense
-	NumericalFailure  ///< the inputs were valid, a result is not finite or unbounded
+	JointCost cost = JointCost::None;
+	VelocityTerm term = VelocityTerm::None;
+
+	constexpr bool operator==(const JointLimitAvoidance& o) const { return cost == o.cost && term == o.term; }
 };
-constexpr EnumTable<StepStatus, 3> enumNames(StepStatus)
+constexpr EnumTable<JointLimitAvoidance, 5> enumNames(JointLimitAvoidance)
 {
 	return {
-		{{StepStatus::Ok, "ok"},
-		 {StepStatus::InvalidInput, "invalid_input"},
-		 {StepStatus::NumericalFailure, "numerical_failure"}}};
+		{{{JointCost::None, VelocityTerm::None}, "none"},
+		 {{JointCost::Position, VelocityTerm::None}, "position"},
+		 {{JointCost::Velocity, VelocityTerm::None}, "velocity"},
+		 {{JointCost::Thresholds, VelocityTerm::None}, "thresholds"},
+		 {{JointCost::None, VelocityTerm::Marey}, "marey"}}};
 }
-
-/// A joint rate (m/s or rad/s) that no robot commands: with no rate limit
-/// known, a result beyond it is a numerical failure, not a command.
-constexpr double kMaxJointRate = 1e6;
 
 /// The controller's parameters that do not depend on the joint count.
 struct ControllerParamsCommon
@@ -157,15 +170,25 @@ struct ControllerParamsCommon
 	/// times this (a depth estimate off by a factor; 1 = exact).
 	double depth_scale = 1.0;
 	SecondaryParams secondary;
+	/// Added to the law after eq. (6) (velocity_terms.h); with a cost of
+	/// none only (the words of JointLimitAvoidance).
+	VelocityTerm velocity_term = VelocityTerm::None;
 	TargetMotion target_motion = TargetMotion::None;
 	/// A singular value of H counts when it exceeds this fraction of the
 	/// largest one (vpServo uses 1e-6).
 	double rank_threshold = 1e-6;
 	Projection projection = Projection::Classic;
 	LargeProjectionParams large;
-	MareyParams marey;	///< secondary.joint = marey
+	MareyParams marey;	///< velocity_term = marey
 	LimitMode limits = LimitMode::Soft;
 	MoveitServoParams moveit;  ///< limits = moveit_servo
+
+	JointLimitAvoidance jointLimitAvoidance() const { return {secondary.joint, velocity_term}; }
+	void setJointLimitAvoidance(const JointLimitAvoidance& a)
+	{
+		secondary.joint = a.cost;
+		velocity_term = a.term;
+	}
 };
 
 /// The controller's parameters for N joints. N = Eigen::Dynamic sizes the
@@ -203,88 +226,23 @@ struct ControllerParamsTpl : ControllerParamsCommon
 using ControllerParams = ControllerParamsTpl<kJoints>;
 using ControllerParamsX = ControllerParamsTpl<Eigen::Dynamic>;
 
+/// Eq. (5)-(6) with P for I - W+W, the stage of step() after the gain:
+///   r.e = H+ (P - Pd) + P g_s,
+///   r.qdot = -lambda r.e - H+ d(P - Pd)/dt_hat - P d(g_s)/dt
+/// from r.primary (= H+ (P - Pd)), r.P, r.cost, r.target_motion, r.lambda
+/// and f's H+ (W+ d(e1)/dt_hat = W+ W H+ d(P - Pd)/dt_hat = H+ d(P - Pd)/dt_hat).
+template <int N>
+void taskFunctionLaw(const TaskFactorizationTpl<N>& f, StepReportTpl<N>& r);
+
 /// The redundancy strategy in words: the secondary word, then "+ large",
 /// "+ sns" and "+ moveit_servo" when set, marey's variant when not the
 /// default (e.g. "thresholds", "marey + large", "marey (visp_3.5) + large",
 /// "none + sns", "none + moveit_servo").
 std::string strategyName(const ControllerParamsCommon& p);
 
-/// The robot's speed limits and the control period, for limits = sns.
-template <int N>
-struct MotionBoundsTpl
-{
-	JointVector<N> dq_max = JointVector<N>::Constant(std::numeric_limits<double>::infinity());
-	double period_s = 0.04;	 ///< T: the command holds for one period
-};
-using MotionBounds = MotionBoundsTpl<kJoints>;
-
-/// What the robot model supplies at each step.
-template <int N>
-struct RobotStateTpl
-{
-	using Vector = JointVector<N>;
-	Vector q = Vector::Zero();
-	/// The joint velocity the robot executed over the last period (the last
-	/// command as applied; 0 at rest): limits = sns bounds the change.
-	Vector qdot = Vector::Zero();
-	/// Camera Jacobian, 6 x N: the camera twist (v, omega) in the camera
-	/// frame per joint velocity.
-	Eigen::Matrix<double, 6, N> J = Eigen::Matrix<double, 6, N>::Identity();
-	/// det J(q) and d(det J)/dq, for the singularity cost (secondary.h, for
-	/// N != 6 a measure of the user's choice).
-	double det_J = 1.0;
-	Vector ddet_dq = Vector::Zero();
-};
-using RobotState = RobotStateTpl<kJoints>;
-
-/// Everything one step computed.
-template <int N>
-struct StepReportTpl
-{
-	using Vector = JointVector<N>;
-	using Matrix = JointMatrix<N>;
-
-	int rows = 0;
-	int rank = 0;
-	TaskVector error;  ///< P - Pd (theta wrapped)
-	TaskMatrix L;  ///< interaction matrix used, eq. (1), (23)
-	TaskJacobian<N> H;	///< L J, eq. (3)
-	TaskVector e1;	///< C (P - Pd) = W H+ (P - Pd), rank rows, eq. (4)
-	Vector primary = Vector::Zero();  ///< W+ e1 = H+ (P - Pd)
-	Matrix WpW = Matrix::Zero();  ///< projector onto the row space of H
-	Matrix I_WpW = Matrix::Identity();	///< I - W+W, onto Ker H
-	/// The projector of the secondary terms: I - W+W, or the large operator
-	/// (sigma its switch, 0 when P = I - W+W).
-	Matrix P = Matrix::Identity();
-	double sigma = 0.0;
-	CostValueTpl<N> cost;  ///< h_s, g_s, d(g_s)/dt
-	Vector e = Vector::Zero();	///< eq. (5)
-	TaskVector target_motion;  ///< d(P - Pd)/dt not caused by the robot
-	double lambda = 0.0;
-	Vector q2 = Vector::Zero();	 ///< secondary = marey: Marey's term
-	/// limits = sns: the frame's box and the SNS outcome (task_scale = 1
-	/// otherwise).
-	VelocityBoxTpl<N> bounds;
-	double task_scale = 1.0;
-	double secondary_scale = 1.0;
-	std::uint8_t saturated = 0;	 ///< bit i: joint i at an SNS bound
-	/// limits = moveit_servo: J's condition number (NaN otherwise), the
-	/// scale it gave qdot, and the joints halted (bit i).
-	double condition_number = std::numeric_limits<double>::quiet_NaN();
-	double singularity_scale = 1.0;
-	std::uint8_t halted = 0;
-	Vector qdot = Vector::Zero();  ///< eq. (6), with the strategies above
-	/// The factor that brought qdot within the rate limits (1: it was).
-	double rate_scale = 1.0;
-	/// Not ok: qdot is zero, `failure` names the offending quantity (a
-	/// static string) and the fields above are those of the failed step.
-	StepStatus status = StepStatus::Ok;
-	const char* failure = "";
-};
-using StepReport = StepReportTpl<kJoints>;
-
 /// Throws std::invalid_argument naming the first parameter out of its range
-/// (the ranges of the [controller] and [kalman] sections, limits finite with
+/// (the ranges of the [controller] and [kalman] sections, a joint-limit
+/// avoidance of JointLimitAvoidance's words, limits finite with
 /// q_min < q_max, dq_max > 0 and finite for limits = sns, period > 0).
 template <int N>
 void validateController(
@@ -326,44 +284,23 @@ class TaskFunctionControllerTpl
 	void interaction(const Task& task, TaskMatrix& L) const;
 
    private:
-	/// limits = sns: r_.qdot within this frame's bounds (r_.bounds).
-	void limitBySns(const Robot& robot);
-	/// limits = moveit_servo: r_.qdot scaled by J's condition number.
-	void scaleForSingularity(const Robot& robot);
-	/// limits = moveit_servo: the joints heading into their margins halted.
-	void haltAtJointLimits(const Robot& robot);
-	/// r_.qdot within the rate limits; the failure, or nullptr.
-	const char* boundRates();
+	/// Section 4.2, the stage before the gain: r_.target_motion, zero
+	/// without the filter.
+	void trackTargetMotion(const Task& task, double t);
 	/// The failed step's report: zero rates, and no previous step for the
 	/// target-motion measurement.
 	const Report& fail(StepStatus status, const char* what);
 
 	Params p_;
-	Limits limits_;
 	Bounds bounds_;
-	SecondaryTaskTpl<N> secondary_;
+	// The components of step(), chosen from the options once.
+	TaskFactorizationTpl<N> factorization_;
 	SecondaryProjector projector_;
-	SnsSolverTpl<N> sns_;
-	TargetMotionKalman kalman_;
+	SecondaryTaskTpl<N> secondary_;
+	std::optional<TargetMotionKalman> kalman_;	///< target_motion = kalman
+	AnyVelocityTermTpl<N> velocity_term_;
+	AnyLimitPolicyTpl<N> limit_policy_;
 	Report r_;
-
-	// Workspace. basis_ is orthogonal, its first rank columns span the row
-	// space of H (W = their transpose), the others Ker H.
-	Eigen::JacobiSVD<TaskJacobian<N>> svd_;
-	Matrix basis_ = Matrix::Identity();
-	Eigen::Matrix<double, N, Eigen::Dynamic, 0, N, kMaxRows> Hpinv_;
-	TaskVector measurement_;
-	typename SnsSolverTpl<N>::RowMatrix sns_A_;
-	typename SnsSolverTpl<N>::RowVector sns_y_;
-
-	// The previous step, for the target-motion measurement.
-	bool has_previous_ = false;
-	double t_prev_ = 0.0;
-	TaskVector error_prev_;
-	TaskJacobian<N> H_prev_;
-	Vector qdot_prev_ = Vector::Zero();
-	/// limits = moveit_servo: the last step's condition number (NaN: none).
-	double condition_prev_ = std::numeric_limits<double>::quiet_NaN();
 };
 /// The gantry's controller.
 using TaskFunctionController = TaskFunctionControllerTpl<kJoints>;

@@ -89,4 +89,8 @@ class Task
 	int count_ = 0;
 };
 
+/// P - Pd of the task: each feature's error() (theta wrapped), stacked in
+/// the task's order, rows() rows.
+void taskError(const Task& task, TaskVector& error);
+
 }  // namespace tfservo::control

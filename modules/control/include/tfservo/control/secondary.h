@@ -61,24 +61,22 @@ CostValueTpl<N> thresholdCost(const JointLimitsTpl<N>& lim, double beta, double 
 template <int N>
 CostValueTpl<N> singularityCost(double det, const JointVector<N>& ddet_dq, double epsilon);
 
-/// Which joint-limit avoidance is used: a cost of section 3.1, or Marey &
-/// Chaumette's velocity term (marey.h), which has no cost (h = 0 here).
+/// The joint-limit cost of section 3.1 (Marey & Chaumette's avoidance is
+/// no cost but a velocity term, velocity_terms.h).
 enum class JointCost
 {
 	None,
 	Position,  ///< eq. (7)-(9)
 	Velocity,  ///< eq. (10)-(14)
-	Thresholds,	 ///< eq. (15)-(18)
-	Marey  ///< Marey & Chaumette, IROS 2010 (not a cost)
+	Thresholds	///< eq. (15)-(18)
 };
-constexpr EnumTable<JointCost, 5> enumNames(JointCost)
+constexpr EnumTable<JointCost, 4> enumNames(JointCost)
 {
 	return {
 		{{JointCost::None, "none"},
 		 {JointCost::Position, "position"},
 		 {JointCost::Velocity, "velocity"},
-		 {JointCost::Thresholds, "thresholds"},
-		 {JointCost::Marey, "marey"}}};
+		 {JointCost::Thresholds, "thresholds"}}};
 }
 using tfservo::toString;
 
