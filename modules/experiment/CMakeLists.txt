@@ -4,7 +4,7 @@
 # way a program is started (an argument vector, no shell).
 tfservo_add_module(experiment
   SOURCES src/ExperimentOptions.cpp src/ExperimentConfig.cpp src/Experiment.cpp src/RunSummary.cpp
-    src/OutputFolder.cpp src/Plots.cpp src/Program.cpp src/SignalStop.cpp src/FeatureExtractor.cpp
+    src/OutputFolder.cpp src/Plots.cpp src/Template.cpp src/Program.cpp src/SignalStop.cpp src/FeatureExtractor.cpp
     src/KeyConditions.cpp
   PUBLIC tfservo::robot_config tfservo::control_config tfservo::vision_config tfservo::render
     tfservo::record tfservo::viz tfservo::config mrpt::system nlohmann_json::nlohmann_json)

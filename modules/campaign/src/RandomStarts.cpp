@@ -29,13 +29,6 @@ std::mt19937 stream(int seed, int which)
 	return std::mt19937(sequence);
 }
 
-std::string number(double v)
-{
-	char buf[32];
-	std::snprintf(buf, sizeof(buf), "%g", v);
-	return buf;
-}
-
 /// Where joint `a` is drawn: its limits with `margin` of its range kept clear.
 std::pair<double, double> drawRange(const JointLimitsX& limits, double margin, Eigen::Index a)
 {
@@ -108,11 +101,12 @@ class StartDrawer
 		{
 			if (!isGantry())
 				refuse(
-					"singularity_band", number(o_.singularity_band * 180 / M_PI),
+					"singularity_band", formatNumber(o_.singularity_band * 180 / M_PI, "%g"),
 					"no band with model = urdf (its singular set has no closed form): singularity_quantile");
 			if (std::isfinite(o_.singularity_quantile))
 				refuse(
-					"singularity_band", number(o_.singularity_band * 180 / M_PI), "either it or singularity_quantile");
+					"singularity_band", formatNumber(o_.singularity_band * 180 / M_PI, "%g"),
+					"either it or singularity_quantile");
 		}
 		if (o_.kind == StartKind::NearSingularity && useBand())
 		{
@@ -120,18 +114,18 @@ class StartDrawer
 			const auto [lo, hi] = drawRange(limits_, o_.margin, 4);
 			if (!(lo <= kGantrySingularQ5 + band && hi >= kGantrySingularQ5 - band))
 				refuse(
-					"singularity_band", number(band * 180 / M_PI),
+					"singularity_band", formatNumber(band * 180 / M_PI, "%g"),
 					"a band around q5 = 90 deg that meets q5's limits with the margin kept clear");
 		}
 		if (std::isfinite(o_.target_in_view_margin_px))
 		{
 			if (!vision::isTag(base_.target.type))
 				refuse(
-					"target_in_view_margin_px", number(o_.target_in_view_margin_px),
+					"target_in_view_margin_px", formatNumber(o_.target_in_view_margin_px, "%g"),
 					"a base whose [target] type is point or corners (a tag)");
 			if (base_.target.pose_frame != vision::PoseFrame::CameraInit)
 				refuse(
-					"target_in_view_margin_px", number(o_.target_in_view_margin_px),
+					"target_in_view_margin_px", formatNumber(o_.target_in_view_margin_px, "%g"),
 					"a base whose [target] pose_frame is camera_init (the target placed in the start's image)");
 		}
 	}
@@ -244,9 +238,9 @@ class StartDrawer
 			if (singularityAt(q) <= singularity_threshold_) return q;
 		}
 		refuse(
-			"singularity_quantile", number(singularityQuantile()),
+			"singularity_quantile", formatNumber(singularityQuantile(), "%g"),
 			"a quantile that uniform starts reach within " + std::to_string(kMaxStartTries) +
-				" draws (measure <= " + number(singularity_threshold_) + ")");
+				" draws (measure <= " + formatNumber(singularity_threshold_, "%g") + ")");
 	}
 
 	/// The target's centre uniform in the image, the tag's four corners at
@@ -277,9 +271,10 @@ class StartDrawer
 				if (inside) return (Vector6d() << cMt.translation(), base_pose.tail<3>()).finished();
 			}
 		refuse(
-			"target_in_view_margin_px", number(m),
-			"a margin that the tag (size_m " + number(base_.target.size_m) + " at " + number(base_pose[2]) +
-				" m) fits inside of the " + std::to_string(K.width) + "x" + std::to_string(K.height) + " image");
+			"target_in_view_margin_px", formatNumber(m, "%g"),
+			"a margin that the tag (size_m " + formatNumber(base_.target.size_m, "%g") + " at " +
+				formatNumber(base_pose[2], "%g") + " m) fits inside of the " + std::to_string(K.width) + "x" +
+				std::to_string(K.height) + " image");
 	}
 
 	const StartOptions& o_;

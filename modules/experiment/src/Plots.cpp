@@ -1,10 +1,11 @@
 #include "tfservo/experiment/Plots.h"
 
 #include <tfservo/config/ConfigError.h>
-#include <tfservo/config/paths.h>
 #include <tfservo/core/text.h>
+#include <tfservo/core/units.h>
 #include <tfservo/experiment/ExperimentConfig.h>
 #include <tfservo/experiment/Program.h>
+#include <tfservo/experiment/Template.h>
 #include <tfservo/record/TraceReader.h>
 #include <tfservo/record/atomic_file.h>
 #include <tfservo/robot/Robot.h>
@@ -13,12 +14,9 @@
 
 #include <algorithm>
 #include <cmath>
-#include <cstdio>
 #include <cstdlib>
 #include <filesystem>
-#include <fstream>
 #include <map>
-#include <regex>
 #include <sstream>
 
 namespace tfservo::experiment
@@ -51,12 +49,11 @@ std::string gnuplotPath(const std::string& gnuplot)
 	return path;
 }
 
+/// A number of the figures' data: gnuplot skips a NaN point.
 std::string number(double v)
 {
-	if (!std::isfinite(v)) return "NaN";
-	char buf[32];
-	std::snprintf(buf, sizeof(buf), "%.10g", v);
-	return buf;
+	const std::string text = formatNumber(v, "%.10g");
+	return text.empty() ? "NaN" : text;
 }
 
 /// A run figure: its file name and template (share/tfservo/gnuplot/), for
@@ -82,39 +79,6 @@ constexpr RunFigure kFigures[] = {
 constexpr std::pair<const char*, const char*> kFormats[] = {{"png", "pngcairo"}, {"svg", "svg"}};
 
 using Fields = std::map<std::string, std::string>;
-
-/// The template `name` of the shared gnuplot folder, without its "##"
-/// comment lines.
-std::string loadTemplate(const std::string& name)
-{
-	const fs::path path = config::sharedDataDir() / "gnuplot" / name;
-	std::ifstream in(path);
-	if (!in)
-		throw PlotError(
-			"gnuplot template " + path.string() +
-			" not found: point TFSERVO_SHARE_DIR at the folder that holds gnuplot/ and ini/");
-	std::string text;
-	for (std::string line; std::getline(in, line);)
-		if (line.rfind("##", 0) != 0) text += line + "\n";
-	return text;
-}
-
-/// `text` with every @NAME@ replaced by fields[NAME]; an unknown @NAME@ is
-/// the template's error.
-std::string fill(const std::string& text, const Fields& fields, const std::string& name)
-{
-	static const std::regex field("@([A-Z0-9_]+)@");
-	std::string out;
-	auto last = text.cbegin();
-	for (std::sregex_iterator m(text.begin(), text.end(), field), end; m != end; ++m)
-	{
-		const auto found = fields.find((*m)[1].str());
-		if (found == fields.end()) throw PlotError("gnuplot template " + name + ": unknown field " + m->str());
-		out.append(last, (*m)[0].first).append(found->second);
-		last = (*m)[0].second;
-	}
-	return out.append(last, text.cend());
-}
 
 /// The curves of the joints figure (jl, `rates` false) or the velocities
 /// figure (dq): the first six joints in columns 5-10 and 12-17, a seventh
@@ -144,10 +108,10 @@ std::string thresholdCurves(const control::ControllerParamsCommon& p)
 		   " with lines dt 2 lc 'black' notitle";
 }
 
-/// The template `name` filled in, without its final newline.
+/// The gnuplot template `name` filled in, without its final newline.
 std::string figureText(const std::string& name, const Fields& fields)
 {
-	std::string text = fill(loadTemplate(name), fields, name);
+	std::string text = Template("gnuplot template", "gnuplot", name).fill(fields);
 	if (!text.empty() && text.back() == '\n') text.pop_back();
 	return text;
 }
@@ -185,16 +149,14 @@ std::vector<std::string> drawFigures(
 {
 	const std::string gnuplot_path = gnuplotPath(gnuplot);
 	std::string script = head;
-	const std::string page = loadTemplate("page.gp");
+	const Template page("gnuplot template", "gnuplot", "page.gp");
 	for (const auto& f : figures)
 		for (const auto& [ext, terminal] : kFormats)
-			script += fill(
-				page,
+			script += page.fill(
 				{{"FIGURE", f.commands},
 				 {"TERMINAL", terminal},
 				 {"OUTPUT", gnuplotString(f.name + "." + ext)},
-				 {"HEIGHT", std::to_string(f.height_px)}},
-				"page.gp");
+				 {"HEIGHT", std::to_string(f.height_px)}});
 
 	const fs::path plots(dir);
 	if (fs::is_symlink(plots)) throw PlotError(plots.string() + ": a symlink, expected the figures' own folder");
@@ -339,7 +301,7 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 	for (const auto& f : kFigures)
 		if (line ? f.line : corners ? f.corners : f.point) figures.push_back({f.name, figureText(f.script, fields)});
 	return drawFigures(
-		(dir / "plots").string(), fill(loadTemplate("figures.gp"), fields, "figures.gp"), figures, gnuplot);
+		(dir / "plots").string(), Template("gnuplot template", "gnuplot", "figures.gp").fill(fields), figures, gnuplot);
 }
 
 }  // namespace tfservo::experiment

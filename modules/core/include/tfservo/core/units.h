@@ -6,6 +6,7 @@
 #include <charconv>
 #include <cmath>
 #include <cstddef>
+#include <cstdio>
 #include <string>
 
 namespace tfservo
@@ -17,6 +18,17 @@ inline std::string formatDouble(double v)
 	char buf[32];
 	const auto result = std::to_chars(buf, buf + sizeof(buf), v);
 	return std::string(buf, result.ptr);
+}
+
+/// `v` as printf writes it with `format`, one conversion of a double
+/// ("%.3f", "%+.0f", "%.6g": a table's cell, a message), or "" when `v`
+/// is not finite (a cell of no value).
+inline std::string formatNumber(double v, const char* format)
+{
+	if (!std::isfinite(v)) return "";
+	char buf[48];
+	std::snprintf(buf, sizeof(buf), format, v);
+	return buf;
 }
 
 inline double radiansFromDegrees(double deg) { return deg * (M_PI / 180.0); }
