@@ -4,6 +4,7 @@
 # do.
 tfservo_add_module(campaign
   SOURCES src/CampaignPlan.cpp src/RunStore.cpp src/CampaignStatistics.cpp
-    src/CampaignReport.cpp src/HtmlReport.cpp src/RandomStarts.cpp
+    src/CampaignFigures.cpp src/Report.cpp src/MarkdownReport.cpp src/HtmlReport.cpp src/CampaignReport.cpp
+    src/RandomStarts.cpp
   PUBLIC tfservo::experiment
   PRIVATE nlohmann_json::nlohmann_json)

@@ -2,7 +2,9 @@
 the DevTools protocol: cdp.py): it loads from file:// with no console error
 and no request, its runs table is runs.jsonl's, its filters give report.md's
 counts, its sort orders, its URL state reopens a view, its rerun command is
-report.md's and reproduces the run, and its figures show."""
+report.md's and reproduces the run, and its figures show; its first screen is
+the verdict, a matrix sortable from the keyboard, the success figure beside
+it, and no page scrolls sideways at 1280 px."""
 
 import io
 import json
@@ -30,13 +32,24 @@ def command(name):
     return path
 
 
+def ran(tmp_path_factory, name):
+    """The campaign tests/browser/data/NAME_campaign.ini, run: its folder."""
+    out = tmp_path_factory.mktemp(name) / "out"
+    subprocess.run([command("TFSERVO_CAMPAIGN"), os.path.join(DATA, name + "_campaign.ini"), "-o", str(out), "-q"],
+                   check=True)
+    return out
+
+
 @pytest.fixture(scope="module")
 def campaign(tmp_path_factory):
     """The summary-only test campaign, run once: its folder."""
-    out = tmp_path_factory.mktemp("report") / "out"
-    subprocess.run([command("TFSERVO_CAMPAIGN"), os.path.join(DATA, "report_campaign.ini"), "-o", str(out), "-q"],
-                   check=True)
-    return out
+    return ran(tmp_path_factory, "report")
+
+
+@pytest.fixture(scope="module")
+def verdict_campaign(tmp_path_factory):
+    """A campaign of two robots, two tasks, a perturbation and every kind of start: its folder."""
+    return ran(tmp_path_factory, "verdict")
 
 
 @pytest.fixture(scope="module")
@@ -198,7 +211,7 @@ def test_paired_list_link_shows_those_starts(campaign, browser):
     open_report(browser, campaign)
     data = browser.evaluate("JSON.parse(document.getElementById('tfservo-data').textContent).pairs")
     p = next(k for k, pair in enumerate(data) if pair["b_only"])
-    browser.evaluate(f"document.querySelector('a[href=\"#pair={p}b\"]').click()")
+    browser.evaluate(f"document.querySelector('a[href=\"report.html#pair={p}b\"]').click()")
     rows = all_rows(browser)
     runs = runs_of(campaign)
     groups = list(dict.fromkeys(r["group"] for r in runs))
@@ -289,3 +302,84 @@ def test_report_only_refuses_what_is_no_campaign_folder(tmp_path):
                             capture_output=True, text=True)
     assert result.returncode == 2 and "--resume-changed" in result.stderr
     assert not (tmp_path / "o" / "report.html.tmp").exists()
+
+
+def verdict_rows(browser):
+    """The verdict's rows: each cell's text, and the value it sorts by (None: no finished run)."""
+    return browser.evaluate(
+        "Array.from(document.querySelectorAll('#verdict-matrix tbody tr'), r => Array.from(r.cells, c => "
+        "[c.textContent, c.dataset.value === undefined ? null : Number(c.dataset.value)]))")
+
+
+def test_the_first_screen_is_the_verdict_with_the_success_figure_beside_it(campaign, browser):
+    open_report(browser, campaign)
+    first = browser.evaluate("document.querySelector('main section h2').textContent")
+    assert first == "Verdict"
+    heads = browser.evaluate("Array.from(document.querySelectorAll('#verdict-matrix thead th'), t => t.textContent)")
+    assert heads == ["strategy", "near_limits"]  # one robot, task, perturbation and start kind
+    rows = verdict_rows(browser)
+    assert [r[0][0] for r in rows] == ["none", "thresholds", "none + sns"]
+    # Each cell is its group's rate counted from runs.jsonl.
+    runs = runs_of(campaign)
+    groups = {"none": "random.near_limits controller.secondary=none",
+              "thresholds": "random.near_limits controller.secondary=thresholds",
+              "none + sns": "random.near_limits_sns controller.limits=sns controller.secondary=none"}
+    for row in rows:
+        mine = [r for r in runs if r["group"] == groups[row[0][0]]]
+        finished = [r for r in mine if r["status"] in ("converged", "joint_limit", "target_lost", "max_frames")]
+        solved = [r for r in finished if r["status"] == "converged" and r["min_limit_margin"] > 0]
+        assert row[1][1] == pytest.approx(len(solved) / len(finished), abs=1e-15)
+        assert row[1][0].startswith("%.1f %%" % (100 * len(solved) / len(finished)))
+        assert row[1][0].endswith(f"{len(finished)} runs") or row[1][0].endswith(f"{len(finished)} runs, best")
+    best = max(r[1][1] for r in rows)
+    assert [r[1][0].endswith(", best") for r in rows] == [r[1][1] == best for r in rows]
+    box = lambda selector: browser.evaluate(  # noqa: E731
+        f"(() => {{ const r = document.querySelector({json.dumps(selector)}).getBoundingClientRect(); "
+        "return {left: r.left, right: r.right, top: r.top, bottom: r.bottom}; })()")
+    height = browser.evaluate("innerHeight")
+    matrix, figure = box("#verdict-matrix"), box("#figure-success-rate")
+    assert matrix["bottom"] < height and figure["top"] < height
+    assert figure["left"] >= matrix["right"], (matrix, figure)
+
+
+def test_the_verdict_sorts_from_the_keyboard(verdict_campaign, browser):
+    open_report(browser, verdict_campaign)
+    heads = browser.evaluate("Array.from(document.querySelectorAll('#verdict-matrix thead th'), t => t.textContent)")
+    assert heads == ["robot", "task", "perturbation", "strategy", "listed", "uniform", "near_limits",
+                     "near_singularity", "grid"]
+    rows = verdict_rows(browser)
+    robots = [r[0][0] for r in rows]
+    assert set(robots) == {"afma6", "panda"} and {r[1][0] for r in rows} == {"point", "line"}
+    assert {r[2][0] for r in rows} == {"none", "experiment.latency_frames=2"}
+    assert {r[3][0] for r in rows} >= {"none", "thresholds", "none + sns", "none + moveit_servo"}
+    column = heads.index("uniform")
+
+    def press_enter_on(k):
+        browser.evaluate(f"document.querySelectorAll('#verdict-matrix thead th button')[{k}].focus()")
+        browser.key("Enter", "Enter", 13, "\r")
+
+    values = [r[column][1] for r in rows]
+    known = sorted(v for v in values if v is not None)
+    press_enter_on(column)
+    assert [r[column][1] for r in verdict_rows(browser)] == known + [None] * (len(values) - len(known))
+    sort = "document.querySelectorAll('#verdict-matrix thead th')[%d].getAttribute('aria-sort')"
+    assert browser.evaluate(sort % column) == "ascending"
+    press_enter_on(column)
+    assert [r[column][1] for r in verdict_rows(browser)] == known[::-1] + [None] * (len(values) - len(known))
+    assert browser.evaluate(sort % column) == "descending"
+    press_enter_on(3)  # by strategy, its words
+    strategies = [r[3][0] for r in verdict_rows(browser)]
+    assert strategies == sorted(strategies)
+    assert browser.evaluate(sort % column) == "none" and browser.evaluate(sort % 3) == "ascending"
+
+
+@pytest.mark.parametrize("which", ["campaign", "verdict_campaign"])
+def test_no_page_scrolls_sideways_at_1280_px(which, request, browser):
+    folder = request.getfixturevalue(which)
+    open_report(browser, folder)
+    assert browser.evaluate("innerWidth") == 1280
+    assert browser.evaluate("document.scrollingElement.scrollWidth") <= 1280
+    # The matrix itself reads whole, without a scroll bar of its own.
+    assert browser.evaluate(
+        "(() => { const t = document.getElementById('verdict-matrix'); "
+        "return t.offsetWidth <= t.parentElement.clientWidth; })()")

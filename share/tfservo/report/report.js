@@ -1,8 +1,51 @@
-// report.html's runs table: every run of the campaign from the page's data
-// (#tfservo-data, written by tfservo-campaign), sorted, filtered and paged
-// here, the view kept in the address's #fragment so that a link opens it.
+// report.html's script: the tables of class "sortable" (the verdict, the
+// statistics per group) sorted by a column's heading, and the runs table:
+// every run of the campaign from the page's data (#tfservo-data, written by
+// tfservo-campaign), sorted, filtered and paged here, the view kept in the
+// address's #fragment so that a link opens it.
 "use strict";
 (function () {
+  // A column heading made a button (reached and pressed from the keyboard).
+  function sortButton(th, sort) {
+    const button = document.createElement("button");
+    button.type = "button";
+    button.className = "sort";
+    button.textContent = th.textContent;
+    button.title = "Sort by " + th.textContent;
+    th.textContent = "";
+    th.appendChild(button);
+    button.addEventListener("click", sort);
+  }
+
+  // A heading's button sorts the rows by its column, again the other way:
+  // numbers by their value (data-value), a cell of none last; text by its
+  // words; ties in the order they stood.
+  function sortable(table) {
+    const heads = Array.from(table.tHead.rows[0].cells);
+    heads.forEach((th, column) => {
+      th.setAttribute("aria-sort", "none");
+      sortButton(th, () => {
+        const dir = th.getAttribute("aria-sort") === "ascending" ? "descending" : "ascending";
+        for (const other of heads) other.setAttribute("aria-sort", "none");
+        th.setAttribute("aria-sort", dir);
+        const sign = dir === "ascending" ? 1 : -1;
+        const body = table.tBodies[0];
+        const rows = Array.from(body.rows, (row, index) => ({ row, index, cell: row.cells[column] }));
+        const numeric = rows.some((r) => r.cell.dataset.value !== undefined);
+        const value = (r) => (r.cell.dataset.value === undefined ? NaN : Number(r.cell.dataset.value));
+        rows.sort((a, b) => {
+          if (!numeric) return sign * a.cell.textContent.localeCompare(b.cell.textContent) || a.index - b.index;
+          const x = value(a),
+            y = value(b);
+          if (Number.isNaN(x) || Number.isNaN(y)) return Number.isNaN(x) - Number.isNaN(y) || a.index - b.index;
+          return sign * (x - y) || a.index - b.index;
+        });
+        for (const r of rows) body.appendChild(r.row);
+      });
+    });
+  }
+  for (const table of document.querySelectorAll("table.sortable")) sortable(table);
+
   const data = JSON.parse(document.getElementById("tfservo-data").textContent);
   const n = data.name.length;
   const numbers = (a) => Float64Array.from(a, (v) => (v === null ? NaN : v));
@@ -301,19 +344,11 @@
     }
     for (const s of statuses) $("f-status").add(new Option(s, s));
     for (const [key, label] of Object.entries(columnNames)) $("f-col").add(new Option(label, key));
-    for (const th of document.querySelectorAll("#runs-table th[data-key]")) {
-      const button = document.createElement("button");
-      button.type = "button";
-      button.className = "sort";
-      button.textContent = th.textContent;
-      button.title = "Sort by " + th.textContent;
-      th.textContent = "";
-      th.appendChild(button);
-      button.addEventListener("click", () => {
+    for (const th of document.querySelectorAll("#runs-table th[data-key]"))
+      sortButton(th, () => {
         const key = th.dataset.key;
         update({ sort: key, dir: state.sort === key && state.dir === "asc" ? "desc" : "asc" });
       });
-    }
     $("f-group").addEventListener("change", (e) => update({ group: e.target.value, pair: "" }));
     $("f-status").addEventListener("change", (e) => update({ status: e.target.value }));
     $("f-size").addEventListener("change", (e) => update({ size: e.target.value }));
