@@ -4,7 +4,7 @@
 # way a program is started (an argument vector, no shell).
 tfservo_add_module(experiment
   SOURCES src/ExperimentOptions.cpp src/ExperimentConfig.cpp src/Experiment.cpp src/RunSummary.cpp
-    src/OutputFolder.cpp src/Plots.cpp src/Program.cpp src/SignalStop.cpp src/KeyConditions.cpp
+    src/OutputFolder.cpp src/Plots.cpp src/Template.cpp src/Program.cpp src/SignalStop.cpp src/KeyConditions.cpp
     src/Plant.cpp src/FeatureExtractor.cpp src/FeatureSource.cpp src/VisualTask.cpp
     src/RunAccumulator.cpp
   PUBLIC tfservo::robot_config tfservo::control_config tfservo::vision_config tfservo::render
