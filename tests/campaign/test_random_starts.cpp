@@ -257,13 +257,15 @@ TEST(RandomStarts, KeysThatDoNotFitTheBaseAreRefusedNamingThem)
 
 	o = options(StartKind::NearSingularity, 1);
 	o.singularity_band = radiansFromDegrees(5);
-	expectRefused(o, base("robot/panda_point.ini"), "singularity_band", "singularity_quantile");
+	expectRefused(
+		o, base("robot/panda_point.ini"), "singularity_band",
+		"no band with model = urdf (its singular set has no closed form): singularity_quantile");
 	o.singularity_quantile = 0.1;
 	expectRefused(o, gantry, "singularity_band", "either it or singularity_quantile");
 	auto short_q5 = gantry;
 	short_q5.robot.limits.q_max[4] = radiansFromDegrees(60);
 	o.singularity_quantile = std::nan("");
-	expectRefused(o, short_q5, "singularity_band", "meets q5's limits");
+	expectRefused(o, short_q5, "singularity_band", "a band around q5 = 90 deg that meets q5's limits");
 
 	o = options(StartKind::Uniform, 1);
 	o.target_in_view_margin_px = 220;  // 480 px high: no room for 2 x 220 and the 64-px tag

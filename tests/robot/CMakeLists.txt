@@ -1,6 +1,8 @@
 tfservo_add_test(test_kinematics.cpp LIBS tfservo::robot)
 tfservo_add_test(test_stepping.cpp LIBS tfservo::robot)
 tfservo_add_test(test_options.cpp LIBS tfservo::robot_config)
+# What the modules above robot ask of a robot's kind (RobotOptions' questions).
+tfservo_add_test(test_questions.cpp LIBS tfservo::robot_config)
 if(VISP_FOUND)
   tfservo_add_test(test_visp_afma6.cpp LIBS tfservo::robot ${VISP_LIBRARIES} LABELS visp)
   tfservo_add_test(test_visp_viper850.cpp LIBS tfservo::robot ${VISP_LIBRARIES} LABELS visp)

@@ -65,6 +65,7 @@ class StartDrawer
 		: o_(o),
 		  base_(base),
 		  limits_(base.robot.limits),
+		  singular_(base.robot.singularJoint()),
 		  file_(file),
 		  section_(section),
 		  rng_(static_cast<unsigned>(o.seed)),
@@ -90,8 +91,8 @@ class StartDrawer
 
    private:
 	int joints() const { return base_.robot.joints(); }
-	bool isGantry() const { return base_.robot.model == robot::RobotModel::Afma6; }
-	bool useBand() const { return isGantry() && !std::isfinite(o_.singularity_quantile); }
+	/// A band of starts needs the joint value that is singular by itself.
+	bool useBand() const { return singular_ && !std::isfinite(o_.singularity_quantile); }
 
 	[[noreturn]] void refuse(const std::string& key, const std::string& found, const std::string& expected) const
 	{
@@ -106,10 +107,11 @@ class StartDrawer
 				"at most the robot's " + std::to_string(joints()) + " joints");
 		if (std::isfinite(o_.singularity_band))
 		{
-			if (!isGantry())
+			if (!singular_)
 				refuse(
 					"singularity_band", number(o_.singularity_band * 180 / M_PI),
-					"no band with model = urdf (its singular set has no closed form): singularity_quantile");
+					"no band with model = " + std::string(robot::toString(base_.robot.model)) +
+						" (its singular set has no closed form): singularity_quantile");
 			if (std::isfinite(o_.singularity_quantile))
 				refuse(
 					"singularity_band", number(o_.singularity_band * 180 / M_PI), "either it or singularity_quantile");
@@ -117,11 +119,17 @@ class StartDrawer
 		if (o_.kind == StartKind::NearSingularity && useBand())
 		{
 			const double band = singularityBand();
-			const auto [lo, hi] = drawRange(limits_, o_.margin, 4);
-			if (!(lo <= kGantrySingularQ5 + band && hi >= kGantrySingularQ5 - band))
+			const auto [lo, hi] = drawRange(limits_, o_.margin, singular_->joint);
+			if (!(lo <= singular_->q + band && hi >= singular_->q - band))
+			{
+				const int a = singular_->joint;
+				const JointUnits& units = base_.robot.units;
+				const std::string q = "q" + std::to_string(a + 1);
 				refuse(
 					"singularity_band", number(band * 180 / M_PI),
-					"a band around q5 = 90 deg that meets q5's limits with the margin kept clear");
+					"a band around " + q + " = " + number(units.toDisplay(a, singular_->q)) + " " +
+						units.displayName(a) + " that meets " + q + "'s limits with the margin kept clear");
+			}
 		}
 		if (std::isfinite(o_.target_in_view_margin_px))
 		{
@@ -204,8 +212,9 @@ class StartDrawer
 	{
 		JointVectorX q = uniformJoints(limits_, o_.margin, rng_);
 		const double band = singularityBand();
-		const auto [lo, hi] = drawRange(limits_, o_.margin, 4);
-		q[4] = uniform(rng_, std::max(kGantrySingularQ5 - band, lo), std::min(kGantrySingularQ5 + band, hi));
+		const int a = singular_->joint;
+		const auto [lo, hi] = drawRange(limits_, o_.margin, a);
+		q[a] = uniform(rng_, std::max(singular_->q - band, lo), std::min(singular_->q + band, hi));
 		return q;
 	}
 
@@ -285,6 +294,7 @@ class StartDrawer
 	const StartOptions& o_;
 	const experiment::ExperimentConfig& base_;
 	const JointLimitsX& limits_;
+	const std::optional<robot::SingularJoint> singular_;
 	const std::string& file_;
 	const std::string& section_;
 	std::mt19937 rng_;

@@ -5,7 +5,6 @@
 #include <tfservo/experiment/ExperimentConfig.h>
 #include <tfservo/robot/Robot.h>
 #include <tfservo/robot/RobotSchema.h>
-#include <tfservo/robot/afma6_closed_form.h>
 
 #include <mrpt/poses/CPose3D.h>
 
@@ -47,14 +46,10 @@ int GantryApp::run()
 	const JointVectorX q = robot->jointPositions();
 	const robot::RobotKinematics kin = robot->kinematics(SingularityMeasure::Manipulability, false);
 	const JointUnits& units = options_.units;
-	const bool gantry = options_.model == robot::RobotModel::Afma6;
 
-	if (gantry)
-		std::printf("tfservo-gantry: Afma6 gantry (Simbody model, servo = %s)\n", robot::toString(options_.servo));
-	else
-		std::printf(
-			"tfservo-gantry: %s, %s -> %s, %d joints (Simbody model, servo = %s)\n", options_.urdf_path.c_str(),
-			options_.base_link.c_str(), options_.camera_link.c_str(), robot->joints(), robot::toString(options_.servo));
+	std::printf(
+		"tfservo-gantry: %s (Simbody model, servo = %s)\n", options_.description().c_str(),
+		robot::toString(options_.servo));
 	const JointVectorX q_display = units.toDisplay(q);
 	std::string unit_names, values;
 	for (int i = 0; i < q.size(); ++i)
@@ -77,10 +72,9 @@ int GantryApp::run()
 		mrpt::RAD2DEG(pose.roll()));
 	std::cout << "fMc =\n" << m << "\n";
 	std::cout << "camera Jacobian J (rows vx vy vz wx wy wz; columns q1..q" << q.size() << ") =\n" << kin.J << "\n";
-	if (gantry)
-		std::printf(
-			"det J = %.12f (closed form cos q5 = %.12f)\n", kin.det_J, robot::afma6::jacobianDeterminant(Vector6d(q)));
-	else if (q.size() == kJoints)
+	if (const auto closed = options_.closedFormDeterminant(q))
+		std::printf("det J = %.12f (closed form %s = %.12f)\n", kin.det_J, closed->formula.c_str(), closed->value);
+	else if (options_.jacobianIsSquare())
 		std::printf("det J = %.12f\n", kin.det_J);
 	std::printf("manipulability sqrt(det(J J^T)) = %.12f\n", kin.singularity);
 	std::printf("joint limits and speed limits:\n");

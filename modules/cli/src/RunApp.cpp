@@ -138,21 +138,10 @@ int RunApp::run()
 	if (gui_) view = std::make_unique<viz::LiveView>(experiment::runSetup(c), gui_speed_);
 	const RunSummary s = view ? runWatched(*view, stop) : experiment::Experiment(c).run(out_dir_, stop, *this);
 
-	const JointVectorX q = c.robot.units.toDisplay(s.q_final);
 	logFmt(
 		mrpt::system::LVL_INFO, "%s after %d frames (%.1f s simulated, %.2f s wall), final error %.3f px",
 		toString(s.status), s.frames, (s.frames - 1) * c.experiment.frame_period_s, s.wall_time_s, s.final_err_px);
-	if (c.robot.model == robot::RobotModel::Afma6 && q.size() == kJoints)
-		logFmt(
-			mrpt::system::LVL_INFO, "final q = [%.0f %.0f %.0f mm, %.0f %.0f %.0f deg]", q[0], q[1], q[2], q[3], q[4],
-			q[5]);
-	else
-	{
-		std::string values;
-		for (int i = 0; i < q.size(); ++i)
-			values += (i ? " " : "") + formatDouble(std::round(q[i])) + " " + c.robot.units.displayName(i);
-		logFmt(mrpt::system::LVL_INFO, "final q = [%s]", values.c_str());
-	}
+	logFmt(mrpt::system::LVL_INFO, "final q = [%s]", c.robot.displayText(s.q_final).c_str());
 	logFmt(
 		mrpt::system::LVL_INFO, "outputs in %s/: effective.ini%s%s%s summary.json", out_dir_.c_str(),
 		c.output.csv ? " trace.csv" : "", c.output.rawlog ? (" " + c.experiment.name + ".rawlog").c_str() : "",

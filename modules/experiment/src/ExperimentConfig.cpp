@@ -44,7 +44,7 @@ void checkFeaturesForTarget(const ExperimentConfig& c, const ConfigText& text)
 void checkControllerForRobot(const ExperimentConfig& c, const ConfigText& text)
 {
 	const int n = c.robot.joints();
-	if (n != kJoints && c.controller.secondary.singularity_measure == SingularityMeasure::Det)
+	if (!c.robot.jacobianIsSquare() && c.controller.secondary.singularity_measure == SingularityMeasure::Det)
 		throw ConfigError(
 			text.name(), "controller", "singularity_measure",
 			config::rawValue(text, "controller", "singularity_measure").value_or("det (default)"),

@@ -145,7 +145,7 @@ const std::vector<Condition>& conditions()
 		{"output", {"overlay"}, [](C c) { return c.output.overlay ? recordedImagesOnly(c) : std::nullopt; }},
 		{"robot",
 		 {"base_link", "camera_link"},
-		 [](C c) { return unless(c.robot.model == robot::RobotModel::Urdf, "model = afma6", "model = urdf"); }},
+		 [](C c) { return unless(c.robot.fromUrdf(), setting("model", c.robot.model), "model = urdf"); }},
 		{"robot",
 		 {"dynamic_masses_kg", "dynamic_body_radius_m", "dynamic_bandwidth_hz", "dynamic_effort_max",
 		  "dynamic_substep_s", "dynamic_gravity_mps2"},

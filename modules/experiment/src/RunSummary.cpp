@@ -35,9 +35,9 @@ nlohmann::ordered_json summaryJson(const RunSummary& s, const ExperimentConfig& 
 	o["feature_source"] = vision::toString(c.features.source);
 	o["secondary"] = control::toString(c.controller.secondary.joint);
 	// Only for an arm: the gantry's summaries keep their bytes.
-	if (c.robot.model == robot::RobotModel::Urdf)
+	if (const auto robot = c.robot.recordedName())
 	{
-		o["robot"] = c.robot.urdf_file;
+		o["robot"] = *robot;
 		std::vector<std::string> names;
 		for (int i = 0; i < c.robot.joints(); ++i) names.push_back(c.robot.jointName(i));
 		o["joints"] = names;

@@ -2,9 +2,11 @@
 
 #include <tfservo/core/units.h>
 #include <tfservo/robot/UrdfArm.h>
+#include <tfservo/robot/afma6_closed_form.h>
 
 #include <algorithm>
 #include <cmath>
+#include <cstdio>
 
 namespace tfservo::robot
 {
@@ -67,6 +69,59 @@ std::string RobotOptions::jointName(int i) const
 {
 	if (chain) return chain->joints[static_cast<std::size_t>(i)].name;
 	return "axis " + std::to_string(i + 1);
+}
+
+std::string RobotOptions::description() const
+{
+	if (model == RobotModel::Afma6) return "Afma6 gantry";
+	return urdf_path + ", " + base_link + " -> " + camera_link + ", " + std::to_string(joints()) + " joints";
+}
+
+bool RobotOptions::fromUrdf() const { return model == RobotModel::Urdf; }
+
+std::optional<std::string> RobotOptions::recordedName() const
+{
+	if (model == RobotModel::Afma6) return std::nullopt;
+	return urdf_file;
+}
+
+std::string RobotOptions::displayText(const JointVectorX& q) const
+{
+	const JointVectorX d = units.toDisplay(q);
+	std::string text;
+	if (model == RobotModel::Afma6 && d.size() == kJoints)
+	{
+		for (int i = 0; i < d.size(); ++i)
+		{
+			char whole[400];  // %.0f of the largest double: 309 digits
+			std::snprintf(whole, sizeof(whole), "%.0f", d[i]);
+			text += std::string(i == 3 ? " mm, " : i ? " " : "") + whole;
+		}
+		return text + " deg";
+	}
+	for (int i = 0; i < d.size(); ++i)
+		text += (i ? " " : "") + formatDouble(std::round(d[i])) + " " + units.displayName(i);
+	return text;
+}
+
+bool RobotOptions::jacobianIsSquare() const { return joints() == ArmJacobian::RowsAtCompileTime; }
+
+std::optional<ClosedFormDeterminant> RobotOptions::closedFormDeterminant(const JointVectorX& q) const
+{
+	if (model != RobotModel::Afma6) return std::nullopt;
+	return ClosedFormDeterminant{"cos q5", afma6::jacobianDeterminant(Vector6d(q))};
+}
+
+std::optional<SingularJoint> RobotOptions::singularJoint() const
+{
+	if (model != RobotModel::Afma6) return std::nullopt;
+	return SingularJoint{4, M_PI / 2};	// q5: det J = cos q5
+}
+
+std::optional<Eigen::AlignedBox3d> RobotOptions::workspaceBox(double rho) const
+{
+	if (model != RobotModel::Afma6) return std::nullopt;
+	return Eigen::AlignedBox3d(limits.activationMin(rho).head<3>(), limits.activationMax(rho).head<3>());
 }
 
 void RobotOptions::adoptChain(std::shared_ptr<const UrdfChain> c)

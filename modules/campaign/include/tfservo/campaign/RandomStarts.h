@@ -11,8 +11,10 @@
 ///                               activation zone, within rho (the base's
 ///                               [controller] rho) of the limit the primary
 ///                               task drives them to; the others uniform
-///   starts = near_singularity   the gantry: q5 within singularity_band of
-///                               90 deg (its wrist singularity), the others
+///   starts = near_singularity   a robot singular at one joint value
+///                               (robot::RobotOptions::singularJoint, the
+///                               gantry's q5 = 90 deg): that joint within
+///                               singularity_band of it, the others
 ///                               uniform; any robot with
 ///                               singularity_quantile: q uniform, kept where
 ///                               the singularity measure is in that lowest
@@ -57,8 +59,8 @@ struct StartOptions
 	int seed = 1;
 	double margin = 0.05;  ///< fraction of each range kept clear (uniform joints)
 	int near_limits_joints = 2;
-	/// The gantry's band around q5 = 90 deg (rad); 5 deg when neither this
-	/// nor singularity_quantile is set.
+	/// The band around the robot's singular joint value (rad; the gantry's
+	/// q5 = 90 deg); 5 deg when neither this nor singularity_quantile is set.
 	double singularity_band = std::numeric_limits<double>::quiet_NaN();
 	/// The fraction of uniform starts nearest to a singularity (any robot);
 	/// 0.05 for an arm when not set.
@@ -71,8 +73,7 @@ constexpr int kSingularityCalibrationStarts = 10000;
 /// Draws of q (near_singularity by quantile) or of the target's position
 /// for one start before the section is refused.
 constexpr int kMaxStartTries = 10000;
-/// The gantry's wrist singularity, q5 = 90 deg, and its default band.
-constexpr double kGantrySingularQ5 = M_PI / 2;
+/// The band around a singular joint value when none is given.
 constexpr double kDefaultSingularityBand = 5.0 * M_PI / 180.0;
 constexpr double kDefaultSingularityQuantile = 0.05;
 
@@ -90,8 +91,8 @@ struct Start
 /// The section's starts from `base` (its limits, rho, camera and target).
 /// Throws config::ConfigError naming `file`, `section` and the key when the
 /// keys do not fit the base (near_limits_joints beyond its joints, a
-/// singularity_band for an arm or beside singularity_quantile, a band
-/// outside q5's limits, a target that is not a tag in the start's camera
+/// singularity_band for a robot without a singular joint value or beside
+/// singularity_quantile, a band outside that joint's limits, a target that is not a tag in the start's camera
 /// frame or that does not fit inside the margin) or when no start is found
 /// within kMaxStartTries draws. Once `*stop` is set (may be null) it draws
 /// no more: fewer starts than the count.

@@ -12,7 +12,10 @@
 #include <tfservo/robot/UrdfChain.h>
 #include <tfservo/robot/joint_stepping.h>
 
+#include <Eigen/Geometry>
+
 #include <memory>
+#include <optional>
 #include <string>
 
 namespace tfservo::robot
@@ -26,6 +29,20 @@ constexpr EnumTable<RobotModel, 2> enumNames(RobotModel)
 {
 	return {{{RobotModel::Afma6, "afma6"}, {RobotModel::Urdf, "urdf"}}};
 }
+
+/// A joint value at which a robot is singular whatever its other joints.
+struct SingularJoint
+{
+	int joint = 0;	///< from 0
+	double q = 0;  ///< SI
+};
+
+/// det J by a formula of its own, beside the model's.
+struct ClosedFormDeterminant
+{
+	std::string formula;  ///< in words, as the commands print it: "cos q5"
+	double value = 0;
+};
 
 struct RobotOptions
 {
@@ -80,6 +97,41 @@ struct RobotOptions
 	DriveSettings<Eigen::Dynamic> drives() const;
 	/// Joint i's name: the URDF's, or "axis i+1" for the gantry.
 	std::string jointName(int i) const;
+
+	// What the modules above ask of the robot's kind, answered here so that
+	// none of them tests `model`: a robot of another kind answers each.
+
+	/// The robot in one line: "Afma6 gantry", or an arm's file, links and
+	/// joint count ("ur5e.urdf, base_link -> tool0, 6 joints").
+	std::string description() const;
+	/// Whether urdf_file, base_link and camera_link describe the robot.
+	bool fromUrdf() const;
+	/// The name summaries and reports give the robot: the URDF file as the
+	/// INI names it; none for the gantry, the paper's robot, whose records
+	/// keep the bytes they had before there were arms.
+	std::optional<std::string> recordedName() const;
+	/// q (SI) in mm and deg as the commands print it: the gantry's as the
+	/// paper writes it, "599 -117 -395 mm, 4 9 -43 deg"; another robot's
+	/// joint by joint, "12 deg -40 deg ...".
+	std::string displayText(const JointVectorX& q) const;
+	/// The camera Jacobian (6 x N) is square: det J, and singularity_measure
+	/// = det, exist (N = 6).
+	bool jacobianIsSquare() const;
+	/// det J at q by the robot's closed form (the gantry: cos q5, whatever
+	/// its geometry and mount); none for an arm.
+	std::optional<ClosedFormDeterminant> closedFormDeterminant(const JointVectorX& q) const;
+	/// The joint value at which the robot is singular whatever its other
+	/// joints, the centre of a band of starts near the singularity: the
+	/// gantry's wrist at q5 = 90 deg (det J = cos q5; -90 deg is outside
+	/// Table 1's limits); none for an arm (its singular set has no closed
+	/// form).
+	std::optional<SingularJoint> singularJoint() const;
+	/// The box of the base frame that the robot's Cartesian slides sweep
+	/// within their limits, each range shrunk by rho of itself at both ends
+	/// (eq. 15's activation thresholds; 0: the limits): what the 3D scene
+	/// draws of the gantry, whose q1..q3 move its carriage along the base's
+	/// x, y, z. None for an arm, which the scene draws by its links (`chain`).
+	std::optional<Eigen::AlignedBox3d> workspaceBox(double rho = 0) const;
 	/// The joint space of `chain`: its units, its <limit>s (position,
 	/// velocity, effort), the middle of each range as the start (0 for a
 	/// continuous joint); the camera at camera_link; gravity along -z.
