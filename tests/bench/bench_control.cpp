@@ -24,7 +24,7 @@ using namespace tfservo::control;
 
 namespace
 {
-template <int N = kJoints>
+template <int N = kDefaultJoints>
 struct Inputs
 {
 	Task task;
@@ -43,12 +43,12 @@ struct Strategy
 
 /// The gantry at its start, or the 7-joint robot there with its 7th joint
 /// at 0.3 rad.
-template <int N = kJoints>
+template <int N = kDefaultJoints>
 Inputs<N> makeInputs(bool with_line, bool kalman, Strategy s = {})
 {
 	Inputs<N> in;
 	const robot::GantryOptions ro;
-	if constexpr (N == kJoints)
+	if constexpr (N == kDefaultJoints)
 		in.limits = ro.limits;
 	else
 		in.limits = control::test::limitsOf<N>();
@@ -119,7 +119,7 @@ BENCHMARK_CAPTURE(BM_StepInputCheck, point_line, true);
 /// bounds every axis (tiny: SNS saturates joints until A W loses rank and
 /// scales the task, its worst case). Counters: sigma of the large
 /// operator, SNS's task scale and the saturated joints of its answer.
-template <int N = kJoints>
+template <int N = kDefaultJoints>
 void BM_StrategyStep(benchmark::State& st, bool with_line, Strategy s, double dq_max)
 {
 	Inputs<N> in = makeInputs<N>(with_line, false, s);

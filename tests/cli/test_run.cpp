@@ -15,6 +15,7 @@
 #include <tfservo/experiment/SignalStop.h>
 #include <tfservo/record/RawlogWriter.h>
 #include <tfservo/record/TraceReader.h>
+#include <tfservo/robot/GantryOptions.h>
 #include <tfservo/test/faults.h>
 #include <tfservo/test/sanitized.h>
 #include <tfservo/test/scratch.h>
@@ -226,7 +227,8 @@ TEST(RunCli, RawlogOpensInMrptToolsAndMatchesTheTrace)
 		auto q = std::dynamic_pointer_cast<mrpt::obs::CObservationRawDAQ>(objs[3 + 7 * k]);
 		ASSERT_TRUE(q);
 		EXPECT_EQ(q->sensorLabel, "JOINT_Q");
-		for (int i = 0; i < kJoints; ++i) EXPECT_EQ(q->AIN_double.at(i), trace.column("q" + std::to_string(i + 1))[k]);
+		for (int i = 0; i < robot::kGantryJoints; ++i)
+			EXPECT_EQ(q->AIN_double.at(i), trace.column("q" + std::to_string(i + 1))[k]);
 	}
 
 	const Result info = shell("rawlog-edit --info -i " + quote(rawlog.string()));

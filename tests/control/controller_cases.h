@@ -36,7 +36,7 @@ void writeControllerCase(
 	double t, const JointVector<N>& q0, const std::vector<double>& qdot_visp)
 {
 	// The joints' units tfservo.Controller assumes without `prismatic`.
-	const JointUnits units{N, static_cast<std::uint8_t>(N == 6 ? 0b000111 : 0)};
+	const JointUnits units = defaultJointUnits(N);
 	ControllerOptions options(units);
 	static_cast<ControllerParamsX&>(options) = ControllerParamsX(p);
 	mrpt::config::CConfigFileMemory ini;

@@ -16,7 +16,7 @@ template <int N>
 JointLimitsTpl<N> limitsOf()
 {
 	static_assert(N == 6 || N == 7);
-	if constexpr (N == kJoints)
+	if constexpr (N == kDefaultJoints)
 		return paperLimits();
 	else
 	{
@@ -33,7 +33,7 @@ template <int N>
 Eigen::Matrix<double, 6, N> cameraJacobian(const JointVector<N>& q)
 {
 	const Matrix6d J6 = robot::afma6::cameraJacobian(robot::GantryOptions{}.geometry(), q.template head<6>());
-	if constexpr (N == kJoints)
+	if constexpr (N == kDefaultJoints)
 		return J6;
 	else
 	{

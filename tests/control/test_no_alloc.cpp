@@ -54,7 +54,7 @@ struct Strategy
 };
 
 /// Returns how many steps SNS had to limit (saturate or scale).
-template <int N = kJoints>
+template <int N = kDefaultJoints>
 int expectNoAllocation(const Task& task, InteractionMode mode, Strategy s = {})
 {
 	const robot::GantryOptions ro;

@@ -21,7 +21,7 @@ constexpr double kStep = 1e-6;
 void expectGradient(const std::function<CostValue(const Vector6d&)>& cost, const Vector6d& q, const char* what)
 {
 	const CostValue c = cost(q);
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < kDefaultJoints; ++i)
 	{
 		const Vector6d dq = Vector6d::Unit(i) * kStep;
 		const double fd = (cost(q + dq).h - cost(q - dq).h) / (2 * kStep);
@@ -126,7 +126,7 @@ TEST(Secondary, ThresholdGradientContinuousAcrossThresholds)
 	const JointLimits lim = test::paperLimits();
 	const double rho = 0.1, beta = 0.4;
 	const Vector6d mid = lim.middle();
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < kDefaultJoints; ++i)
 		for (double edge : {lim.activationMin(rho)[i], lim.activationMax(rho)[i]})
 		{
 			Vector6d below = mid, above = mid;
@@ -144,11 +144,11 @@ TEST(Secondary, ThresholdsOfTable1)
 {
 	// Table 1, "Act. Threshold Max/Min" (mm, deg; the paper rounds to units).
 	const JointLimits lim = test::paperLimits();
-	const Vector6d hi = kGantryUnits.toDisplay(lim.activationMax(0.1));
-	const Vector6d lo = kGantryUnits.toDisplay(lim.activationMin(0.1));
+	const Vector6d hi = defaultJointUnits(kDefaultJoints).toDisplay(lim.activationMax(0.1));
+	const Vector6d lo = defaultJointUnits(kDefaultJoints).toDisplay(lim.activationMin(0.1));
 	const double paper_hi[] = {601, 501, 400, 129, 126, 72};
 	const double paper_lo[] = {-591, -611, -396, -138, 9, -72};
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < kDefaultJoints; ++i)
 	{
 		EXPECT_LT(std::abs(hi[i] - paper_hi[i]), 1.0) << "axis " << i;
 		EXPECT_LT(std::abs(lo[i] - paper_lo[i]), 1.0) << "axis " << i;

@@ -93,7 +93,7 @@ double bruteForceScale(const Eigen::MatrixXd& H, const Eigen::VectorXd& xdot, co
 }
 
 /// A task of m rows for N joints.
-template <int N = kJoints>
+template <int N = kDefaultJoints>
 struct RandomProblem
 {
 	Eigen::MatrixXd H;
@@ -102,7 +102,7 @@ struct RandomProblem
 	JointVector<N> qdot2 = JointVector<N>::Zero();
 };
 
-template <int N = kJoints>
+template <int N = kDefaultJoints>
 RandomProblem<N> randomProblem(test::Random& rnd, int m, double demand, bool secondary)
 {
 	RandomProblem<N> p;

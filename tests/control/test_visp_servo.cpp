@@ -104,7 +104,7 @@ Outcome compareOne(test::Random& rnd, bool with_line, InteractionMode mode, int 
 	return o;
 }
 
-template <int N = kJoints>
+template <int N = kDefaultJoints>
 void crossCheck(bool with_line, InteractionMode mode, unsigned seed, int extra_points = 0)
 {
 	test::Random rnd(seed);

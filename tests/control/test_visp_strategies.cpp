@@ -29,7 +29,7 @@ namespace
 {
 /// A random controller set-up, task and robot state, with the task error's
 /// norm in `zone` (0: below e0, 1: between e0 and e1, 2: above e1).
-template <int N = kJoints>
+template <int N = kDefaultJoints>
 struct Case
 {
 	ControllerParamsTpl<N> p;
@@ -99,7 +99,7 @@ struct LargeOutcome
 	double orthogonality = 0;  ///< largest |e^T H P| / (|e| |H|)
 };
 
-template <int N = kJoints>
+template <int N = kDefaultJoints>
 void compareLarge(bool with_line, InteractionMode mode, unsigned seed, LargeOutcome& o)
 {
 	test::Random rnd(seed);

@@ -32,7 +32,7 @@ vpColVector toVisp(const Eigen::Matrix<double, R, 1>& v)
 	return r;
 }
 
-template <int R = kJoints>
+template <int R = kDefaultJoints>
 JointVector<R> fromVisp(const vpColVector& v)
 {
 	JointVector<R> r;
@@ -40,7 +40,7 @@ JointVector<R> fromVisp(const vpColVector& v)
 	return r;
 }
 
-template <int R = kJoints>
+template <int R = kDefaultJoints>
 JointMatrix<R> fromVisp(const vpMatrix& m)
 {
 	JointMatrix<R> r;

@@ -148,7 +148,7 @@ TEST(Campaign, RandomStartsStayInsideTheLimits)
 	for (const auto& run : plan.runs)
 	{
 		ASSERT_TRUE(run.config) << run.config_error;
-		const JointLimits& lim = run.config->robot.limits;
+		const robot::JointLimits& lim = run.config->robot.limits;
 		const Vector6d m = lim.margin(run.config->robot.q_init);
 		EXPECT_GE(m.minCoeff(), 0.1 - 1e-12);
 		q1s.insert(run.config->robot.q_init[0]);

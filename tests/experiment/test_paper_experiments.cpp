@@ -27,8 +27,8 @@ Outcome run(const std::string& name, const std::string& source)
 	// Whatever the outcome, the hard stops hold in every recorded frame.
 	const record::TraceReader trace((r.dir / "trace.csv").string());
 	EXPECT_EQ(static_cast<int>(trace.rows()), r.summary.frames);
-	const JointLimits& lim = r.config.robot.limits;
-	for (int i = 0; i < kJoints; ++i)
+	const robot::JointLimits& lim = r.config.robot.limits;
+	for (int i = 0; i < robot::kGantryJoints; ++i)
 	{
 		const auto q = trace.column("q" + std::to_string(i + 1));
 		for (std::size_t k = 0; k < q.size(); ++k)
@@ -51,7 +51,7 @@ void expectHaltedFrame(const Outcome& r)
 	const std::size_t last = trace.rows() - 1;
 	EXPECT_EQ(trace.cell(last, "status"), "joint_limit");
 	EXPECT_EQ(trace.cell(last - 1, "status"), "running");
-	for (int i = 1; i <= kJoints; ++i) EXPECT_EQ(trace.column("dq" + std::to_string(i))[last], 0.0);
+	for (int i = 1; i <= robot::kGantryJoints; ++i) EXPECT_EQ(trace.column("dq" + std::to_string(i))[last], 0.0);
 	EXPECT_TRUE(std::isnan(trace.column("h_s")[last]));
 	EXPECT_FALSE(std::isnan(trace.column("h_s")[last - 1]));
 	EXPECT_TRUE(std::isfinite(trace.column("err_px")[last]));
@@ -59,7 +59,7 @@ void expectHaltedFrame(const Outcome& r)
 	ASSERT_FALSE(r.summary.joints_at_limit.empty());
 	const int axis = r.summary.joints_at_limit.front() - 1;
 	const double q = trace.column("q" + std::to_string(axis + 1))[last];
-	const JointLimits& lim = r.config.robot.limits;
+	const robot::JointLimits& lim = r.config.robot.limits;
 	EXPECT_TRUE(q == lim.q_min[axis] || q == lim.q_max[axis]) << q;
 }
 
@@ -94,12 +94,12 @@ TEST_P(PaperExperiments, Table1MethodsRankAsInThePaper)
 	// The joints that started beyond an activation threshold end at it, at
 	// +-(1 - 2 rho) = +-0.8 in the normalized position of the paper's
 	// figures, within 0.03 (the paper's own row has q5 at -0.822).
-	const JointLimits& lim = thresholds.config.robot.limits;
+	const robot::JointLimits& lim = thresholds.config.robot.limits;
 	const double rho = thresholds.config.controller.secondary.rho;
 	const Vector6d q0 = thresholds.summary.q_init;
 	const Vector6d jl = lim.normalized(thresholds.summary.q_final);
 	int started_beyond = 0;
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < robot::kGantryJoints; ++i)
 	{
 		if (q0[i] >= lim.activationMin(rho)[i] && q0[i] <= lim.activationMax(rho)[i]) continue;
 		++started_beyond;
@@ -156,7 +156,7 @@ TEST_P(PaperExperiments, LineWithThresholdsAvoidsTheQ4Limit)
 	EXPECT_EQ(none.summary.joints_at_limit, std::vector<int>{4});
 	const Outcome avoid = run("line_thresholds", source);
 	expectConverged(avoid);
-	const JointLimits& lim = avoid.config.robot.limits;
+	const robot::JointLimits& lim = avoid.config.robot.limits;
 	EXPECT_LE(lim.normalized(avoid.summary.q_final)[3], 0.8 + 0.02);
 }
 

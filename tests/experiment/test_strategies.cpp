@@ -51,9 +51,9 @@ double expectStrictlyInside(const Outcome& r)
 {
 	const record::TraceReader trace((r.dir / "trace.csv").string());
 	EXPECT_EQ(static_cast<int>(trace.rows()), r.summary.frames);
-	const JointLimits& lim = r.config.robot.limits;
+	const robot::JointLimits& lim = r.config.robot.limits;
 	double margin = 0.5;
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < robot::kGantryJoints; ++i)
 	{
 		const auto q = trace.column("q" + std::to_string(i + 1));
 		for (std::size_t k = 0; k < q.size(); ++k)
@@ -159,7 +159,7 @@ TEST_P(Strategies, CornersTaskNeedsTheLargeOperatorOrSns)
 	EXPECT_EQ(frames(none), frames(classic));
 	EXPECT_EQ(none.summary.q_final, classic.summary.q_final);
 	const record::TraceReader a((classic.dir / "trace.csv").string()), b((none.dir / "trace.csv").string());
-	for (int i = 1; i <= kJoints; ++i)
+	for (int i = 1; i <= robot::kGantryJoints; ++i)
 		EXPECT_EQ(a.column("dq" + std::to_string(i)), b.column("dq" + std::to_string(i)));
 	const Outcome large = run(strategiesIni("corners_large_marey"), source);
 	expectConverged(large);

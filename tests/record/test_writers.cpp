@@ -80,8 +80,8 @@ FrameRecord frame(int k)
 	f.k = k;
 	f.t = 0.04 * k;
 	f.fMc.translation() << 0.1 * k, 0.2, 0.3;
-	f.q.setConstant(0.01 * k);
-	f.qdot.setConstant(-0.001 * k);
+	f.q.setConstant(6, 0.01 * k);
+	f.qdot.setConstant(6, -0.001 * k);
 	f.s = Eigen::Vector2d(0.1 + k, 0.2);
 	f.s_star = Eigen::Vector2d(0, 0);
 	f.error = f.s - f.s_star;
@@ -93,9 +93,9 @@ FrameRecord frame(int k)
 mrpt::Clock::time_point stamp(int k) { return mrpt::Clock::fromDouble(1000.0 + 0.04 * k); }
 
 /// Limits whose normalized positions are easy to check: q_end 0, range 2.
-JointLimits unitLimits()
+JointLimitsTpl<6> unitLimits()
 {
-	JointLimits l;
+	JointLimitsTpl<6> l;
 	l.q_min.setConstant(-1);
 	l.q_max.setConstant(1);
 	return l;
@@ -219,11 +219,13 @@ TEST(Rawlog, KilledWriterLeavesEveryCompleteFrameReadable)
 TEST(Trace, HeaderAndExactValues)
 {
 	EXPECT_EQ(
-		TraceWriter::header(2),
+		TraceWriter::header(2, false, 6),
 		"frame,t,q1,q2,q3,q4,q5,q6,dq1,dq2,dq3,dq4,dq5,dq6,err_px,h_s,det_j,"
 		"jl1,jl2,jl3,jl4,jl5,jl6,status,s1,s2,sd1,sd2");
 	const fs::path path = scratch("trace.csv");
 	FrameRecord row;
+	row.q.setZero(6);
+	row.qdot.setZero(6);
 	row.k = 4;
 	row.t = 0.16;
 	row.q << M_PI, 1e-17, -0.3, 4, 5, 0.5;
@@ -257,12 +259,14 @@ TEST(Trace, HeaderAndExactValues)
 TEST(Trace, TaskScaleColumnOnlyWhenAskedForAndLast)
 {
 	// limits = sns: 8 corner features and task_scale after every other column.
-	EXPECT_EQ(TraceWriter::header(8, false).find("task_scale"), std::string::npos);
-	const std::string h = TraceWriter::header(8, true);
-	EXPECT_EQ(h, TraceWriter::header(8) + ",task_scale");
+	EXPECT_EQ(TraceWriter::header(8, false, 6).find("task_scale"), std::string::npos);
+	const std::string h = TraceWriter::header(8, true, 6);
+	EXPECT_EQ(h, TraceWriter::header(8, false, 6) + ",task_scale");
 	EXPECT_NE(h.find(",s8,sd1,"), std::string::npos);
 	const fs::path path = scratch("trace_sns.csv");
 	FrameRecord row;
+	row.q.setZero(6);
+	row.qdot.setZero(6);
 	row.s.setLinSpaced(8, 1, 8);
 	row.s_star.setZero(8);
 	row.task_scale = 0.25;
@@ -499,6 +503,8 @@ TEST(Trace, WriteErrorsNameTheFileAndLinksAreRefused)
 {
 	const fs::path path = scratch("limited_trace.csv");
 	FrameRecord row;
+	row.q.setZero(6);
+	row.qdot.setZero(6);
 	row.s = row.s_star = Eigen::Vector2d(0.1, 0.2);
 	{
 		test::FileSizeLimit limit(2000);

@@ -35,7 +35,7 @@ Matrix6d finiteDifferenceJacobian(const Pose& pose, const Vector6d& q, double h)
 {
 	Matrix6d J;
 	const Eigen::Isometry3d at = pose(q);
-	for (int j = 0; j < kJoints; ++j)
+	for (int j = 0; j < robot::kGantryJoints; ++j)
 	{
 		Vector6d qp = q, qm = q;
 		qp[j] += h;
@@ -58,7 +58,7 @@ robot::GantryOptions otherGeometry()
 }
 
 /// Every third sample on the wrist singularity, q5 = +90 or -90 deg exactly.
-Vector6d sampleJoints(const JointLimits& limits, std::mt19937& rng, int k)
+Vector6d sampleJoints(const robot::JointLimits& limits, std::mt19937& rng, int k)
 {
 	Vector6d q = test::randomJoints(limits, rng);
 	if (k % 3 == 1) q[4] = M_PI / 2;
@@ -109,7 +109,7 @@ void expectSnapshotEqualsClosedForm(robot::GantryOptions options)
 void expectGradientIsTheDerivativeOfTheDeterminant(const robot::GantryOptions& options)
 {
 	robot::Gantry gantry(options);
-	JointLimits inner = options.limits;
+	robot::JointLimits inner = options.limits;
 	const double h = 1e-6;
 	inner.q_min.array() += 2 * h;
 	inner.q_max.array() -= 2 * h;
@@ -121,7 +121,7 @@ void expectGradientIsTheDerivativeOfTheDeterminant(const robot::GantryOptions& o
 		if (k % 3 == 1) q[4] = M_PI / 2;  // det J = 0 (q5 max is 141 deg)
 		gantry.setJointPositions(q);
 		const Vector6d grad = gantry.kinematics().ddet_dq;
-		for (int i = 0; i < kJoints; ++i)
+		for (int i = 0; i < robot::kGantryJoints; ++i)
 		{
 			Vector6d qp = q, qm = q;
 			qp[i] += h;
@@ -168,7 +168,7 @@ Matrix6d chainJacobian(const Matrix6d& xi0, const Vector6d& q)
 {
 	Matrix6d J;
 	Eigen::Isometry3d g = Eigen::Isometry3d::Identity();
-	for (int j = 0; j < kJoints; ++j)
+	for (int j = 0; j < robot::kGantryJoints; ++j)
 	{
 		J.col(j) = adjoint(g, xi0.col(j));
 		g = g * screwMotion(xi0.col(j), q[j]);
@@ -180,7 +180,7 @@ Matrix6d chainJacobian(const Matrix6d& xi0, const Vector6d& q)
 Vector6d chainDeterminantDifferences(const Matrix6d& xi0, const Vector6d& q, double h)
 {
 	Vector6d fd;
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < robot::kGantryJoints; ++i)
 	{
 		Vector6d qp = q, qm = q;
 		qp[i] += h;
@@ -237,7 +237,7 @@ TEST(Kinematics, JacobianIsTheDerivativeOfTheForwardKinematics)
 	};
 	auto closed_form_pose = [&](const Vector6d& q) { return robot::afma6::fMc(g, q); };
 	// Stay h inside the limits so that every probe is a valid position.
-	JointLimits inner = options.limits;
+	robot::JointLimits inner = options.limits;
 	const double h = 1e-6;
 	inner.q_min.array() += 2 * h;
 	inner.q_max.array() -= 2 * h;
@@ -280,9 +280,10 @@ TEST(Kinematics, ChainDeterminantGradientOnRandomSerialChains)
 	for (int k = 0; k < 200; ++k)
 	{
 		Matrix6d xi0;
-		for (int j = 0; j < kJoints; ++j) xi0.col(j) = randomTwist(rng, j == k % 6 || (k % 3 == 0 && j == (k + 2) % 6));
+		for (int j = 0; j < robot::kGantryJoints; ++j)
+			xi0.col(j) = randomTwist(rng, j == k % 6 || (k % 3 == 0 && j == (k + 2) % 6));
 		Vector6d q;
-		for (int j = 0; j < kJoints; ++j) q[j] = angle(rng);
+		for (int j = 0; j < robot::kGantryJoints; ++j) q[j] = angle(rng);
 		const Matrix6d J = chainJacobian(xi0, q);
 		const Vector6d grad = robot::chainDeterminantGradient(J);
 		const Vector6d fd = chainDeterminantDifferences(xi0, q, h);
@@ -292,7 +293,7 @@ TEST(Kinematics, ChainDeterminantGradientOnRandomSerialChains)
 		T.linear() = Eigen::AngleAxisd(angle(rng), randomTwist(rng, true).head<3>()).toRotationMatrix();
 		T.translation() = randomTwist(rng, false).head<3>();
 		Matrix6d J_T;
-		for (int j = 0; j < kJoints; ++j) J_T.col(j) = adjoint(T, J.col(j));
+		for (int j = 0; j < robot::kGantryJoints; ++j) J_T.col(j) = adjoint(T, J.col(j));
 		frame_err = std::max(frame_err, (robot::chainDeterminantGradient(J_T) - grad).cwiseAbs().maxCoeff());
 	}
 	EXPECT_GT(scale, 1.0);	// the gradients are not trivially small
@@ -307,7 +308,7 @@ TEST(Kinematics, ChainDeterminantGradientAtASingularity)
 	// sees.
 	std::mt19937 rng(6);
 	Matrix6d xi0;
-	for (int j = 0; j < kJoints; ++j) xi0.col(j) = randomTwist(rng, j < 2);
+	for (int j = 0; j < robot::kGantryJoints; ++j) xi0.col(j) = randomTwist(rng, j < 2);
 	xi0.col(5) = xi0.col(3);
 	Vector6d q;
 	q << 0.3, -0.2, 0.7, -1.1, 0.0, 0.4;
@@ -315,7 +316,7 @@ TEST(Kinematics, ChainDeterminantGradientAtASingularity)
 	EXPECT_NEAR(chainJacobian(xi0, q).determinant(), 0.0, 1e-12);
 	const Vector6d grad = robot::chainDeterminantGradient(chainJacobian(xi0, q));
 	const Vector6d fd = chainDeterminantDifferences(xi0, q, h);
-	for (int i = 0; i < kJoints; ++i) EXPECT_NEAR(grad[i], fd[i], 1e-6) << "joint " << i + 1;
+	for (int i = 0; i < robot::kGantryJoints; ++i) EXPECT_NEAR(grad[i], fd[i], 1e-6) << "joint " << i + 1;
 	EXPECT_GT(std::abs(grad[4]), 1e-2);
 }
 
@@ -336,16 +337,16 @@ TEST(Kinematics, WristSingularityAtQ5NinetyDegrees)
 TEST(Kinematics, ActivationThresholdsOfTable1)
 {
 	// Eq. (15) with rho = 0.1 on the Table 1 limits, in mm / deg.
-	const JointLimits limits = robot::GantryOptions{}.limits;
-	const Vector6d max_display = kGantryUnits.toDisplay(limits.activationMax(0.1));
-	const Vector6d min_display = kGantryUnits.toDisplay(limits.activationMin(0.1));
+	const robot::JointLimits limits = robot::GantryOptions{}.limits;
+	const Vector6d max_display = robot::kGantryUnits.toDisplay(limits.activationMax(0.1));
+	const Vector6d min_display = robot::kGantryUnits.toDisplay(limits.activationMin(0.1));
 	const double exact_max[6] = {601, 501, 400.4, 128.7, 126.4, 72};
 	const double exact_min[6] = {-591, -611, -396.4, -137.7, 9.6, -72};
 	// The paper prints them as integers. All are rounded to the nearest but
 	// q5 min, printed 9 for 9.6 (truncated): we keep the exact value.
 	const int printed_max[6] = {601, 501, 400, 129, 126, 72};
 	const int printed_min[6] = {-591, -611, -396, -138, 9, -72};
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < robot::kGantryJoints; ++i)
 	{
 		SCOPED_TRACE("axis " + std::to_string(i + 1));
 		EXPECT_NEAR(max_display[i], exact_max[i], 1e-9);

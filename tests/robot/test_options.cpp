@@ -70,7 +70,7 @@ TEST(RobotOptions, SavedSectionReloadsBitForBit)
 	o.saveToConfigFile(saved, "robot");
 	GantryOptions back;
 	back.loadFromConfigFile(saved, "robot");
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < robot::kGantryJoints; ++i)
 	{
 		EXPECT_EQ(back.q_init[i], o.q_init[i]);
 		EXPECT_EQ(back.limits.q_min[i], o.limits.q_min[i]);

@@ -108,7 +108,7 @@ TEST(RobotQuestions, TheGantrysClosedFormDeterminantIsCosQ5AndTheModels)
 	std::mt19937 rng(7);
 	for (int k = 0; k < 50; ++k)
 	{
-		const JointVectorX q = test::randomJoints(JointLimits(o.limits), rng);
+		const JointVectorX q = test::randomJoints(robot::JointLimits(o.limits), rng);
 		const auto closed = o.closedFormDeterminant(q);
 		ASSERT_TRUE(closed);
 		EXPECT_EQ(closed->formula, "cos q5");
@@ -131,7 +131,7 @@ TEST(RobotQuestions, TheSingularJointValueMakesTheModelSingularWhateverTheOthers
 	std::mt19937 rng(3);
 	for (int k = 0; k < 50; ++k)
 	{
-		JointVectorX q = test::randomJoints(JointLimits(o.limits), rng);
+		JointVectorX q = test::randomJoints(robot::JointLimits(o.limits), rng);
 		q[singular->joint] = singular->q;
 		EXPECT_NEAR(modelDeterminant(*r, q), 0, 1e-12);
 		// 5 deg off it, det J = cos 85 deg.
@@ -165,7 +165,7 @@ TEST(RobotQuestions, TheWorkspaceBoxIsWhereTheSlidesMoveTheCamera)
 	std::mt19937 rng(11);
 	for (int k = 0; k < 20; ++k)
 	{
-		JointVectorX q = test::randomJoints(JointLimits(o.limits), rng);
+		JointVectorX q = test::randomJoints(robot::JointLimits(o.limits), rng);
 		q.head<3>() = box->min();
 		r->setJointPositions(q);
 		const Eigen::Isometry3d at_min = r->kinematics(SingularityMeasure::Det, false).fMc;

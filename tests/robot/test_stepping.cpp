@@ -30,7 +30,8 @@ GantryOptions optionsWith(JointLimitPolicy policy, ServoModel servo)
 Vector6d randomCommand(const Vector6d& dq_max, std::mt19937& rng)
 {
 	Vector6d qdot;
-	for (int i = 0; i < kJoints; ++i) qdot[i] = std::uniform_real_distribution<double>(-2, 2)(rng) * dq_max[i];
+	for (int i = 0; i < robot::kGantryJoints; ++i)
+		qdot[i] = std::uniform_real_distribution<double>(-2, 2)(rng) * dq_max[i];
 	return qdot;
 }
 
@@ -68,7 +69,8 @@ TEST(Stepping, IdealStepIsExactZeroOrderHold)
 		const auto report = gantry.step(qdot, kDt);
 		EXPECT_EQ(report.saturation_scale, 1.0);
 		EXPECT_FALSE(report.anyHit());
-		for (int i = 0; i < kJoints; ++i) EXPECT_EQ(gantry.jointPositions()[i], expected[i]);  // bit for bit
+		for (int i = 0; i < robot::kGantryJoints; ++i)
+			EXPECT_EQ(gantry.jointPositions()[i], expected[i]);	 // bit for bit
 	}
 	EXPECT_NEAR(gantry.time(), 10 * kDt, 1e-12);
 }
@@ -211,7 +213,7 @@ TEST(Stepping, DynamicServoLagsThenTracksTheCommand)
 	// 1 - exp(-2 pi f dt) of the command (the drives are not saturated here).
 	const double expected_fraction = 1 - std::exp(-2 * M_PI * o.dynamic_bandwidth_hz[0] * kDt);
 	const Vector6d fraction = (gantry.jointVelocities().array() / qdot.array()).matrix();
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < robot::kGantryJoints; ++i)
 	{
 		EXPECT_GT(fraction[i], 0.5) << "axis " << i;
 		EXPECT_LT(fraction[i], 0.999) << "axis " << i;	// it lags

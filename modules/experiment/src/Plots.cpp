@@ -116,6 +116,10 @@ std::string fill(const std::string& text, const Fields& fields, const std::strin
 	return out.append(last, text.cend());
 }
 
+/// The joints that figures.gp's data block has columns for in its fixed
+/// layout (5-10 jl, 12-17 dq); a seventh joint's come after the others.
+constexpr int kFixedJointColumns = 6;
+
 /// The curves of the joints figure (jl, `rates` false) or the velocities
 /// figure (dq): the first six joints in columns 5-10 and 12-17, a seventh
 /// after the last column of the others.
@@ -124,8 +128,8 @@ std::string jointCurves(const JointUnits& units, int joints, bool corners, bool 
 	std::string curves;
 	for (int i = 0; i < joints; ++i)
 	{
-		const int extra = (corners ? 30 : 23) + 2 * (i - kJoints);
-		const int column = i < kJoints ? (rates ? 12 : 5) + i : extra + (rates ? 1 : 0);
+		const int extra = (corners ? 30 : 23) + 2 * (i - kFixedJointColumns);
+		const int column = i < kFixedJointColumns ? (rates ? 12 : 5) + i : extra + (rates ? 1 : 0);
 		const std::string unit = units.isPrismatic(i) ? " (m/s)" : " (rad/s)";
 		curves += (i ? ", " : "") + std::string("$trace using 1:") + std::to_string(column) +
 				  " with lines lw 2 title " +
@@ -287,9 +291,9 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 		const double e1 = (s1[k] - sd1[k]) * K.fx;
 		const double e2 = line ? std::remainder(s2[k] - sd2[k], 2 * M_PI) * 180 / M_PI : (s2[k] - sd2[k]) * K.fy;
 		std::string row = number(frame[k]) + " " + number(e1) + " " + number(e2) + " " + number(h[k]);
-		for (int i = 0; i < 6; ++i) row += " " + number(jl[i][k]);
+		for (int i = 0; i < kFixedJointColumns; ++i) row += " " + number(jl[i][k]);
 		row += " " + number(q5[k] * 180 / M_PI);
-		for (int i = 0; i < 6; ++i) row += " " + number(dq[i][k]);
+		for (int i = 0; i < kFixedJointColumns; ++i) row += " " + number(dq[i][k]);
 		row += " " + number(K.cx + K.fx * s1[k]) + " " + number(K.cy + K.fy * s2[k]);
 		JointVectorX qk(joints);
 		for (int i = 0; i < joints; ++i) qk[i] = q[static_cast<std::size_t>(i)][k];
@@ -303,7 +307,7 @@ std::vector<std::string> plotRun(const std::string& run_dir, const std::string& 
 			for (int p = 1; p < 4; ++p)
 				row += " " + number(K.cx + K.fx * s[2 * p][k]) + " " + number(K.cy + K.fy * s[2 * p + 1][k]);
 		}
-		for (int i = kJoints; i < joints; ++i) row += " " + number(jl[i][k]) + " " + number(dq[i][k]);
+		for (int i = kFixedJointColumns; i < joints; ++i) row += " " + number(jl[i][k]) + " " + number(dq[i][k]);
 		data += row + "\n";
 	}
 

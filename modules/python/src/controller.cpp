@@ -329,7 +329,7 @@ std::unique_ptr<ControllerBase> makeController(
 	double period, py::handle prismatic)
 {
 	if (joints != 6 && joints != 7) throw py::value_error("joints: expected 6 or 7, got " + std::to_string(joints));
-	JointUnits units{joints, static_cast<std::uint8_t>(joints == 6 ? 0b000111 : 0)};
+	JointUnits units = control::defaultJointUnits(joints);
 	if (!prismatic.is_none()) units.prismatic_mask = prismaticMask(prismatic, joints);
 	const Settings s = loadSettings(overrides, units);
 	// The controller's own checks (limits, bounds, ranges) are std::invalid_argument: ValueError.

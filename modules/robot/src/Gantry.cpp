@@ -22,13 +22,13 @@ struct Transmission
 
 	void toMobilizers(const Vector6d& q, SimTK::Vector& Q) const
 	{
-		for (int i = 0; i < kJoints; ++i) Q[i] = q[i];
+		for (int i = 0; i < kGantryJoints; ++i) Q[i] = q[i];
 		Q[5] = q[5] - gamma * q[4];
 	}
 	Vector6d toJoints(const SimTK::Vector& Q) const
 	{
 		Vector6d q;
-		for (int i = 0; i < kJoints; ++i) q[i] = Q[i];
+		for (int i = 0; i < kGantryJoints; ++i) q[i] = Q[i];
 		q[5] = Q[5] + gamma * Q[4];
 		return q;
 	}
@@ -38,13 +38,13 @@ struct Transmission
 	Vector6d effortToJoints(const Covector& f) const
 	{
 		Vector6d tau;
-		for (int i = 0; i < kJoints; ++i) tau[i] = f[i];
+		for (int i = 0; i < kGantryJoints; ++i) tau[i] = f[i];
 		tau[4] = f[4] - gamma * f[5];
 		return tau;
 	}
 	void effortToMobilizers(const Vector6d& tau, SimTK::Vector& f) const
 	{
-		for (int i = 0; i < kJoints; ++i) f[i] = tau[i];
+		for (int i = 0; i < kGantryJoints; ++i) f[i] = tau[i];
 		f[4] = tau[4] + gamma * tau[5];
 	}
 };
@@ -55,21 +55,21 @@ struct Gantry::Impl
 {
 	GantryOptions options;
 	GantryGeometry geometry;
-	DriveSettings<kJoints> drive;
+	DriveSettings<kGantryJoints> drive;
 
 	SimTK::MultibodySystem system;
 	SimTK::SimbodyMatterSubsystem matter{system};
 	SimTK::GeneralForceSubsystem forces{system};
 	SimTK::State state;
-	DrivenChain<kJoints, Transmission> joints;
-	std::array<SimTK::MobilizedBody, kJoints> axes;
+	DrivenChain<kGantryJoints, Transmission> joints;
+	std::array<SimTK::MobilizedBody, kGantryJoints> axes;
 	HardStops stops;
 
 	explicit Impl(const GantryOptions& o)
 		: options(o),
 		  geometry(o.geometry()),
 		  drive{o.dynamic_bandwidth_hz, o.dynamic_effort_max, o.dynamic_substep_s},
-		  joints(system, matter, forces, state, o.dynamic_gravity_mps2, Transmission{o.coupling_56}, kJoints)
+		  joints(system, matter, forces, state, o.dynamic_gravity_mps2, Transmission{o.coupling_56}, kGantryJoints)
 	{
 		buildMultibody();
 		system.realizeTopology();
@@ -133,7 +133,7 @@ struct Gantry::Impl
 StepReport Gantry::Impl::step(const Vector6d& qdot_cmd, double dt)
 {
 	StepReport report;
-	if (!beginStep<kJoints>("Gantry", qdot_cmd, dt, options.dq_max, stops, report))
+	if (!beginStep<kGantryJoints>("Gantry", qdot_cmd, dt, options.dq_max, stops, report))
 	{
 		state.setTime(state.getTime() + dt);
 		return report;
@@ -141,7 +141,7 @@ StepReport Gantry::Impl::step(const Vector6d& qdot_cmd, double dt)
 	if (options.servo == ServoModel::Ideal)
 	{
 		Vector6d q_new, qdot_new;
-		idealStep<kJoints>(
+		idealStep<kGantryJoints>(
 			options.limits, options.on_joint_limit, stops, joints.q(), report.qdot_applied, dt, q_new, qdot_new,
 			report);
 		state.setTime(state.getTime() + dt);
@@ -191,7 +191,7 @@ Matrix6d Gantry::Impl::mobilityJacobian(const Eigen::Isometry3d& f_M_c) const
 	const Eigen::Matrix3d cRf = f_M_c.linear().transpose();
 
 	Matrix6d J_u;
-	for (int j = 0; j < kJoints; ++j)
+	for (int j = 0; j < kGantryJoints; ++j)
 		J_u.col(j) = mobilizerTwist(axes[j], state, kGantryUnits.isPrismatic(j), camera_origin, cRf);
 	return J_u;
 }

@@ -35,7 +35,7 @@ class GantryRobot final : public Robot
 	}
 	void setJointPositions(const JointVectorX& q) override
 	{
-		if (q.size() != kJoints) throw std::invalid_argument("Gantry::setJointPositions: q must hold 6 numbers");
+		if (q.size() != kGantryJoints) throw std::invalid_argument("Gantry::setJointPositions: q must hold 6 numbers");
 		gantry_.setJointPositions(q);
 		q_ = gantry_.jointPositions();
 	}
@@ -121,7 +121,7 @@ class ArmRobot final : public Robot
 		k.det_J = a.det_J;
 		// For 6 joints w = |det J|: the determinant's value and gradient, as
 		// for the gantry, so that both measures give the same run.
-		if (a.J.cols() == kJoints)
+		if (a.J.cols() == a.J.rows())
 			singularityFromDeterminant(measure, a.det_J, a.ddet_dq, k);
 		else
 		{

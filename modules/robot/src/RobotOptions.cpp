@@ -89,7 +89,7 @@ std::string RobotOptions::displayText(const JointVectorX& q) const
 {
 	const JointVectorX d = units.toDisplay(q);
 	std::string text;
-	if (model == RobotModel::Afma6 && d.size() == kJoints)
+	if (model == RobotModel::Afma6 && d.size() == kGantryJoints)
 	{
 		for (int i = 0; i < d.size(); ++i)
 		{

@@ -52,7 +52,7 @@ Matrix6d cameraJacobian(const GantryGeometry& g, const Vector6d& q, Eigen::Isome
 	const Eigen::Matrix3d cRf = f_M_c.linear().transpose();
 
 	Matrix6d J;
-	for (int j = 0; j < kJoints; ++j)
+	for (int j = 0; j < J.cols(); ++j)
 	{
 		const Eigen::Vector3d wj = w.col(j);
 		J.block<3, 1>(0, j) = cRf * (v_e.col(j) + wj.cross(e_to_c));

@@ -26,8 +26,8 @@ Vector6d chainDeterminantGradient(const Matrix6d& J)
 	// frame the columns are Ad xi_j with det Ad = 1 and Ad [a, b] =
 	// [Ad a, Ad b], so the same sum over that frame's columns gives it too.
 	Vector6d grad = Vector6d::Zero();
-	for (int i = 0; i < kJoints; ++i)
-		for (int j = i + 1; j < kJoints; ++j)
+	for (int i = 0; i < J.cols(); ++i)
+		for (int j = i + 1; j < J.cols(); ++j)
 		{
 			Matrix6d M = J;
 			M.col(j) = twistBracket(J.col(i), J.col(j));

@@ -73,11 +73,12 @@ double HardStops::apply(
 	return 1.0;
 }
 
-template double saturateVelocity<kJoints>(
-	const JointVector<kJoints>&, const JointVector<kJoints>&, JointVector<kJoints>&);
-template double HardStops::apply<kJoints>(
-	const JointLimitsTpl<kJoints>&, JointLimitPolicy, const JointVector<kJoints>&, JointVector<kJoints>&,
-	JointVector<kJoints>&, const JointVector<kJoints>&, double, double, StepReportTpl<kJoints>&);
+template double saturateVelocity<kGantryJoints>(
+	const JointVector<kGantryJoints>&, const JointVector<kGantryJoints>&, JointVector<kGantryJoints>&);
+template double HardStops::apply<kGantryJoints>(
+	const JointLimitsTpl<kGantryJoints>&, JointLimitPolicy, const JointVector<kGantryJoints>&,
+	JointVector<kGantryJoints>&, JointVector<kGantryJoints>&, const JointVector<kGantryJoints>&, double, double,
+	StepReportTpl<kGantryJoints>&);
 template double saturateVelocity<Eigen::Dynamic>(
 	const JointVector<Eigen::Dynamic>&, const JointVector<Eigen::Dynamic>&, JointVector<Eigen::Dynamic>&);
 template double HardStops::apply<Eigen::Dynamic>(

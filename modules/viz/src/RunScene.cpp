@@ -152,7 +152,7 @@ COpenGLScene::Ptr RunScene::build() const
 	// arm itself shows where it is.
 	if (!setup_.arm)
 	{
-		const JointLimits& L = setup_.limits;
+		const robot::JointLimits& L = setup_.limits;
 		base->insert(box("workspace", L.q_min.head<3>(), L.q_max.head<3>(), {150, 150, 150}));
 		if (const auto rho = setup_.activation_rho)
 			base->insert(

@@ -13,6 +13,11 @@
 
 namespace tfservo::campaign
 {
+// Until the report rewrite lands: CampaignReport.cpp names the joints of the
+// paper's published results, the gantry's, as core named them.
+using robot::kGantryUnits;
+inline constexpr int kJoints = robot::kGantryJoints;
+
 /// Writes out_dir/campaign.csv, out_dir/report.md and out_dir/report.html
 /// (HtmlReport.h), each through a temporary file and a rename. A result
 /// whose wall time is NaN is a campaign's records read back (--report-only).

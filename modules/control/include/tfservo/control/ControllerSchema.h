@@ -15,9 +15,9 @@ namespace tfservo::control
 /// are known before the section is read: construct the options from them.
 struct ControllerOptions : ControllerParamsX
 {
-	JointUnits units = kGantryUnits;
+	JointUnits units = defaultJointUnits(kDefaultJoints);
 
-	/// The gantry's defaults.
+	/// The defaults of the paper's robot (defaultJointUnits).
 	ControllerOptions() = default;
 	/// The defaults for a robot with these joints.
 	explicit ControllerOptions(const JointUnits& joints) : ControllerParamsX(joints), units(joints) {}

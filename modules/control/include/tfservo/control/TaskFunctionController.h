@@ -17,10 +17,10 @@
 ///
 /// The joint count N is a template parameter (TaskFunctionControllerTpl<N>,
 /// N = 6 or 7: the library instantiates both), so that every joint-space
-/// vector and matrix stays fixed-size; TaskFunctionController is the
-/// gantry's N = 6. The camera Jacobian J is 6 x N; the task has at most 6
-/// independent rows whatever N, so a 7-joint arm always keeps at least one
-/// DOF for the secondary task.
+/// vector and matrix stays fixed-size; TaskFunctionController is N =
+/// kDefaultJoints = 6 (default_joints.h). The camera Jacobian J is 6 x N;
+/// the task has at most 6 independent rows whatever N, so a 7-joint arm
+/// always keeps at least one DOF for the secondary task.
 ///
 /// Redundancy strategies after the paper, composed from the options once
 /// (docs/control.md):
@@ -177,10 +177,9 @@ struct ControllerParamsTpl : ControllerParamsCommon
 	SnsParamsTpl<N> sns;  ///< limits = sns
 	/// limits = moveit_servo: per joint (m or rad).
 	JointVector<N> moveit_joint_limit_margins =
-		JointVector<N>::Constant(N == Eigen::Dynamic ? kJoints : N, kMoveitJointLimitMargin);
+		JointVector<N>::Constant(N == Eigen::Dynamic ? kDefaultJoints : N, kMoveitJointLimitMargin);
 
-	/// The defaults of the gantry (N = 6 or Eigen::Dynamic), or of N
-	/// revolute joints.
+	/// The defaults of defaultJointUnits(N) (of 6 joints for Eigen::Dynamic).
 	ControllerParamsTpl() = default;
 	/// The defaults of a robot with these joints: the SNS acceleration bound
 	/// by each joint's kind, MoveIt's margins.
@@ -200,7 +199,7 @@ struct ControllerParamsTpl : ControllerParamsCommon
 	/// The gain for a primary-task correction W+ e1.
 	double gainFor(const JointVector<N>& primary) const;
 };
-using ControllerParams = ControllerParamsTpl<kJoints>;
+using ControllerParams = ControllerParamsTpl<kDefaultJoints>;
 using ControllerParamsX = ControllerParamsTpl<Eigen::Dynamic>;
 
 /// The redundancy strategy in words: the secondary word, then "+ large",
@@ -216,7 +215,7 @@ struct MotionBoundsTpl
 	JointVector<N> dq_max = JointVector<N>::Constant(std::numeric_limits<double>::infinity());
 	double period_s = 0.04;	 ///< T: the command holds for one period
 };
-using MotionBounds = MotionBoundsTpl<kJoints>;
+using MotionBounds = MotionBoundsTpl<kDefaultJoints>;
 
 /// What the robot model supplies at each step.
 template <int N>
@@ -235,7 +234,7 @@ struct RobotStateTpl
 	double det_J = 1.0;
 	Vector ddet_dq = Vector::Zero();
 };
-using RobotState = RobotStateTpl<kJoints>;
+using RobotState = RobotStateTpl<kDefaultJoints>;
 
 /// Everything one step computed.
 template <int N>
@@ -281,7 +280,7 @@ struct StepReportTpl
 	StepStatus status = StepStatus::Ok;
 	const char* failure = "";
 };
-using StepReport = StepReportTpl<kJoints>;
+using StepReport = StepReportTpl<kDefaultJoints>;
 
 /// Throws std::invalid_argument naming the first parameter out of its range
 /// (the ranges of the [controller] and [kalman] sections, limits finite with
@@ -365,7 +364,7 @@ class TaskFunctionControllerTpl
 	/// limits = moveit_servo: the last step's condition number (NaN: none).
 	double condition_prev_ = std::numeric_limits<double>::quiet_NaN();
 };
-/// The gantry's controller.
-using TaskFunctionController = TaskFunctionControllerTpl<kJoints>;
+/// The controller of kDefaultJoints joints (the paper's gantry has 6).
+using TaskFunctionController = TaskFunctionControllerTpl<kDefaultJoints>;
 
 }  // namespace tfservo::control

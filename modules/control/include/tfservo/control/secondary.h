@@ -3,6 +3,7 @@
 /// g_s = dh_s/dq and partial time derivative d(g_s)/dt at fixed q, as used
 /// by eq. (5)-(6). SI units (m, rad, s) throughout.
 
+#include <tfservo/control/default_joints.h>
 #include <tfservo/core/SingularityMeasure.h>
 #include <tfservo/core/enum_names.h>
 #include <tfservo/core/joints.h>
@@ -19,7 +20,7 @@ struct CostValueTpl
 
 	CostValueTpl& operator+=(const CostValueTpl& o);
 };
-using CostValue = CostValueTpl<kJoints>;
+using CostValue = CostValueTpl<kDefaultJoints>;
 template <int N>
 CostValueTpl<N> operator*(double k, const CostValueTpl<N>& c);
 
@@ -123,6 +124,6 @@ class SecondaryTaskTpl
 	Vector q0_ = Vector::Zero();
 	double t0_ = 0.0;
 };
-using SecondaryTask = SecondaryTaskTpl<kJoints>;
+using SecondaryTask = SecondaryTaskTpl<kDefaultJoints>;
 
 }  // namespace tfservo::control

@@ -39,6 +39,7 @@
 /// direction not), with s = 0 and feasible = false: a halt would keep the
 /// robot where the task can never progress. No heap allocation.
 
+#include <tfservo/control/default_joints.h>
 #include <tfservo/core/enum_names.h>
 #include <tfservo/core/joints.h>
 
@@ -62,11 +63,11 @@ constexpr EnumTable<LimitMode, 3> enumNames(LimitMode)
 using tfservo::toString;
 
 /// The default joint acceleration bound: 1 m/s^2 on a prismatic joint, pi
-/// rad/s^2 on a revolute one; `units` say which is which (the gantry's by
-/// default for N = 6 and Eigen::Dynamic, every joint revolute for another N).
+/// rad/s^2 on a revolute one; `units` say which is which (by default those
+/// of defaultJointUnits: of 6 joints for N = Eigen::Dynamic).
 template <int N>
 JointVector<N> defaultAccelerationBound(
-	const JointUnits& units = N == kJoints || N == Eigen::Dynamic ? kGantryUnits : JointUnits{N, 0})
+	const JointUnits& units = defaultJointUnits(N == Eigen::Dynamic ? kDefaultJoints : N))
 {
 	JointVector<N> a = JointVector<N>::Zero(units.joints);
 	for (int i = 0; i < units.joints; ++i) a[i] = units.isPrismatic(i) ? 1.0 : M_PI;
@@ -84,7 +85,7 @@ struct SnsParamsTpl
 	/// that an axis riding its bound stays strictly inside its hard stops.
 	double margin = 1e-6;
 };
-using SnsParams = SnsParamsTpl<kJoints>;
+using SnsParams = SnsParamsTpl<kDefaultJoints>;
 using SnsParamsX = SnsParamsTpl<Eigen::Dynamic>;
 
 /// lo <= qdot <= hi.
@@ -100,7 +101,7 @@ struct VelocityBoxTpl
 		return ((qdot - lo).array() >= -tolerance).all() && ((hi - qdot).array() >= -tolerance).all();
 	}
 };
-using VelocityBox = VelocityBoxTpl<kJoints>;
+using VelocityBox = VelocityBoxTpl<kDefaultJoints>;
 
 /// The largest speed v >= 0 from which an axis at distance d >= 0 from its
 /// limit can stop before it, commanding a velocity held over each period T
@@ -133,7 +134,7 @@ struct SnsResultTpl
 	std::uint8_t saturated = 0;	 ///< bit i: joint i at a bound (not free)
 	bool feasible = true;  ///< qdot is within the box with s > 0
 };
-using SnsResult = SnsResultTpl<kJoints>;
+using SnsResult = SnsResultTpl<kDefaultJoints>;
 
 /// SNS for a robot with N <= 8 joints (the saturation set is a byte).
 template <int N>
@@ -192,6 +193,6 @@ class SnsSolverTpl
 	Factors saved_qr_;
 	Gram saved_Rinv_;
 };
-using SnsSolver = SnsSolverTpl<kJoints>;
+using SnsSolver = SnsSolverTpl<kDefaultJoints>;
 
 }  // namespace tfservo::control

@@ -19,11 +19,12 @@ struct FrameRecord
 {
 	int k = 0;	///< the frame's index, from 0
 	double t = 0;  ///< s, k times the frame period
-	/// Joint positions at the frame, one per joint of the robot.
-	JointVectorX q = JointVectorX::Zero(kJoints);
+	/// Joint positions at the frame, one per joint of the robot (sized by
+	/// whoever fills the record: the loop, from its robot).
+	JointVectorX q;
 	/// The joint rates commanded for the next frame period; 0 when the
 	/// target is lost or the robot halted.
-	JointVectorX qdot = JointVectorX::Zero(kJoints);
+	JointVectorX qdot;
 	Eigen::Isometry3d fMc = Eigen::Isometry3d::Identity();	///< base -> camera
 	Eigen::Isometry3d fMt = Eigen::Isometry3d::Identity();	///< base -> target
 	double det_j = 0;  ///< det J at q (NaN for a robot of other than 6 joints)

@@ -1,10 +1,11 @@
 #pragma once
-/// Joint-space vocabulary of the 6-axis gantry: q1..q3 prismatic (m),
-/// q4..q6 revolute (rad); of a robot with N joints for the controller
-/// (JointVector<N>, JointLimitsTpl<N>); and of a robot whose N is known at
+/// Joint-space vocabulary of a robot with N joints for the controller
+/// (JointVector<N>, JointLimitsTpl<N>), and of a robot whose N is known at
 /// run time only (JointVectorX: up to kMaxJoints, never on the heap), as
-/// records and files hold it. SI everywhere; mm/deg only through the display
-/// helpers below, at the edges (INI files, tables, plots).
+/// records and files hold it; which joint is prismatic and which revolute
+/// (JointUnits). SI everywhere; mm/deg only through the display helpers
+/// below, at the edges (INI files, tables, plots). A robot's own constants
+/// (the gantry's joints and limits) are modules/robot's.
 
 #include <Eigen/Core>
 
@@ -13,7 +14,6 @@
 
 namespace tfservo
 {
-constexpr int kJoints = 6;
 /// The most joints a robot may have: the controller is built for 6 and 7.
 inline constexpr int kMaxJoints = 7;
 using Vector6d = Eigen::Matrix<double, 6, 1>;
@@ -44,8 +44,8 @@ using JointVectorX = JointVector<Eigen::Dynamic>;
 /// tables).
 struct JointUnits
 {
-	int joints = kJoints;
-	std::uint8_t prismatic_mask = 0b000111;	 ///< bit i: joint i is prismatic (the gantry's q1..q3)
+	int joints = 0;
+	std::uint8_t prismatic_mask = 0;  ///< bit i: joint i is prismatic
 
 	bool isPrismatic(int joint) const { return (prismatic_mask >> joint) & 1u; }
 	/// The paper's table units: mm for a prismatic joint, degrees for a revolute one.
@@ -61,12 +61,8 @@ struct JointUnits
 	bool operator==(const JointUnits& o) const { return joints == o.joints && prismatic_mask == o.prismatic_mask; }
 	bool operator!=(const JointUnits& o) const { return !(*this == o); }
 };
-/// The Afma6 gantry's: q1..q3 prismatic, q4..q6 revolute.
-inline constexpr JointUnits kGantryUnits{};
-
-/// Joint limits [q_min, q_max] of each axis (SI), for N joints: the
-/// gantry's 6 (JointLimits), or a robot of the user's own
-/// (control::TaskFunctionControllerTpl<N>).
+/// Joint limits [q_min, q_max] of each axis (SI), for N joints (N =
+/// Eigen::Dynamic: sized at run time, JointLimitsX).
 template <int N>
 struct JointLimitsTpl
 {
@@ -106,7 +102,6 @@ struct JointLimitsTpl
 		return ((q - q_min).cwiseMin(q_max - q).array() / range().array()).matrix();
 	}
 };
-using JointLimits = JointLimitsTpl<kJoints>;
 using JointLimitsX = JointLimitsTpl<Eigen::Dynamic>;
 
 /// The joint vectors of a robot with the limits' N joints, in a parameter

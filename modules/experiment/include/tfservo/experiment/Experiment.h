@@ -131,6 +131,10 @@ class Experiment
 /// The columns of the run's trace.csv.
 record::TraceLayout traceLayout(const ExperimentConfig& config);
 
+// Until the loop's rewrite lands: runSetup (Experiment.cpp) names the
+// gantry's limits as core named them.
+using robot::JointLimits;
+
 /// What the views (overlay, 3D scene, live window) need of a configuration.
 viz::RunSetup runSetup(const ExperimentConfig& config);
 

@@ -38,8 +38,7 @@ class TraceWriter
 	/// Closes the file, checked: a write error throws, naming the file.
 	void close();
 
-	static std::string header(
-		int feature_count, bool task_scale = false, int joints = kJoints, bool manipulability = false);
+	static std::string header(int feature_count, bool task_scale, int joints, bool manipulability = false);
 
    private:
 	void flush();

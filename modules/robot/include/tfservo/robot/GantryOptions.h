@@ -10,6 +10,13 @@
 
 namespace tfservo::robot
 {
+/// The Afma6 gantry's joints: q1..q3 prismatic (its slides along the base's
+/// x, y, z), q4..q6 revolute (its wrist).
+inline constexpr int kGantryJoints = 6;
+inline constexpr JointUnits kGantryUnits{kGantryJoints, 0b000111};
+/// The gantry's joint limits.
+using JointLimits = JointLimitsTpl<kGantryJoints>;
+
 /// The shortest drive period the schema takes: with frame periods of at most
 /// 10 s, a frame is at most 1e7 substeps (an int, and a finite run).
 inline constexpr double kMinDynamicSubstep_s = 1e-6;

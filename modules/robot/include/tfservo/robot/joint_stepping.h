@@ -35,7 +35,7 @@ struct StepReportTpl
 	bool hit(int axis) const { return (hit_mask >> axis) & 1u; }
 	bool anyHit() const { return hit_mask != 0; }
 };
-using StepReport = StepReportTpl<kJoints>;
+using StepReport = StepReportTpl<kGantryJoints>;
 using StepReportX = StepReportTpl<Eigen::Dynamic>;
 
 /// The drives of servo = dynamic for N joints: per joint a velocity loop

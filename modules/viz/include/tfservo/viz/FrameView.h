@@ -5,6 +5,7 @@
 
 #include <tfservo/core/FrameRecord.h>
 #include <tfservo/core/joints.h>
+#include <tfservo/robot/GantryOptions.h>
 #include <tfservo/robot/UrdfChain.h>
 #include <tfservo/vision/CameraOptions.h>
 #include <tfservo/vision/FeatureMeasurement.h>
@@ -25,7 +26,7 @@ struct RunSetup
 	std::string name;
 	vision::CameraOptions camera;
 	vision::TargetOptions target;
-	JointLimits limits;
+	robot::JointLimits limits;
 	/// secondary = thresholds: the activation thresholds at rho of each range
 	/// (eq. 15), drawn; none where no threshold acts.
 	std::optional<double> activation_rho;

@@ -8,10 +8,10 @@
 
 namespace tfservo::test
 {
-inline Vector6d randomJoints(const JointLimits& limits, std::mt19937& rng)
+inline Vector6d randomJoints(const JointLimitsTpl<6>& limits, std::mt19937& rng)
 {
 	Vector6d q;
-	for (int i = 0; i < kJoints; ++i)
+	for (int i = 0; i < q.size(); ++i)
 		q[i] = std::uniform_real_distribution<double>(limits.q_min[i], limits.q_max[i])(rng);
 	return q;
 }
