@@ -14,6 +14,9 @@
 - no shell: nothing in modules/ or apps/ calls std::system or popen or
   starts `sh -c` (`"sh", "-c"`, `/bin/sh -c`): every child process is
   started with an argument vector (experiment::runProgram);
+- robots answer questions: outside modules/robot nothing compares a
+  robot::RobotModel (`==`, `!=`, `case`); what a caller needs of the robot's
+  kind is a question of robot::RobotOptions or robot::Robot;
 - the format: a module's X.cpp includes its own header first, in quotes
   (clang-format's main include), and `clang-format --dry-run --Werror`
   passes over every .h and .cpp of modules/, apps/, tests/ and examples/
@@ -33,6 +36,12 @@ import sys
 SHELL_CALL = re.compile(
     r'\bstd::system\s*\(|(?<![\w.:>])system\s*\(|\bpopen\s*\(|"(/bin/)?(ba)?sh"\s*,\s*"-c"|\b(ba)?sh -c\b')
 FORBIDDEN_IN_CAMPAIGN = {"unistd.h", "sys/wait.h", "csignal", "signal.h", "spawn.h", "sys/prctl.h"}
+# A robot's kind decided by its model: compared, or a case of a switch on it.
+ROBOT_MODEL_TEST = re.compile(
+    r"[!=]=\s*(robot::)?RobotModel::|\bRobotModel::\w+\s*[!=]=|\bcase\s+(robot::)?RobotModel::")
+# Until the loop/report rewrites land: the two files that still ask
+# `model ==` (the questions they should call are robot::RobotOptions's).
+ROBOT_MODEL_TEST_ALLOWED = {"modules/experiment/src/Experiment.cpp", "modules/campaign/src/CampaignReport.cpp"}
 INCLUDE = re.compile(r'^\s*#\s*include\s*[<"]([^>"]+)[>"]')
 
 
@@ -197,6 +206,19 @@ def check_no_shell(root, problems):
                                     "vector (experiment::runProgram)")
 
 
+def check_robot_kinds(root, problems):
+    """Only modules/robot tells one robot model from another."""
+    for top in ("modules", "apps", "examples", "tests"):
+        for rel in source_files(root, top):
+            if rel.startswith("modules/robot/") or rel in ROBOT_MODEL_TEST_ALLOWED:
+                continue
+            for n, line in enumerate(open(os.path.join(root, rel), errors="replace"), 1):
+                code = re.sub(r"^\s*///?.*|\s//\s.*$", "", line)
+                if ROBOT_MODEL_TEST.search(code):
+                    problems.append(f"{rel}:{n}: a robot's kind decided outside modules/robot: ask "
+                                    "robot::RobotOptions or robot::Robot a question instead")
+
+
 def check_format(root, clang_format, problems):
     files = []
     for top in ("modules", "apps", "tests", "examples"):
@@ -221,6 +243,7 @@ def main():
     check_own_header(root, problems)
     check_architecture_doc(root, problems)
     check_no_shell(root, problems)
+    check_robot_kinds(root, problems)
     check_format(root, clang_format, problems)
     for p in problems:
         print(p)
@@ -228,7 +251,8 @@ def main():
         print(f"lint: {len(problems)} problems")
         return 1
     _, targets = load_modules(root)
-    print(f"lint: {len(targets)} module targets, their includes along the arrows; no shell line; the format holds")
+    print(f"lint: {len(targets)} module targets, their includes along the arrows; no shell line; "
+          "no robot kind decided outside modules/robot; the format holds")
     return 0
 
 

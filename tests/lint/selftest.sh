@@ -57,6 +57,9 @@ for call in 'std::system("gnuplot x")' 'popen("squeue", "r")' 'execl("/bin/sh", 
   expect "a shell line: $call" modules/experiment/src/Plots.cpp "no shell line" \
     append "namespace tfservo { int shell() { return $call; } }"
 done
+expect "a robot's kind decided by its model outside modules/robot" modules/cli/src/GantryApp.cpp \
+  "a robot's kind decided outside modules/robot" \
+  append 'namespace tfservo { bool arm(robot::RobotModel m) { return m != robot::RobotModel::Afma6; } }'
 expect "a mis-formatted line" modules/control/src/marey.cpp "error: code should be clang-formatted" \
   append 'namespace tfservo { int   misformatted(){return 1;} }'
 echo "selftest: lint fails on each of its $checks planted violations, naming the file, and passes without them"
