@@ -138,10 +138,12 @@ viz::RunSetup setupWith(std::shared_ptr<const robot::UrdfChain> arm, const Eigen
 {
 	viz::RunSetup s;
 	s.name = "arm_scene";
-	s.limits.q_min << -1, -1, -1, -3, -3, -3;
-	s.limits.q_max << 1, 1, 1, 3, 3, 3;
 	s.max_frames = 2;
-	s.activation_rho = 0.1;	 // secondary = thresholds: the box is drawn
+	if (!arm)  // the gantry's boxes, secondary = thresholds
+	{
+		s.workspace = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-1), Eigen::Vector3d::Constant(1));
+		s.activation_box = Eigen::AlignedBox3d(Eigen::Vector3d::Constant(-0.9), Eigen::Vector3d::Constant(0.9));
+	}
 	s.arm = std::move(arm);
 	s.camera_mount = mount;
 	return s;

@@ -544,7 +544,7 @@ Section figuresSection(const CampaignStatistics& stats, const DrawnFigures& figu
 // ------------------------------------------- the joints, as the paper's
 
 /// q in the paper's units (mm, deg), as a table's row.
-std::vector<Cell> displayRow(Text label, const JointVectorX& q, const JointUnits& units = kGantryUnits)
+std::vector<Cell> displayRow(Text label, const JointVectorX& q, const JointUnits& units = robot::kGantryUnits)
 {
 	const JointVectorX d = units.toDisplay(q);
 	std::vector<Cell> row = {std::move(label)};
@@ -599,7 +599,7 @@ Section jointsSection(const CampaignPlan& plan, const std::vector<RunSummary>& r
 		const JointLimitsX& lim = c.robot.limits;
 		const JointUnits& units = c.robot.units;
 		const double rho = c.controller.secondary.rho;
-		if (c.robot.model == robot::RobotModel::Urdf) s.blocks.push_back(Paragraph{c.robot.urdf_file + ":"});
+		if (const auto robot = c.robot.recordedName()) s.blocks.push_back(Paragraph{*robot + ":"});
 		Table t{"", jointColumns(units), {}, false};
 		t.rows.push_back(displayRow("Joint limit max", lim.q_max, units));
 		t.rows.push_back(displayRow("Joint limit min", lim.q_min, units));
@@ -625,9 +625,9 @@ Section jointsSection(const CampaignPlan& plan, const std::vector<RunSummary>& r
 /// q in the paper's units, space separated.
 std::string toDisplayRow(const Vector6d& q)
 {
-	const JointVectorX d = kGantryUnits.toDisplay(q);
+	const JointVectorX d = robot::kGantryUnits.toDisplay(q);
 	std::string text;
-	for (int i = 0; i < kJoints; ++i) text += (i ? " " : "") + formatNumber(d[i], "%.0f");
+	for (int i = 0; i < robot::kGantryJoints; ++i) text += (i ? " " : "") + formatNumber(d[i], "%.0f");
 	return text + " mm/deg";
 }
 
@@ -637,12 +637,12 @@ std::string toDisplayRow(const Vector6d& q)
 Text comparison(const PublishedResult& ref, const JointVectorX& q, const std::string& run_label, Table& table)
 {
 	const Vector6d diff = q - ref.final_q;
-	const JointVectorX diff_display = kGantryUnits.toDisplay(diff);
+	const JointVectorX diff_display = robot::kGantryUnits.toDisplay(diff);
 	double residual = 0;
 	int within = 0;
 	std::vector<Cell> diff_row = {"difference"};
 	std::string excluded;
-	for (int a = 0; a < kJoints; ++a)
+	for (int a = 0; a < robot::kGantryJoints; ++a)
 	{
 		const bool in = std::find(ref.excluded.begin(), ref.excluded.end(), a + 1) == ref.excluded.end();
 		const bool close = std::abs(diff[a]) <= ref.tolerance[a];
@@ -669,7 +669,7 @@ Text comparison(const PublishedResult& ref, const JointVectorX& q, const std::st
 /// published ones and its note.
 Section referencesSection(const CampaignPlan& plan, const std::vector<RunSummary>& records, const fs::path& out)
 {
-	Table table{"", jointColumns(kGantryUnits), {}, false};
+	Table table{"", jointColumns(robot::kGantryUnits), {}, false};
 	table.columns.push_back("residual");
 	List details;
 	for (const auto& ref : plan.references)
@@ -680,7 +680,7 @@ Section referencesSection(const CampaignPlan& plan, const std::vector<RunSummary
 		const std::string outcome =
 			std::string(toString(record.status)) + ", " + std::to_string(record.frames) + " frames";
 		Text line = bold(ref.source) + ", run " + hyperlink(ref.run, ref.run + "/summary.json");
-		const std::optional<JointVectorX> q = finalPosition(out, ref.run, kJoints);
+		const std::optional<JointVectorX> q = finalPosition(out, ref.run, robot::kGantryJoints);
 		if (!ref.hasFinal())
 			line += " (" + outcome + ").";
 		else if (q)

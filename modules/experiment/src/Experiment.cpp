@@ -546,11 +546,11 @@ viz::RunSetup runSetup(const ExperimentConfig& c)
 	s.name = c.experiment.name;
 	s.camera = c.camera;
 	s.target = c.target;
-	// The gantry's workspace box is its three slides' range; an arm is drawn itself.
-	if (c.robot.model == robot::RobotModel::Afma6) s.limits = JointLimits(c.robot.limits);
+	s.workspace = c.robot.workspaceBox();
 	s.arm = c.robot.chain;
 	s.camera_mount = c.robot.cameraMount();
-	if (c.controller.secondary.joint == control::JointCost::Thresholds) s.activation_rho = c.controller.secondary.rho;
+	if (c.controller.secondary.joint == control::JointCost::Thresholds)
+		s.activation_box = c.robot.workspaceBox(c.controller.secondary.rho);
 	s.secondary = control::strategyName(c.controller);
 	s.frame_period_s = c.experiment.frame_period_s;
 	s.max_frames = c.experiment.max_frames;

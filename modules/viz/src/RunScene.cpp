@@ -148,16 +148,8 @@ COpenGLScene::Ptr RunScene::build() const
 	world->setName("world_frame");
 	base->insert(world);
 
-	// The gantry's slides span a box; an arm's limits are angles, and the
-	// arm itself shows where it is.
-	if (!setup_.arm)
-	{
-		const JointLimits& L = setup_.limits;
-		base->insert(box("workspace", L.q_min.head<3>(), L.q_max.head<3>(), {150, 150, 150}));
-		if (const auto rho = setup_.activation_rho)
-			base->insert(
-				box("activation_box", L.activationMin(*rho).head<3>(), L.activationMax(*rho).head<3>(), {255, 150, 0}));
-	}
+	if (const auto& w = setup_.workspace) base->insert(box("workspace", w->min(), w->max(), {150, 150, 150}));
+	if (const auto& a = setup_.activation_box) base->insert(box("activation_box", a->min(), a->max(), {255, 150, 0}));
 
 	const mrpt::img::TCamera K = setup_.camera.toTCamera();
 	base->insert(cameraObject("camera_start", "start", K, {0, 120, 255}));

@@ -42,7 +42,7 @@ struct MotionBoundsTpl
 	JointVector<N> dq_max = JointVector<N>::Constant(std::numeric_limits<double>::infinity());
 	double period_s = 0.04;	 ///< T: the command holds for one period
 };
-using MotionBounds = MotionBoundsTpl<kJoints>;
+using MotionBounds = MotionBoundsTpl<kDefaultJoints>;
 
 /// What the robot model supplies at each step.
 template <int N>
@@ -61,7 +61,7 @@ struct RobotStateTpl
 	double det_J = 1.0;
 	Vector ddet_dq = Vector::Zero();
 };
-using RobotState = RobotStateTpl<kJoints>;
+using RobotState = RobotStateTpl<kDefaultJoints>;
 
 /// Everything one step computed.
 template <int N>
@@ -107,6 +107,6 @@ struct StepReportTpl
 	StepStatus status = StepStatus::Ok;
 	const char* failure = "";
 };
-using StepReport = StepReportTpl<kJoints>;
+using StepReport = StepReportTpl<kDefaultJoints>;
 
 }  // namespace tfservo::control

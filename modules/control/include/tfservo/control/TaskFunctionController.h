@@ -17,10 +17,10 @@
 ///
 /// The joint count N is a template parameter (TaskFunctionControllerTpl<N>,
 /// N = 6 or 7: the library instantiates both), so that every joint-space
-/// vector and matrix stays fixed-size; TaskFunctionController is the
-/// gantry's N = 6. The camera Jacobian J is 6 x N; the task has at most 6
-/// independent rows whatever N, so a 7-joint arm always keeps at least one
-/// DOF for the secondary task.
+/// vector and matrix stays fixed-size; TaskFunctionController is N =
+/// kDefaultJoints = 6 (default_joints.h). The camera Jacobian J is 6 x N;
+/// the task has at most 6 independent rows whatever N, so a 7-joint arm
+/// always keeps at least one DOF for the secondary task.
 ///
 /// Redundancy strategies after the paper, composed from the options once,
 /// in the constructor (docs/control.md):
@@ -200,10 +200,9 @@ struct ControllerParamsTpl : ControllerParamsCommon
 	SnsParamsTpl<N> sns;  ///< limits = sns
 	/// limits = moveit_servo: per joint (m or rad).
 	JointVector<N> moveit_joint_limit_margins =
-		JointVector<N>::Constant(N == Eigen::Dynamic ? kJoints : N, kMoveitJointLimitMargin);
+		JointVector<N>::Constant(N == Eigen::Dynamic ? kDefaultJoints : N, kMoveitJointLimitMargin);
 
-	/// The defaults of the gantry (N = 6 or Eigen::Dynamic), or of N
-	/// revolute joints.
+	/// The defaults of defaultJointUnits(N) (of 6 joints for Eigen::Dynamic).
 	ControllerParamsTpl() = default;
 	/// The defaults of a robot with these joints: the SNS acceleration bound
 	/// by each joint's kind, MoveIt's margins.
@@ -223,7 +222,7 @@ struct ControllerParamsTpl : ControllerParamsCommon
 	/// The gain for a primary-task correction W+ e1.
 	double gainFor(const JointVector<N>& primary) const;
 };
-using ControllerParams = ControllerParamsTpl<kJoints>;
+using ControllerParams = ControllerParamsTpl<kDefaultJoints>;
 using ControllerParamsX = ControllerParamsTpl<Eigen::Dynamic>;
 
 /// Eq. (5)-(6) with P for I - W+W, the stage of step() after the gain:
@@ -302,7 +301,7 @@ class TaskFunctionControllerTpl
 	AnyLimitPolicyTpl<N> limit_policy_;
 	Report r_;
 };
-/// The gantry's controller.
-using TaskFunctionController = TaskFunctionControllerTpl<kJoints>;
+/// The controller of kDefaultJoints joints (the paper's gantry has 6).
+using TaskFunctionController = TaskFunctionControllerTpl<kDefaultJoints>;
 
 }  // namespace tfservo::control

@@ -5,6 +5,7 @@
 
 #include <tfservo/core/FrameRecord.h>
 #include <tfservo/core/joints.h>
+#include <tfservo/robot/GantryOptions.h>
 #include <tfservo/robot/UrdfChain.h>
 #include <tfservo/vision/CameraOptions.h>
 #include <tfservo/vision/FeatureMeasurement.h>
@@ -25,10 +26,12 @@ struct RunSetup
 	std::string name;
 	vision::CameraOptions camera;
 	vision::TargetOptions target;
-	JointLimits limits;
-	/// secondary = thresholds: the activation thresholds at rho of each range
-	/// (eq. 15), drawn; none where no threshold acts.
-	std::optional<double> activation_rho;
+	/// The box the gantry's slides sweep (robot::RobotOptions::workspaceBox),
+	/// drawn; none for an arm.
+	std::optional<Eigen::AlignedBox3d> workspace;
+	/// secondary = thresholds: that box at the activation thresholds (eq. 15),
+	/// drawn; none where no threshold acts.
+	std::optional<Eigen::AlignedBox3d> activation_box;
 	std::string secondary;	///< the strategy's words (control::strategyName), for the legend
 	double frame_period_s = 0.04;
 	int max_frames = 0;	 ///< capacity reserved for the paths
