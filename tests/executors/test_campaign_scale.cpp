@@ -422,20 +422,23 @@ TEST(CampaignScale, SlurmSlicesAndCollectGiveTheLocalTables)
 		const auto plan = campaign::CampaignPlan::load(file.string());
 		executors::CampaignOptions options;
 		options.out_dir = out.string();
-		executors::SlurmOptions slurm;
-		slurm.array_size = 3;
-		const executors::SlurmSubmission s = executors::prepareSlurm(plan, options, slurm);
+		executors::ClusterOptions cluster;
+		cluster.array_size = 3;
+		const auto slurm = executors::makeSlurmEngine({});
+		const executors::Submission s = executors::prepareSubmission("slurm", *slurm, plan, options, cluster);
 		ASSERT_EQ(s.todo.size(), 8u);
 		ASSERT_EQ(s.array_size, 3);
 		const std::string script = test::readFile(out / "slurm" / "campaign.sbatch");
 		EXPECT_NE(script.find("#SBATCH --array=0-2\n"), std::string::npos) << script;
-		EXPECT_NE(script.find(" --slurm-task " + out.string() + " -j \"${SLURM_CPUS_PER_TASK:-1}\""), std::string::npos)
+		EXPECT_NE(
+			script.find(" --cluster-task " + out.string() + " -j \"${SLURM_CPUS_PER_TASK:-1}\""), std::string::npos)
 			<< script;
 
+		// Task 1 by --slurm-task, as the job scripts of earlier versions say it.
 		auto task = [&](int t) {
 			return test::shell(
 				"SLURM_ARRAY_JOB_ID=77 SLURM_ARRAY_TASK_ID=" + std::to_string(t) + " " + TFSERVO_CAMPAIGN_EXE +
-				" --slurm-task " + quote(out.string()) + " -j 2");
+				(t == 1 ? " --slurm-task " : " --cluster-task ") + quote(out.string()) + " -j 2");
 		};
 		auto collect = [&] {
 			return test::shell(std::string(TFSERVO_CAMPAIGN_EXE) + " --collect " + quote(out.string()));
@@ -478,8 +481,7 @@ TEST(CampaignScale, SlurmScriptsRunNoTextOfTheUsers)
 	const path out = root / "out 'q' $(touch canary) `touch canary`\n\xff";
 	executors::CampaignOptions options;
 	options.out_dir = out.string();
-	executors::SlurmOptions slurm;
-	const executors::SlurmSubmission s = executors::prepareSlurm(plan, options, slurm);
+	executors::prepareSubmission("slurm", *executors::makeSlurmEngine({}), plan, options, {});
 	for (const char* script : {"campaign.sbatch", "collect.sbatch"})
 	{
 		SCOPED_TRACE(script);
@@ -492,7 +494,7 @@ TEST(CampaignScale, SlurmScriptsRunNoTextOfTheUsers)
 		const auto words =
 			test::shell("cd " + quote(root.string()) + " && bash -c 'exec() { printf \"%s|\" \"$@\"; }; . ./job.sh'");
 		ASSERT_EQ(words.exit_code, 0) << words.err;
-		const std::string mode = std::string(script) == "campaign.sbatch" ? "--slurm-task" : "--collect";
+		const std::string mode = std::string(script) == "campaign.sbatch" ? "--cluster-task" : "--collect";
 		const std::string tail = mode == "--collect" ? "|" : "|-j|1|";
 		EXPECT_NE(words.out.find("|" + mode + "|" + out.string() + tail), std::string::npos) << words.out;
 	}
@@ -505,11 +507,12 @@ TEST(CampaignScale, SlurmScriptsRunNoTextOfTheUsers)
 	for (const auto& [partition, argument] :
 		 {std::pair<std::string, std::string>{"batch\ntouch canary", ""}, {"", "--time=1:00:00\rtouch canary"}})
 	{
+		executors::SlurmOptions slurm;
 		slurm.partition = partition;
 		slurm.sbatch_args = {argument};
 		try
 		{
-			executors::prepareSlurm(plan, options, slurm);
+			executors::prepareSubmission("slurm", *executors::makeSlurmEngine(slurm), plan, options, {});
 			ADD_FAILURE() << "accepted";
 		}
 		catch (const config::ConfigError& e)

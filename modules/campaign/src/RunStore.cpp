@@ -259,14 +259,25 @@ std::optional<RunSummary> RunStore::completedRecord(const PlannedRun& run) const
 	return r;
 }
 
+std::vector<fs::path> RunStore::submissionFolders() const
+{
+	std::vector<fs::path> folders;
+	std::error_code ec;
+	for (const auto& e : fs::directory_iterator(dir_, ec))
+		if (e.is_directory(ec) && fs::is_regular_file(e.path() / "plan.json", ec)) folders.push_back(e.path());
+	std::sort(folders.begin(), folders.end());
+	return folders;
+}
+
 std::vector<fs::path> RunStore::logFiles() const
 {
 	std::vector<fs::path> files;
 	if (fs::is_regular_file(dir_ / "runs.jsonl")) files.push_back(dir_ / "runs.jsonl");
 	std::vector<fs::path> slices;
 	std::error_code ec;
-	for (const auto& e : fs::directory_iterator(dir_ / "slurm" / "runs", ec))
-		if (e.path().extension() == ".jsonl") slices.push_back(e.path());
+	for (const auto& folder : submissionFolders())
+		for (const auto& e : fs::directory_iterator(folder / "runs", ec))
+			if (e.path().extension() == ".jsonl") slices.push_back(e.path());
 	std::sort(slices.begin(), slices.end());
 	files.insert(files.end(), slices.begin(), slices.end());
 	return files;

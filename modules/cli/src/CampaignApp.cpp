@@ -4,25 +4,89 @@
 #include <tfservo/config/paths.h>
 #include <tfservo/core/version.h>
 #include <tfservo/executors/Campaign.h>
+#include <tfservo/executors/ClusterExecutor.h>
 #include <tfservo/experiment/OutputFolder.h>
 
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
 #include <filesystem>
+#include <functional>
+#include <map>
+#include <memory>
 #include <thread>
+#include <vector>
 
 #include "CommandLine.h"
 
 namespace tfservo::cli
 {
+namespace
+{
+/// Every backend's own options on the command line, each once (--wait is
+/// every cluster's), from the executors' registry.
+class BackendOptions
+{
+   public:
+	explicit BackendOptions(TCLAP::CmdLine& cmd)
+	{
+		for (const auto& entry : executors::executorRegistry())
+			for (const auto& option : entry.options)
+			{
+				if (values_.count(option.name)) continue;
+				const std::string doc = option.doc + " (with " + executors::backendsTaking(option.name) + ")";
+				if (option.value.empty())
+				{
+					auto* a = own(std::make_unique<TCLAP::SwitchArg>("", option.name, doc, cmd));
+					values_[option.name] = [a] { return a->getValue() ? Values{"true"} : Values{}; };
+				}
+				else if (option.repeated)
+				{
+					auto* a = own(
+						std::make_unique<TCLAP::MultiArg<std::string>>("", option.name, doc, false, option.value, cmd));
+					values_[option.name] = [a] { return a->getValue(); };
+				}
+				else
+				{
+					auto* a = own(std::make_unique<TCLAP::ValueArg<std::string>>(
+						"", option.name, doc, false, "", option.value, cmd));
+					values_[option.name] = [a] { return a->isSet() ? Values{a->getValue()} : Values{}; };
+				}
+			}
+	}
+
+	/// The options given.
+	executors::ExecutorSettings given() const
+	{
+		executors::ExecutorSettings settings;
+		for (const auto& [name, values] : values_)
+			if (auto v = values(); !v.empty()) settings[name] = std::move(v);
+		return settings;
+	}
+
+   private:
+	using Values = std::vector<std::string>;
+
+	template <class Arg>
+	Arg* own(std::unique_ptr<Arg> arg)
+	{
+		Arg* raw = arg.get();
+		args_.push_back(std::move(arg));
+		return raw;
+	}
+
+	std::vector<std::unique_ptr<TCLAP::Arg>> args_;
+	std::map<std::string, std::function<Values()>> values_;
+};
+}  // namespace
+
 CampaignApp::CampaignApp() : mrpt::system::COutputLogger("tfservo-campaign") {}
 
 void CampaignApp::initialize(int argc, const char** argv)
 {
 	TCLAP::CmdLine cmd(
 		"Run a campaign of tfservo experiments (listed files, sweeps, random "
-		"starts) in parallel, on this machine or as a Slurm job array; writes "
+		"starts) in parallel, on this machine or as a cluster's job array; writes "
 		"one folder per run (or one runs.jsonl line per run with run_outputs = "
 		"summary), campaign.csv, report.md with the statistics per group "
 		"and the paper's tables, and report.html (the same, with every run in "
@@ -48,33 +112,27 @@ void CampaignApp::initialize(int argc, const char** argv)
 	TCLAP::MultiArg<std::string> set(
 		"s", "set", "override a key of the campaign file, e.g. --set random.starts.count=10000", false,
 		"SECTION.KEY=VALUE", cmd);
+	std::string backends;
+	for (const auto& entry : executors::executorRegistry())
+		backends += (backends.empty() ? "" : " | ") + entry.name + " (" + entry.doc + ")";
 	TCLAP::ValueArg<std::string> backend(
-		"", "backend", "local (this machine, default) | slurm (a Slurm job array, then a collect job)", false, "local",
-		"local|slurm", cmd);
-	TCLAP::ValueArg<std::string> partition(
-		"", "slurm-partition", "the Slurm partition (default: the cluster's)", false, "", "P", cmd);
-	TCLAP::ValueArg<int> array_size(
-		"", "slurm-array-size",
-		"array tasks (default: one per " + std::to_string(executors::kRunsPerTask) + " runs, at most " +
-			std::to_string(executors::kMaxTasks) + ")",
-		false, 0, "N", cmd);
-	TCLAP::MultiArg<std::string> sbatch_args(
-		"", "slurm-sbatch-arg", "one more #SBATCH option of both jobs, e.g. --slurm-sbatch-arg=--time=1:00:00", false,
-		"ARG", cmd);
-	TCLAP::SwitchArg wait(
-		"", "wait", "with --backend slurm: follow the jobs until the collect job ends and exit with its code", cmd);
+		"", "backend", backends + "; default local", false, "local", executors::executorNames(), cmd);
+	const BackendOptions backend_options(cmd);
 	TCLAP::ValueArg<std::string> collect(
-		"", "collect", "merge the records of a Slurm campaign's finished runs in DIR into its tables", false, "", "DIR",
-		cmd);
+		"", "collect", "merge the records of a cluster campaign's finished runs in DIR into its tables", false, "",
+		"DIR", cmd);
 	TCLAP::ValueArg<std::string> report_only(
 		"", "report-only",
 		"write campaign.csv, report.md and report.html of the campaign folder DIR again from its records (a campaign "
-		"run here or collected from Slurm)",
+		"run here, collected from a cluster, or run by tfservo.run_planned)",
+		false, "", "DIR", cmd);
+	TCLAP::ValueArg<std::string> cluster_task(
+		"", "cluster-task",
+		"run this array task's runs of the cluster submission in DIR (the job array's script does; the task's index "
+		"from its batch system, SLURM_ARRAY_TASK_ID for Slurm)",
 		false, "", "DIR", cmd);
 	TCLAP::ValueArg<std::string> slurm_task(
-		"", "slurm-task",
-		"run this Slurm array task's runs (SLURM_ARRAY_TASK_ID) of DIR/slurm/plan.json (the generated script does)",
-		false, "", "DIR", cmd);
+		"", "slurm-task", "--cluster-task DIR, as earlier job scripts say it", false, "", "DIR", cmd);
 	parseCommandLine(cmd, argc, argv);
 
 	if (jobs.getValue() < 1)
@@ -88,42 +146,23 @@ void CampaignApp::initialize(int argc, const char** argv)
 			max_jobs);
 	options_.quiet = quiet.getValue();
 	if (quiet.getValue()) setMinLoggingLevel(mrpt::system::LVL_ERROR);
-	if (collect.isSet() || slurm_task.isSet() || report_only.isSet())
+	const int modes = collect.isSet() + cluster_task.isSet() + slurm_task.isSet() + report_only.isSet();
+	if (modes > 0)
 	{
-		if (ini.isSet() || collect.isSet() + slurm_task.isSet() + report_only.isSet() != 1)
+		if (ini.isSet() || modes != 1)
 			throw config::ConfigError(
 				"command line", "", "", "",
-				"--collect DIR, --slurm-task DIR or --report-only DIR alone, without a campaign file");
-		mode_ = collect.isSet() ? Mode::Collect : slurm_task.isSet() ? Mode::SlurmTask : Mode::ReportOnly;
-		options_.out_dir = collect.isSet()		? collect.getValue()
-						   : slurm_task.isSet() ? slurm_task.getValue()
-												: report_only.getValue();
-		if (mode_ == Mode::SlurmTask)
-		{
-			const char* id = std::getenv("SLURM_ARRAY_TASK_ID");
-			char* end = nullptr;
-			task_ = id ? static_cast<int>(std::strtol(id, &end, 10)) : -1;
-			if (!id || *end != '\0' || task_ < 0)
-				throw config::ConfigError(
-					"SLURM_ARRAY_TASK_ID", "", "", id ? id : "", "the task index Slurm gives an array task");
-		}
+				"--collect DIR, --cluster-task DIR or --report-only DIR alone, without a campaign file");
+		mode_ = collect.isSet() ? Mode::Collect : report_only.isSet() ? Mode::ReportOnly : Mode::ClusterTask;
+		options_.out_dir = collect.isSet()		  ? collect.getValue()
+						   : report_only.isSet()  ? report_only.getValue()
+						   : cluster_task.isSet() ? cluster_task.getValue()
+												  : slurm_task.getValue();
 		return;
 	}
 	if (!ini.isSet())
 		throw config::ConfigError("command line", "", "", "", "a CAMPAIGN.ini argument (or --collect DIR)");
-	const auto b = fromString<Backend>(backend.getValue());
-	if (!b) throw config::ConfigError("--backend", "", "", backend.getValue(), enumChoices<Backend>());
-	backend_ = *b;
-	if (backend_ == Backend::Local && (partition.isSet() || array_size.isSet() || sbatch_args.isSet() || wait.isSet()))
-		throw config::ConfigError(
-			"command line", "", "", "", "the --slurm-* options and --wait with --backend slurm only");
-	if (array_size.isSet() && array_size.getValue() < 1)
-		throw config::ConfigError(
-			"--slurm-array-size", "", "", std::to_string(array_size.getValue()), "a number of tasks >= 1");
-	slurm_.partition = partition.getValue();
-	slurm_.array_size = array_size.getValue();
-	slurm_.sbatch_args = sbatch_args.getValue();
-	slurm_.wait = wait.getValue();
+	executor_ = executors::makeExecutor(backend.getValue(), backend_options.given());
 
 	plan_ = campaign::CampaignPlan::load(config::resolveIniFile(ini.getValue()).string(), set.getValue());
 	for (const std::string& w : plan_->warningLines())
@@ -154,37 +193,35 @@ void CampaignApp::checkRunPaths() const
 
 int CampaignApp::run()
 {
-	// One writer per folder, but for the Slurm backend, whose array tasks
-	// write their own files side by side and whose collect job runs while a
-	// --wait submission follows it.
+	// One writer per folder (runCampaign takes the lock when its executor
+	// writes alone), but for a cluster, whose array tasks write their own
+	// files side by side and whose collect job runs while a --wait
+	// submission follows it.
 	if (mode_ == Mode::Collect)
 	{
 		const experiment::OutputLock lock(options_.out_dir, "--collect");
 		return executors::collectCampaign(options_.out_dir, *this);
 	}
-	if (mode_ == Mode::SlurmTask) return executors::runSlurmTask(options_, task_, *this);
+	if (mode_ == Mode::ClusterTask) return executors::runClusterTask(options_, *this);
 	if (mode_ == Mode::ReportOnly)
 	{
 		const experiment::OutputLock lock(options_.out_dir, "--report-only");
-		return executors::writeFolderReports(options_.out_dir, *this);
+		executors::writeFolderReports(options_.out_dir, *this);
+		return 0;
 	}
-	if (backend_ == Backend::Slurm)
-	{
+	const experiment::SignalStop stop;
+	const std::string how =
+		executor_->writesAlone() ? std::to_string(options_.jobs) + " at a time" : "to " + executor_->name();
+	logFmt(
+		mrpt::system::LVL_INFO, "%s: %zu runs (%s), %s, into %s/", plan_->name.c_str(), plan_->runs.size(),
+		toString(plan_->run_outputs), how.c_str(), options_.out_dir.c_str());
+	const executors::ExecutorOutcome outcome = executors::runCampaign(*executor_, *plan_, options_, stop, *this);
+	if (outcome.result)
 		logFmt(
-			mrpt::system::LVL_INFO, "%s: %zu runs (%s), to Slurm, into %s/", plan_->name.c_str(), plan_->runs.size(),
-			toString(plan_->run_outputs), options_.out_dir.c_str());
-		return executors::runSlurm(*plan_, options_, slurm_, *this);
-	}
-	const experiment::OutputLock lock(options_.out_dir, "--out");
-	logFmt(
-		mrpt::system::LVL_INFO, "%s: %zu runs (%s), %d at a time, into %s/", plan_->name.c_str(), plan_->runs.size(),
-		toString(plan_->run_outputs), options_.jobs, options_.out_dir.c_str());
-	const campaign::CampaignResult result = executors::runCampaign(*plan_, options_);
-	logFmt(
-		mrpt::system::LVL_INFO, "done:%s; tables in %s/campaign.csv and %s/report.md, every run in %s/report.html",
-		campaign::countsText(campaign::countStatuses(result.records)).c_str(), options_.out_dir.c_str(),
-		options_.out_dir.c_str(), options_.out_dir.c_str());
-	return result.interrupted ? 130 : 0;
+			mrpt::system::LVL_INFO, "done:%s; tables in %s/campaign.csv and %s/report.md, every run in %s/report.html",
+			campaign::countsText(campaign::countStatuses(outcome.result->records)).c_str(), options_.out_dir.c_str(),
+			options_.out_dir.c_str(), options_.out_dir.c_str());
+	return outcome.exit_code;
 }
 
 }  // namespace tfservo::cli

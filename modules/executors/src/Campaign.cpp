@@ -3,8 +3,7 @@
 #include <tfservo/campaign/CampaignReport.h>
 #include <tfservo/campaign/RunStore.h>
 #include <tfservo/config/ConfigError.h>
-#include <tfservo/executors/LocalExecutor.h>
-#include <tfservo/executors/WorkerPool.h>
+#include <tfservo/experiment/OutputFolder.h>
 #include <tfservo/experiment/SignalStop.h>
 
 #include <nlohmann/json.hpp>
@@ -13,6 +12,8 @@
 #include <cmath>
 #include <filesystem>
 #include <set>
+
+#include "posix.h"
 
 namespace tfservo::executors
 {
@@ -56,6 +57,44 @@ void startCampaignFolder(const campaign::CampaignPlan& plan, const CampaignOptio
 	store.writePlanRecord(plan);
 }
 
+std::vector<std::optional<campaign::RunSummary>> keptRecords(
+	const campaign::CampaignPlan& plan, const CampaignOptions& options)
+{
+	std::vector<std::optional<campaign::RunSummary>> kept(plan.runs.size());
+	if (!options.resume) return kept;
+	const campaign::RunStore store(options.out_dir, warnOfRecord);
+	if (plan.run_outputs == campaign::RunOutputs::Summary)
+	{
+		kept = store.loggedRecords(plan);
+		for (auto& r : kept)
+			if (r && !isFinal(r->status)) r.reset();
+		return kept;
+	}
+	for (std::size_t i = 0; i < plan.runs.size(); ++i)
+		if (plan.runs[i].config) kept[i] = store.completedRecord(plan.runs[i]);
+	return kept;
+}
+
+ExecutorOutcome runCampaign(
+	Executor& executor, const campaign::CampaignPlan& plan, const CampaignOptions& options,
+	const experiment::SignalStop& stop, mrpt::system::COutputLogger& log, const std::string& lock_option)
+{
+	executor.check(plan);
+	std::optional<experiment::OutputLock> lock;
+	if (executor.writesAlone()) lock.emplace(options.out_dir, lock_option);
+	startCampaignFolder(plan, options);
+	ExecutorOutcome outcome = executor.run(plan, options, stop, log);
+	if (outcome.result)
+	{
+		campaign::writeCampaignReports(plan, *outcome.result, options.out_dir);
+		// A signal while the tables are written stops nothing more, but the
+		// campaign was still interrupted.
+		outcome.result->interrupted = stop.requested();
+		outcome.exit_code = outcome.result->interrupted ? 130 : 0;
+	}
+	return outcome;
+}
+
 campaign::CampaignResult runCampaign(const campaign::CampaignPlan& plan, const CampaignOptions& options)
 {
 	const experiment::SignalStop stop;
@@ -65,18 +104,11 @@ campaign::CampaignResult runCampaign(const campaign::CampaignPlan& plan, const C
 campaign::CampaignResult runCampaign(
 	const campaign::CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop)
 {
-	startCampaignFolder(plan, options);
-	campaign::CampaignResult result = plan.run_outputs == campaign::RunOutputs::Summary
-										  ? runLocalSummary(plan, options, stop)
-										  : runLocal(plan, options, stop);
-	campaign::writeCampaignReports(plan, result, options.out_dir);
-	// A signal while the tables are written stops nothing more, but the
-	// campaign was still interrupted.
-	result.interrupted = stop.requested();
-	return result;
+	mrpt::system::COutputLogger log("tfservo-campaign");
+	return *runCampaign(*makeExecutor("local"), plan, options, stop, log).result;
 }
 
-int writeFolderReports(const std::string& out_dir, mrpt::system::COutputLogger& log)
+FolderReports writeFolderReports(const std::string& out_dir, mrpt::system::COutputLogger& log)
 {
 	namespace fs = std::filesystem;
 	const campaign::RunStore store(fs::absolute(out_dir));
@@ -98,14 +130,15 @@ int writeFolderReports(const std::string& out_dir, mrpt::system::COutputLogger& 
 	for (const auto& o : *overrides)
 		if (o.is_string()) sets.push_back(o.get<std::string>());
 	const auto started = std::chrono::steady_clock::now();
-	const campaign::CampaignPlan plan = campaign::CampaignPlan::load(campaign_file, sets);
+	FolderReports written{campaign::CampaignPlan::load(campaign_file, sets), {}};
+	const campaign::CampaignPlan& plan = written.plan;
 	const auto planned = std::chrono::steady_clock::now();
 	if (const auto changes = campaign::planChanges(*recorded, plan); !changes.empty())
 		throw config::ConfigError(
 			record_file, "", "", campaign_file,
 			"the plan this folder was started with, but " + changeList(changes) +
 				" (its records are not the runs planned now: run the campaign again with --resume-changed)");
-	campaign::CampaignResult result;
+	campaign::CampaignResult& result = written.result;
 	result.records = store.records(plan);
 	result.wall_time_s = std::nan("");
 	const auto read = std::chrono::steady_clock::now();
@@ -117,7 +150,7 @@ int writeFolderReports(const std::string& out_dir, mrpt::system::COutputLogger& 
 		plan.name.c_str(), seconds(started, planned), result.records.size(), seconds(planned, read),
 		seconds(read, std::chrono::steady_clock::now()),
 		campaign::countsText(campaign::countStatuses(result.records)).c_str(), store.dir().string().c_str());
-	return 0;
+	return written;
 }
 
 }  // namespace tfservo::executors

@@ -2,9 +2,12 @@
 
 #include <tfservo/campaign/RunStore.h>
 #include <tfservo/core/text.h>
+#include <tfservo/executors/Campaign.h>
 #include <tfservo/executors/Progress.h>
+#include <tfservo/executors/WorkerPool.h>
 #include <tfservo/experiment/Experiment.h>
 #include <tfservo/experiment/Plots.h>
+#include <tfservo/record/JsonLines.h>
 
 #include <fcntl.h>
 #include <mrpt/system/COutputLogger.h>
@@ -89,33 +92,25 @@ std::string lastLine(const fs::path& p)
 
 }  // namespace
 
-CampaignResult runLocal(const CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop)
+void runProcesses(
+	const CampaignPlan& plan, const std::vector<std::size_t>& todo, const CampaignOptions& options,
+	const experiment::SignalStop& stop, Progress& progress, std::vector<RunSummary>& records)
 {
-	const RunStore store(options.out_dir, warnOfRecord);
+	const RunStore store(options.out_dir);
 	fs::create_directories(store.dir());
-
-	std::vector<RunSummary> records(plan.runs.size());
-	Progress progress(plan.runs.size(), options.quiet, true, options.on_finished);
 	std::vector<std::size_t> queue;
-	for (std::size_t i = 0; i < plan.runs.size(); ++i)
+	for (const std::size_t i : todo)
 	{
 		const PlannedRun& run = plan.runs[i];
 		records[i].name = run.name;
-		if (!run.config)
+		if (run.config)
 		{
-			experiment::writeErrorSummary(store.folder(run), run.name, run.config_error);
-			records[i].error = run.config_error;
-			progress.finished(run.name, records[i]);
+			queue.push_back(i);
 			continue;
 		}
-		if (options.resume)
-			if (const auto r = store.completedRecord(run))
-			{
-				records[i] = *r;
-				progress.finished(run.name, *r, true);
-				continue;
-			}
-		queue.push_back(i);
+		experiment::writeErrorSummary(store.folder(run), run.name, run.config_error);
+		records[i].error = run.config_error;
+		progress.finished(run.name, records[i]);
 	}
 
 	/// A run under way: its plan index, and the read end of a pipe whose
@@ -187,9 +182,82 @@ CampaignResult runLocal(const CampaignPlan& plan, const CampaignOptions& options
 			progress.finished(plan.runs[i].name, r);
 		}
 	}
-	progress.end();
 	for (std::size_t k = next; k < queue.size(); ++k) records[queue[k]].status = RunStatus::NotRun;
+}
+
+CampaignResult runLocal(const CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop)
+{
+	std::vector<RunSummary> records(plan.runs.size());
+	Progress progress(plan.runs.size(), options.quiet, true, options.on_finished);
+	const auto kept = keptRecords(plan, options);
+	std::vector<std::size_t> todo;
+	for (std::size_t i = 0; i < plan.runs.size(); ++i)
+	{
+		records[i].name = plan.runs[i].name;
+		if (!kept[i])
+		{
+			todo.push_back(i);
+			continue;
+		}
+		records[i] = *kept[i];
+		progress.finished(plan.runs[i].name, records[i], true);
+	}
+	runProcesses(plan, todo, options, stop, progress, records);
+	progress.end();
 	return {std::move(records), stop.requested(), progress.elapsed()};
+}
+
+RunSummary runPlanned(
+	const CampaignPlan& plan, std::size_t index, const CampaignOptions& options, const experiment::SignalStop& stop)
+{
+	CampaignOptions one = options;
+	one.resume = false;
+	one.quiet = true;
+	if (plan.run_outputs == campaign::RunOutputs::Summary)
+	{
+		fs::create_directories(options.out_dir);
+		std::vector<RunSummary> records(plan.runs.size());
+		records[index].name = plan.runs[index].name;
+		Progress progress(1, true, false, options.on_finished);
+		record::JsonLinesWriter log((fs::path(options.out_dir) / "runs.jsonl").string(), false);
+		runWorkers(plan, {index}, one, stop, log, progress, records);
+		log.close();
+		return records[index];
+	}
+	std::vector<RunSummary> records(plan.runs.size());
+	Progress progress(1, true, true, options.on_finished);
+	runProcesses(plan, {index}, one, stop, progress, records);
+	return records[index];
+}
+
+namespace
+{
+class LocalExecutor : public Executor
+{
+   public:
+	std::string name() const override { return "local"; }
+	void check(const CampaignPlan&) const override {}
+	bool writesAlone() const override { return true; }
+	ExecutorOutcome run(
+		const CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop,
+		mrpt::system::COutputLogger&) override
+	{
+		return {
+			plan.run_outputs == campaign::RunOutputs::Summary ? runLocalSummary(plan, options, stop)
+															  : runLocal(plan, options, stop),
+			std::nullopt, 0};
+	}
+};
+}  // namespace
+
+ExecutorEntry localExecutorEntry()
+{
+	return {
+		"local",
+		"this machine: a process per run (the workers for run_outputs = summary)",
+		{},
+		[](const ExecutorSettings&) { return std::unique_ptr<Executor>(std::make_unique<LocalExecutor>()); },
+		{}};
 }
 
 }  // namespace tfservo::executors

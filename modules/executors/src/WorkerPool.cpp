@@ -1,6 +1,8 @@
 #include "tfservo/executors/WorkerPool.h"
 
 #include <tfservo/campaign/RunStore.h>
+#include <tfservo/config/ConfigError.h>
+#include <tfservo/executors/Campaign.h>
 #include <tfservo/experiment/Experiment.h>
 
 #include <mrpt/system/COutputLogger.h>
@@ -241,15 +243,14 @@ CampaignResult runLocalSummary(
 	fs::create_directories(store.dir());
 	std::vector<RunSummary> records(plan.runs.size());
 	Progress progress(plan.runs.size(), options.quiet, false, options.on_finished);
-	std::vector<std::optional<RunSummary>> logged;
-	if (options.resume) logged = store.loggedRecords(plan);
+	const auto kept = keptRecords(plan, options);
 	std::vector<std::size_t> todo;
 	for (std::size_t i = 0; i < plan.runs.size(); ++i)
 	{
 		records[i].name = plan.runs[i].name;
-		if (options.resume && logged[i] && isFinal(logged[i]->status))
+		if (kept[i])
 		{
-			records[i] = *logged[i];
+			records[i] = *kept[i];
 			progress.finished(plan.runs[i].name, records[i], true);
 		}
 		else
@@ -269,6 +270,40 @@ CampaignResult runLocalSummary(
 		store.compactLog(lines);
 	}
 	return {std::move(records), stop.requested(), progress.elapsed()};
+}
+
+namespace
+{
+class WorkersExecutor : public Executor
+{
+   public:
+	std::string name() const override { return "workers"; }
+	void check(const CampaignPlan& plan) const override
+	{
+		if (plan.run_outputs != campaign::RunOutputs::Summary)
+			throw config::ConfigError(
+				"--backend", "", "", "workers",
+				"a campaign with run_outputs = summary (the workers write no run folder; " + plan.file +
+					" asks for them: --backend local runs a process per run)");
+	}
+	bool writesAlone() const override { return true; }
+	ExecutorOutcome run(
+		const CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop,
+		mrpt::system::COutputLogger&) override
+	{
+		return {runLocalSummary(plan, options, stop), std::nullopt, 0};
+	}
+};
+}  // namespace
+
+ExecutorEntry workersExecutorEntry()
+{
+	return {
+		"workers",
+		"this machine: -j worker processes forked once (run_outputs = summary only)",
+		{},
+		[](const ExecutorSettings&) { return std::unique_ptr<Executor>(std::make_unique<WorkersExecutor>()); },
+		{}};
 }
 
 }  // namespace tfservo::executors

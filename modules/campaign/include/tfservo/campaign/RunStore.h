@@ -7,7 +7,8 @@
 ///   reached the loop still gets one (writeErrorSummary), and a folder
 ///   already complete for the same configuration is reused by --resume;
 /// - run_outputs = summary, no folder: one JSON line per finished run in
-///   DIR/runs.jsonl (and, from Slurm array tasks, DIR/slurm/runs/*.jsonl),
+///   DIR/runs.jsonl (and, from a cluster's array tasks, the runs/*.jsonl of
+///   its submission folder, DIR/slurm/runs/*.jsonl for Slurm),
 ///   the run's record and the hash of its configuration; --resume and
 ///   --collect read them back.
 
@@ -86,8 +87,12 @@ class RunStore
 	/// --resume need not run it again; nullopt otherwise.
 	std::optional<RunSummary> completedRecord(const PlannedRun& run) const;
 
+	/// The folders of the cluster submissions made into DIR: each folder
+	/// DIR/<backend>/ that holds a plan.json (DIR/slurm/ for Slurm).
+	std::vector<std::filesystem::path> submissionFolders() const;
 	/// Summary-only outputs: the JSON Lines files, runs.jsonl, then the
-	/// Slurm tasks' slurm/runs/*.jsonl in name order; those present.
+	/// array tasks' runs/*.jsonl of every submission folder, in name order;
+	/// those present.
 	std::vector<std::filesystem::path> logFiles() const;
 	/// The record each planned run has in logFiles(): its last line whose
 	/// config hash is the run's configuration's now (a line of an edited

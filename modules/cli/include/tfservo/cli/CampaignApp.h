@@ -1,39 +1,34 @@
 #pragma once
 /// tfservo-campaign as a class, in the mrpt::apps style:
 ///   tfservo-campaign CAMPAIGN.ini [--out DIR] [-j N] [--resume] [--quiet]
-///       [--set SECTION.KEY=VALUE]... [--backend local|slurm]
+///       [--set SECTION.KEY=VALUE]... [--backend local|workers|slurm]
 ///       [--slurm-partition P] [--slurm-array-size N] [--slurm-sbatch-arg ARG]... [--wait]
 ///   tfservo-campaign --collect DIR
-///   tfservo-campaign --slurm-task DIR [-j N]   (a task of the generated job array)
-/// initialize() parses the command line and the whole campaign (nothing
-/// runs before it succeeds); run() runs it.
+///   tfservo-campaign --cluster-task DIR [-j N]   (a task of a generated job array; --slurm-task too)
+/// The backends and their options are the executors' registry
+/// (executors/Executor.h). initialize() parses the command line and the
+/// whole campaign (nothing runs before it succeeds); run() runs it.
 
 #include <tfservo/campaign/CampaignPlan.h>
 #include <tfservo/executors/CampaignOptions.h>
-#include <tfservo/executors/SlurmExecutor.h>
+#include <tfservo/executors/Executor.h>
 
 #include <mrpt/system/COutputLogger.h>
 
+#include <memory>
 #include <optional>
 
 namespace tfservo::cli
 {
-/// Where a campaign's runs run.
-enum class Backend
-{
-	Local,
-	Slurm
-};
-constexpr EnumTable<Backend, 2> enumNames(Backend) { return {{{Backend::Local, "local"}, {Backend::Slurm, "slurm"}}}; }
-
 class CampaignApp : public mrpt::system::COutputLogger
 {
    public:
 	CampaignApp();
 	/// Throws config::ConfigError (exit code 2) and ExitRequest (App.h).
 	void initialize(int argc, const char** argv);
-	/// Local: 0 when every run was attempted, 130 when stopped by a signal.
-	/// Slurm: 0 once submitted; with --wait, the collect job's code.
+	/// Local, workers: 0 when every run was attempted, 130 when stopped by a
+	/// signal. A cluster: 0 once submitted; with --wait, the collect job's
+	/// code (130 when a signal stopped the following).
 	/// --collect: 0 when every run has a final record, 1 otherwise.
 	int run();
 
@@ -47,14 +42,12 @@ class CampaignApp : public mrpt::system::COutputLogger
 		Campaign,
 		Collect,
 		ReportOnly,
-		SlurmTask
+		ClusterTask
 	};
 	Mode mode_ = Mode::Campaign;
-	Backend backend_ = Backend::Local;
+	std::unique_ptr<executors::Executor> executor_;
 	std::optional<campaign::CampaignPlan> plan_;
 	executors::CampaignOptions options_;
-	executors::SlurmOptions slurm_;
-	int task_ = -1;	 ///< --slurm-task: SLURM_ARRAY_TASK_ID
 };
 
 }  // namespace tfservo::cli

@@ -20,6 +20,9 @@ struct CampaignOptions
 	/// dropped) rather than refused.
 	bool resume_changed = false;
 	bool quiet = false;
+	/// The tfservo-campaign that a cluster's jobs run (absolute); empty:
+	/// this program, which is tfservo-campaign unless it is Python.
+	std::string campaign_command;
 	/// Called in the run's own process (a forked child or a worker) just
 	/// before each run starts, e.g. by a test to make chosen runs crash; a
 	/// run whose process ends here is recorded as the crash it is.
