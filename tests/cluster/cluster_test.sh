@@ -1,5 +1,5 @@
 #!/usr/bin/env bash
-# cluster_test.sh TFSERVO_CAMPAIGN SOURCE_DIR WORK_DIR
+# cluster_test.sh TFSERVO_CAMPAIGN SOURCE_DIR WORK_DIR [PYTHONPATH]
 # Starts a single-node Slurm cluster on this machine from Debian's slurm-wlm
 # and munge, nothing of the system's configuration used or touched: its own
 # munge key and socket, its own slurm.conf (this machine's CPUs and memory,
@@ -14,10 +14,13 @@
 #   2. the same campaign submitted held, array tasks 2 and 3 cancelled, the
 #      rest released: the collect job reports the 20 runs of the cancelled
 #      tasks not run, `--resume --wait` submits exactly those 20 and ends
-#      with the local backend's tables.
+#      with the local backend's tables;
+#   3. with the Python package's folder (PYTHONPATH): the same campaign
+#      through tfservo.run_campaign(backend="slurm", options={...,
+#      "wait": True}), against the local backend.
 # Exit 77 (skipped) when not root or without the Slurm and munge commands.
 set -euo pipefail
-exe=$1 src=$2 work=$3
+exe=$1 src=$2 work=$3 python_path=${4:-}
 
 if [ "$(id -u)" -ne 0 ]; then
   echo "SKIP: the cluster test starts slurmd, which must run as root to run jobs: run it as root"
@@ -196,4 +199,18 @@ echo "--resume submitted the $resubmitted missing runs (submission $(plan_field 
 diff <(without_wall_times "$work/local") <(without_wall_times "$work/resume") > "$work/diff2.txt" ||
   { cat "$work/diff2.txt"; fail "the resumed Slurm campaign differs from the local backend's"; }
 echo "resumed: identical to the local backend but for the wall times"
+
+if [ -n "$python_path" ]; then
+  echo "--- 3. tfservo.run_campaign(backend=\"slurm\", options={\"slurm-array-size\": 2, \"wait\": True})"
+  # Its jobs run the tfservo-campaign of PATH: this build's.
+  PATH="$(dirname "$exe"):$PATH" PYTHONPATH="$python_path" /usr/bin/python3 -c 'import sys, tfservo
+result = tfservo.run_campaign(sys.argv[1], out=sys.argv[2], backend="slurm", options={"slurm-array-size": 2, "wait": True})
+s = result.submission
+assert (s.runs, s.array_size) == (40, 2), s
+assert sum(g["runs"] for g in result.groups) == 40, result.groups
+print("submitted", s)' "$campaign" "$work/python" || fail "tfservo.run_campaign(backend=\"slurm\") failed"
+  diff <(without_wall_times "$work/local") <(without_wall_times "$work/python") > "$work/diff3.txt" ||
+    { cat "$work/diff3.txt"; fail "the Slurm campaign from Python differs from the local backend's"; }
+  echo "from Python: identical to the local backend but for the wall times"
+fi
 echo "cluster_test: passed"

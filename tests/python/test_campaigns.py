@@ -287,3 +287,86 @@ def test_a_run_inside_a_progress_callback_into_the_campaigns_folder_is_refused(t
     assert holds in seen[0], seen
     assert seen[1][0] == 2 and holds in seen[1][1], seen
     assert sum(g["runs"] for g in result.groups) == 6 == len(read_runs_jsonl(out / "runs.jsonl"))
+
+
+def test_plan_campaign_lists_what_tfservo_campaign_runs(campaigns):
+    """Each planned run as the local backend records it: name, group,
+    overrides and configuration hash of its runs.jsonl line."""
+    root, _, _ = campaigns
+    lines = {line["name"]: line for line in read_runs_jsonl(root / "cli" / "runs.jsonl")}
+    plan = tfservo.plan_campaign(SMALL)
+    assert len(plan) == len(lines) == 120
+    assert len({run.name for run in plan}) == 120
+    for run in plan:
+        line = lines[run.name]
+        # runs.jsonl leaves out the name, which the run's overrides set last.
+        assert run.overrides[-1] == "experiment.name=" + run.name
+        assert (run.group, run.overrides[:-1], run.config_hash) == (line["group"], line["overrides"], line["config"])
+        assert run.section == "random.near_limits" and run.error is None and not run.done
+    # A bad value of a sweep fails its runs, not the plan: their error, no hash.
+    swept = tfservo.plan_campaign(os.path.join(DATA_DIR, "futures_full.ini"),
+                                  set={"sweep.methods.controller.rho": "0.1 7"})
+    bad = [run for run in swept if "controller.rho=7" in run.overrides]
+    assert len(bad) == 2 and len(swept) == 4
+    assert all("rho = '7': expected a number in (0, 0.5)" in run.error and run.config_hash == "" for run in bad)
+    assert all(run.error is None and len(run.config_hash) == 16 for run in swept if run not in bad)
+
+
+def test_run_planned_writes_what_the_local_backend_writes(campaigns, tmp_path):
+    root, _, _ = campaigns
+    lines = {line["name"]: line for line in read_runs_jsonl(root / "cli" / "runs.jsonl")}
+    plan = tfservo.plan_campaign(SMALL, out=tmp_path)
+    chosen = [plan[0].name, plan[41].name, plan[119].name]
+    records = [tfservo.run_planned(SMALL, name, out=tmp_path) for name in chosen]
+    written = read_runs_jsonl(tmp_path / "runs.jsonl")
+    assert [line["name"] for line in written] == chosen
+    assert without_wall_time(written) == without_wall_time(lines[name] for name in chosen)
+    assert records == written
+    # The tables from the records: the runs not run yet are not_run.
+    result = tfservo.write_reports(tmp_path)
+    assert sum(g["runs"] for g in result.groups) == 120
+    assert sum(g["statuses"].get("not_run", 0) for g in result.groups) == 117
+    with open(tmp_path / "campaign.csv") as f:
+        assert len(f.readlines()) == 121
+    # With resume, the runs recorded are done; without it the log starts again.
+    done = [run.name for run in tfservo.plan_campaign(SMALL, out=tmp_path, resume=True) if run.done]
+    assert sorted(done) == sorted(chosen)
+    assert not any(run.done for run in tfservo.plan_campaign(SMALL, out=tmp_path))
+    assert read_runs_jsonl(tmp_path / "runs.jsonl") == []
+
+
+def test_run_planned_of_a_full_campaign_writes_the_runs_folder(tmp_path):
+    full = os.path.join(DATA_DIR, "futures_full.ini")
+    run_cli([command("TFSERVO_CAMPAIGN"), full, "--out", str(tmp_path / "cli"), "-j", "2", "--quiet"])
+    name = tfservo.plan_campaign(full, out=tmp_path / "py")[1].name
+    record = tfservo.run_planned(full, name, out=tmp_path / "py")
+    assert sorted(os.listdir(tmp_path / "py" / name)) == sorted(os.listdir(tmp_path / "cli" / name))
+    assert (tmp_path / "py" / name / "trace.csv").read_bytes() == (tmp_path / "cli" / name / "trace.csv").read_bytes()
+    cli = json.loads((tmp_path / "cli" / name / "summary.json").read_text())
+    assert (record["status"], record["frames"], record["final_err_px"]) == (cli["status"], cli["frames"],
+                                                                             cli["final_err_px"])
+
+
+def test_run_planned_and_backends_refuse_bad_input(tmp_path):
+    with pytest.raises(tfservo.ConfigError, match=r"expected the name of a run of campaign python_small "
+                                                  r"\(did you mean near_limits-001-001\?\)") as e:
+        tfservo.run_planned(SMALL, "near_limit-001-001", out=tmp_path)
+    assert e.value.found == "near_limit-001-001"
+    assert tfservo.backends() == ["local", "workers", "slurm"]
+    with pytest.raises(tfservo.ConfigError, match=r"--backend: 'pbs': expected one of local\|workers\|slurm"):
+        tfservo.run_campaign(SMALL, out=tmp_path / "a", backend="pbs")
+    with pytest.raises(tfservo.ConfigError, match="--wait: expected with --backend slurm only"):
+        tfservo.run_campaign(SMALL, out=tmp_path / "b", options={"wait": True})
+    with pytest.raises(tfservo.ConfigError, match="--backend: 'workers': expected a campaign with run_outputs"):
+        tfservo.run_campaign(os.path.join(DATA_DIR, "futures_full.ini"), out=tmp_path / "c", backend="workers")
+    assert not any((tmp_path / d).exists() for d in "abc")
+    with pytest.raises(tfservo.ConfigError, match="no such folder"):
+        tfservo.write_reports(tmp_path / "d")
+
+
+def test_the_workers_backend_writes_the_local_backends_records(campaigns, tmp_path):
+    root, _, _ = campaigns
+    result = tfservo.run_campaign(SMALL, out=tmp_path, jobs=2, backend="workers")
+    assert result.submission is None
+    assert without_wall_time(read_runs_jsonl(tmp_path / "runs.jsonl")) == \
+        without_wall_time(read_runs_jsonl(root / "cli" / "runs.jsonl"))

@@ -6,16 +6,21 @@
 #include <tfservo/campaign/RunStore.h>
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/config/paths.h>
+#include <tfservo/core/text.h>
 #include <tfservo/core/units.h>
 #include <tfservo/executors/Campaign.h>
+#include <tfservo/executors/LocalExecutor.h>
 #include <tfservo/experiment/OutputFolder.h>
 #include <tfservo/experiment/SignalStop.h>
+#include <tfservo/record/JsonLines.h>
 
 #include <nlohmann/json.hpp>
 
 #include <cmath>
 #include <csignal>
 #include <filesystem>
+#include <memory>
+#include <optional>
 
 #include "arrays.h"
 #include "bindings.h"
@@ -142,15 +147,42 @@ class ProgressCallback
 	std::optional<py::error_already_set> failure_;
 };
 
+/// The logger of a campaign's own lines (a cluster's submission, the
+/// reports written): errors only when quiet.
+class CampaignLog : public mrpt::system::COutputLogger
+{
+   public:
+	explicit CampaignLog(bool quiet) : COutputLogger("tfservo")
+	{
+		setMinLoggingLevel(quiet ? mrpt::system::LVL_ERROR : mrpt::system::LVL_INFO);
+	}
+};
+
+/// What run_campaign and write_reports return: (out, groups, wall time, pairs).
+py::tuple campaignOutcome(
+	const std::string& out, const CampaignPlan& plan, const std::vector<campaign::RunSummary>& records,
+	double wall_time_s)
+{
+	const py::tuple statistics = statisticsLists(plan, records);
+	return py::make_tuple(out, statistics[0], wall_time_s, statistics[1]);
+}
+
 py::tuple runCampaign(
 	const std::string& ini, const std::vector<std::string>& overrides, const std::string& out, int jobs, bool resume,
-	bool resume_changed, bool quiet, py::object progress)
+	bool resume_changed, bool quiet, py::object progress, const std::string& backend,
+	const executors::ExecutorSettings& settings, const std::string& campaign_command)
 {
 	// Ctrl-C from here on stops the campaign: while its plan is drawn
 	// (planOf), or while it starts its folder (no run starts then, and the
 	// tables are written, as for a stop during the runs).
 	experiment::SignalStop stop;
 	takePendingInterrupt(stop);
+	const std::unique_ptr<executors::Executor> executor = executors::makeExecutor(backend, settings);
+	// A cluster's jobs run tfservo-campaign, which this process is not.
+	if (!executor->writesAlone() && campaign_command.empty())
+		throw config::ConfigError(
+			"tfservo.run_campaign", "", "backend", backend,
+			"tfservo-campaign on PATH: the command the cluster's jobs run (not found)");
 	const CampaignPlan plan = planOf(ini, overrides, stop);
 	warnOfKeys(plan.warningLines());
 	executors::CampaignOptions options;
@@ -161,6 +193,7 @@ py::tuple runCampaign(
 	options.resume = resume || resume_changed;
 	options.resume_changed = resume_changed;
 	options.quiet = quiet;
+	options.campaign_command = campaign_command;
 	std::optional<ProgressCallback> callback;
 	if (!progress.is_none())
 	{
@@ -168,17 +201,130 @@ py::tuple runCampaign(
 		options.on_finished = [&](std::size_t done, std::size_t total, const std::string& name,
 								  const campaign::RunSummary& r) { (*callback)(done, total, name, r); };
 	}
-	campaign::CampaignResult result;
+	executors::ExecutorOutcome outcome;
 	{
 		const py::gil_scoped_release unlocked;
-		const experiment::OutputLock lock(options.out_dir, "out");
-		result = executors::runCampaign(plan, options, stop);
+		CampaignLog log(quiet);
+		outcome = executors::runCampaign(*executor, plan, options, stop, log, "out");
 	}
 	if (callback) callback->rethrow();
-	const py::tuple statistics = statisticsLists(plan, result.records);
-	py::tuple outcome = py::make_tuple(options.out_dir, statistics[0], result.wall_time_s, statistics[1]);
-	if (result.interrupted) raiseInterrupted(outcome);
-	return outcome;
+	if (!outcome.result)
+	{
+		// A cluster's submission: its jobs, and the records so far (all of
+		// them once --wait has seen the collect job end).
+		const executors::Submission& s = *outcome.submission;
+		const py::tuple submitted =
+			py::make_tuple(s.dir, s.number, s.todo.size(), s.array_size, s.array_job, s.collect_job);
+		py::tuple so_far =
+			campaignOutcome(options.out_dir, plan, campaign::RunStore(options.out_dir).records(plan), std::nan(""));
+		if (stop.requested()) raiseInterrupted(py::make_tuple(so_far, submitted));
+		return py::make_tuple(so_far, submitted);
+	}
+	py::tuple done = campaignOutcome(options.out_dir, plan, outcome.result->records, outcome.result->wall_time_s);
+	if (outcome.result->interrupted) raiseInterrupted(py::make_tuple(done, py::none()));
+	return py::make_tuple(done, py::none());
+}
+
+/// The planned run of that name, by its index; config::ConfigError naming
+/// the closest name otherwise.
+std::size_t plannedIndex(const CampaignPlan& plan, const std::string& name)
+{
+	std::vector<std::string> names;
+	for (std::size_t i = 0; i < plan.runs.size(); ++i)
+	{
+		if (plan.runs[i].name == name) return i;
+		names.push_back(plan.runs[i].name);
+	}
+	throw config::ConfigError(
+		plan.file, "", "", name,
+		"the name of a run of campaign " + plan.name +
+			(names.empty() ? std::string() : " (did you mean " + closestMatch(name, names) + "?)"));
+}
+
+/// tfservo.plan_campaign: each planned run's (name, group, section,
+/// overrides, config hash, error, done); with `out`, that folder started
+/// as a campaign starts it.
+py::list planCampaign(
+	const std::string& ini, const std::vector<std::string>& overrides, const std::string& out, bool resume)
+{
+	experiment::SignalStop stop;
+	takePendingInterrupt(stop);
+	const CampaignPlan plan = planOf(ini, overrides, stop);
+	warnOfKeys(plan.warningLines());
+	std::vector<std::optional<campaign::RunSummary>> kept(plan.runs.size());
+	if (!out.empty())
+	{
+		experiment::checkOutputFolder(out, "out");
+		executors::CampaignOptions options;
+		options.out_dir = out;
+		options.resume = resume;
+		const py::gil_scoped_release unlocked;
+		const experiment::OutputLock lock(out, "out");
+		executors::startCampaignFolder(plan, options);
+		kept = executors::keptRecords(plan, options);
+		// As a summary-only campaign without resume starts a new log.
+		if (plan.run_outputs == campaign::RunOutputs::Summary && !resume)
+			record::JsonLinesWriter((std::filesystem::path(out) / "runs.jsonl").string(), true).close();
+	}
+	py::list runs;
+	for (std::size_t i = 0; i < plan.runs.size(); ++i)
+	{
+		const campaign::PlannedRun& run = plan.runs[i];
+		runs.append(py::make_tuple(
+			run.name, run.groupLabel(), run.group, run.overrides, campaign::runConfigHash(run),
+			run.config ? py::object(py::none()) : py::object(py::str(run.config_error)), kept[i].has_value()));
+	}
+	return runs;
+}
+
+/// The plan run_planned runs from: drawn once per process for the same
+/// campaign file (and its modification time) and overrides, since a
+/// scheduler's worker runs many runs of one campaign and drawing random
+/// starts near the limits takes seconds. Called with the GIL held, which
+/// guards the cache; a plan in use stays alive when the cache moves on.
+std::shared_ptr<const CampaignPlan> cachedPlan(
+	const std::string& ini, const std::vector<std::string>& overrides, const experiment::SignalStop& stop)
+{
+	struct Key
+	{
+		std::string file;
+		std::filesystem::file_time_type modified;
+		std::vector<std::string> overrides;
+		bool operator==(const Key& o) const
+		{
+			return file == o.file && modified == o.modified && overrides == o.overrides;
+		}
+	};
+	static std::optional<std::pair<Key, std::shared_ptr<const CampaignPlan>>> last;
+	const std::string file = config::resolveIniFile(ini).string();
+	std::error_code ec;
+	const Key key{file, std::filesystem::last_write_time(file, ec), overrides};
+	if (!last || !(last->first == key))
+		last.emplace(key, std::make_shared<const CampaignPlan>(planOf(ini, overrides, stop)));
+	return last->second;
+}
+
+/// tfservo.run_planned: the run's record as its runs.jsonl line says it.
+std::string runPlanned(
+	const std::string& ini, const std::string& name, const std::vector<std::string>& overrides, const std::string& out)
+{
+	experiment::SignalStop stop;
+	takePendingInterrupt(stop);
+	const std::shared_ptr<const CampaignPlan> planned = cachedPlan(ini, overrides, stop);
+	const CampaignPlan& plan = *planned;
+	const std::size_t index = plannedIndex(plan, name);
+	executors::CampaignOptions options;
+	options.out_dir = out.empty() ? plan.defaultOutDir() : out;
+	experiment::checkOutputFolder(options.out_dir, "out");
+	campaign::RunSummary record;
+	{
+		const py::gil_scoped_release unlocked;
+		record = executors::runPlanned(plan, index, options, stop);
+	}
+	const campaign::PlannedRun& run = plan.runs[index];
+	const std::string line = campaign::runsLine(run, record, campaign::runConfigHash(run));
+	if (stop.requested()) raiseInterrupted(py::str(line));
+	return line;
 }
 
 /// A campaign's records are read from an existing folder.
@@ -205,6 +351,20 @@ void checkCampaignFolder(const campaign::RunStore& store, const CampaignPlan& pl
 			"the plan of " + plan.file + " (with its set overrides), but " + changes.front() +
 				(changes.size() > 1 ? " and " + std::to_string(changes.size() - 1) + " more changes" : std::string()) +
 				": not this campaign's folder, or the file changed since it ran");
+}
+
+/// tfservo.write_reports: --report-only.
+py::tuple writeReports(const std::string& out)
+{
+	requireFolder(out);
+	executors::FolderReports written;
+	{
+		const py::gil_scoped_release unlocked;
+		const experiment::OutputLock lock(out, "out");
+		CampaignLog log(true);
+		written = executors::writeFolderReports(out, log);
+	}
+	return campaignOutcome(out, written.plan, written.result.records, written.result.wall_time_s);
 }
 
 /// Every runs.jsonl line of a campaign folder (runs.jsonl, then the Slurm
@@ -277,7 +437,16 @@ void bindCampaigns(py::module_& m)
 {
 	m.def(
 		"_run_campaign", &runCampaign, py::arg("ini"), py::arg("overrides"), py::arg("out"), py::arg("jobs"),
-		py::arg("resume"), py::arg("resume_changed"), py::arg("quiet"), py::arg("progress"));
+		py::arg("resume"), py::arg("resume_changed"), py::arg("quiet"), py::arg("progress"), py::arg("backend"),
+		py::arg("options"), py::arg("campaign_command"));
+	m.def("_backends", [] {
+		py::list names;
+		for (const auto& entry : executors::executorRegistry()) names.append(entry.name);
+		return names;
+	});
+	m.def("_plan_campaign", &planCampaign, py::arg("ini"), py::arg("overrides"), py::arg("out"), py::arg("resume"));
+	m.def("_run_planned", &runPlanned, py::arg("ini"), py::arg("name"), py::arg("overrides"), py::arg("out"));
+	m.def("_write_reports", &writeReports, py::arg("out"));
 	m.def("_load_runs", &loadRuns, py::arg("dir"));
 	m.def(
 		"wilson_interval",

@@ -8,7 +8,9 @@ s; pixels for image errors):
 - Session(ini, set=..., out=...)   an experiment stepped frame by frame
 - Controller(joints, q_min, q_max, settings=...)   the controller alone
 - Robot(ini, set=...)              a robot's kinematics and limits
-- run_campaign(ini, out=..., jobs=..., progress=...)   a campaign file
+- run_campaign(ini, out=..., jobs=..., progress=..., backend=...)   a campaign file
+- plan_campaign(ini, out=...), run_planned(ini, name, out=...),
+  write_reports(out)               a campaign driven by a scheduler of one's own
 - load_runs(dir)                   a campaign's runs.jsonl as numpy arrays
 - wilson_interval(successes, n), campaign_statistics(ini, out=...),
   paired_comparisons(ini, out=...)   report.md's statistics
@@ -23,6 +25,7 @@ was recorded is complete, its `result` attribute holding it. docs/python.md
 has the whole guide.
 """
 
+import collections as _collections
 import json as _json
 import os as _os
 
@@ -32,8 +35,9 @@ from ._tfservo import ConfigError, ConfigWarning, Kinematics, RunError, StepRepo
 __version__ = _tfservo.__version__
 __all__ = [
     "ConfigError", "ConfigWarning", "RunError", "StepReport", "Kinematics", "Run", "Session", "Controller", "Robot",
-    "CampaignResult", "Runs", "run", "run_campaign", "load_runs", "wilson_interval", "campaign_statistics",
-    "paired_comparisons", "share_dir",
+    "CampaignResult", "Runs", "PlannedRun", "Submission", "run", "run_campaign", "plan_campaign", "run_planned",
+    "write_reports", "backends", "load_runs", "wilson_interval", "campaign_statistics", "paired_comparisons",
+    "share_dir",
 ]
 
 #: The folder of tfservo's shared files (ini/, robots/, gnuplot/).
@@ -345,13 +349,15 @@ class CampaignResult:
     records), groups (per group the statistics of report.md: success_rate,
     success_interval (Wilson, 95 %), frames and margin quantiles, statuses),
     pairs (its paired comparisons, as paired_comparisons gives them),
-    wall_time_s; runs() loads its runs.jsonl."""
+    wall_time_s (NaN when unknown); runs() loads its runs.jsonl; submission,
+    for a cluster backend, what was submitted (a Submission; None otherwise)."""
 
-    def __init__(self, out, groups, wall_time_s, pairs):
+    def __init__(self, out, groups, wall_time_s, pairs, submission=None):
         self.out = out
         self.groups = groups
         self.wall_time_s = wall_time_s
         self.pairs = pairs
+        self.submission = submission
 
     def runs(self):
         return load_runs(self.out)
@@ -360,11 +366,58 @@ class CampaignResult:
         return "<tfservo.CampaignResult %s: %d groups, %d pairs>" % (self.out, len(self.groups), len(self.pairs))
 
 
-def run_campaign(ini, out=None, jobs=1, set=None, resume=False, resume_changed=False, quiet=True, progress=None):
-    """Runs a campaign file on this machine, as tfservo-campaign does (the
-    same folders, runs.jsonl, campaign.csv and report.md), and returns its
-    CampaignResult. A relative path not found from here is looked up in the
-    shipped ini/ folder ("campaigns/methods.ini").
+#: What a cluster backend submitted: its folder (DIR/<backend>), the
+#: submission's number (1, then one more per resume), how many runs and
+#: array tasks, and the two jobs' ids.
+Submission = _collections.namedtuple("Submission", "dir number runs array_size array_job collect_job")
+
+#: A run of a campaign's plan (plan_campaign): name (its folder, unique),
+#: group (campaign.csv's group), section ("experiments", "sweep.NAME",
+#: "random.NAME"), overrides (its section.key=value settings, in order,
+#: its experiment.name=NAME last; runs.jsonl records them without it),
+#: config_hash (of its effective configuration, as runs.jsonl and --resume
+#: name it; "" for a run whose configuration is bad), error (why its
+#: configuration is bad, else None) and done (with resume, its folder holds
+#: a final record of this configuration that --resume would keep).
+PlannedRun = _collections.namedtuple("PlannedRun", "name group section overrides config_hash error done")
+
+
+def _backend_options(options):
+    """{"slurm-partition": "short", "wait": True, "slurm-sbatch-arg": [...]}
+    as the command line's values of each option."""
+    if options is None:
+        return {}
+    if not isinstance(options, dict):
+        raise ValueError("options: expected a dict {'option': value} of the backend's options, got "
+                         + type(options).__name__)
+    out = {}
+    for name, value in options.items():
+        if isinstance(value, (list, tuple)):
+            out[str(name)] = [_value_text(v) for v in value]
+        else:
+            out[str(name)] = [_value_text(value)]
+    return out
+
+
+def _campaign_command():
+    """The tfservo-campaign a cluster's jobs run: PATH's, absolute ("" if none)."""
+    import shutil
+    found = shutil.which("tfservo-campaign")
+    return _os.path.abspath(found) if found else ""
+
+
+def backends():
+    """The names of the campaign backends run_campaign(backend=) and
+    tfservo-campaign --backend choose from: local, workers, slurm."""
+    return list(_tfservo._backends())
+
+
+def run_campaign(ini, out=None, jobs=1, set=None, resume=False, resume_changed=False, quiet=True, progress=None,
+                 backend="local", options=None):
+    """Runs a campaign file as tfservo-campaign does (the same folders,
+    runs.jsonl, campaign.csv and report.md), and returns its CampaignResult.
+    A relative path not found from here is looked up in the shipped ini/
+    folder ("campaigns/methods.ini").
 
     out       the output folder (default out/<campaign name>)
     jobs      runs at a time (processes)
@@ -374,19 +427,79 @@ def run_campaign(ini, out=None, jobs=1, set=None, resume=False, resume_changed=F
     quiet     no progress display on stderr
     progress  called as progress(done, total, name, status) after each run;
               an exception it raises stops the campaign and is raised again
+    backend   where it runs (--backend; backends()): "local" (this machine,
+              the default), "workers" (run_outputs = summary only), "slurm"
+    options   the backend's options, the command line's without "--":
+              {"slurm-partition": "short", "slurm-array-size": 4, "wait": True}
     The GIL is released while it runs. Ctrl-C stops it (runs under way end
     interrupted, the tables are written) and raises KeyboardInterrupt, its
     `result` the CampaignResult; while the plan is drawn, at once, `result`
-    None and nothing written.
+    None and nothing written. A cluster backend returns once its jobs are
+    submitted (with "wait", once its collect job has ended): the result's
+    submission says what, its groups the records so far; its jobs run the
+    tfservo-campaign found on PATH.
     """
+    def result_of(outcome):
+        stats, submitted = outcome
+        return CampaignResult(*stats, submission=Submission(*submitted) if submitted else None)
+
     try:
-        return CampaignResult(*_tfservo._run_campaign(_path(ini, "ini"), _overrides(set), _path(out, "out"),
-                                                      int(jobs), bool(resume), bool(resume_changed), bool(quiet),
-                                                      progress))
+        return result_of(_tfservo._run_campaign(_path(ini, "ini"), _overrides(set), _path(out, "out"), int(jobs),
+                                                bool(resume), bool(resume_changed), bool(quiet), progress,
+                                                str(backend), _backend_options(options), _campaign_command()))
     except KeyboardInterrupt as e:
         if isinstance(getattr(e, "result", None), tuple):
-            e.result = CampaignResult(*e.result)
+            e.result = result_of(e.result)
         raise
+
+
+def plan_campaign(ini, set=None, out=None, resume=False):
+    """The runs a campaign file plans, in plan order, as PlannedRuns: what a
+    scheduler of one's own (concurrent.futures, Dask, Ray) hands out, one
+    run_planned call each, before write_reports writes the tables.
+
+    out     when given, the campaign starts there as tfservo-campaign starts
+            it: its plan recorded (write_reports and --resume read it; a
+            plan that changed since the folder started is a ConfigError
+            with resume), and, without resume, a summary-only campaign's
+            runs.jsonl emptied; done then says which runs resume keeps
+    resume  keep the records out holds (--resume): done is True for them
+    """
+    return [PlannedRun(*r) for r in _tfservo._plan_campaign(_path(ini, "ini"), _overrides(set), _path(out, "out"),
+                                                            bool(resume))]
+
+
+def run_planned(ini, name, out=None, set=None):
+    """Runs the planned run `name` of a campaign file (its plan drawn again
+    from ini and set, which must be plan_campaign's, once per process while
+    the file is unedited) and writes exactly what
+    the local backend writes for it: with run_outputs = full its folder
+    out/<name>/ (from a process of its own: a crash is its record's error),
+    with run_outputs = summary its line of out/runs.jsonl (appended, from a
+    worker process of its own). Returns its record as a runs.jsonl line
+    holds it (a dict: name, group, status, frames, final_err_px, ...),
+    whatever the campaign's run_outputs. Safe to call from many processes
+    at once into the same out; a run is done again from an empty folder.
+    Ctrl-C ends the run after its frame and raises KeyboardInterrupt, its
+    `result` the record (status interrupted)."""
+    try:
+        return _json.loads(_tfservo._run_planned(_path(ini, "ini"), str(name), _overrides(set), _path(out, "out")))
+    except KeyboardInterrupt as e:
+        if isinstance(getattr(e, "result", None), str):
+            e.result = _json.loads(e.result)
+        raise
+
+
+def write_reports(out):
+    """campaign.csv, report.md and report.html of the campaign folder out,
+    from its records (tfservo-campaign --report-only: the campaign planned
+    again from the file and set its plan record names; a folder without one,
+    or whose file now plans other runs, is a ConfigError). Returns the
+    CampaignResult of its records (wall_time_s NaN)."""
+    text = _path(out, "out")
+    if not text:
+        raise ValueError("out: expected a campaign folder, got %r" % (out,))
+    return CampaignResult(*_tfservo._write_reports(text))
 
 
 def campaign_statistics(ini, out=None, set=None):

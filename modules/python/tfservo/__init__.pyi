@@ -1,6 +1,6 @@
 # Type stubs of the package tfservo (its API: docs/python.md).
 import os
-from typing import Any, Callable, Dict, List, Mapping, Optional, Sequence, Tuple, Union
+from typing import Any, Callable, Dict, List, Mapping, NamedTuple, Optional, Sequence, Tuple, Union
 
 import numpy
 import numpy.typing
@@ -161,16 +161,40 @@ class Runs:
 
 def load_runs(dir: PathLike) -> Runs: ...
 
+class Submission(NamedTuple):
+    dir: str
+    number: int
+    runs: int
+    array_size: int
+    array_job: str
+    collect_job: str
+
 class CampaignResult:
     out: str
     groups: List[Dict[str, Any]]
     pairs: List[Dict[str, Any]]
     wall_time_s: float
+    submission: Optional[Submission]
     def runs(self) -> Runs: ...
 
+class PlannedRun(NamedTuple):
+    name: str
+    group: str
+    section: str
+    overrides: List[str]
+    config_hash: str
+    error: Optional[str]
+    done: bool
+
+def backends() -> List[str]: ...
 def run_campaign(ini: PathLike, out: Optional[PathLike] = ..., jobs: int = ..., set: Settings = ...,
                  resume: bool = ..., resume_changed: bool = ..., quiet: bool = ...,
-                 progress: Optional[Callable[[int, int, str, str], Any]] = ...) -> CampaignResult: ...
+                 progress: Optional[Callable[[int, int, str, str], Any]] = ...,
+                 backend: str = ..., options: Optional[Dict[str, Any]] = ...) -> CampaignResult: ...
+def plan_campaign(ini: PathLike, set: Settings = ..., out: Optional[PathLike] = ...,
+                  resume: bool = ...) -> List[PlannedRun]: ...
+def run_planned(ini: PathLike, name: str, out: Optional[PathLike] = ..., set: Settings = ...) -> Dict[str, Any]: ...
+def write_reports(out: PathLike) -> CampaignResult: ...
 def campaign_statistics(ini: PathLike, out: Optional[PathLike] = ..., set: Settings = ...) -> List[Dict[str, Any]]: ...
 def paired_comparisons(ini: PathLike, out: Optional[PathLike] = ..., set: Settings = ...) -> List[Dict[str, Any]]: ...
 def wilson_interval(successes: int, n: int, z: float = ...) -> Tuple[float, float]: ...
