@@ -8,7 +8,9 @@
 - control (the controller) includes Eigen, the standard library and core
   only; only the commands' sources (modules/cli/src) include TCLAP;
   modules/campaign never forks, signals or spawns (no <unistd.h>,
-  <sys/wait.h>, <csignal>, <signal.h>, <spawn.h>, <sys/prctl.h>);
+  <sys/wait.h>, <csignal>, <signal.h>, <spawn.h>, <sys/prctl.h>, and no
+  call of fork, kill, raise, signal, sigaction, posix_spawn, exec* or
+  wait*, whatever declares it);
   no installed header is test-only; docs/architecture.md's module table
   lists the modules of TFSERVO_MODULES, in order;
 - no shell: nothing in modules/ or apps/ calls std::system or popen or
@@ -36,6 +38,9 @@ import sys
 SHELL_CALL = re.compile(
     r'\bstd::system\s*\(|(?<![\w.:>])system\s*\(|\bpopen\s*\(|"(/bin/)?(ba)?sh"\s*,\s*"-c"|\b(ba)?sh -c\b')
 FORBIDDEN_IN_CAMPAIGN = {"unistd.h", "sys/wait.h", "csignal", "signal.h", "spawn.h", "sys/prctl.h"}
+# A process or signal call, in code: what modules/campaign leaves to the executors.
+PROCESS_CALL = re.compile(
+    r"(?<![\w.>])(::)?(std::)?(v?fork|kill|raise|signal|sigaction|posix_spawnp?|exec[lv]p?e?|wait(pid)?)\s*\(")
 # A robot's kind decided by its model: compared, or a case of a switch on it.
 ROBOT_MODEL_TEST = re.compile(
     r"[!=]=\s*(robot::)?RobotModel::|\bRobotModel::\w+\s*[!=]=|\bcase\s+(robot::)?RobotModel::")
@@ -135,6 +140,9 @@ def check_arrows(root, problems):
             for n, line in enumerate(open(os.path.join(root, rel), errors="replace"), 1):
                 if installed and re.search(r"TFSERVO_TEST|TestHooks", line):
                     problems.append(f"{rel}:{n}: an installed header with a test-only switch")
+                call = PROCESS_CALL.search(re.sub(r"^\s*///?.*|\s//\s.*$", "", line)) if folder == "campaign" else None
+                if call:
+                    problems.append(f"{rel}:{n}: {call.group(0).strip()}: modules/campaign never forks, signals or spawns")
                 m = INCLUDE.match(line)
                 if not m:
                     continue

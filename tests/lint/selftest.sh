@@ -46,6 +46,10 @@ expect "TCLAP outside the commands" modules/experiment/src/Plots.cpp "TCLAP belo
   after_first '#include <tclap/CmdLine.h>'
 expect "a fork in the campaign module" modules/campaign/src/CampaignReport.cpp \
   "modules/campaign never forks, signals or spawns" after_first '#include <unistd.h>'
+for call in 'fork()' '::kill(1, 15)' 'std::raise(2)' 'execvp("gnuplot", nullptr)'; do
+  expect "a process call in the campaign module: $call" modules/campaign/src/CampaignReport.cpp \
+    "modules/campaign never forks, signals or spawns" append "namespace tfservo { int spawned() { return $call; } }"
+done
 expect "a library in the controller" modules/control/src/features.cpp \
   "opencv2/core.hpp>: control includes Eigen, the standard library and core only" after_first '#include <opencv2/core.hpp>'
 expect "a C header in the controller" modules/control/src/features.cpp \
