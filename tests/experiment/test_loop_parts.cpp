@@ -332,11 +332,13 @@ class IntegratingDriver final : public experiment::Plant
 	robot::RobotKinematics kinematics_;
 };
 
-/// Frame k starts no earlier than k periods after the first frame.
+/// Frame k starts no earlier than k periods after the first frame; each
+/// frame's start (s after the first) goes into `started`, which outlives
+/// the session that owns the clock.
 class WallClock final : public experiment::Clock
 {
    public:
-	explicit WallClock(double period_s) : period_s_(period_s) {}
+	WallClock(double period_s, std::vector<double>& started) : period_s_(period_s), started_(started) {}
 	double frameTime(int k) const override { return k * period_s_; }
 	void awaitFrame(int k) override
 	{
@@ -344,12 +346,11 @@ class WallClock final : public experiment::Clock
 		std::this_thread::sleep_until(start_ + std::chrono::duration<double>(k * period_s_));
 		started_.push_back(std::chrono::duration<double>(std::chrono::steady_clock::now() - start_).count());
 	}
-	const std::vector<double>& started() const { return started_; }
 
    private:
 	double period_s_;
 	std::chrono::steady_clock::time_point start_;
-	std::vector<double> started_;
+	std::vector<double>& started_;
 };
 }  // namespace
 
@@ -393,15 +394,14 @@ TEST(LoopSeams, AWallClockPacesTheSameFramesAtTheirPeriod)
 {
 	const ExperimentConfig c = table1({"experiment.max_frames=6"});
 	const Frames simulated = runSession(c);
-	auto clock = std::make_unique<WallClock>(0.02);
-	const WallClock& paced = *clock;
+	std::vector<double> started;
 	experiment::LoopParts parts;
-	parts.clock = std::move(clock);
+	parts.clock = std::make_unique<WallClock>(0.02, started);
 	const Frames timed = runSession(c, std::move(parts));
 	ASSERT_EQ(timed.q.size(), simulated.q.size());
 	for (std::size_t k = 0; k < simulated.q.size(); ++k) EXPECT_EQ(timed.q[k], simulated.q[k]) << k;
-	ASSERT_EQ(paced.started().size(), simulated.q.size());
-	for (std::size_t k = 0; k < paced.started().size(); ++k) EXPECT_GE(paced.started()[k], 0.02 * k - 1e-9) << k;
+	ASSERT_EQ(started.size(), simulated.q.size());
+	for (std::size_t k = 0; k < started.size(); ++k) EXPECT_GE(started[k], 0.02 * k - 1e-9) << k;
 }
 
 TEST(LoopSeams, APlantOfOtherJointsIsRefusedWithBothCounts)
