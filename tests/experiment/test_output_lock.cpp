@@ -77,16 +77,27 @@ TEST(OutputLock, AForkedChildHoldsNoLockOfItsParent)
 	const std::string dir = test::scratch("lock_forked").string();
 	std::optional<experiment::OutputLock> lock;
 	lock.emplace(dir, "--out");
-	int ready[2];
+	int ready[2], started[2];
 	ASSERT_EQ(pipe(ready), 0);
+	ASSERT_EQ(pipe(started), 0);
 	const pid_t child = fork();
 	if (child == 0)
 	{
 		::close(ready[1]);
+		::close(started[0]);
+		// fork() has returned here, so its child handler has closed the lock.
+		const char up = 1;
+		if (write(started[1], &up, 1) != 1) _exit(1);
 		char byte = 0;
 		_exit(read(ready[0], &byte, 1) == 1 ? 0 : 1);  // lives until the parent writes
 	}
 	::close(ready[0]);
+	::close(started[1]);
+	// The parent lets go only once the child runs: before, its copy of the
+	// descriptor can still be open, which is the race this test is not about.
+	char up = 0;
+	ASSERT_EQ(read(started[0], &up, 1), 1);
+	::close(started[0]);
 	lock.reset();
 	EXPECT_EQ(lockInAChild(dir), kTaken) << "the living child kept its parent's lock";
 	std::optional<experiment::OutputLock> again;
