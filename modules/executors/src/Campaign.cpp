@@ -75,6 +75,27 @@ std::vector<std::optional<campaign::RunSummary>> keptRecords(
 	return kept;
 }
 
+std::vector<std::size_t> resumeRecords(
+	const campaign::CampaignPlan& plan, const CampaignOptions& options, Progress& progress,
+	std::vector<campaign::RunSummary>& records)
+{
+	records.assign(plan.runs.size(), {});
+	const auto kept = keptRecords(plan, options);
+	std::vector<std::size_t> todo;
+	for (std::size_t i = 0; i < plan.runs.size(); ++i)
+	{
+		records[i].name = plan.runs[i].name;
+		if (!kept[i])
+		{
+			todo.push_back(i);
+			continue;
+		}
+		records[i] = *kept[i];
+		progress.finished(plan.runs[i].name, records[i], true);
+	}
+	return todo;
+}
+
 ExecutorOutcome runCampaign(
 	Executor& executor, const campaign::CampaignPlan& plan, const CampaignOptions& options,
 	const experiment::SignalStop& stop, mrpt::system::COutputLogger& log, const std::string& lock_option)

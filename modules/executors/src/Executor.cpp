@@ -3,7 +3,6 @@
 #include <tfservo/config/ConfigError.h>
 #include <tfservo/executors/LocalExecutor.h>
 #include <tfservo/executors/SlurmExecutor.h>
-#include <tfservo/executors/WorkerPool.h>
 
 #include <algorithm>
 #include <stdexcept>

@@ -1,6 +1,7 @@
 #include "tfservo/executors/LocalExecutor.h"
 
 #include <tfservo/campaign/RunStore.h>
+#include <tfservo/config/ConfigError.h>
 #include <tfservo/core/text.h>
 #include <tfservo/executors/Campaign.h>
 #include <tfservo/executors/Progress.h>
@@ -11,7 +12,6 @@
 
 #include <fcntl.h>
 #include <mrpt/system/COutputLogger.h>
-#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -152,12 +152,9 @@ void runProcesses(
 			forwarded = true;
 		}
 
-		std::vector<pollfd> fds;
-		for (const auto& r : running) fds.push_back({r.ended, POLLIN, 0});
-		// A signal (a stop) ends the wait early: poll is never restarted.
-		const int ready = poll(fds.data(), fds.size(), 100);
+		const std::vector<pollfd> fds = awaitReadable(running, [](const Running& r) { return r.ended; });
 		progress.tick();
-		if (ready <= 0) continue;
+		if (fds.empty()) continue;
 		for (std::size_t k = running.size(); k-- > 0;)
 		{
 			if (!fds[k].revents) continue;
@@ -187,21 +184,9 @@ void runProcesses(
 
 CampaignResult runLocal(const CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop)
 {
-	std::vector<RunSummary> records(plan.runs.size());
+	std::vector<RunSummary> records;
 	Progress progress(plan.runs.size(), options.quiet, true, options.on_finished);
-	const auto kept = keptRecords(plan, options);
-	std::vector<std::size_t> todo;
-	for (std::size_t i = 0; i < plan.runs.size(); ++i)
-	{
-		records[i].name = plan.runs[i].name;
-		if (!kept[i])
-		{
-			todo.push_back(i);
-			continue;
-		}
-		records[i] = *kept[i];
-		progress.finished(plan.runs[i].name, records[i], true);
-	}
+	const std::vector<std::size_t> todo = resumeRecords(plan, options, progress, records);
 	runProcesses(plan, todo, options, stop, progress, records);
 	progress.end();
 	return {std::move(records), stop.requested(), progress.elapsed()};
@@ -232,11 +217,22 @@ RunSummary runPlanned(
 
 namespace
 {
-class LocalExecutor : public Executor
+/// This machine's backends: a process per run, or the workers for a
+/// summary-only campaign; `summary_only` refuses run folders before
+/// anything is written.
+class MachineExecutor : public Executor
 {
    public:
-	std::string name() const override { return "local"; }
-	void check(const CampaignPlan&) const override {}
+	MachineExecutor(std::string name, bool summary_only) : name_(std::move(name)), summary_only_(summary_only) {}
+	std::string name() const override { return name_; }
+	void check(const CampaignPlan& plan) const override
+	{
+		if (summary_only_ && plan.run_outputs != campaign::RunOutputs::Summary)
+			throw config::ConfigError(
+				"--backend", "", "", name_,
+				"a campaign with run_outputs = summary (the workers write no run folder; " + plan.file +
+					" asks for them: --backend local runs a process per run)");
+	}
 	bool writesAlone() const override { return true; }
 	ExecutorOutcome run(
 		const CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop,
@@ -247,17 +243,33 @@ class LocalExecutor : public Executor
 															  : runLocal(plan, options, stop),
 			std::nullopt, 0};
 	}
+
+   private:
+	std::string name_;
+	bool summary_only_;
 };
+
+ExecutorEntry machineEntry(const std::string& name, std::string doc, bool summary_only)
+{
+	return {
+		name,
+		std::move(doc),
+		{},
+		[name, summary_only](const ExecutorSettings&) {
+			return std::unique_ptr<Executor>(std::make_unique<MachineExecutor>(name, summary_only));
+		},
+		{}};
+}
 }  // namespace
 
 ExecutorEntry localExecutorEntry()
 {
-	return {
-		"local",
-		"this machine: a process per run (the workers for run_outputs = summary)",
-		{},
-		[](const ExecutorSettings&) { return std::unique_ptr<Executor>(std::make_unique<LocalExecutor>()); },
-		{}};
+	return machineEntry("local", "this machine: a process per run (the workers for run_outputs = summary)", false);
+}
+
+ExecutorEntry workersExecutorEntry()
+{
+	return machineEntry("workers", "this machine: -j worker processes forked once (run_outputs = summary only)", true);
 }
 
 }  // namespace tfservo::executors

@@ -1,12 +1,10 @@
 #include "tfservo/executors/WorkerPool.h"
 
 #include <tfservo/campaign/RunStore.h>
-#include <tfservo/config/ConfigError.h>
 #include <tfservo/executors/Campaign.h>
 #include <tfservo/experiment/Experiment.h>
 
 #include <mrpt/system/COutputLogger.h>
-#include <poll.h>
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -171,11 +169,9 @@ std::size_t runWorkers(
 				if (!w.current) dispatch(w);  // idle: closes its commands
 			}
 		}
-		std::vector<pollfd> fds;
-		for (const auto& w : workers) fds.push_back({w.results, POLLIN, 0});
-		const int ready = poll(fds.data(), fds.size(), 100);
+		const std::vector<pollfd> fds = awaitReadable(workers, [](const Worker& w) { return w.results; });
 		progress.tick();
-		if (ready <= 0) continue;
+		if (fds.empty()) continue;
 
 		for (std::size_t k = workers.size(); k-- > 0;)
 		{
@@ -241,21 +237,9 @@ CampaignResult runLocalSummary(
 {
 	const campaign::RunStore store(options.out_dir, warnOfRecord);
 	fs::create_directories(store.dir());
-	std::vector<RunSummary> records(plan.runs.size());
+	std::vector<RunSummary> records;
 	Progress progress(plan.runs.size(), options.quiet, false, options.on_finished);
-	const auto kept = keptRecords(plan, options);
-	std::vector<std::size_t> todo;
-	for (std::size_t i = 0; i < plan.runs.size(); ++i)
-	{
-		records[i].name = plan.runs[i].name;
-		if (kept[i])
-		{
-			records[i] = *kept[i];
-			progress.finished(plan.runs[i].name, records[i], true);
-		}
-		else
-			todo.push_back(i);
-	}
+	const std::vector<std::size_t> todo = resumeRecords(plan, options, progress, records);
 
 	record::JsonLinesWriter log((store.dir() / "runs.jsonl").string(), !options.resume);
 	runWorkers(plan, todo, options, stop, log, progress, records);
@@ -270,40 +254,6 @@ CampaignResult runLocalSummary(
 		store.compactLog(lines);
 	}
 	return {std::move(records), stop.requested(), progress.elapsed()};
-}
-
-namespace
-{
-class WorkersExecutor : public Executor
-{
-   public:
-	std::string name() const override { return "workers"; }
-	void check(const CampaignPlan& plan) const override
-	{
-		if (plan.run_outputs != campaign::RunOutputs::Summary)
-			throw config::ConfigError(
-				"--backend", "", "", "workers",
-				"a campaign with run_outputs = summary (the workers write no run folder; " + plan.file +
-					" asks for them: --backend local runs a process per run)");
-	}
-	bool writesAlone() const override { return true; }
-	ExecutorOutcome run(
-		const CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop,
-		mrpt::system::COutputLogger&) override
-	{
-		return {runLocalSummary(plan, options, stop), std::nullopt, 0};
-	}
-};
-}  // namespace
-
-ExecutorEntry workersExecutorEntry()
-{
-	return {
-		"workers",
-		"this machine: -j worker processes forked once (run_outputs = summary only)",
-		{},
-		[](const ExecutorSettings&) { return std::unique_ptr<Executor>(std::make_unique<WorkersExecutor>()); },
-		{}};
 }
 
 }  // namespace tfservo::executors

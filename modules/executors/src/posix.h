@@ -6,10 +6,12 @@
 
 #include <tfservo/experiment/Program.h>
 
+#include <poll.h>
 #include <sys/types.h>
 
 #include <cstddef>
 #include <string>
+#include <vector>
 
 namespace tfservo::executors
 {
@@ -34,6 +36,18 @@ pid_t forkChecked();
 /// In a run's child process: it dies with the campaign (PR_SET_PDEATHSIG),
 /// so that a killed campaign leaves no orphan run.
 void dieWithParent();
+
+/// The descriptors `fd_of(child)` of `children`, in their order, waited on
+/// for up to 100 ms; empty when none is readable. A signal (a stop) ends the
+/// wait early: poll is never restarted.
+template <class Children, class FdOf>
+std::vector<pollfd> awaitReadable(const Children& children, FdOf fd_of)
+{
+	std::vector<pollfd> fds;
+	for (const auto& child : children) fds.push_back({fd_of(child), POLLIN, 0});
+	if (::poll(fds.data(), fds.size(), 100) <= 0) fds.clear();
+	return fds;
+}
 
 /// A record found unusable by --resume (RunStore's warning), on stderr.
 void warnOfRecord(const std::string& why);

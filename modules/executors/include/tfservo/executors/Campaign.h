@@ -10,6 +10,7 @@
 #include <tfservo/campaign/CampaignResult.h>
 #include <tfservo/executors/CampaignOptions.h>
 #include <tfservo/executors/Executor.h>
+#include <tfservo/executors/Progress.h>
 #include <tfservo/experiment/SignalStop.h>
 
 #include <mrpt/system/COutputLogger.h>
@@ -34,6 +35,13 @@ void startCampaignFolder(const campaign::CampaignPlan& plan, const CampaignOptio
 /// without resume. A record found unusable is warned of on stderr.
 std::vector<std::optional<campaign::RunSummary>> keptRecords(
 	const campaign::CampaignPlan& plan, const CampaignOptions& options);
+
+/// A local campaign's start: `records` (one per planned run, named), those
+/// keptRecords keeps filled in and told to `progress` as kept; the indices
+/// of the runs to do, in plan order.
+std::vector<std::size_t> resumeRecords(
+	const campaign::CampaignPlan& plan, const CampaignOptions& options, Progress& progress,
+	std::vector<campaign::RunSummary>& records);
 
 /// Any executor's campaign: executor.check(plan) (nothing written before
 /// it), the folder's lock if executor.writesAlone() (experiment::OutputLock:

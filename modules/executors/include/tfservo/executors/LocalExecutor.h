@@ -42,5 +42,8 @@ campaign::RunSummary runPlanned(
 /// The registry's "local": runLocal, or for a summary-only campaign the
 /// workers (runLocalSummary), as tfservo-campaign has always run them.
 ExecutorEntry localExecutorEntry();
+/// The registry's "workers": runLocalSummary; a campaign with run folders
+/// (run_outputs = full) is refused before anything is written.
+ExecutorEntry workersExecutorEntry();
 
 }  // namespace tfservo::executors

@@ -10,7 +10,6 @@
 #include <tfservo/campaign/CampaignPlan.h>
 #include <tfservo/campaign/CampaignResult.h>
 #include <tfservo/executors/CampaignOptions.h>
-#include <tfservo/executors/Executor.h>
 #include <tfservo/executors/Progress.h>
 #include <tfservo/experiment/SignalStop.h>
 #include <tfservo/record/JsonLines.h>
@@ -35,9 +34,5 @@ std::size_t runWorkers(
 /// Writes no table (CampaignReport.h).
 campaign::CampaignResult runLocalSummary(
 	const campaign::CampaignPlan& plan, const CampaignOptions& options, const experiment::SignalStop& stop);
-
-/// The registry's "workers": runLocalSummary; a campaign with run folders
-/// (run_outputs = full) is refused before anything is written.
-ExecutorEntry workersExecutorEntry();
 
 }  // namespace tfservo::executors
