@@ -24,7 +24,6 @@
 
 using namespace tfservo;
 using namespace tfservo::campaign::report;
-using campaign::htmlEscaped;
 using campaign::markdownCode;
 using campaign::markdownText;
 namespace fs = std::filesystem;

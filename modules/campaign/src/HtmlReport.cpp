@@ -22,22 +22,6 @@ namespace tfservo::campaign
 {
 namespace fs = std::filesystem;
 
-std::string htmlEscaped(const std::string& text)
-{
-	std::string out;
-	out.reserve(text.size());
-	for (const char c : printable(text)) switch (c)
-		{
-			case '&': out += "&amp;"; break;
-			case '<': out += "&lt;"; break;
-			case '>': out += "&gt;"; break;
-			case '"': out += "&quot;"; break;
-			case '\'': out += "&#39;"; break;
-			default: out += c;
-		}
-	return out;
-}
-
 std::string headingId(const std::string& heading)
 {
 	std::string id;

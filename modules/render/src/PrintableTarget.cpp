@@ -1,5 +1,7 @@
 #include "tfservo/render/PrintableTarget.h"
 
+#include <tfservo/core/text.h>
+
 #include <algorithm>
 #include <cstdio>
 #include <stdexcept>
@@ -129,21 +131,6 @@ Drawing printableTarget(const TargetOptions& t, const PrintOptions& p)
 
 std::string svgDocument(const Drawing& d, const std::string& title)
 {
-	auto escape = [](const std::string& s) {
-		std::string e;
-		for (const char c : s)
-		{
-			if (c == '&')
-				e += "&amp;";
-			else if (c == '<')
-				e += "&lt;";
-			else if (c == '>')
-				e += "&gt;";
-			else
-				e += c;
-		}
-		return e;
-	};
 	auto rect = [](const Drawing::Rect& r) {
 		return "M" + mm(r.x) + " " + mm(r.y) + "h" + mm(r.w) + "v" + mm(r.h) + "h" + mm(-r.w) + "z";
 	};
@@ -152,7 +139,7 @@ std::string svgDocument(const Drawing& d, const std::string& title)
 		"<?xml version=\"1.0\" encoding=\"UTF-8\"?>\n"
 		"<svg xmlns=\"http://www.w3.org/2000/svg\" version=\"1.1\" width=\"" +
 		mm(d.width) + "mm\" height=\"" + mm(d.height) + "mm\" viewBox=\"0 0 " + mm(d.width) + " " + mm(d.height) +
-		"\">\n<title>" + escape(title) +
+		"\">\n<title>" + htmlEscaped(title) +
 		"</title>\n<rect width=\"100%\" height=\"100%\" fill=\"#fff\"/>\n<path fill=\"#000\" d=\"";
 	for (const auto& r : d.black) s += rect(r);
 	s += "\"/>\n";
@@ -166,7 +153,7 @@ std::string svgDocument(const Drawing& d, const std::string& title)
 			 "\" fill=\"none\" stroke=\"#000\" stroke-width=\"0.2\"/>\n";
 	for (const auto& t : d.texts)
 		s += "<text x=\"" + mm(t.x) + "\" y=\"" + mm(t.y) +
-			 "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"" + mm(t.size) + "\">" + escape(t.text) +
+			 "\" font-family=\"Helvetica, Arial, sans-serif\" font-size=\"" + mm(t.size) + "\">" + htmlEscaped(t.text) +
 			 "</text>\n";
 	return s + "</svg>\n";
 }

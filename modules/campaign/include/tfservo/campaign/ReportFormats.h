@@ -21,11 +21,6 @@
 
 namespace tfservo::campaign
 {
-/// `text` with &, <, >, " and ' as character references, its control
-/// characters and bytes that are not UTF-8 as text.h's printable writes
-/// them (\n, \xHH): one line of valid UTF-8.
-std::string htmlEscaped(const std::string& text);
-
 /// `text` (a user's: a label, a value, a path, a message) as report.md's
 /// Markdown shows it, literally: control characters and bytes that are not
 /// UTF-8 as text.h's printable writes them (\n, \xHH), then a backslash

@@ -95,6 +95,25 @@ inline std::string printable(std::string_view s)
 	return out;
 }
 
+/// `text` for HTML or XML (report.html, a target's SVG): &, <, >, " and '
+/// as character references, its control characters and bytes that are not
+/// UTF-8 as printable() writes them (\n, \xHH): one line of valid UTF-8.
+inline std::string htmlEscaped(std::string_view text)
+{
+	std::string out;
+	out.reserve(text.size());
+	for (const char c : printable(text)) switch (c)
+		{
+			case '&': out += "&amp;"; break;
+			case '<': out += "&lt;"; break;
+			case '>': out += "&gt;"; break;
+			case '"': out += "&quot;"; break;
+			case '\'': out += "&#39;"; break;
+			default: out += c;
+		}
+	return out;
+}
+
 /// A message of several lines (a library's exception text) as one line:
 /// runs of white space, line breaks included, become one space.
 inline std::string oneLine(std::string_view s)
