@@ -106,9 +106,8 @@ const char* kOverrides = "overrides section.key=value separated by spaces, in br
 
 const config::Schema<CampaignSection>& campaignSchema()
 {
-	static const config::Schema<CampaignSection> schema = [] {
+	return config::schemaOnce<CampaignSection>("campaign", [](config::Schema<CampaignSection>& s) {
 		using C = CampaignSection;
-		config::Schema<C> s("campaign");
 		s.text("name", config::field(&C::name), "names the output folder", isValidName, validNameExpected());
 		s.require("name", "a campaign file with [campaign] name = ...");
 		s.text("description", config::field(&C::description), "one line, copied to the report");
@@ -123,9 +122,7 @@ const config::Schema<CampaignSection>& campaignSchema()
 			"max_runs", config::field(&C::max_runs),
 			"the most runs the campaign may plan: a larger grid is refused before anything runs",
 			config::Range{1.0, 1e9});
-		return s;
-	}();
-	return schema;
+	});
 }
 
 /// [random.NAME] (with count) or [sweep.NAME] (base and set only).
@@ -190,10 +187,9 @@ struct ReferenceSection
 
 const config::Schema<ReferenceSection>& referenceSchema()
 {
-	static const config::Schema<ReferenceSection> schema = [] {
+	return config::schemaOnce<ReferenceSection>("reference.RUN", [](config::Schema<ReferenceSection>& s) {
 		using R = ReferenceSection;
 		using P = PublishedResult;
-		config::Schema<R> s("reference.RUN");
 		s.text(
 			"source", config::field(&R::result, &P::source),
 			"where the result is published, e.g. Table 1, final position");
@@ -215,9 +211,7 @@ const config::Schema<ReferenceSection>& referenceSchema()
 		s.text(
 			"note", config::field(&R::result, &P::note),
 			"a remark shown with the comparison (a misprint, a missing value)");
-		return s;
-	}();
-	return schema;
+	});
 }
 
 PublishedResult readReference(const config::ConfigText& text, const std::string& section)

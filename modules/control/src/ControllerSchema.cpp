@@ -14,8 +14,7 @@ using P = ControllerOptions;
 
 const config::Schema<ControllerOptions>& controllerSchema()
 {
-	static const config::Schema<ControllerOptions> schema = [] {
-		config::Schema<P> s("controller");
+	return config::schemaOnce<ControllerOptions>("controller", [](config::Schema<ControllerOptions>& s) {
 		s.number("lambda", field(&P::lambda), "gain of eq. (6) when gain = constant", Range::positive(), units::per_s);
 		s.choice("gain", field(&P::gain), "lambda, or ViSP's adaptive gain lambda(|W+ e1|)");
 		s.number(
@@ -140,16 +139,13 @@ const config::Schema<ControllerOptions>& controllerSchema()
 		s.flag(
 			"moveit_halt_all_joints", field(&P::moveit, &MoveitServoParams::halt_all_joints),
 			"limits = moveit_servo: halt every joint when one is halted (MoveIt's default), or only that one");
-		return s;
-	}();
-	return schema;
+	});
 }
 
 const config::Schema<KalmanParams>& kalmanSchema()
 {
-	static const config::Schema<KalmanParams> schema = [] {
+	return config::schemaOnce<KalmanParams>("kalman", [](config::Schema<KalmanParams>& s) {
 		using K = KalmanParams;
-		config::Schema<K> s("kalman");
 		s.number(
 			"markov_time_s", field(&K::markov_time_s), "tau of the colored (first-order Markov) acceleration",
 			Range::positive(), units::s);
@@ -162,9 +158,7 @@ const config::Schema<KalmanParams>& kalmanSchema()
 		s.number(
 			"initial_acceleration_std", field(&K::initial_acceleration_std),
 			"prior std dev of the feature acceleration (1/s^2)", Range::nonNegative());
-		return s;
-	}();
-	return schema;
+	});
 }
 
 }  // namespace tfservo::control

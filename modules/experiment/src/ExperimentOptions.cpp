@@ -27,9 +27,8 @@ std::string validNameExpected()
 
 const config::Schema<ExperimentOptions>& experimentSchema()
 {
-	static const config::Schema<ExperimentOptions> schema = [] {
+	return config::schemaOnce<ExperimentOptions>("experiment", [](config::Schema<ExperimentOptions>& s) {
 		using E = ExperimentOptions;
-		config::Schema<E> s("experiment");
 		s.text("name", field(&E::name), "names the output folder and the rawlog", isValidName, validNameExpected());
 		s.text("description", field(&E::description), "one line, copied to the summary");
 		s.number(
@@ -61,16 +60,13 @@ const config::Schema<ExperimentOptions>& experimentSchema()
 			"frame_drop_rate", field(&E::frame_drop_rate),
 			"the probability that a frame's image is lost: the detector sees nothing on it (seeded)",
 			Range{0.0, 1.0, false, true});
-		return s;
-	}();
-	return schema;
+	});
 }
 
 const config::Schema<OutputOptions>& outputSchema()
 {
-	static const config::Schema<OutputOptions> schema = [] {
+	return config::schemaOnce<OutputOptions>("output", [](config::Schema<OutputOptions>& s) {
 		using O = OutputOptions;
-		config::Schema<O> s("output");
 		s.flag("rawlog", field(&O::rawlog), "<name>.rawlog, MRPT observations-only, gzip");
 		s.choice("images", field(&O::images), "camera images in the rawlog, as PNG files in <name>_Images/, or none");
 		s.integer(
@@ -87,9 +83,7 @@ const config::Schema<OutputOptions>& outputSchema()
 			if (!o.plots || o.csv) return std::nullopt;
 			return "plots = false when csv = false (the figures are drawn from trace.csv)";
 		});
-		return s;
-	}();
-	return schema;
+	});
 }
 
 }  // namespace tfservo::experiment

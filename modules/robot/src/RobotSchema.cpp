@@ -125,8 +125,7 @@ fs::path resolveUrdfFile(const std::string& urdf_file, const std::string& ini)
 
 const config::Schema<RobotOptions>& robotSchema()
 {
-	static const config::Schema<O> schema = [] {
-		config::Schema<O> s("robot");
+	return config::schemaOnce<O>("robot", [](config::Schema<O>& s) {
 		s.choice("model", field(&O::model), "the Afma6 gantry of the paper, or a serial arm from urdf_file");
 		s.custom(
 			"urdf_file", "", "a file name (empty with model = afma6)",
@@ -272,9 +271,7 @@ const config::Schema<RobotOptions>& robotSchema()
 					   gap + ")";
 			return std::nullopt;
 		});
-		return s;
-	}();
-	return schema;
+	});
 }
 
 }  // namespace tfservo::robot

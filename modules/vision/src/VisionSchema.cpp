@@ -93,9 +93,8 @@ std::optional<std::string> desiredFeatureOutsideImage(
 
 const config::Schema<CameraOptions>& cameraSchema()
 {
-	static const config::Schema<CameraOptions> schema = [] {
+	return config::schemaOnce<CameraOptions>("camera", [](config::Schema<CameraOptions>& s) {
 		using C = CameraOptions;
-		config::Schema<C> s("camera");
 		const std::string resolution_expected =
 			"2 integers [width height] (px), width in [" + std::to_string(kAprilTagMinWidth) + ", " +
 			std::to_string(kAprilTagMaxSide) + "], height in [" + std::to_string(kAprilTagMinHeight) + ", " +
@@ -154,17 +153,14 @@ const config::Schema<CameraOptions>& cameraSchema()
 			if (o.controller_intrinsics_error[0] > -1 && o.controller_intrinsics_error[1] > -1) return std::nullopt;
 			return std::string("errors of fx and fy above -100 % (the controller's K must stay invertible)");
 		});
-		return s;
-	}();
-	return schema;
+	});
 }
 
 const config::Schema<TargetOptions>& targetSchema()
 {
-	static const config::Schema<TargetOptions> schema = [] {
+	return config::schemaOnce<TargetOptions>("target", [](config::Schema<TargetOptions>& s) {
 		using T = TargetOptions;
 		using Invalid = config::Schema<T>::InvalidValue;
-		config::Schema<T> s("target");
 		s.choice(
 			"type", field(&T::type),
 			"an AprilTag (its centre, a point), a dark stripe (a line), or the AprilTag's 4 corners (4 points, 6 DOF)");
@@ -219,16 +215,13 @@ const config::Schema<TargetOptions>& targetSchema()
 			if (o.light_grey - o.dark_grey >= 20) return std::nullopt;
 			return "at least 20 grey levels below light_grey (" + formatDouble(o.light_grey) + ")";
 		});
-		return s;
-	}();
-	return schema;
+	});
 }
 
 const config::Schema<FeatureOptions>& featuresSchema()
 {
-	static const config::Schema<FeatureOptions> schema = [] {
+	return config::schemaOnce<FeatureOptions>("features", [](config::Schema<FeatureOptions>& s) {
 		using F = FeatureOptions;
-		config::Schema<F> s("features");
 		s.choice("source", field(&F::source), "render the image and run the detector, or project the target exactly");
 		s.custom(
 			"desired", "", "2 numbers (point, line) or 8 (corners)",
@@ -296,9 +289,7 @@ const config::Schema<FeatureOptions>& featuresSchema()
 			"noise_px", field(&F::noise_px),
 			"Gaussian noise (sd) on each measured pixel coordinate of a point or corners, either source",
 			Range::closed(0, 100), units::px);
-		return s;
-	}();
-	return schema;
+	});
 }
 
 }  // namespace tfservo::vision

@@ -424,4 +424,17 @@ class Schema
 	std::vector<Step> steps_;
 };
 
+/// A section's one schema: `describe(s)` adds its keys at the first use
+/// (once, thread-safe as any function-local static).
+template <class T, class Describe>
+const Schema<T>& schemaOnce(std::string section, Describe describe)
+{
+	static const Schema<T> schema = [&] {
+		Schema<T> s(std::move(section));
+		describe(s);
+		return s;
+	}();
+	return schema;
+}
+
 }  // namespace tfservo::config
