@@ -41,26 +41,15 @@ Matrix26d lineInteraction(double rho, double theta, const Eigen::Vector4d& plane
 
 Feature Feature::point(const Eigen::Vector2d& xy, const Eigen::Vector2d& xy_star, double Z, double Z_star)
 {
-	Feature f;
-	f.kind = FeatureKind::Point;
-	f.s = xy;
-	f.s_star = xy_star;
-	f.Z = Z;
-	f.Z_star = Z_star;
-	return f;
+	return {FeatureKind::Point, xy, xy_star, Z, Z_star};
 }
 
 Feature Feature::line(
 	const Eigen::Vector2d& rho_theta, const Eigen::Vector2d& rho_theta_star, const Eigen::Vector4d& plane,
 	const Eigen::Vector4d& plane_star)
 {
-	Feature f;
-	f.kind = FeatureKind::Line;
-	f.s = rho_theta;
-	f.s_star = rho_theta_star;
-	f.plane = plane;
-	f.plane_star = plane_star;
-	return f;
+	// A line has no depth: Z and Z_star keep their defaults.
+	return {FeatureKind::Line, rho_theta, rho_theta_star, 1.0, 1.0, plane, plane_star};
 }
 
 Eigen::Vector2d Feature::error() const

@@ -210,6 +210,15 @@ const SnsResultTpl<N>& SnsSolverTpl<N>::solve(
 		return result_;
 	};
 	if (!factor(free)) return infeasible(Vector::Zero());  // A rank deficient: no task
+	// The joint `sc` names, at the bound `qdot` passes, leaves the free set;
+	// false when none is named (no violated free joint: rounding only) or
+	// the joints left cannot keep the task.
+	auto saturate = [&](const Scaling& sc, const Vector& qdot) {
+		if (sc.joint < 0) return false;
+		qN_[sc.joint] = qdot[sc.joint] > box.hi[sc.joint] ? box.hi[sc.joint] : box.lo[sc.joint];
+		free &= static_cast<std::uint8_t>(~(1u << sc.joint));
+		return factor(free);
+	};
 
 	const bool secondary = qdot_2.squaredNorm() > 0.0;
 	Vector q = taskSolution(1.0);
@@ -237,17 +246,10 @@ const SnsResultTpl<N>& SnsSolverTpl<N>::solve(
 			best_q = sc.s * a + b;
 			saveFactors();
 		}
-		// No violated free joint: rounding only. Each pass that goes on
-		// saturates one of the free joints (the only ones scalingFactor
-		// names), so there are at most N passes; the same below.
-		bool done = sc.joint < 0;
-		if (!done)
-		{
-			qN_[sc.joint] = q[sc.joint] > box.hi[sc.joint] ? box.hi[sc.joint] : box.lo[sc.joint];
-			free &= static_cast<std::uint8_t>(~(1u << sc.joint));
-			done = !factor(free);
-		}
-		if (done)
+		// Each pass that goes on saturates one of the free joints (the only
+		// ones scalingFactor names), so there are at most N passes; the same
+		// below.
+		if (!saturate(sc, q))
 		{
 			// No joint left to keep the task exact: the best set, scaled.
 			if (!(best_s > 0.0)) return infeasible(unconstrained);
@@ -286,14 +288,7 @@ const SnsResultTpl<N>& SnsSolverTpl<N>::solve(
 				best2_free = free;
 				best2_q = sc.s * a + b;
 			}
-			bool done = sc.joint < 0;
-			if (!done)
-			{
-				qN_[sc.joint] = candidate[sc.joint] > box.hi[sc.joint] ? box.hi[sc.joint] : box.lo[sc.joint];
-				free &= static_cast<std::uint8_t>(~(1u << sc.joint));
-				done = !factor(free);
-			}
-			if (done)
+			if (!saturate(sc, candidate))
 			{
 				free = best2_free;
 				q = best2_q;
