@@ -7,6 +7,7 @@
 #include <tfservo/executors/ClusterExecutor.h>
 #include <tfservo/experiment/OutputFolder.h>
 
+#include <algorithm>
 #include <climits>
 #include <cstdio>
 #include <cstdlib>
@@ -118,21 +119,26 @@ void CampaignApp::initialize(int argc, const char** argv)
 	TCLAP::ValueArg<std::string> backend(
 		"", "backend", backends + "; default local", false, "local", executors::executorNames(), cmd);
 	const BackendOptions backend_options(cmd);
-	TCLAP::ValueArg<std::string> collect(
-		"", "collect", "merge the records of a cluster campaign's finished runs in DIR into its tables", false, "",
-		"DIR", cmd);
-	TCLAP::ValueArg<std::string> report_only(
-		"", "report-only",
-		"write campaign.csv, report.md and report.html of the campaign folder DIR again from its records (a campaign "
-		"run here, collected from a cluster, or run by tfservo.run_planned)",
-		false, "", "DIR", cmd);
-	TCLAP::ValueArg<std::string> cluster_task(
-		"", "cluster-task",
-		"run this array task's runs of the cluster submission in DIR (the job array's script does; the task's index "
-		"from its batch system, SLURM_ARRAY_TASK_ID for Slurm)",
-		false, "", "DIR", cmd);
-	TCLAP::ValueArg<std::string> slurm_task(
-		"", "slurm-task", "--cluster-task DIR, as earlier job scripts say it", false, "", "DIR", cmd);
+	// The modes that work on a campaign folder DIR instead of a file.
+	struct FolderMode
+	{
+		Mode mode;
+		const char* option;
+		const char* doc;
+	};
+	const FolderMode folder_modes[] = {
+		{Mode::Collect, "collect", "merge the records of a cluster campaign's finished runs in DIR into its tables"},
+		{Mode::ReportOnly, "report-only",
+		 "write campaign.csv, report.md and report.html of the campaign folder DIR again from its records (a "
+		 "campaign run here, collected from a cluster, or run by tfservo.run_planned)"},
+		{Mode::ClusterTask, "cluster-task",
+		 "run this array task's runs of the cluster submission in DIR (the job array's script does; the task's "
+		 "index from its batch system, SLURM_ARRAY_TASK_ID for Slurm)"},
+		{Mode::ClusterTask, "slurm-task", "--cluster-task DIR, as earlier job scripts say it"}};
+	std::vector<std::unique_ptr<TCLAP::ValueArg<std::string>>> folder_args;
+	for (const FolderMode& m : folder_modes)
+		folder_args.push_back(
+			std::make_unique<TCLAP::ValueArg<std::string>>("", m.option, m.doc, false, "", "DIR", cmd));
 	parseCommandLine(cmd, argc, argv);
 
 	if (jobs.getValue() < 1)
@@ -146,18 +152,16 @@ void CampaignApp::initialize(int argc, const char** argv)
 			max_jobs);
 	options_.quiet = quiet.getValue();
 	if (quiet.getValue()) setMinLoggingLevel(mrpt::system::LVL_ERROR);
-	const int modes = collect.isSet() + cluster_task.isSet() + slurm_task.isSet() + report_only.isSet();
-	if (modes > 0)
+	const auto given = [](const auto& arg) { return arg->isSet(); };
+	if (const auto set_mode = std::find_if(folder_args.begin(), folder_args.end(), given);
+		set_mode != folder_args.end())
 	{
-		if (ini.isSet() || modes != 1)
+		if (ini.isSet() || std::count_if(folder_args.begin(), folder_args.end(), given) != 1)
 			throw config::ConfigError(
 				"command line", "", "", "",
 				"--collect DIR, --cluster-task DIR or --report-only DIR alone, without a campaign file");
-		mode_ = collect.isSet() ? Mode::Collect : report_only.isSet() ? Mode::ReportOnly : Mode::ClusterTask;
-		options_.out_dir = collect.isSet()		  ? collect.getValue()
-						   : report_only.isSet()  ? report_only.getValue()
-						   : cluster_task.isSet() ? cluster_task.getValue()
-												  : slurm_task.getValue();
+		mode_ = folder_modes[set_mode - folder_args.begin()].mode;
+		options_.out_dir = (*set_mode)->getValue();
 		return;
 	}
 	if (!ini.isSet())

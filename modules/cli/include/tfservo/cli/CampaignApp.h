@@ -10,6 +10,7 @@
 /// whole campaign (nothing runs before it succeeds); run() runs it.
 
 #include <tfservo/campaign/CampaignPlan.h>
+#include <tfservo/cli/App.h>
 #include <tfservo/executors/CampaignOptions.h>
 #include <tfservo/executors/Executor.h>
 
@@ -20,17 +21,16 @@
 
 namespace tfservo::cli
 {
-class CampaignApp : public mrpt::system::COutputLogger
+class CampaignApp : public Command, public mrpt::system::COutputLogger
 {
    public:
 	CampaignApp();
-	/// Throws config::ConfigError (exit code 2) and ExitRequest (App.h).
-	void initialize(int argc, const char** argv);
+	void initialize(int argc, const char** argv) override;
 	/// Local, workers: 0 when every run was attempted, 130 when stopped by a
 	/// signal. A cluster: 0 once submitted; with --wait, the collect job's
 	/// code (130 when a signal stopped the following).
 	/// --collect: 0 when every run has a final record, 1 otherwise.
-	int run();
+	int run() override;
 
    private:
 	/// --out: every run's files fit in PATH_MAX (config::ConfigError, before

@@ -5,17 +5,17 @@
 /// limits; with no --q, at the [robot] q_init of the file (or the defaults).
 ///   tfservo-gantry [FILE.ini] [--q "[q1 ... qN]"]
 
+#include <tfservo/cli/App.h>
 #include <tfservo/robot/RobotOptions.h>
 
 namespace tfservo::cli
 {
-class GantryApp
+class GantryApp : public Command
 {
    public:
-	/// Throws config::ConfigError (exit code 2) and ExitRequest (App.h).
-	void initialize(int argc, const char** argv);
+	void initialize(int argc, const char** argv) override;
 	/// Prints the model at q; 0.
-	int run();
+	int run() override;
 
    private:
 	robot::RobotOptions options_;

@@ -2,17 +2,18 @@
 /// tfservo-plot as a class: the figures of a run folder, drawn with gnuplot.
 ///   tfservo-plot RUN_DIR [--gnuplot PATH]
 
+#include <tfservo/cli/App.h>
+
 #include <string>
 
 namespace tfservo::cli
 {
-class PlotApp
+class PlotApp : public Command
 {
    public:
-	/// Throws ExitRequest (App.h) for --help or a bad command line.
-	void initialize(int argc, const char** argv);
+	void initialize(int argc, const char** argv) override;
 	/// Draws the figures and prints their files; 0.
-	int run();
+	int run() override;
 
    private:
 	std::string run_dir_, gnuplot_;

@@ -7,6 +7,7 @@
 ///               [--no-images] [--gui [--gui-speed X]] [--quiet]
 ///               [--verbosity LEVEL] [--print-config]
 
+#include <tfservo/cli/App.h>
 #include <tfservo/experiment/Experiment.h>
 #include <tfservo/experiment/SignalStop.h>
 
@@ -23,17 +24,15 @@ class LiveView;
 
 namespace tfservo::cli
 {
-class RunApp : public mrpt::system::COutputLogger
+class RunApp : public Command, public mrpt::system::COutputLogger
 {
    public:
 	RunApp();
 
-	/// Throws config::ConfigError for bad input (exit code 2 in main) and
-	/// ExitRequest for --help or a bad command line.
-	void initialize(int argc, const char** argv);
+	void initialize(int argc, const char** argv) override;
 	/// Runs the experiment; returns the process exit code (0: the run
 	/// completed, whatever its status).
-	int run();
+	int run() override;
 
 	const experiment::ExperimentConfig& config() const { return *config_; }
 	const std::string& outputDirectory() const { return out_dir_; }

@@ -5,6 +5,7 @@
 ///                  [--size-m M] [--line-width-m M] [--page a4|letter|fit]
 ///                  [--out PREFIX]
 
+#include <tfservo/cli/App.h>
 #include <tfservo/render/PrintableTarget.h>
 #include <tfservo/vision/TargetOptions.h>
 
@@ -12,13 +13,12 @@
 
 namespace tfservo::cli
 {
-class TargetApp
+class TargetApp : public Command
 {
    public:
-	/// Throws config::ConfigError (exit code 2) and ExitRequest (App.h).
-	void initialize(int argc, const char** argv);
+	void initialize(int argc, const char** argv) override;
 	/// Writes PREFIX.svg and PREFIX.pdf and prints their names; 0.
-	int run();
+	int run() override;
 
    private:
 	vision::TargetOptions target_;
