@@ -639,6 +639,42 @@ TEST(JsonLines, KilledWriterLosesNoAppendedLine)
 		EXPECT_EQ(nlohmann::json::parse(lines[i])["i"].get<std::size_t>(), i);
 }
 
+TEST(JsonLines, AWriterOpeningBesideAnotherLosesNoneOfItsLines)
+{
+	// tfservo.run_planned's runs append to one runs.jsonl from processes of
+	// their own: a writer's start (it cuts a torn last line) must never cut
+	// the line another has just appended.
+	const fs::path path = scratch("shared.jsonl");
+	JsonLinesWriter(path.string(), true).close();
+	constexpr int kChildLines = 3000, kOpenings = 300;
+	const pid_t child = fork();
+	ASSERT_GE(child, 0);
+	if (child == 0)
+	{
+		JsonLinesWriter w(path.string(), false);
+		for (int i = 0; i < kChildLines; ++i) w.append("{\"child\": " + std::to_string(i) + "}");
+		w.close();
+		_exit(0);
+	}
+	for (int i = 0; i < kOpenings; ++i)
+	{
+		JsonLinesWriter w(path.string(), false);
+		w.append("{\"parent\": " + std::to_string(i) + "}");
+		w.close();
+	}
+	int status = 0;
+	waitpid(child, &status, 0);
+	ASSERT_TRUE(WIFEXITED(status) && WEXITSTATUS(status) == 0);
+	int child_lines = 0, parent_lines = 0;
+	for (const auto& line : readCompleteLines(path.string()))
+	{
+		const auto j = nlohmann::json::parse(line);
+		(j.contains("child") ? child_lines : parent_lines) += 1;
+	}
+	EXPECT_EQ(child_lines, kChildLines);
+	EXPECT_EQ(parent_lines, kOpenings);
+}
+
 TEST(JsonLines, AShortWriteReportsTheRealError)
 {
 	// A line that crosses the size limit is written in part, without an

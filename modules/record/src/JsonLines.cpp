@@ -1,6 +1,7 @@
 #include "tfservo/record/JsonLines.h"
 
 #include <fcntl.h>
+#include <sys/file.h>
 #include <sys/stat.h>
 #include <unistd.h>
 
@@ -29,18 +30,42 @@ off_t completeSize(int fd)
 	while (end > 0 && pread(fd, &c, 1, end - 1) == 1 && c != '\n') --end;
 	return end;
 }
+
+/// flock(2) on `fd` for a scope. Writers of other processes may share the
+/// file (tfservo.run_planned's runs): their appends hold it shared, the cut
+/// of a torn line exclusive, so that no cut takes a line appended meanwhile.
+/// Best effort: a file system without locks leaves the writes unlocked.
+class FileLock
+{
+   public:
+	FileLock(int fd, int operation) : fd_(fd)
+	{
+		while (flock(fd_, operation) != 0 && errno == EINTR)
+		{}
+	}
+	~FileLock() { flock(fd_, LOCK_UN); }
+	FileLock(const FileLock&) = delete;
+	FileLock& operator=(const FileLock&) = delete;
+
+   private:
+	int fd_;
+};
 }  // namespace
 
 JsonLinesWriter::JsonLinesWriter(const std::string& path, bool truncate) : path_(path)
 {
 	fd_ = ::open(path.c_str(), O_RDWR | O_CREAT | O_APPEND | O_CLOEXEC | O_NOFOLLOW | (truncate ? O_TRUNC : 0), 0644);
 	if (fd_ < 0) throw failure(path, "cannot open for appending");
-	const off_t complete = completeSize(fd_);
-	if (complete < 0 || ftruncate(fd_, complete) != 0)
 	{
-		const auto e = failure(path, "cannot cut off a torn last line");
-		::close(fd_);
-		throw e;
+		const FileLock exclusive(fd_, LOCK_EX);
+		struct stat st;
+		const off_t complete = completeSize(fd_);
+		if (complete < 0 || fstat(fd_, &st) != 0 || (complete < st.st_size && ftruncate(fd_, complete) != 0))
+		{
+			const auto e = failure(path, "cannot cut off a torn last line");
+			::close(fd_);
+			throw e;
+		}
 	}
 	// Until the thread is parked on wake_, its start-up may hold the
 	// allocator's locks (AddressSanitizer's has no fork handler): a fork
@@ -61,6 +86,7 @@ void JsonLinesWriter::append(const std::string& line)
 	const std::string text = line + "\n";
 	std::lock_guard<std::mutex> lock(mutex_);
 	if (!error_.empty()) throw std::runtime_error(error_);
+	const FileLock shared(fd_, LOCK_SH);
 	// O_APPEND puts it at the end. A short write (a full disk, a size
 	// limit) sets no errno: the rest is written again, which completes the
 	// line or fails with the real reason (a torn line is cut off on reopening).
