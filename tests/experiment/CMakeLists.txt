@@ -13,6 +13,10 @@ tfservo_add_test(test_feature_accuracy.cpp LIBS tfservo::experiment)
 tfservo_add_test(test_feature_tracking.cpp LIBS tfservo::experiment)
 # The shipped arms in closed loop, one run against KDL's kinematics.
 tfservo_add_test(test_arms.cpp LIBS tfservo::experiment urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
+# The examples of CONTRIBUTING.md's recipes, run as they say: "Add a robot"'s
+# toy arm (tests/data/urdf/toy_arm.urdf) in closed loop, against urdfdom's
+# limits and KDL's camera pose.
+tfservo_add_test(test_recipes.cpp LIBS tfservo::experiment urdfdom::urdfdom_model ${orocos_kdl_LIBRARIES})
 tfservo_add_test(test_perturbations.cpp LIBS tfservo::experiment)
 # The joint-space keys of [controller] on the gantry and the arms.
 tfservo_add_test(test_joint_keys.cpp LIBS tfservo::experiment)

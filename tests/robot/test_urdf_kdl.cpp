@@ -25,12 +25,17 @@ namespace
 {
 const std::string kRobots = TFSERVO_SOURCE_DIR "/share/tfservo/robots/";
 
-/// Every arm of the tests: the four shipped ones and the made-up one with a
+/// Every arm of the tests: the four shipped ones, the made-up one with a
 /// prismatic and a continuous joint, fixed joints between moving ones and
-/// tilted axes.
+/// tilted axes, and the toy arm of CONTRIBUTING.md's "Add a robot" recipe
+/// (added here as the recipe says).
 const std::vector<std::string> kArms = {
-	kRobots + "viper850.urdf", kRobots + "ur5e.urdf", kRobots + "panda.urdf", kRobots + "iiwa14.urdf",
-	TFSERVO_SOURCE_DIR "/tests/data/urdf/mixed7.urdf"};
+	kRobots + "viper850.urdf",
+	kRobots + "ur5e.urdf",
+	kRobots + "panda.urdf",
+	kRobots + "iiwa14.urdf",
+	TFSERVO_SOURCE_DIR "/tests/data/urdf/mixed7.urdf",
+	TFSERVO_SOURCE_DIR "/tests/data/urdf/toy_arm.urdf"};
 
 /// A camera mounted as calibrated cameras are on an arm's flange: turned by
 /// about -90 deg about z, a few mm off (docs/robots.md, Viper 850).
@@ -208,10 +213,12 @@ TEST(Manipulability, GradientIsZeroWhereTwoSingularValuesAreZero)
 
 TEST(DetJ, GradientEqualsCentralDifferencesOfKdlsDeterminant)
 {
-	for (const std::string& file : {kRobots + "viper850.urdf", kRobots + "ur5e.urdf"})
+	for (const std::string& file : kArms)
 	{
 		SCOPED_TRACE(file);
 		ArmAndKdl m(file);
+		// det J is a 6-joint arm's (square J); 7 joints have none (below).
+		if (m.arm.jointCount() != 6) continue;
 		std::mt19937 rng(10);
 		double worst = 0, det_err = 0;
 		for (int k = 0; k < 1000; ++k)
