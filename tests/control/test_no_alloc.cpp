@@ -9,10 +9,12 @@
 
 #include <atomic>
 #include <cstdlib>
+#include <memory>
 #include <new>
 
 #include "helpers.h"
 #include "seven_joints.h"
+#include "user_costs.h"
 
 namespace
 {
@@ -51,6 +53,7 @@ struct Strategy
 	JointLimitAvoidance avoidance = {JointCost::Thresholds};
 	Projection projection = Projection::Classic;
 	LimitMode limits = LimitMode::Soft;
+	std::shared_ptr<const UserCost> user_cost = nullptr;  ///< made before the counting
 };
 
 /// Returns how many steps SNS had to limit (saturate or scale).
@@ -65,6 +68,7 @@ int expectNoAllocation(const Task& task, InteractionMode mode, Strategy s = {})
 	p.target_motion = TargetMotion::Kalman;
 	p.projection = s.projection;
 	p.limits = s.limits;
+	p.secondary.user_cost = s.user_cost;
 	// Tight speed limits: SNS saturates and scales.
 	MotionBoundsTpl<N> bounds;
 	bounds.dq_max.setConstant(0.02);
@@ -172,5 +176,26 @@ TEST(NoAllocation, SevenJointStepsOfEveryStrategy)
 			expectNoAllocation<7>(
 				*t, InteractionMode::Current, {{JointCost::Thresholds}, Projection::Classic, LimitMode::Sns}),
 			5);
+	}
+}
+
+TEST(NoAllocation, StepsWithAUserCost)
+{
+	Task point_line;
+	point_line.add(Feature::point({0.2, -0.1}, {0, 0}, 1.0, 1.0));
+	point_line.add(Feature::line({0.1, 0.3}, {0, M_PI / 2}, {0, 0.2, 1, -1}, {0, 0, 1, -1}));
+	const std::shared_ptr<const UserCost> barrier = std::make_shared<test::BarrierUserCost>(0.01);
+	for (JointCost joint : {JointCost::None, JointCost::Thresholds})
+	{
+		expectNoAllocation(
+			point_line, InteractionMode::Current, {{joint}, Projection::Classic, LimitMode::Soft, barrier});
+		expectNoAllocation(
+			point_line, InteractionMode::Current, {{joint}, Projection::Large, LimitMode::Soft, barrier});
+		EXPECT_GT(
+			expectNoAllocation(
+				point_line, InteractionMode::Current, {{joint}, Projection::Classic, LimitMode::Sns, barrier}),
+			5);
+		expectNoAllocation<7>(
+			point_line, InteractionMode::Mean, {{joint}, Projection::Classic, LimitMode::Soft, barrier});
 	}
 }

@@ -22,6 +22,8 @@ std::string strategyName(const ControllerParamsCommon& p)
 	std::string s = toString(p.jointLimitAvoidance());
 	if (p.velocity_term == VelocityTerm::Marey && p.marey.variant != MareyVariant::Continuous)
 		s += std::string(" (") + toString(p.marey.variant) + ")";
+	// A record must not name a shipped cost alone when a user's cost ran too.
+	if (p.secondary.user_cost) s += " + user:" + p.secondary.user_cost->name();
 	if (p.projection == Projection::Large) s += " + large";
 	if (p.limits == LimitMode::Sns) s += " + sns";
 	if (p.limits == LimitMode::MoveitServo) s += " + moveit_servo";
@@ -106,6 +108,12 @@ void validateController(
 			std::string("controller parameters secondary.joint = ") + toString(p.secondary.joint) +
 			" and velocity_term = " + toString(p.velocity_term) + ", expected one of the secondary words " +
 			enumChoices<JointLimitAvoidance>() + " (a cost or a velocity term, not both)");
+	if (p.secondary.user_cost && p.velocity_term != VelocityTerm::None)
+		throw std::invalid_argument(
+			"controller parameter secondary.user_cost needs a secondary cost word (" + enumChoices<JointCost>() +
+			"), not a velocity term (marey)");
+	if (p.secondary.user_cost && p.secondary.user_cost->name().empty())
+		throw std::invalid_argument("controller parameter secondary.user_cost has no name, which the records need");
 	if (p.limits == LimitMode::Sns && (p.projection != Projection::Classic || p.velocity_term != VelocityTerm::None))
 		throw std::invalid_argument(
 			"controller parameter limits = sns needs projection = classic and a secondary cost, no velocity term "
@@ -306,6 +314,9 @@ const StepReportTpl<N>& TaskFunctionControllerTpl<N>::step(const Task& task, con
 	// operator) and the cost h_s, g_s, d(g_s)/dt of eq. (22).
 	r_.sigma = projector_.compute(r_.H, r_.error, r_.I_WpW, r_.P);
 	r_.cost = secondary_.evaluate(robot.q, t, robot.det_J, robot.ddet_dq);
+	// The shipped costs are finite on valid inputs; a user's may not be.
+	if (secondary_.hasUserCost() && !(std::isfinite(r_.cost.h) && r_.cost.g.allFinite() && r_.cost.dg_dt.allFinite()))
+		return fail(StepStatus::NumericalFailure, "h_s, g_s or d(g_s)/dt (a user cost, not finite)");
 
 	// 5. Section 4.2: the feature motion the robot did not cause, beyond the
 	// H qdot of eq. (2).

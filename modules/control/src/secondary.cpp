@@ -108,6 +108,13 @@ CostValueTpl<N> SecondaryTaskTpl<N>::evaluate(const Vector& q, double t, double 
 	}
 	// Eq. (22).
 	if (p_.singularity_K != 0.0) c += p_.singularity_K * singularityCost<N>(det, ddet_dq, p_.singularity_epsilon);
+	if (p_.user_cost)
+	{
+		// The Refs view these fixed-size vectors: no copy, no allocation.
+		CostValueTpl<N> u;
+		u.h = p_.user_cost->evaluate(q, t, lim_.q_min, lim_.q_max, u.g, u.dg_dt);
+		c += u;
+	}
 	return c;
 }
 

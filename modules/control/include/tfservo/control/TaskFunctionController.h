@@ -233,15 +233,17 @@ using ControllerParamsX = ControllerParamsTpl<Eigen::Dynamic>;
 template <int N>
 void taskFunctionLaw(const TaskFactorizationTpl<N>& f, StepReportTpl<N>& r);
 
-/// The redundancy strategy in words: the secondary word, then "+ large",
-/// "+ sns" and "+ moveit_servo" when set, marey's variant when not the
-/// default (e.g. "thresholds", "marey + large", "marey (visp_3.5) + large",
-/// "none + sns", "none + moveit_servo").
+/// The redundancy strategy in words: the secondary word, marey's variant
+/// when not the default, "+ user:<name>" with a user cost, then "+ large",
+/// "+ sns" and "+ moveit_servo" when set (e.g. "thresholds", "marey +
+/// large", "marey (visp_3.5) + large", "none + user:barrier + sns", "none +
+/// moveit_servo").
 std::string strategyName(const ControllerParamsCommon& p);
 
 /// Throws std::invalid_argument naming the first parameter out of its range
 /// (the ranges of the [controller] and [kalman] sections, a joint-limit
-/// avoidance of JointLimitAvoidance's words, limits finite with
+/// avoidance of JointLimitAvoidance's words, a named user cost with no
+/// velocity term, limits finite with
 /// q_min < q_max, dq_max > 0 and finite for limits = sns, period > 0).
 template <int N>
 void validateController(

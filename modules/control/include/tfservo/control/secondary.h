@@ -4,9 +4,12 @@
 /// by eq. (5)-(6). SI units (m, rad, s) throughout.
 
 #include <tfservo/control/default_joints.h>
+#include <tfservo/control/user_cost.h>
 #include <tfservo/core/SingularityMeasure.h>
 #include <tfservo/core/enum_names.h>
 #include <tfservo/core/joints.h>
+
+#include <memory>
 
 namespace tfservo::control
 {
@@ -92,9 +95,12 @@ struct SecondaryParams
 	/// What the robot reports as det in singularityCost(): det J, or the
 	/// manipulability (any joint count).
 	SingularityMeasure singularity_measure = SingularityMeasure::Det;
+	/// A cost of the user's own added to h_s (user_cost.h); none by default.
+	std::shared_ptr<const UserCost> user_cost;
 };
 
-/// Eq. (22): h_s = h_joint + K h_sing. Holds the start (q0, t0) that the
+/// Eq. (22): h_s = h_joint + K h_sing, plus h_user when the user gave a
+/// cost (user_cost.h). Holds the start (q0, t0) that the
 /// velocity specification needs.
 template <int N>
 class SecondaryTaskTpl
@@ -113,6 +119,8 @@ class SecondaryTaskTpl
 
 	CostValueTpl<N> evaluate(const Vector& q, double t, double det, const Vector& ddet_dq) const;
 
+	/// Whether evaluate() calls a user cost, whose result step() checks.
+	bool hasUserCost() const { return p_.user_cost != nullptr; }
 	const SecondaryParams& params() const { return p_; }
 	const JointLimitsTpl<N>& limits() const { return lim_; }
 
