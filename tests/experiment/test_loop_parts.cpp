@@ -22,8 +22,14 @@
 ///   closed form (q += dt qdot) and asks the model only for kinematics,
 ///   follows the simulated robot's ideal servo to 1e-9;
 /// - a wall clock that paces frames at their period: the same frames, each
-///   started no earlier than its time.
-/// A plant of the wrong joint count is refused with the counts named.
+///   started no earlier than its time;
+/// - a task on one corner of the tag as a point (2 rows, from a corners
+///   measurement): its interaction matrix is the corner's (a finite
+///   difference of the projection), and the run brings that corner to its
+///   goal pixel (the pinhole projection of the recorded poses), recorded
+///   with the task's own columns.
+/// A plant of the wrong joint count is refused with the counts named, a
+/// task whose features the image overlay cannot draw with both counts.
 
 #include <tfservo/experiment/Clock.h>
 #include <tfservo/experiment/Experiment.h>
@@ -32,6 +38,7 @@
 #include <tfservo/experiment/Plant.h>
 #include <tfservo/experiment/RunAccumulator.h>
 #include <tfservo/experiment/VisualTask.h>
+#include <tfservo/record/TraceReader.h>
 #include <tfservo/robot/Robot.h>
 #include <tfservo/test/scratch.h>
 #include <tfservo/vision/projection.h>
@@ -41,6 +48,7 @@
 
 #include <chrono>
 #include <cmath>
+#include <filesystem>
 #include <thread>
 #include <vector>
 
@@ -352,6 +360,48 @@ class WallClock final : public experiment::Clock
 	std::chrono::steady_clock::time_point start_;
 	std::vector<double>& started_;
 };
+
+/// The tag's first corner alone, as a point (2 rows) at its goal of the
+/// configuration's corners, at its measured depth: what a corners
+/// measurement gives.
+class OneCornerTask final : public experiment::VisualTask
+{
+   public:
+	explicit OneCornerTask(const ExperimentConfig& c)
+		: goal_(c.features.desiredCorners(c.target.size_m)), s_star_(goal_.s[0]), K_(c.camera.controllerIntrinsics())
+	{}
+	const control::TaskVector& desired() const override { return s_star_; }
+	void build(const vision::FeatureMeasurement& m, control::Task& task) const override
+	{
+		task.clear();
+		// A goal's depth the file does not give (desired, not desired_pose) is the current one.
+		const double Z = m.corner_depth_m[0], Z_star = goal_.depth_m[0];
+		task.add(control::Feature::point(m.corners[0], goal_.s[0], Z, std::isnan(Z_star) ? Z : Z_star));
+	}
+	control::TaskVector recorded(const vision::FeatureMeasurement& m) const override { return m.corners[0]; }
+	void imageError(FrameRecord& f) const override { f.err_px = std::hypot(K_.fx * f.error[0], K_.fy * f.error[1]); }
+
+   private:
+	vision::FeatureOptions::Corners goal_;
+	control::TaskVector s_star_;
+	vision::Intrinsics K_;
+};
+
+/// The six-DOF corners task from the Table 1 start, exactly projected.
+ExperimentConfig cornersConfig(std::vector<std::string> overrides = {})
+{
+	overrides.push_back("features.source=projection");
+	return ExperimentConfig::load(
+		std::string(TFSERVO_SOURCE_DIR) + "/ini/strategies/corners_classic_thresholds.ini", overrides);
+}
+
+/// The tag's first corner (libapriltag's (-1, +1)) in the camera, from the
+/// base's camera and target poses.
+Eigen::Vector3d firstCorner(const Eigen::Isometry3d& fMc, const Eigen::Isometry3d& fMt, double size_m)
+{
+	const double h = 0.5 * size_m;
+	return fMc.inverse() * fMt * Eigen::Vector3d(-h, h, 0);
+}
 }  // namespace
 
 TEST(LoopSeams, AReplayedSourceGivesTheRunItsMeasurementsCameFrom)
@@ -422,4 +472,138 @@ TEST(LoopSeams, APlantOfOtherJointsIsRefusedWithBothCounts)
 		EXPECT_NE(std::string(e.what()).find("the plant given has 7 joints; [robot] has 6"), std::string::npos)
 			<< e.what();
 	}
+}
+
+TEST(LoopSeams, ATaskOnOneCornerGivesThatCornersInteractionMatrix)
+{
+	const ExperimentConfig c = cornersConfig();
+	const Eigen::Isometry3d fMc = experiment::SimulatedPlant(c).sense().fMc;
+	experiment::SimulatedSource source(c, fMc);
+	const vision::FeatureMeasurement& m = source.measure({0.0, fMc});
+	ASSERT_TRUE(m.found);
+	ASSERT_TRUE(source.targetPose());
+	const Eigen::Isometry3d fMt = *source.targetPose();
+	const OneCornerTask one(c);
+	control::Task task;
+	one.build(m, task);
+	ASSERT_EQ(task.rows(), one.desired().size());
+	const control::Feature& f = task[0];
+	const Eigen::Vector3d P = firstCorner(fMc, fMt, c.target.size_m);
+	EXPECT_TRUE(f.s.isApprox(P.head<2>() / P.z(), 1e-12));
+	EXPECT_NEAR(f.Z, P.z(), 1e-12);
+	// L at the feature's s and depth, against the corner's motion in the
+	// image when the camera moves along each axis of its twist (v, omega):
+	// a central difference of the projection.
+	const control::Matrix26d L = control::pointInteraction(f.s[0], f.s[1], f.Z);
+	const double d = 1e-6;
+	for (int j = 0; j < 6; ++j)
+	{
+		auto seen = [&](double step) {
+			Eigen::Isometry3d cMc = Eigen::Isometry3d::Identity();
+			if (j < 3)
+				cMc.translation()[j] = step;
+			else
+				cMc.linear() = Eigen::AngleAxisd(step, Eigen::Vector3d::Unit(j - 3)).toRotationMatrix();
+			const Eigen::Vector3d Q = cMc.inverse() * P;
+			return Eigen::Vector2d(Q.head<2>() / Q.z());
+		};
+		const Eigen::Vector2d rate = (seen(d) - seen(-d)) / (2 * d);
+		EXPECT_NEAR(L(0, j), rate[0], 1e-7) << j;
+		EXPECT_NEAR(L(1, j), rate[1], 1e-7) << j;
+	}
+}
+
+TEST(LoopSeams, ATaskOnOneCornerBringsThatCornerToItsGoal)
+{
+	const ExperimentConfig c = cornersConfig({"output.images=none", "output.scene3d=true"});
+	const std::filesystem::path out = tfservo::test::scratch("one_corner_task");
+	mrpt::system::COutputLogger log;
+	experiment::LoopParts parts;
+	parts.task = std::make_unique<OneCornerTask>(c);
+	experiment::ExperimentSession session(c, out.string(), nullptr, log, std::move(parts));
+	FrameRecord first, last;
+	for (bool more = true; more;)
+	{
+		more = session.step();
+		last = session.lastFrame().frame;
+		if (last.k == 0) first = last;
+	}
+	const experiment::RunSummary s = session.finish();
+	ASSERT_EQ(s.status, RunStatus::Converged) << s.error;
+	// Where the camera saw that corner at the end, by the pinhole model.
+	const vision::Intrinsics& K = c.camera.intrinsics;
+	const Eigen::Vector3d P = firstCorner(last.fMc, last.fMt, c.target.size_m);
+	const Eigen::Vector2d pixel(K.cx + K.fx * P.x() / P.z(), K.cy + K.fy * P.y() / P.z());
+	const Eigen::Vector2d goal = K.pixel(c.features.desiredCorners(c.target.size_m).s[0]);
+	EXPECT_LT((pixel - goal).norm(), c.experiment.stop_error_px);
+	// It went there: it started far from it.
+	const Eigen::Vector3d P0 = firstCorner(first.fMc, first.fMt, c.target.size_m);
+	EXPECT_GT((K.pixel(P0.head<2>() / P0.z()) - goal).norm(), 20 * c.experiment.stop_error_px);
+	// The record has the task's features, that corner, not the type's four.
+	const record::TraceReader trace((out / "trace.csv").string());
+	ASSERT_EQ(trace.rows(), static_cast<std::size_t>(s.frames));
+	for (const char* column : {"s1", "s2", "sd1", "sd2"}) EXPECT_TRUE(trace.hasColumn(column)) << column;
+	EXPECT_FALSE(trace.hasColumn("s3"));
+	EXPECT_NEAR(trace.column("s1").back(), P.x() / P.z(), 1e-12);
+	EXPECT_NEAR(trace.column("s2").back(), P.y() / P.z(), 1e-12);
+	EXPECT_TRUE(std::filesystem::is_regular_file(out / (c.experiment.name + ".3Dscene")));
+}
+
+TEST(LoopSeams, ATaskTheOverlayCannotDrawIsRefusedWithBothCounts)
+{
+	const ExperimentConfig c = cornersConfig({"output.images=external", "output.overlay=true"});
+	experiment::LoopParts parts;
+	parts.task = std::make_unique<OneCornerTask>(c);
+	mrpt::system::COutputLogger log;
+	try
+	{
+		experiment::ExperimentSession session(
+			c, tfservo::test::scratch("one_corner_overlay").string(), nullptr, log, std::move(parts));
+		FAIL() << "an overlay of four corners was drawn for one";
+	}
+	catch (const experiment::RunError& e)
+	{
+		EXPECT_NE(
+			std::string(e.what()).find("the task given has 2 features; [target] type = corners has 8"),
+			std::string::npos)
+			<< e.what();
+	}
+}
+
+TEST(LoopSeams, ATaskThatRecordsOtherFeaturesThanItsGoalFailsTheRunNamingBoth)
+{
+	/// The corner and its neighbour recorded, the corner's goal alone.
+	class Miscounted final : public experiment::VisualTask
+	{
+	   public:
+		explicit Miscounted(const ExperimentConfig& c) : one_(c) {}
+		const control::TaskVector& desired() const override { return one_.desired(); }
+		void build(const vision::FeatureMeasurement& m, control::Task& task) const override { one_.build(m, task); }
+		control::TaskVector recorded(const vision::FeatureMeasurement& m) const override
+		{
+			control::TaskVector s(4);
+			s << m.corners[0], m.corners[1];
+			return s;
+		}
+		void imageError(FrameRecord& f) const override { one_.imageError(f); }
+
+	   private:
+		OneCornerTask one_;
+	};
+	const ExperimentConfig c = cornersConfig();
+	experiment::LoopParts parts;
+	parts.task = std::make_unique<Miscounted>(c);
+	mrpt::system::COutputLogger log;
+	experiment::ExperimentSession session(c, "", nullptr, log, std::move(parts));
+	try
+	{
+		session.step();
+		FAIL() << "4 features recorded under 2 columns";
+	}
+	catch (const experiment::RunError& e)
+	{
+		EXPECT_NE(std::string(e.what()).find("the task recorded 4 features; its desired() has 2"), std::string::npos)
+			<< e.what();
+	}
+	EXPECT_EQ(session.finish().status, RunStatus::Error);
 }

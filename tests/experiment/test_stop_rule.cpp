@@ -109,6 +109,18 @@ TEST(StopRule, ALineAlsoNeedsTheThetaError)
 	EXPECT_EQ(statusOf(r, f), RunStatus::Running);
 }
 
+TEST(StopRule, ATaskThatGivesAThetaErrorNeedsItToo)
+{
+	// A task of the caller's (LoopParts::task) under a point's rule.
+	experiment::StopRule r = pointRule();
+	r.error_theta_rad = 0.01;
+	FrameFacts f = converging();
+	f.err_theta_rad = 0.02;
+	EXPECT_EQ(statusOf(r, f), RunStatus::Running);
+	f.err_theta_rad = 0.005;
+	EXPECT_EQ(statusOf(r, f), RunStatus::Converged);
+}
+
 TEST(StopRule, TargetLostAfterMoreThanLostFramesMax)
 {
 	const experiment::StopRule r = pointRule();

@@ -35,6 +35,9 @@ bool isLine(const ExperimentConfig& c) { return c.target.type == vision::TargetT
 
 bool isCorners(const ExperimentConfig& c) { return c.target.type == vision::TargetType::Corners; }
 
+/// The feature rows of [target] type's task: the point or line, or the four corners.
+int configuredFeatures(const ExperimentConfig& c) { return isCorners(c) ? 8 : 2; }
+
 bool manipulability(const ExperimentConfig& c)
 {
 	return c.controller.secondary.singularity_measure == SingularityMeasure::Manipulability;
@@ -159,13 +162,14 @@ std::string recordFailure(const ExperimentConfig& c, const std::string& out_dir,
 class Recorder
 {
    public:
-	Recorder(const ExperimentConfig& c, const std::string& out_dir, mrpt::Clock::time_point start)
+	/// `feature_count`: the task's features (s, s*), which may not be [target] type's.
+	Recorder(const ExperimentConfig& c, const std::string& out_dir, mrpt::Clock::time_point start, int feature_count)
 		: config_(c), start_(start)
 	{
 		if (out_dir.empty()) return;  // a summary-only run records nothing
 		if (c.output.csv)
 		{
-			const record::TraceLayout layout = traceLayout(c);
+			const record::TraceLayout layout = traceLayout(c, feature_count);
 			trace_ = std::make_unique<record::TraceWriter>(
 				(fs::path(out_dir) / "trace.csv").string(), layout.feature_count, layout.task_scale, layout.limits,
 				layout.manipulability);
@@ -176,7 +180,15 @@ class Recorder
 				(fs::path(out_dir) / (c.experiment.name + ".rawlog")).string(), c.output.images, c.camera.toTCamera());
 			rawlog_->writeComment(c.effectiveIni(), start);
 			if (c.output.overlay && c.output.images != record::ImageStorage::None)
+			{
+				// The overlay draws s* as [target] type's features.
+				if (feature_count != configuredFeatures(c))
+					throw std::invalid_argument(
+						"the task given has " + std::to_string(feature_count) + " features; [target] type = " +
+						toString(c.target.type) + " has " + std::to_string(configuredFeatures(c)) +
+						", which the image overlay draws: set [output] overlay = false or images = none");
 				overlay_ = std::make_unique<viz::OverlayPainter>(runSetup(c));
+			}
 		}
 		if (c.output.scene3d)
 		{
@@ -239,7 +251,7 @@ struct ExperimentSession::Impl
 	std::unique_ptr<Clock> clock;
 	std::unique_ptr<Plant> plant;
 	std::unique_ptr<FeatureSource> source;
-	std::unique_ptr<VisualTask> visual_task = makeVisualTask(c);
+	std::unique_ptr<VisualTask> visual_task;
 	std::unique_ptr<ControlLaw> controller = makeControlLaw(c);
 	Recorder recorder;
 	StopRule stop_rule = stopRule(c);
@@ -275,7 +287,8 @@ struct ExperimentSession::Impl
 		  plant(givenPlant(c, parts)),
 		  // The target is placed from the camera's first pose (pose_frame = camera_init).
 		  source(parts.source ? std::move(parts.source) : std::make_unique<SimulatedSource>(c, plant->sense().fMc)),
-		  recorder(c, out_dir, mrpt::Clock::now())
+		  visual_task(parts.task ? std::move(parts.task) : makeVisualTask(c)),
+		  recorder(c, out_dir, mrpt::Clock::now(), static_cast<int>(visual_task->desired().size()))
 	{
 		summary.name = c.experiment.name;
 		summary.status = RunStatus::Running;
@@ -372,6 +385,17 @@ struct ExperimentSession::Impl
 		}
 		f.found = m->found;
 		f.s = visual_task->recorded(*m);
+		requireFeatures("recorded", f.s.size());
+	}
+
+	/// A task's features are as many as its desired() ones, each frame: the
+	/// record's columns are sized by them.
+	void requireFeatures(const char* what, Eigen::Index n) const
+	{
+		if (n != f.s_star.size())
+			throw std::logic_error(
+				"frame " + std::to_string(k) + ": the task " + what + " " + std::to_string(n) +
+				" features; its desired() has " + std::to_string(f.s_star.size()));
 	}
 
 	/// The task of the measurement, and the controller's step on what it
@@ -380,6 +404,7 @@ struct ExperimentSession::Impl
 	{
 		f.lost_frames = 0;
 		visual_task->build(*m, task);
+		requireFeatures("built", task.rows());
 		const Plant::Reading reading = plant->read();
 		const ControlLaw::Result r = controller->step(task, reading.kinematics, reading.q, plant->appliedRates(), f.t);
 		f.error = r.error;
@@ -534,10 +559,12 @@ const RunSummary& ExperimentSession::summary() const { return impl_->summary; }
 
 viz::FrameView ExperimentSession::lastFrame() const { return {impl_->f, *impl_->m, impl_->source->image()}; }
 
-record::TraceLayout traceLayout(const ExperimentConfig& c)
+record::TraceLayout traceLayout(const ExperimentConfig& c) { return traceLayout(c, configuredFeatures(c)); }
+
+record::TraceLayout traceLayout(const ExperimentConfig& c, int feature_count)
 {
 	// task_scale only with sns or moveit_servo: the other traces keep their columns.
-	return {isCorners(c) ? 8 : 2, c.controller.limits != control::LimitMode::Soft, c.robot.limits, manipulability(c)};
+	return {feature_count, c.controller.limits != control::LimitMode::Soft, c.robot.limits, manipulability(c)};
 }
 
 viz::RunSetup runSetup(const ExperimentConfig& c)

@@ -26,6 +26,7 @@
 #include <tfservo/experiment/RunSummary.h>
 #include <tfservo/experiment/SignalStop.h>
 #include <tfservo/experiment/StopRule.h>
+#include <tfservo/experiment/VisualTask.h>
 #include <tfservo/record/TraceColumns.h>
 #include <tfservo/vision/FeatureMeasurement.h>
 #include <tfservo/viz/FrameView.h>
@@ -49,16 +50,22 @@ struct RunError : std::runtime_error
 	using std::runtime_error::runtime_error;
 };
 
-/// The parts of the loop a caller gives in place of the simulated ones of
-/// the configuration (each null: the simulated part): a plant (a robot
-/// driver), a feature source (a camera), a clock (wall-clock pacing). The
+/// The parts of the loop a caller gives in place of the ones of the
+/// configuration (each null: the configuration's part): a plant (a robot
+/// driver), a feature source (a camera), a clock (wall-clock pacing), a
+/// task (what the controller servoes on: makeVisualTask's otherwise). The
 /// simulated source, when none is given, places the target from the
-/// plant's first pose. A plant must have the configuration's joints.
+/// plant's first pose. A plant must have the configuration's joints. A
+/// task may have other features than [target] type's: the record (s*
+/// columns, trace.csv's header, the rawlog) takes the task's count, but the
+/// recorded image overlay, which draws [target] type's features, refuses
+/// it (both counts named).
 struct LoopParts
 {
 	std::unique_ptr<Plant> plant;
 	std::unique_ptr<FeatureSource> source;
 	std::unique_ptr<Clock> clock;
+	std::unique_ptr<VisualTask> task;
 };
 
 /// One experiment as a steppable session, for callers that drive the loop
@@ -145,8 +152,10 @@ class Experiment
 	ExperimentConfig config_;
 };
 
-/// The columns of the run's trace.csv.
+/// The columns of the run's trace.csv: [target] type's features, or
+/// `feature_count` of them (a task given through LoopParts).
 record::TraceLayout traceLayout(const ExperimentConfig& config);
+record::TraceLayout traceLayout(const ExperimentConfig& config, int feature_count);
 
 /// What the views (overlay, 3D scene, live window) need of a configuration.
 viz::RunSetup runSetup(const ExperimentConfig& config);

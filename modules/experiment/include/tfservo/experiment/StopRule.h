@@ -5,13 +5,17 @@
 
 #include <tfservo/core/FrameRecord.h>
 
+#include <cmath>
+
 namespace tfservo::experiment
 {
 /// The run's stop thresholds ([experiment], the target's motion).
 struct StopRule
 {
 	double error_px = 1.0;
-	/// A line converges only when theta is within error_theta_rad too.
+	/// A line converges only when theta is within error_theta_rad too (NaN:
+	/// never); so does any task whose image error gives a theta (a task
+	/// given through LoopParts).
 	bool line = false;
 	double error_theta_rad = 0;
 	/// The time from which the target stays still (infinity if it never
@@ -31,7 +35,7 @@ struct StopRule
 		if (f.halted) return RunStatus::JointLimit;
 		if (f.found)
 		{
-			const bool theta_ok = !line || f.err_theta_rad < error_theta_rad;
+			const bool theta_ok = (!line && std::isnan(f.err_theta_rad)) || f.err_theta_rad < error_theta_rad;
 			if (f.err_px < error_px && theta_ok && f.t >= target_rest_s) return RunStatus::Converged;
 		}
 		else if (f.lost_frames > lost_frames_max)
