@@ -4,6 +4,9 @@ tfservo_add_test(test_features.cpp LIBS tfservo::control)
 tfservo_add_test(test_secondary.cpp LIBS tfservo::control)
 # A cost of the user's own, the recipe's test-only example (user_costs.h).
 tfservo_add_test(test_user_cost.cpp LIBS tfservo::control tfservo::robot)
+# A velocity term and a limit policy of the user's own, the recipe's
+# test-only examples (user_strategies.h).
+tfservo_add_test(test_user_strategies.cpp LIBS tfservo::control tfservo::robot)
 tfservo_add_test(test_controller.cpp LIBS tfservo::control tfservo::robot)
 tfservo_add_test(test_kalman.cpp LIBS tfservo::control tfservo::robot)
 # Own binary: it replaces the global operator new to count allocations.

@@ -7,6 +7,8 @@
 #include <tfservo/robot/GantryOptions.h>
 #include <tfservo/robot/afma6_closed_form.h>
 
+#include <cmath>
+
 #include "helpers.h"
 
 namespace tfservo::control::test
@@ -41,6 +43,34 @@ Eigen::Matrix<double, 6, N> cameraJacobian(const JointVector<N>& q)
 		J << J6, std::cos(q[6]) * J6.col(3) + std::sin(q[6]) * J6.col(5);
 		return J;
 	}
+}
+
+/// Where the controller's other tests drive the gantry: a point and a line.
+inline Task pointLineTask()
+{
+	Task t;
+	t.add(Feature::point({0.2, -0.1}, {0, 0}, 1.0, 1.0));
+	t.add(Feature::line({0.1, 0.3}, {0, M_PI / 2}, {0, 0.2, 1, -1}, {0, 0, 1, -1}));
+	return t;
+}
+
+template <int N>
+RobotStateTpl<N> robotAt(const JointVector<N>& q)
+{
+	RobotStateTpl<N> r;
+	r.q = q;
+	r.J = test::cameraJacobian<N>(q);
+	r.det_J = robot::afma6::jacobianDeterminant(q.template head<6>());
+	r.ddet_dq = JointVector<N>::Unit(4) * -std::sin(q[4]);
+	return r;
+}
+
+template <int N>
+JointVector<N> gantryStart()
+{
+	JointVector<N> q = JointVector<N>::Constant(0.3);
+	q.template head<6>() = robot::GantryOptions{}.q_init;
+	return q;
 }
 
 }  // namespace tfservo::control::test

@@ -15,6 +15,7 @@
 #include "helpers.h"
 #include "seven_joints.h"
 #include "user_costs.h"
+#include "user_strategies.h"
 
 namespace
 {
@@ -54,6 +55,8 @@ struct Strategy
 	Projection projection = Projection::Classic;
 	LimitMode limits = LimitMode::Soft;
 	std::shared_ptr<const UserCost> user_cost = nullptr;  ///< made before the counting
+	std::shared_ptr<const UserVelocityTerm> user_term = nullptr;
+	std::shared_ptr<const UserLimitPolicy> user_limits = nullptr;
 };
 
 /// Returns how many steps SNS had to limit (saturate or scale).
@@ -69,6 +72,8 @@ int expectNoAllocation(const Task& task, InteractionMode mode, Strategy s = {})
 	p.projection = s.projection;
 	p.limits = s.limits;
 	p.secondary.user_cost = s.user_cost;
+	p.user_term = s.user_term;
+	p.user_limits = s.user_limits;
 	// Tight speed limits: SNS saturates and scales.
 	MotionBoundsTpl<N> bounds;
 	bounds.dq_max.setConstant(0.02);
@@ -198,4 +203,29 @@ TEST(NoAllocation, StepsWithAUserCost)
 		expectNoAllocation<7>(
 			point_line, InteractionMode::Mean, {{joint}, Projection::Classic, LimitMode::Soft, barrier});
 	}
+}
+
+TEST(NoAllocation, StepsWithAUserTermOrPolicy)
+{
+	Task point_line;
+	point_line.add(Feature::point({0.2, -0.1}, {0, 0}, 1.0, 1.0));
+	point_line.add(Feature::line({0.1, 0.3}, {0, M_PI / 2}, {0, 0.2, 1, -1}, {0, 0, 1, -1}));
+	const std::shared_ptr<const UserVelocityTerm> pull = std::make_shared<test::MidRangePullTerm>(0.5);
+	const std::shared_ptr<const UserLimitPolicy> clip = std::make_shared<test::MarginClipPolicy>(0.01);
+	for (JointCost joint : {JointCost::None, JointCost::Thresholds})
+	{
+		const JointLimitAvoidance a{joint};
+		expectNoAllocation(point_line, InteractionMode::Current, {a, Projection::Classic, LimitMode::Soft, {}, pull});
+		expectNoAllocation(point_line, InteractionMode::Current, {a, Projection::Large, LimitMode::Soft, {}, pull});
+		expectNoAllocation(
+			point_line, InteractionMode::Current, {a, Projection::Classic, LimitMode::MoveitServo, {}, pull});
+		expectNoAllocation(
+			point_line, InteractionMode::Current, {a, Projection::Classic, LimitMode::Soft, {}, nullptr, clip});
+		expectNoAllocation(
+			point_line, InteractionMode::Current, {a, Projection::Large, LimitMode::Soft, {}, pull, clip});
+		expectNoAllocation<7>(
+			point_line, InteractionMode::Mean, {a, Projection::Classic, LimitMode::Soft, {}, pull, clip});
+	}
+	expectNoAllocation(
+		point_line, InteractionMode::Current, {test::kMarey, Projection::Classic, LimitMode::Soft, {}, {}, clip});
 }

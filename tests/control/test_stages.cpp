@@ -316,7 +316,7 @@ TEST(VelocityTerms, MareyBeyondTheOuterThresholdOutrunsTheJointsMotionTowardItsL
 	const Vector6d dq1 = -r.lambda * r.primary;
 	r.qdot = dq1;
 	const Vector6d before = r.qdot;
-	MareyTermTpl<6>(lim, p).add(q, f, r);
+	MareyTermTpl<6>(lim, p).add(q, 0.0, f, r);
 	// P = I: b = |dq1_2| / P_22, lambda_l = 1, g = +e_2.
 	Vector6d expected = Vector6d::Zero();
 	expected[2] = -(1 + p.lambda_tune) * std::abs(dq1[2]);
@@ -325,7 +325,7 @@ TEST(VelocityTerms, MareyBeyondTheOuterThresholdOutrunsTheJointsMotionTowardItsL
 	EXPECT_LE(r.qdot[2], -p.lambda_tune * std::abs(dq1[2]) + 1e-15);
 
 	StepReport unchanged = r;
-	NoVelocityTermTpl<6>{}.add(q, f, unchanged);
+	NoVelocityTermTpl<6>{}.add(q, 0.0, f, unchanged);
 	EXPECT_TRUE(unchanged.qdot == r.qdot);
 }
 

@@ -12,6 +12,7 @@
 #include <stdexcept>
 
 #include "seven_joints.h"
+#include "two_controllers.h"
 #include "user_costs.h"
 
 using namespace tfservo;
@@ -19,34 +20,6 @@ using namespace tfservo::control;
 
 namespace
 {
-/// Where the controller's other tests drive the gantry: a point and a line.
-Task pointLineTask()
-{
-	Task t;
-	t.add(Feature::point({0.2, -0.1}, {0, 0}, 1.0, 1.0));
-	t.add(Feature::line({0.1, 0.3}, {0, M_PI / 2}, {0, 0.2, 1, -1}, {0, 0, 1, -1}));
-	return t;
-}
-
-template <int N>
-RobotStateTpl<N> robotAt(const JointVector<N>& q)
-{
-	RobotStateTpl<N> r;
-	r.q = q;
-	r.J = test::cameraJacobian<N>(q);
-	r.det_J = robot::afma6::jacobianDeterminant(q.template head<6>());
-	r.ddet_dq = JointVector<N>::Unit(4) * -std::sin(q[4]);
-	return r;
-}
-
-template <int N>
-JointVector<N> gantryStart()
-{
-	JointVector<N> q = JointVector<N>::Constant(0.3);
-	q.template head<6>() = robot::GantryOptions{}.q_init;
-	return q;
-}
-
 /// g against the central difference of h in q, d(g)/dt against that of g
 /// in t, at random joints inside the limits.
 void expectDerivativesOfH(const UserCost& cost, const Eigen::VectorXd& q_min, const Eigen::VectorXd& q_max)
@@ -93,29 +66,15 @@ void expectSameSteps(
 	const ControllerParamsTpl<N>& ref_params, const ControllerParamsTpl<N>& user_params,
 	const MotionBoundsTpl<N>& bounds, const char* what)
 {
-	const JointLimitsTpl<N> lim = test::limitsOf<N>();
-	TaskFunctionControllerTpl<N> reference(ref_params, lim, {}, bounds), user(user_params, lim, {}, bounds);
-	RobotStateTpl<N> robot = robotAt<N>(gantryStart<N>());
-	reference.reset(robot.q, 0.0);
-	user.reset(robot.q, 0.0);
-	Task task = pointLineTask();
 	double largest = 0.0;
-	for (int k = 0; k < 150; ++k)
-	{
-		const double t = 0.04 * k;
-		const StepReportTpl<N> a = reference.step(task, robot, t);
-		const StepReportTpl<N>& b = user.step(task, robot, t);
-		ASSERT_EQ(a.status, StepStatus::Ok) << what << " step " << k;
-		ASSERT_EQ(b.status, StepStatus::Ok) << what << " step " << k;
-		const double scale = std::max(1.0, a.qdot.template lpNorm<Eigen::Infinity>());
-		EXPECT_LE((a.qdot - b.qdot).template lpNorm<Eigen::Infinity>(), 1e-12 * scale) << what << " step " << k;
-		EXPECT_NEAR(a.cost.h, b.cost.h, 1e-12 * std::max(1.0, std::abs(a.cost.h))) << what << " step " << k;
-		largest = std::max(largest, (a.P * a.cost.g).template lpNorm<Eigen::Infinity>());
-		const double dt = bounds.period_s;
-		robot = robotAt<N>(robot.q + dt * a.qdot);
-		robot.qdot = a.qdot;
-		for (int i = 0; i < task.size(); ++i) task[i].s *= 0.98;
-	}
+	test::servoTwo<N>(
+		ref_params, user_params, bounds, what,
+		[&](const StepReportTpl<N>& a, const StepReportTpl<N>& b, const JointVector<N>&, int k) {
+			const double scale = std::max(1.0, a.qdot.template lpNorm<Eigen::Infinity>());
+			EXPECT_LE((a.qdot - b.qdot).template lpNorm<Eigen::Infinity>(), 1e-12 * scale) << what << " step " << k;
+			EXPECT_NEAR(a.cost.h, b.cost.h, 1e-12 * std::max(1.0, std::abs(a.cost.h))) << what << " step " << k;
+			largest = std::max(largest, (a.P * a.cost.g).template lpNorm<Eigen::Infinity>());
+		});
 	// The cost acted: a test of a cost that moves nothing would pass alone.
 	EXPECT_GT(largest, 1e-3) << what;
 }
@@ -248,7 +207,7 @@ TEST(UserCost, ANonFiniteUserCostIsANumericalFailureWithZeroRates)
 				MotionBounds bounds;
 				bounds.dq_max.setConstant(1.0);
 				TaskFunctionController c(p, lim, {}, bounds);
-				const StepReport& r = c.step(pointLineTask(), robotAt<6>(gantryStart<6>()), 0.0);
+				const StepReport& r = c.step(test::pointLineTask(), test::robotAt<6>(test::gantryStart<6>()), 0.0);
 				EXPECT_EQ(r.status, StepStatus::NumericalFailure) << which;
 				EXPECT_TRUE((r.qdot.array() == 0.0).all()) << which;
 			}
@@ -257,11 +216,11 @@ TEST(UserCost, ANonFiniteUserCostIsANumericalFailureWithZeroRates)
 	ControllerParams p;
 	p.secondary.user_cost = std::make_shared<test::BarrierUserCost>(0.01);
 	TaskFunctionController c(p, lim);
-	Vector6d q = gantryStart<6>();
-	const StepReport& inside = c.step(pointLineTask(), robotAt<6>(q), 0.0);
+	Vector6d q = test::gantryStart<6>();
+	const StepReport& inside = c.step(test::pointLineTask(), test::robotAt<6>(q), 0.0);
 	EXPECT_EQ(inside.status, StepStatus::Ok);
 	q[2] = lim.q_max[2] + 0.01;
-	const StepReport& beyond = c.step(pointLineTask(), robotAt<6>(q), 0.04);
+	const StepReport& beyond = c.step(test::pointLineTask(), test::robotAt<6>(q), 0.04);
 	EXPECT_EQ(beyond.status, StepStatus::NumericalFailure);
 	EXPECT_TRUE((beyond.qdot.array() == 0.0).all());
 }

@@ -24,9 +24,11 @@ std::string strategyName(const ControllerParamsCommon& p)
 		s += std::string(" (") + toString(p.marey.variant) + ")";
 	// A record must not name a shipped cost alone when a user's cost ran too.
 	if (p.secondary.user_cost) s += " + user:" + p.secondary.user_cost->name();
+	if (p.user_term) s += " + user_term:" + p.user_term->name();
 	if (p.projection == Projection::Large) s += " + large";
 	if (p.limits == LimitMode::Sns) s += " + sns";
 	if (p.limits == LimitMode::MoveitServo) s += " + moveit_servo";
+	if (p.user_limits) s += " + user_limits:" + p.user_limits->name();
 	return s;
 }
 
@@ -114,10 +116,24 @@ void validateController(
 			"), not a velocity term (marey)");
 	if (p.secondary.user_cost && p.secondary.user_cost->name().empty())
 		throw std::invalid_argument("controller parameter secondary.user_cost has no name, which the records need");
-	if (p.limits == LimitMode::Sns && (p.projection != Projection::Classic || p.velocity_term != VelocityTerm::None))
+	// One velocity term and one limit policy: a user's replaces the shipped.
+	if (p.user_term && p.velocity_term != VelocityTerm::None)
+		throw std::invalid_argument(
+			"controller parameter user_term is the velocity term: it needs a secondary cost word (" +
+			enumChoices<JointCost>() + "), not marey");
+	if (p.user_term && p.user_term->name().empty())
+		throw std::invalid_argument("controller parameter user_term has no name, which the records need");
+	if (p.user_limits && p.limits != LimitMode::Soft)
+		throw std::invalid_argument(
+			std::string("controller parameter user_limits is the limit policy: it needs limits = soft, not ") +
+			toString(p.limits));
+	if (p.user_limits && p.user_limits->name().empty())
+		throw std::invalid_argument("controller parameter user_limits has no name, which the records need");
+	if (p.limits == LimitMode::Sns &&
+		(p.projection != Projection::Classic || p.velocity_term != VelocityTerm::None || p.user_term))
 		throw std::invalid_argument(
 			"controller parameter limits = sns needs projection = classic and a secondary cost, no velocity term "
-			"(marey)");
+			"(marey or a user term)");
 	require("markov_time_s", kalman.markov_time_s, Interval::positive());
 	require("process_noise", kalman.process_noise, Interval::nonNegative());
 	require("measurement_noise", kalman.measurement_noise, Interval::positive());
@@ -141,6 +157,7 @@ namespace
 template <int N>
 AnyVelocityTermTpl<N> velocityTermOf(const ControllerParamsTpl<N>& p, const JointLimitsTpl<N>& limits)
 {
+	if (p.user_term) return UserTermTpl<N>(p.user_term, limits);  // alone (validateController)
 	switch (p.velocity_term)
 	{
 		case VelocityTerm::Marey: return MareyTermTpl<N>(limits, p.marey);
@@ -154,6 +171,7 @@ template <int N>
 AnyLimitPolicyTpl<N> limitPolicyOf(
 	const ControllerParamsTpl<N>& p, const JointLimitsTpl<N>& limits, const MotionBoundsTpl<N>& bounds)
 {
+	if (p.user_limits) return UserLimitsTpl<N>(p.user_limits, limits, bounds);	// with soft (validateController)
 	switch (p.limits)
 	{
 		case LimitMode::Sns: return SnsLimitsTpl<N>(limits, p.sns, bounds, p.rank_threshold);
@@ -326,10 +344,12 @@ const StepReportTpl<N>& TaskFunctionControllerTpl<N>::step(const Task& task, con
 	r_.lambda = p_.gainFor(r_.primary);
 	taskFunctionLaw(factorization_, r_);
 
-	// 7. The velocity term (Marey & Chaumette's joint-limit avoidance).
-	std::visit([&](const auto& term) { term.add(robot.q, factorization_, r_); }, velocity_term_);
+	// 7. The velocity term (Marey & Chaumette's joint-limit avoidance, or the
+	// user's).
+	std::visit([&](const auto& term) { term.add(robot.q, t, factorization_, r_); }, velocity_term_);
 
-	// 8. The limit policy (SNS's box, MoveIt's singularity scaling), the rate
+	// 8. The limit policy (SNS's box, MoveIt's singularity scaling, the
+	// user's), the rate
 	// bound, then what the policy does to the bounded command (MoveIt
 	// halts joints after its rate scaling).
 	std::visit([&](auto& policy) { policy.limit(robot, factorization_, r_); }, limit_policy_);

@@ -32,6 +32,7 @@
 /// - a velocity term added to qdot (velocity_terms.h): none, or with
 ///   secondary = marey Marey & Chaumette's q2 (marey.h), from the primary
 ///   joint velocity of this step dq1 = -lambda H+ (P - Pd) - H+ d(P - Pd)/dt_hat;
+///   or the user's own (user_cost.h);
 /// - a limit policy (limit_policies.h): limits = soft, the law as it is;
 ///   limits = sns, qdot within the frame's position, velocity and
 ///   acceleration bounds by SNS (sns.h): the task W qdot = W dq1 (the row
@@ -40,7 +41,8 @@
 ///   within the bounds, unchanged; limits = moveit_servo, the industrial
 ///   baseline, MoveIt Servo's rules (moveit_servo.h): qdot scaled down near
 ///   a singularity of J by its condition number, then the joints that would
-///   end the period within a margin of a bound, moving toward it, halted.
+///   end the period within a margin of a bound, moving toward it, halted;
+///   or, in place of soft, the user's own (user_cost.h).
 ///
 /// step() is a sequence of stages, each a component or function of its own
 /// (TaskFactorization.h, projection.h, secondary.h, TargetMotionKalman.h,
@@ -75,6 +77,7 @@
 #include <tfservo/core/enum_names.h>
 #include <tfservo/core/joints.h>
 
+#include <memory>
 #include <optional>
 #include <string>
 #include <variant>
@@ -182,6 +185,12 @@ struct ControllerParamsCommon
 	MareyParams marey;	///< velocity_term = marey
 	LimitMode limits = LimitMode::Soft;
 	MoveitServoParams moveit;  ///< limits = moveit_servo
+	/// A velocity term of the user's own (user_cost.h), in place of
+	/// velocity_term; none by default. C++ only.
+	std::shared_ptr<const UserVelocityTerm> user_term;
+	/// A limit policy of the user's own (user_cost.h), in place of
+	/// limits = soft; none by default. C++ only.
+	std::shared_ptr<const UserLimitPolicy> user_limits;
 
 	JointLimitAvoidance jointLimitAvoidance() const { return {secondary.joint, velocity_term}; }
 	void setJointLimitAvoidance(const JointLimitAvoidance& a)
@@ -234,16 +243,18 @@ template <int N>
 void taskFunctionLaw(const TaskFactorizationTpl<N>& f, StepReportTpl<N>& r);
 
 /// The redundancy strategy in words: the secondary word, marey's variant
-/// when not the default, "+ user:<name>" with a user cost, then "+ large",
-/// "+ sns" and "+ moveit_servo" when set (e.g. "thresholds", "marey +
-/// large", "marey (visp_3.5) + large", "none + user:barrier + sns", "none +
-/// moveit_servo").
+/// when not the default, "+ user:<name>" with a user cost, "+
+/// user_term:<name>" with a user term, then "+ large", "+ sns",
+/// "+ moveit_servo" and "+ user_limits:<name>" when set (e.g. "thresholds",
+/// "marey + large", "marey (visp_3.5) + large", "none + user:barrier + sns",
+/// "none + moveit_servo", "none + user_term:pull + user_limits:clip").
 std::string strategyName(const ControllerParamsCommon& p);
 
 /// Throws std::invalid_argument naming the first parameter out of its range
 /// (the ranges of the [controller] and [kalman] sections, a joint-limit
 /// avoidance of JointLimitAvoidance's words, a named user cost with no
-/// velocity term, limits finite with
+/// velocity term, a named user term with no other term nor limits = sns, a
+/// named user policy with limits = soft, limits finite with
 /// q_min < q_max, dq_max > 0 and finite for limits = sns, period > 0).
 template <int N>
 void validateController(

@@ -1,7 +1,8 @@
 #pragma once
 /// The joint-limit policies of `[controller] limits` (LimitMode, sns.h),
-/// each a component the controller chooses once from its options, and the
-/// rate bound that ends every step.
+/// each a component the controller chooses once from its options, a policy
+/// of the user's own in place of limits = soft (user_cost.h, C++
+/// only), and the rate bound that ends every step.
 ///
 /// A policy is a type with
 ///   void reset();  // a new run
@@ -15,9 +16,12 @@
 #include <tfservo/control/TaskFactorization.h>
 #include <tfservo/control/moveit_servo.h>
 #include <tfservo/control/sns.h>
+#include <tfservo/control/user_cost.h>
 #include <tfservo/core/joints.h>
 
 #include <limits>
+#include <memory>
+#include <utility>
 #include <variant>
 
 namespace tfservo::control
@@ -92,9 +96,38 @@ class MoveitServoLimitsTpl
 	double condition_prev_ = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// One of the policies, in LimitMode's order.
+/// A policy of the user's own (user_cost.h) in place of soft: it
+/// rewrites r.qdot from q, the limits, dq_max and the period; the rate bound
+/// follows.
 template <int N>
-using AnyLimitPolicyTpl = std::variant<SoftLimitsTpl<N>, SnsLimitsTpl<N>, MoveitServoLimitsTpl<N>>;
+class UserLimitsTpl
+{
+   public:
+	UserLimitsTpl(
+		std::shared_ptr<const UserLimitPolicy> policy, const JointLimitsTpl<N>& limits,
+		const MotionBoundsTpl<N>& bounds)
+		: policy_(std::move(policy)), limits_(limits), bounds_(bounds)
+	{}
+
+	void reset() {}
+	void limit(const RobotStateTpl<N>& robot, const TaskFactorizationTpl<N>&, StepReportTpl<N>& r)
+	{
+		// A non-finite command (a user's term) is the rate bound's failure:
+		// a policy that clips must not turn it into a command.
+		if (!r.qdot.allFinite()) return;
+		policy_->limit(robot.q, limits_.q_min, limits_.q_max, bounds_.dq_max, bounds_.period_s, r.qdot);
+	}
+	void afterRateBound(const RobotStateTpl<N>&, StepReportTpl<N>&) const {}
+
+   private:
+	std::shared_ptr<const UserLimitPolicy> policy_;
+	JointLimitsTpl<N> limits_;
+	MotionBoundsTpl<N> bounds_;
+};
+
+/// One of the policies, in LimitMode's order, then the user's.
+template <int N>
+using AnyLimitPolicyTpl = std::variant<SoftLimitsTpl<N>, SnsLimitsTpl<N>, MoveitServoLimitsTpl<N>, UserLimitsTpl<N>>;
 
 /// The rate bound, the last stage of every step: a qdot beyond the rate
 /// limits dq_max scaled down whole by rate_scale = min_i dq_max_i / |qdot_i|
