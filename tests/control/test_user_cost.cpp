@@ -1,4 +1,4 @@
-/// A cost of the user's own (user_cost.h), the test-only example of
+/// A cost of the user's own (user_strategy.h), the test-only example of
 /// CONTRIBUTING.md's "Add a strategy" recipe for a cost: the example costs
 /// of user_costs.h against finite differences, the controller with one
 /// against the shipped cost it re-derives, a barrier against no cost, and
@@ -79,7 +79,7 @@ void expectSameSteps(
 	EXPECT_GT(largest, 1e-3) << what;
 }
 
-/// The strategies a user cost combines with (user_cost.h).
+/// The strategies a user cost combines with (user_strategy.h).
 struct Combination
 {
 	Projection projection;

@@ -1,5 +1,5 @@
 /// A velocity term and a limit policy of the user's own
-/// (user_cost.h), the test-only examples of
+/// (user_strategy.h), the test-only examples of
 /// CONTRIBUTING.md's "Add a strategy" recipe for those kinds: the examples
 /// of user_strategies.h against their closed forms step by step, their
 /// properties on a constant task (J = I), and the contract (names in the

@@ -1,9 +1,9 @@
 #pragma once
 /// Test-only user costs (CONTRIBUTING.md, "Add a strategy", a cost of the
-/// user's own): written outside modules/control against user_cost.h alone,
+/// user's own): written outside modules/control against user_strategy.h alone,
 /// as a researcher would. Shared by test_user_cost.cpp and test_no_alloc.cpp.
 
-#include <tfservo/control/user_cost.h>
+#include <tfservo/control/user_strategy.h>
 
 #include <cmath>
 #include <limits>

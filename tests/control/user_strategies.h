@@ -1,10 +1,10 @@
 #pragma once
 /// Test-only velocity terms and limit policies of the user's own
 /// (CONTRIBUTING.md, "Add a strategy"): written outside modules/control
-/// against user_cost.h alone, as a
+/// against user_strategy.h alone, as a
 /// researcher would. Shared by test_user_strategies.cpp and test_no_alloc.cpp.
 
-#include <tfservo/control/user_cost.h>
+#include <tfservo/control/user_strategy.h>
 
 #include <algorithm>
 #include <limits>

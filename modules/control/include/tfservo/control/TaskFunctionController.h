@@ -32,7 +32,7 @@
 /// - a velocity term added to qdot (velocity_terms.h): none, or with
 ///   secondary = marey Marey & Chaumette's q2 (marey.h), from the primary
 ///   joint velocity of this step dq1 = -lambda H+ (P - Pd) - H+ d(P - Pd)/dt_hat;
-///   or the user's own (user_cost.h);
+///   or the user's own (user_strategy.h);
 /// - a limit policy (limit_policies.h): limits = soft, the law as it is;
 ///   limits = sns, qdot within the frame's position, velocity and
 ///   acceleration bounds by SNS (sns.h): the task W qdot = W dq1 (the row
@@ -42,7 +42,7 @@
 ///   baseline, MoveIt Servo's rules (moveit_servo.h): qdot scaled down near
 ///   a singularity of J by its condition number, then the joints that would
 ///   end the period within a margin of a bound, moving toward it, halted;
-///   or, in place of soft, the user's own (user_cost.h).
+///   or, in place of soft, the user's own (user_strategy.h).
 ///
 /// step() is a sequence of stages, each a component or function of its own
 /// (TaskFactorization.h, projection.h, secondary.h, TargetMotionKalman.h,
@@ -185,10 +185,10 @@ struct ControllerParamsCommon
 	MareyParams marey;	///< velocity_term = marey
 	LimitMode limits = LimitMode::Soft;
 	MoveitServoParams moveit;  ///< limits = moveit_servo
-	/// A velocity term of the user's own (user_cost.h), in place of
+	/// A velocity term of the user's own (user_strategy.h), in place of
 	/// velocity_term; none by default. C++ only.
 	std::shared_ptr<const UserVelocityTerm> user_term;
-	/// A limit policy of the user's own (user_cost.h), in place of
+	/// A limit policy of the user's own (user_strategy.h), in place of
 	/// limits = soft; none by default. C++ only.
 	std::shared_ptr<const UserLimitPolicy> user_limits;
 

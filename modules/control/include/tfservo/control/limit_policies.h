@@ -1,7 +1,7 @@
 #pragma once
 /// The joint-limit policies of `[controller] limits` (LimitMode, sns.h),
 /// each a component the controller chooses once from its options, a policy
-/// of the user's own in place of limits = soft (user_cost.h, C++
+/// of the user's own in place of limits = soft (user_strategy.h, C++
 /// only), and the rate bound that ends every step.
 ///
 /// A policy is a type with
@@ -16,7 +16,7 @@
 #include <tfservo/control/TaskFactorization.h>
 #include <tfservo/control/moveit_servo.h>
 #include <tfservo/control/sns.h>
-#include <tfservo/control/user_cost.h>
+#include <tfservo/control/user_strategy.h>
 #include <tfservo/core/joints.h>
 
 #include <limits>
@@ -96,7 +96,7 @@ class MoveitServoLimitsTpl
 	double condition_prev_ = std::numeric_limits<double>::quiet_NaN();
 };
 
-/// A policy of the user's own (user_cost.h) in place of soft: it
+/// A policy of the user's own (user_strategy.h) in place of soft: it
 /// rewrites r.qdot from q, the limits, dq_max and the period; the rate bound
 /// follows.
 template <int N>

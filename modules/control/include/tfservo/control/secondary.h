@@ -4,7 +4,7 @@
 /// by eq. (5)-(6). SI units (m, rad, s) throughout.
 
 #include <tfservo/control/default_joints.h>
-#include <tfservo/control/user_cost.h>
+#include <tfservo/control/user_strategy.h>
 #include <tfservo/core/SingularityMeasure.h>
 #include <tfservo/core/enum_names.h>
 #include <tfservo/core/joints.h>
@@ -95,12 +95,12 @@ struct SecondaryParams
 	/// What the robot reports as det in singularityCost(): det J, or the
 	/// manipulability (any joint count).
 	SingularityMeasure singularity_measure = SingularityMeasure::Det;
-	/// A cost of the user's own added to h_s (user_cost.h); none by default.
+	/// A cost of the user's own added to h_s (user_strategy.h); none by default.
 	std::shared_ptr<const UserCost> user_cost;
 };
 
 /// Eq. (22): h_s = h_joint + K h_sing, plus h_user when the user gave a
-/// cost (user_cost.h). Holds the start (q0, t0) that the
+/// cost (user_strategy.h). Holds the start (q0, t0) that the
 /// velocity specification needs.
 template <int N>
 class SecondaryTaskTpl

@@ -3,7 +3,7 @@
 /// are, not through a cost's gradient (secondary.h), each a component the
 /// controller chooses once from its options: Marey & Chaumette's
 /// joint-limit avoidance (marey.h), `[controller] secondary = marey`, or a
-/// term of the user's own (user_cost.h, C++ only).
+/// term of the user's own (user_strategy.h, C++ only).
 ///
 /// A term is a type with
 ///   void add(const JointVector<N>& q, double t, const TaskFactorizationTpl<N>& f, StepReportTpl<N>& r) const;
@@ -13,7 +13,7 @@
 #include <tfservo/control/StepReport.h>
 #include <tfservo/control/TaskFactorization.h>
 #include <tfservo/control/marey.h>
-#include <tfservo/control/user_cost.h>
+#include <tfservo/control/user_strategy.h>
 #include <tfservo/core/enum_names.h>
 
 #include <memory>
@@ -61,7 +61,7 @@ class MareyTermTpl
 	MareyParams p_;
 };
 
-/// A term of the user's own (user_cost.h), reported as r.q2, from
+/// A term of the user's own (user_strategy.h), reported as r.q2, from
 /// q, t, the limits, the projector r.P and the law's command r.qdot.
 template <int N>
 class UserTermTpl
